@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+# C is needed too: VTK's config looks for MPI::MPI_C (STACK.md).
+project(accelcal VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Auto-calibration of wrist-worn accelerometer recordings")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ACCELCAL_BUILD_TESTS "Build the Qt Test suite and the benchmarks" ON)
+# Where the real recordings and GGIR golden cases live (never copied into the repo).
+set(ACCELCAL_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder")
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 warns falsely about std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-restrict)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(app)
+add_subdirectory(resources)
+if(ACCELCAL_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

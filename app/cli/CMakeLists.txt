@@ -1,0 +1,9 @@
+add_executable(accelcal-cli
+    main.cpp
+    arguments.cpp
+    progress_line.cpp
+    calibrate_command.cpp
+    simulate_command.cpp
+)
+target_link_libraries(accelcal-cli PRIVATE accelcal::core)
+install(TARGETS accelcal-cli RUNTIME DESTINATION bin)

@@ -1,0 +1,39 @@
+# The engine: Qt-free, so the command line runs on any cluster node.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(FastFloat REQUIRED)
+
+configure_file(include/accelcal/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/accelcal/version.h)
+
+add_library(accelcal_core STATIC
+    src/error.cpp
+    src/recording.cpp
+    src/coefficients.cpp
+    src/datetime.cpp
+    src/output_file.cpp
+    src/features.cpp
+    src/stillness.cpp
+    src/gates.cpp
+    src/calibration.cpp
+    src/fit/closest_point_iteration.cpp
+    src/fit/robust_fit.cpp
+    src/pipeline.cpp
+    src/result_json.cpp
+    src/text/byte_source.cpp
+    src/readers/csv_dialect.cpp
+    src/readers/csv_reader.cpp
+    src/readers/detect.cpp
+    src/simulate/simulated_recording.cpp
+    src/simulate/simulated_csv.cpp
+)
+add_library(accelcal::core ALIAS accelcal_core)
+target_include_directories(accelcal_core
+    PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include
+    PRIVATE src)
+target_link_libraries(accelcal_core
+    PUBLIC nlohmann_json::nlohmann_json
+    PRIVATE Ceres::ceres Eigen3::Eigen ZLIB::ZLIB FastFloat::fast_float)
+# Lets the feature pass vectorise its sums without -ffast-math.
+set_source_files_properties(src/features.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")

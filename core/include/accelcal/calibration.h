@@ -1,0 +1,85 @@
+// Fitting the calibration: CalibrationOptions in, one calibrate() call, a
+// CalibrationResult out that says what happened (as Ceres' Options -> Solve -> Summary).
+//
+//   accelcal::CalibrationOptions options;           // converged method, 13 mg, ...
+//   accelcal::CalibrationResult r = accelcal::calibrate(points, options);
+//   if (r.accepted) use(r.coefficients);            // a refused fit is never applied
+//   std::cout << r.briefReport();
+//
+// Every method starts at identity and keeps each still point's own direction, so none
+// can fall into the trap of METHOD.md (gains -> 0, every point collapsed onto one
+// point of the sphere); the QC also refuses implausible coefficients.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "accelcal/coefficients.h"
+#include "accelcal/gates.h"
+#include "accelcal/stillness.h"
+
+namespace accelcal {
+
+enum class FitMethod {
+    Ggir,       // GGIR's g.calibrate iteration exactly, early stopping rule included
+    Converged,  // the same update iterated to convergence
+    Robust,     // Ceres least squares on ||cal|| - 1, robust loss, bounded gains
+};
+
+const char* methodName(FitMethod method);  // "ggir", "converged", "robust"
+/// Parses a method name; throws Error for an unknown one.
+FitMethod parseMethod(const std::string& name);
+
+struct CalibrationOptions {
+    FitMethod method = FitMethod::Converged;
+    /// Fit temperature terms when the points carry a varying temperature (GGIR's rule:
+    /// off when the SD is below 0.01 °C or the mean above 120 °C).
+    bool useTemperature = true;
+    GateOptions gates;
+    // Acceptance (QC).
+    double acceptErrorMg = 10;       // the error after must be below this
+    double maxScaleDeviation = 0.2;  // |scale - 1| below this (omconvert's check)
+    double maxOffsetG = 0.41;        // |offset| below this (omconvert's check)
+    double maxTemperatureCoefficientGPerC = 0.02;  // |slope| below this (omconvert's check)
+    // Iteration (ggir, converged).
+    int maxIterations = 1000;
+    double ggirTolerance = 1e-10;        // GGIR's tol on the change of its res
+    double convergedStepG = 1e-10;       // converged: stop when no coefficient moves more
+    // Robust.
+    double robustLossScaleG = 0.005;     // Huber loss: quadratic below, linear above
+    double robustScaleBound = 0.5;       // gains kept within 1 ± this while solving
+};
+
+/// Standard errors of the coefficients (robust method).
+struct CoefficientErrors {
+    std::array<double, 3> offsetG{}, scale{}, temperatureCoefficientGPerC{};
+};
+
+struct CalibrationResult {
+    FitMethod method = FitMethod::Converged;
+    bool fitted = false;    // a fit ran (the gates passed)
+    bool accepted = false;  // the QC accepted it: only then is it applied
+    Coefficients coefficients;  // what the fit found; identity when it did not run
+    std::optional<CoefficientErrors> standardError;
+    bool temperatureAvailable = false;  // the points carried temperature
+    bool temperatureUsed = false;
+    std::size_t stillWindows = 0;
+    double errorBeforeMg = 0;  // mean | ||m|| - 1 | over the still means
+    double errorAfterMg = std::numeric_limits<double>::quiet_NaN();
+    int iterations = 0;
+    std::string stopReason;    // why the solver stopped
+    GateReport gates;
+    std::vector<std::string> qc;  // plain sentences: the verdict, refusals, warnings
+
+    /// The coefficients to apply: the fit's when accepted, identity otherwise.
+    Coefficients applied() const { return accepted ? coefficients : Coefficients{}; }
+    std::string briefReport() const;
+};
+
+CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions& options = {});
+
+/// Mean | ||cal(m)|| - 1 | over the points, in g, with these coefficients.
+double calibrationErrorG(const StillPoints& points, const Coefficients& coefficients);
+
+}  // namespace accelcal

@@ -1,0 +1,28 @@
+// Calendar time without a time-zone database: files give times as Unix seconds or as
+// ISO-8601 text, with or without a zone. Times are kept as seconds on the file's clock.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace accelcal {
+
+/// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's algorithm).
+std::int64_t daysFromCivil(int year, unsigned month, unsigned day);
+
+struct ParsedDateTime {
+    double seconds = 0;            // seconds since 1970-01-01 00:00:00 of the written clock
+    std::optional<int> zoneOffsetS;  // set when the text carries Z or ±hh:mm
+    int decimals = 0;              // digits after the seconds' decimal point
+};
+
+/// Parses "YYYY-MM-DD[T ]hh:mm[:ss[.fff…]][Z|±hh[:]mm]". Returns nullopt when text is
+/// not such a date-time. With a zone, seconds are UTC (the offset removed).
+std::optional<ParsedDateTime> parseIsoDateTime(std::string_view text);
+
+/// "2026-01-05 07:30:00.250" (decimals digits after the seconds; 0 for none).
+std::string formatIsoDateTime(double seconds, int decimals = 0);
+
+}  // namespace accelcal

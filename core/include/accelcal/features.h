@@ -1,0 +1,99 @@
+// Window features: one streaming pass over the samples gives, per window (10 s by
+// default), the mean and sample SD of each axis, the mean vector magnitude and the mean
+// temperature. Everything after this works on windows: a week at 100 Hz is 60M samples
+// per axis but only 60,480 ten-second windows. Memory is O(windows).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "accelcal/progress.h"
+#include "accelcal/recording.h"
+
+namespace accelcal {
+
+using Vec3 = std::array<double, 3>;
+
+struct FeatureOptions {
+    double windowS = 10;
+    /// A step between samples longer than this many sample periods is a gap.
+    double gapPeriods = 2.0;
+    /// A window needs at least this fraction of the samples its length implies.
+    double minFillFraction = 0.98;
+};
+
+struct Window {
+    double startS = 0;              // start of the window on the file's clock
+    Vec3 meanG{};                   // mean of x, y, z
+    Vec3 sdG{};                     // sample SD (n - 1) of x, y, z
+    double meanMagnitudeG = 0;      // mean of sqrt(x² + y² + z²) (GGIR's "Euclidean Norm")
+    double meanTemperatureC = std::numeric_limits<double>::quiet_NaN();
+    std::uint32_t samples = 0;
+    /// Holds the samples its length implies and no gap touches it; only complete
+    /// windows can be still.
+    bool complete = false;
+};
+
+struct Gap {
+    double startS = 0;     // time of the last sample before the gap
+    double durationS = 0;  // time from that sample to the next one
+};
+
+/// What the pass saw of the timeline.
+struct Timeline {
+    std::uint64_t samples = 0;
+    double firstS = std::numeric_limits<double>::quiet_NaN();
+    double lastS = std::numeric_limits<double>::quiet_NaN();
+    double nominalRateHz = 0;   // what the windows were judged against
+    double measuredRateHz = 0;  // samples per second outside gaps
+    std::vector<Gap> gaps;
+    double gapTotalS = 0;
+
+    double durationS() const { return samples ? lastS - firstS : 0; }
+};
+
+struct FeatureSet {
+    double windowS = 10;
+    bool hasTemperature = false;
+    std::vector<Window> windows;  // windows that hold samples, in time order
+    Timeline timeline;
+
+    std::size_t completeWindows() const;
+};
+
+/// Streaming accumulator: add chunks in time order, then finish().
+class FeatureExtractor {
+public:
+    FeatureExtractor(const FeatureOptions& options, double nominalRateHz, bool hasTemperature);
+    void add(const SampleChunk& chunk);
+    FeatureSet finish();
+
+private:
+    void closeWindow();
+    void startWindow(double timeS);
+    double windowEndS() const;
+
+    FeatureOptions options_;
+    FeatureSet set_;
+    double periodS_;
+    double gapS_;
+    double gridStartS_ = 0;   // the first sample's time: windows are [grid + kW, grid + (k+1)W)
+    std::int64_t windowIndex_ = -1;
+    double previousS_ = 0;
+    bool windowTouchedByGap_ = false;
+    double measuredSpanS_ = 0;       // time covered outside gaps
+    std::uint64_t measuredSteps_ = 0;
+    // Sums for the open window, shifted by its first sample for accuracy.
+    double shift_[3] = {0, 0, 0};
+    double sum_[3] = {0, 0, 0}, sumSq_[3] = {0, 0, 0};
+    double sumMagnitude_ = 0, sumTemperature_ = 0;
+    std::uint32_t count_ = 0;
+};
+
+/// Reads all of reader through a FeatureExtractor, reporting progress.
+FeatureSet extractFeatures(SampleReader& reader, const FeatureOptions& options,
+                           const Progress& progress = {});
+
+}  // namespace accelcal

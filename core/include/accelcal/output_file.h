@@ -1,0 +1,42 @@
+// Every file accelcal writes goes through OutputFile: it is written under a temporary
+// name in the destination folder and renamed only by commit(), so a failed or
+// cancelled write never leaves a partial file, and an existing file is replaced whole.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace accelcal {
+
+class OutputFile {
+public:
+    /// Opens a temporary file beside path; gzip-compressed when gzip is true.
+    /// Throws Error naming path when the folder is not writable.
+    explicit OutputFile(std::string path, bool gzip = false);
+    ~OutputFile();  // removes the temporary file unless committed
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+    /// Throws Error (with the path and the system's reason, e.g. disk full).
+    void write(std::string_view bytes);
+    /// Flushes, syncs and renames to the final path. Throws Error on failure.
+    void commit();
+    const std::string& path() const { return path_; }
+
+    static bool wantsGzip(std::string_view path);  // name ends in ".gz"
+
+private:
+    void writeRaw(const char* data, std::size_t size);
+    std::string path_, tempPath_;
+    int fd_ = -1;
+    bool committed_ = false;
+    struct Deflater;
+    std::unique_ptr<Deflater> deflater_;
+};
+
+/// Writes text to path through an OutputFile.
+void writeFileAtomically(const std::string& path, std::string_view text);
+
+}  // namespace accelcal

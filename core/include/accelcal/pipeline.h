@@ -1,0 +1,42 @@
+// One recording from file to calibration result: read -> window features -> still
+// selection -> gates -> fit -> QC. The CLI calls calibrateFile per file; the GUI runs
+// the same steps one by one so it can show each.
+#pragma once
+
+#include <string>
+
+#include "accelcal/calibration.h"
+#include "accelcal/features.h"
+#include "accelcal/progress.h"
+#include "accelcal/readers.h"
+#include "accelcal/stillness.h"
+
+namespace accelcal {
+
+struct PipelineOptions {
+    ReadOptions read;
+    FeatureOptions features;
+    StillnessOptions stillness;
+    CalibrationOptions calibration;
+};
+
+struct FileCalibration {
+    RecordingInfo info;
+    FeatureSet features;
+    StillSelection still;
+    PipelineOptions options;
+    CalibrationResult result;
+};
+
+/// Fits on features already extracted (re-run when the threshold or method changes).
+FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
+                                  const PipelineOptions& options);
+
+FileCalibration calibrateReader(SampleReader& reader, const PipelineOptions& options,
+                                const Progress& progress = {});
+
+/// Throws Error when the file cannot be read; a refused calibration is a result.
+FileCalibration calibrateFile(const std::string& path, const PipelineOptions& options,
+                              const Progress& progress = {});
+
+}  // namespace accelcal

@@ -1,0 +1,42 @@
+// Opening a recording: the format is found from the file's content, not its name, and
+// the matching reader is returned. One reader per format lives in core/src/readers/.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "accelcal/recording.h"
+
+namespace accelcal {
+
+enum class Units {
+    Auto,                   // from the median vector magnitude (about 1 in g, 9.8 in m/s²)
+    G,
+    MetersPerSecondSquared,
+};
+
+/// Column positions for plain CSV, 0-based; -1 means "find it" (by header name, or by
+/// the usual order time, x, y, z when there is no header).
+struct CsvColumns {
+    int time = -1, x = -1, y = -1, z = -1, temperature = -1;
+    bool noTime = false;         // the file has no time column: times come from rateHz
+    bool noTemperature = false;  // ignore a temperature column
+};
+
+struct ReadOptions {
+    Units units = Units::Auto;
+    CsvColumns columns;
+    char delimiter = 0;        // 0: detect among ',', ';' and tab
+    double rateHz = 0;         // only for files without times
+    double startS = 0;         // start time for files without times (Unix seconds)
+};
+
+/// The formats accelcal knows, as named in results ("csv", ...), found by content.
+/// Throws Error naming the file when the content is not a known format.
+std::string detectFormat(const std::string& path);
+
+/// Opens path read-only with the reader its content calls for. Throws Error when the
+/// file cannot be read or is not a recording accelcal understands.
+std::unique_ptr<SampleReader> openRecording(const std::string& path, const ReadOptions& options = {});
+
+}  // namespace accelcal

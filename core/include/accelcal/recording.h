@@ -1,0 +1,65 @@
+// What a reader hands to the rest of accelcal: the recording's description and its
+// samples, chunk by chunk, so that nothing ever holds a whole week of samples twice.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace accelcal {
+
+/// How a file writes its times; kept so that exports can write time in the input's form.
+enum class TimeFormat {
+    UnixSeconds,       // 1551178506.0100
+    UnixMilliseconds,  // 1551178506010
+    IsoDateTime,       // 2019-12-23 21:04:06.690 (or with 'T', with or without a zone)
+    ElapsedSeconds,    // 0.00, 0.01, ... from the start of the recording
+    Generated,         // the file has no times: start + i / rate
+};
+
+/// A recording's description: what the file says, and what the reader found.
+struct RecordingInfo {
+    std::string path;
+    std::string format;          // "csv", "cwa", "bin", "gt3x", "actilife-csv", "simulated"
+    std::string device;          // "" when the file does not say
+    std::string serial;          // "" when the file does not say
+    double nominalRateHz = 0;    // from the header, or estimated from the first timestamps
+    double firstSampleS = std::numeric_limits<double>::quiet_NaN();  // time of the first sample
+    std::string timeZone;        // "UTC", "+01:00", or "local time, zone unknown"
+    TimeFormat timeFormat = TimeFormat::UnixSeconds;
+    int timeDecimals = 0;        // decimals of the seconds in the input's times
+    bool hasTemperature = false;
+    std::string units;           // how acceleration was found: "g", "m/s² (converted to g)"
+    std::map<std::string, std::string> metadata;  // anything else the header says
+    std::vector<std::string> notes;  // things the reader noticed that did not stop it
+};
+
+/// A run of consecutive samples. Acceleration in g (float32, DESIGN.md); time in seconds
+/// on the file's clock (Unix seconds; naive local time when the file gives no zone).
+struct SampleChunk {
+    std::vector<double> timeS;
+    std::vector<float> x, y, z;
+    std::vector<float> temperatureC;  // empty when the recording has no temperature
+
+    std::size_t size() const { return timeS.size(); }
+    bool empty() const { return timeS.empty(); }
+    void clear();
+    void reserve(std::size_t n, bool withTemperature);
+};
+
+/// A source of samples: a file reader, or the simulator.
+class SampleReader {
+public:
+    virtual ~SampleReader() = default;
+    /// The description; notes may grow while reading.
+    virtual const RecordingInfo& info() const = 0;
+    /// Replaces chunk's contents with the next samples in time order. Returns false,
+    /// with chunk empty, when there are no more. Throws Error on unreadable input.
+    virtual bool read(SampleChunk& chunk) = 0;
+    /// How much of the input has been consumed, 0..1, for progress bars.
+    virtual double fractionRead() const = 0;
+};
+
+}  // namespace accelcal

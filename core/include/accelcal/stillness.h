@@ -1,0 +1,51 @@
+// Which windows count as still: the sensor then measures gravity only, so their means
+// should lie on the 1 g sphere. The threshold is what the user tunes by eye.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "accelcal/features.h"
+
+namespace accelcal {
+
+struct StillnessOptions {
+    double sdThresholdG = 0.013;  // every axis' SD strictly below this (van Hees: 13 mg)
+    double meanGuardG = 2.0;      // every axis' |mean| strictly below this (no clipping)
+    double minSdG = 0;            // every axis' SD at least this (0: off); drops imputed data
+    /// Drop a window whose means and SDs all equal the previous window's: a stuck
+    /// sensor or a device's fill (ActiGraph idle sleep), not a still sensor.
+    bool dropRepeated = true;
+};
+
+/// The still windows and the points the fit works on.
+struct StillSelection {
+    std::vector<std::uint32_t> windows;  // indices into FeatureSet::windows
+    std::size_t completeWindows = 0;     // complete windows considered
+    std::size_t repeatedDropped = 0;     // windows dropped as repeats
+    double windowS = 10;
+
+    double stillHours() const { return windows.size() * windowS / 3600.0; }
+    double completeHours() const { return completeWindows * windowS / 3600.0; }
+};
+
+/// Is this window still under these options (ignoring repeats)?
+bool isStill(const Window& window, const StillnessOptions& options);
+
+StillSelection selectStill(const FeatureSet& features, const StillnessOptions& options);
+
+/// The fit's input: still-window means and their temperatures.
+struct StillPoints {
+    std::vector<Vec3> meanG;
+    std::vector<double> temperatureC;  // empty, or one per point
+    /// Hours of complete windows the points were chosen from (for the "enough data" gate).
+    double completeHours = 0;
+
+    std::size_t size() const { return meanG.size(); }
+    bool hasTemperature() const { return !temperatureC.empty(); }
+};
+
+StillPoints gatherStillPoints(const FeatureSet& features, const StillSelection& selection);
+
+}  // namespace accelcal

@@ -1,0 +1,118 @@
+#include "accelcal/datetime.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace accelcal {
+
+std::int64_t daysFromCivil(int year, unsigned month, unsigned day) {
+    year -= month <= 2;
+    const std::int64_t era = (year >= 0 ? year : year - 399) / 400;
+    const unsigned yoe = static_cast<unsigned>(year - era * 400);
+    const unsigned doy = (153 * (month + (month > 2 ? -3 : 9)) + 2) / 5 + day - 1;
+    const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
+}
+
+namespace {
+
+bool digits(std::string_view s, std::size_t pos, std::size_t n, int& out) {
+    if (pos + n > s.size()) return false;
+    int v = 0;
+    for (std::size_t i = pos; i < pos + n; ++i) {
+        const char c = s[i];
+        if (c < '0' || c > '9') return false;
+        v = v * 10 + (c - '0');
+    }
+    out = v;
+    return true;
+}
+
+void civilFromDays(std::int64_t z, int& y, unsigned& m, unsigned& d) {
+    z += 719468;
+    const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
+    const unsigned doe = static_cast<unsigned>(z - era * 146097);
+    const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+    const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    const unsigned mp = (5 * doy + 2) / 153;
+    d = doy - (153 * mp + 2) / 5 + 1;
+    m = mp < 10 ? mp + 3 : mp - 9;
+    y = static_cast<int>(yoe + era * 400 + (m <= 2));
+}
+
+}  // namespace
+
+std::optional<ParsedDateTime> parseIsoDateTime(std::string_view s) {
+    int year, month, day, hour, minute, second = 0;
+    if (!digits(s, 0, 4, year) || s.size() < 16 || s[4] != '-' || !digits(s, 5, 2, month) ||
+        s[7] != '-' || !digits(s, 8, 2, day) || (s[10] != 'T' && s[10] != ' ') ||
+        !digits(s, 11, 2, hour) || s[13] != ':' || !digits(s, 14, 2, minute))
+        return std::nullopt;
+    if (month < 1 || month > 12 || day < 1 || day > 31 || hour > 24 || minute > 59)
+        return std::nullopt;
+    std::size_t pos = 16;
+    ParsedDateTime out;
+    double fraction = 0;
+    if (pos < s.size() && s[pos] == ':') {
+        if (!digits(s, pos + 1, 2, second) || second > 60) return std::nullopt;
+        pos += 3;
+        if (pos < s.size() && (s[pos] == '.' || s[pos] == ',')) {
+            ++pos;
+            double scale = 0.1;
+            while (pos < s.size() && s[pos] >= '0' && s[pos] <= '9') {
+                fraction += (s[pos] - '0') * scale;
+                scale *= 0.1;
+                ++out.decimals;
+                ++pos;
+            }
+            if (out.decimals == 0) return std::nullopt;
+        }
+    }
+    if (pos < s.size()) {
+        if (s[pos] == 'Z' && pos + 1 == s.size()) {
+            out.zoneOffsetS = 0;
+        } else if (s[pos] == '+' || s[pos] == '-') {
+            int zh, zm = 0;
+            if (!digits(s, pos + 1, 2, zh)) return std::nullopt;
+            std::size_t p = pos + 3;
+            if (p < s.size() && s[p] == ':') ++p;
+            if (p < s.size() && !digits(s, p, 2, zm)) return std::nullopt;
+            if (p < s.size()) p += 2;
+            if (p != s.size() || zh > 23 || zm > 59) return std::nullopt;
+            out.zoneOffsetS = (s[pos] == '-' ? -1 : 1) * (zh * 3600 + zm * 60);
+        } else {
+            return std::nullopt;
+        }
+    }
+    const double wholeSeconds =
+        static_cast<double>(daysFromCivil(year, month, day) * 86400 + hour * 3600 +
+                            minute * 60 + second);
+    out.seconds = wholeSeconds + fraction - (out.zoneOffsetS ? *out.zoneOffsetS : 0);
+    return out;
+}
+
+std::string formatIsoDateTime(double seconds, int decimals) {
+    decimals = decimals < 0 ? 0 : (decimals > 9 ? 9 : decimals);
+    double scaleD = std::pow(10.0, decimals);
+    // Round once at the precision shown, so 59.9996 s never prints as 59.1000.
+    const double ticks = std::floor(seconds * scaleD + 0.5);
+    const std::int64_t scale = static_cast<std::int64_t>(scaleD);
+    std::int64_t t = static_cast<std::int64_t>(ticks);
+    std::int64_t frac = ((t % scale) + scale) % scale;
+    std::int64_t whole = (t - frac) / scale;
+    std::int64_t days = whole >= 0 ? whole / 86400 : (whole - 86399) / 86400;
+    std::int64_t sod = whole - days * 86400;
+    int y;
+    unsigned m, d;
+    civilFromDays(days, y, m, d);
+    char buf[64];
+    int n = std::snprintf(buf, sizeof buf, "%04d-%02u-%02u %02d:%02d:%02d", y, m, d,
+                          static_cast<int>(sod / 3600), static_cast<int>(sod / 60 % 60),
+                          static_cast<int>(sod % 60));
+    if (decimals > 0 && decimals <= 9)
+        std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ".%0*lld", decimals,
+                      static_cast<long long>(frac));
+    return buf;
+}
+
+}  // namespace accelcal

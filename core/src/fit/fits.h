@@ -1,0 +1,39 @@
+// The fit methods behind calibrate(): each takes still-window means (and centred
+// temperatures) and returns coefficients in GGIR's convention, started at identity.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "accelcal/calibration.h"
+
+namespace accelcal::fit {
+
+struct FitInput {
+    const std::vector<Vec3>& meansG;
+    /// Temperatures centred on their mean (T - Tref); empty when temperature is not used.
+    std::vector<double> centredTemperatureC;
+    double referenceTemperatureC = std::numeric_limits<double>::quiet_NaN();
+
+    bool withTemperature() const { return !centredTemperatureC.empty(); }
+};
+
+struct FitOutcome {
+    Coefficients coefficients;
+    int iterations = 0;
+    std::string stopReason;
+    std::optional<CoefficientErrors> standardError;
+};
+
+/// GGIR's g.calibrate update (METHOD.md 1.4). With ggirStoppingRule it stops exactly
+/// where GGIR does (|change of res| < tol); otherwise when no coefficient moves more
+/// than options.convergedStepG.
+FitOutcome fitClosestPointIteration(const FitInput& input, bool ggirStoppingRule,
+                                    const CalibrationOptions& options);
+
+/// Ceres: minimise sum rho(||cal(m)|| - 1) with a Huber loss and the gains bounded,
+/// from identity; standard errors from the covariance at the solution.
+FitOutcome fitRobust(const FitInput& input, const CalibrationOptions& options);
+
+}  // namespace accelcal::fit

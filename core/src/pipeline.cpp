@@ -1,0 +1,30 @@
+#include "accelcal/pipeline.h"
+
+namespace accelcal {
+
+FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
+                                  const PipelineOptions& options) {
+    FileCalibration out;
+    out.info = std::move(info);
+    out.features = std::move(features);
+    out.options = options;
+    out.still = selectStill(out.features, options.stillness);
+    const StillPoints points = gatherStillPoints(out.features, out.still);
+    out.result = calibrate(points, options.calibration);
+    return out;
+}
+
+FileCalibration calibrateReader(SampleReader& reader, const PipelineOptions& options,
+                                const Progress& progress) {
+    FeatureSet features = extractFeatures(reader, options.features, progress);
+    progress.update(1, "fitting");
+    return calibrateFeatures(reader.info(), std::move(features), options);
+}
+
+FileCalibration calibrateFile(const std::string& path, const PipelineOptions& options,
+                              const Progress& progress) {
+    std::unique_ptr<SampleReader> reader = openRecording(path, options.read);
+    return calibrateReader(*reader, options, progress);
+}
+
+}  // namespace accelcal

@@ -1,0 +1,249 @@
+#include "csv_dialect.h"
+
+#include <fast_float/fast_float.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "accelcal/datetime.h"
+#include "accelcal/error.h"
+
+namespace accelcal::readers {
+namespace {
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+    if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+    return s;
+}
+
+std::vector<std::string_view> dataLines(std::string_view text, std::size_t maxLines) {
+    std::vector<std::string_view> lines;
+    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    while (!text.empty() && lines.size() < maxLines) {
+        const std::size_t eol = text.find('\n');
+        std::string_view line = text.substr(0, eol);
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        if (!trim(line).empty()) lines.push_back(line);
+        if (eol == std::string_view::npos) break;
+        text.remove_prefix(eol + 1);
+    }
+    return lines;
+}
+
+bool isNumber(std::string_view s, char decimalPoint) {
+    if (s.empty()) return false;
+    if (s.front() == '+') s.remove_prefix(1);
+    double v;
+    fast_float::parse_options options(fast_float::chars_format::general, decimalPoint);
+    auto r = fast_float::from_chars_advanced(s.data(), s.data() + s.size(), v, options);
+    return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+bool isValue(std::string_view s, char decimalPoint) {
+    return isNumber(s, decimalPoint) || parseIsoDateTime(s).has_value();
+}
+
+// The delimiter that splits every line into the same number (>= 3) of fields.
+char findDelimiter(const std::vector<std::string_view>& lines) {
+    for (char d : {'\t', ';', ','}) {
+        std::size_t fields = 0;
+        bool consistent = true;
+        // The first line may be a header with a different count; judge the rest.
+        for (std::size_t i = lines.size() > 1 ? 1 : 0; i < lines.size(); ++i) {
+            const std::size_t n = static_cast<std::size_t>(std::count(lines[i].begin(), lines[i].end(), d)) + 1;
+            if (fields == 0) fields = n;
+            // Trailing delimiters may vary; require the same count.
+            if (n != fields) consistent = false;
+        }
+        if (consistent && fields >= 3) return d;
+    }
+    return 0;
+}
+
+std::string lowercase(std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+}  // namespace
+
+std::vector<std::string_view> splitFields(std::string_view line, char delimiter) {
+    std::vector<std::string_view> fields;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t end = line.find(delimiter, start);
+        fields.push_back(trim(line.substr(start, end == std::string_view::npos ? end : end - start)));
+        if (end == std::string_view::npos) break;
+        start = end + 1;
+    }
+    return fields;
+}
+
+ColumnMeaning classifyColumnName(std::string_view rawName) {
+    // Drop units in brackets ("x (g)", "Temperature [°C]"), split into lowercase words.
+    std::string name;
+    int depth = 0;
+    for (char c : lowercase(trim(rawName))) {
+        if (c == '(' || c == '[') ++depth;
+        else if (c == ')' || c == ']') depth = std::max(0, depth - 1);
+        else if (depth == 0) name += std::isalnum(static_cast<unsigned char>(c)) ? c : ' ';
+    }
+    std::vector<std::string> words;
+    for (std::size_t i = 0; i < name.size();) {
+        while (i < name.size() && name[i] == ' ') ++i;
+        std::size_t j = i;
+        while (j < name.size() && name[j] != ' ') ++j;
+        if (j > i) words.push_back(name.substr(i, j - i));
+        i = j;
+    }
+    if (words.empty()) return ColumnMeaning::Unknown;
+    for (const std::string& w : words) {
+        if (w.rfind("gyro", 0) == 0 || w.rfind("mag", 0) == 0 || w == "lux" || w == "light" ||
+            w == "battery" || w == "vm" || w == "enmo")
+            return ColumnMeaning::Other;
+    }
+    for (const std::string& w : words) {
+        if (w.rfind("temp", 0) == 0) return ColumnMeaning::Temperature;
+        if (w == "time" || w == "timestamp" || w == "datetime" || w == "date" || w == "t" ||
+            w == "unixtime" || w == "epoch" || w == "utc" || w == "seconds" || w == "ts")
+            return ColumnMeaning::Time;
+    }
+    for (std::string w : words) {
+        for (const char* prefix : {"accelerometer", "acceleration", "accel", "acc", "a"}) {
+            const std::size_t n = std::char_traits<char>::length(prefix);
+            if (w.size() == n + 1 && w.compare(0, n, prefix) == 0) {
+                w = w.substr(n);
+                break;
+            }
+        }
+        if (w == "x") return ColumnMeaning::X;
+        if (w == "y") return ColumnMeaning::Y;
+        if (w == "z") return ColumnMeaning::Z;
+    }
+    return ColumnMeaning::Other;
+}
+
+CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const std::string& path) {
+    const std::vector<std::string_view> lines = dataLines(text, 200);
+    if (lines.empty()) throw Error(path, "", "the file is empty");
+    CsvDialect d;
+    d.delimiter = user.delimiter ? user.delimiter : findDelimiter(lines);
+    if (!d.delimiter)
+        throw Error(path, "", "not a recording: no line splits into at least 3 columns by ',', ';' or tab",
+                    "accelcal reads CSV with columns time, x, y, z");
+
+    // A header row is one whose fields are not all numbers or times.
+    const auto first = splitFields(lines[0], d.delimiter);
+    d.hasHeader = std::any_of(first.begin(), first.end(), [](std::string_view f) {
+        return !f.empty() && !isValue(f, '.') && !isValue(f, ',');
+    });
+    if (d.hasHeader && lines.size() < 2) throw Error(path, "", "the file has a header but no data");
+    const std::string_view dataLine = lines[d.hasHeader ? 1 : 0];
+    const auto row = splitFields(dataLine, d.delimiter);
+    // Decimal commas only make sense when the comma is not the delimiter.
+    if (d.delimiter != ',')
+        for (std::string_view f : row)
+            if (f.find(',') != std::string_view::npos && isNumber(f, ',')) d.decimalPoint = ',';
+
+    const int columns = static_cast<int>(row.size());
+    for (int c = 0; c < columns; ++c)
+        d.names.push_back(d.hasHeader && c < static_cast<int>(first.size())
+                              ? std::string(first[c])
+                              : "column " + std::to_string(c + 1));
+    if (d.hasHeader) {
+        for (int c = 0; c < static_cast<int>(first.size()) && c < columns; ++c) {
+            switch (classifyColumnName(first[c])) {
+                case ColumnMeaning::Time: if (d.timeColumn < 0) d.timeColumn = c; break;
+                case ColumnMeaning::X: if (d.axisColumn[0] < 0) d.axisColumn[0] = c; break;
+                case ColumnMeaning::Y: if (d.axisColumn[1] < 0) d.axisColumn[1] = c; break;
+                case ColumnMeaning::Z: if (d.axisColumn[2] < 0) d.axisColumn[2] = c; break;
+                case ColumnMeaning::Temperature:
+                    if (d.temperatureColumn < 0) d.temperatureColumn = c;
+                    break;
+                default: break;
+            }
+        }
+        const bool namedAxes = d.axisColumn[0] >= 0 && d.axisColumn[1] >= 0 && d.axisColumn[2] >= 0;
+        const bool userAxes = user.columns.x >= 0 && user.columns.y >= 0 && user.columns.z >= 0;
+        if (!namedAxes && !userAxes) {
+            std::string list;
+            for (std::string_view f : first) list += (list.empty() ? "" : ", ") + std::string(f);
+            throw Error(path, "line 1", "no x, y and z columns among the header's names (" + list + ")",
+                        "name the columns x, y, z, or give their positions");
+        }
+    } else {
+        // The usual order without a header: time, x, y, z (further columns ignored), or
+        // x, y, z alone.
+        const bool firstIsTime = columns >= 4 || parseIsoDateTime(row[0]).has_value();
+        if (firstIsTime) {
+            d.timeColumn = 0;
+            for (int a = 0; a < 3; ++a) d.axisColumn[a] = 1 + a;
+        } else {
+            for (int a = 0; a < 3; ++a) d.axisColumn[a] = a;
+        }
+    }
+    // Positions the user gave win.
+    if (user.columns.time >= 0) d.timeColumn = user.columns.time;
+    if (user.columns.x >= 0) d.axisColumn[0] = user.columns.x;
+    if (user.columns.y >= 0) d.axisColumn[1] = user.columns.y;
+    if (user.columns.z >= 0) d.axisColumn[2] = user.columns.z;
+    if (user.columns.temperature >= 0) d.temperatureColumn = user.columns.temperature;
+    if (user.columns.noTime) d.timeColumn = -1;
+    if (user.columns.noTemperature) d.temperatureColumn = -1;
+    for (int c : {d.timeColumn, d.axisColumn[0], d.axisColumn[1], d.axisColumn[2], d.temperatureColumn})
+        if (c >= columns)
+            throw Error(path, "line " + std::to_string(d.hasHeader ? 2 : 1),
+                        "column " + std::to_string(c + 1) + " was asked for, but the line has only " +
+                            std::to_string(columns) + " columns");
+
+    if (d.timeColumn < 0) {
+        if (!(user.rateHz > 0))
+            throw Error(path, "", "the file has no time column, so its sample rate is unknown",
+                        "give the rate (--rate HZ)");
+        d.timeFormat = TimeFormat::Generated;
+        return d;
+    }
+    const std::string_view t = row[d.timeColumn];
+    if (auto iso = parseIsoDateTime(t)) {
+        d.timeFormat = TimeFormat::IsoDateTime;
+        d.timeDecimals = iso->decimals;
+        if (!iso->zoneOffsetS) {
+            d.timeZone = "local time, zone unknown";
+        } else if (*iso->zoneOffsetS == 0) {
+            d.timeZone = "UTC";
+        } else {
+            const int off = std::abs(*iso->zoneOffsetS);
+            char buf[16];
+            std::snprintf(buf, sizeof buf, "%c%02d:%02d", *iso->zoneOffsetS < 0 ? '-' : '+',
+                          off / 3600, off / 60 % 60);
+            d.timeZone = buf;
+        }
+    } else if (isNumber(t, d.decimalPoint)) {
+        double v = 0;
+        fast_float::parse_options options(fast_float::chars_format::general, d.decimalPoint);
+        fast_float::from_chars_advanced(t.data(), t.data() + t.size(), v, options);
+        const std::size_t dot = t.find(d.decimalPoint);
+        d.timeDecimals = dot == std::string_view::npos ? 0 : static_cast<int>(t.size() - dot - 1);
+        if (v > 1e11) {
+            d.timeFormat = TimeFormat::UnixMilliseconds;
+            d.timeZone = "UTC";
+        } else if (v > 1e8) {
+            d.timeFormat = TimeFormat::UnixSeconds;
+            d.timeZone = "UTC";
+        } else {
+            d.timeFormat = TimeFormat::ElapsedSeconds;
+            d.timeZone = "elapsed time, no calendar";
+        }
+    } else {
+        throw Error(path, "line " + std::to_string(d.hasHeader ? 2 : 1),
+                    "the time '" + std::string(t) + "' is neither a number nor an ISO-8601 date-time",
+                    "times must look like 1551178506.01 or 2019-12-23 21:04:06.690");
+    }
+    return d;
+}
+
+}  // namespace accelcal::readers

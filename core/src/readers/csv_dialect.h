@@ -1,0 +1,39 @@
+// How a plain CSV file is written, found from its first lines: the delimiter, the
+// decimal mark, whether a header row names the columns, which column holds what, and
+// how times are written.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "accelcal/readers.h"
+
+namespace accelcal::readers {
+
+struct CsvDialect {
+    char delimiter = ',';
+    char decimalPoint = '.';
+    bool hasHeader = false;
+    std::vector<std::string> names;  // header names, or "column 1", ... without a header
+    int timeColumn = -1;             // 0-based; -1: the file has no times
+    int axisColumn[3] = {-1, -1, -1};
+    int temperatureColumn = -1;
+    TimeFormat timeFormat = TimeFormat::Generated;
+    int timeDecimals = 0;
+    std::string timeZone;            // from the first time: "UTC", "+01:00", or unknown
+};
+
+/// What a header name says about its column.
+enum class ColumnMeaning { Unknown, Time, X, Y, Z, Temperature, Other };
+ColumnMeaning classifyColumnName(std::string_view name);
+
+/// Splits one line by delimiter, trimming spaces and surrounding quotes.
+std::vector<std::string_view> splitFields(std::string_view line, char delimiter);
+
+/// Finds the dialect from the first lines of the file (complete lines, '\n' ended).
+/// user: column positions the user gave (they win). Throws Error naming path.
+CsvDialect sniffCsvDialect(std::string_view firstLines, const ReadOptions& user,
+                           const std::string& path);
+
+}  // namespace accelcal::readers

@@ -1,0 +1,322 @@
+#include "csv_reader.h"
+
+#include <fast_float/fast_float.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "../text/byte_source.h"
+#include "accelcal/datetime.h"
+#include "accelcal/error.h"
+#include "csv_dialect.h"
+
+namespace accelcal::readers {
+namespace {
+
+constexpr std::size_t kBlockBytes = 4 << 20;
+constexpr std::size_t kMaxLineBytes = 1 << 20;
+constexpr std::size_t kSniffRows = 20000;   // rows used to find the rate and the units
+constexpr double kStandardGravity = 9.80665;
+
+enum class Role : unsigned char { Skip, Time, X, Y, Z, Temperature };
+
+class CsvReader final : public SampleReader {
+public:
+    CsvReader(const std::string& path, const ReadOptions& options);
+    const RecordingInfo& info() const override { return info_; }
+    bool read(SampleChunk& chunk) override;
+    double fractionRead() const override { return source_.fractionRead(); }
+
+private:
+    bool fill();
+    void parseRows(SampleChunk& chunk, std::size_t maxRows);
+    [[noreturn]] void fail(const std::string& what, const std::string& hint = {}) const;
+    double parseNumberField(const char*& p, int column);
+    double parseTimeField(const char*& p, int column);
+    void decideRateAndUnits(const ReadOptions& options);
+
+    text::ByteSource source_;
+    std::vector<char> buffer_;
+    std::size_t begin_ = 0, parseEnd_ = 0, end_ = 0;
+    bool eof_ = false;
+    CsvDialect dialect_;
+    std::vector<Role> roles_;
+    int lastColumn_ = 0;
+    fast_float::parse_options numberOptions_;
+    float unitScale_ = 1;
+    double rateHz_ = 0, startS_ = 0;
+    std::uint64_t line_ = 1;     // number of the line being parsed (1-based)
+    std::uint64_t samples_ = 0;
+    double lastTimeS_ = -std::numeric_limits<double>::infinity();
+    RecordingInfo info_;
+};
+
+CsvReader::CsvReader(const std::string& path, const ReadOptions& options)
+    : source_(path), buffer_(kBlockBytes), numberOptions_(fast_float::chars_format::general, '.') {
+    info_.path = path;
+    info_.format = "csv";
+    if (!fill() || parseEnd_ == begin_) throw Error(path, "", "the file is empty");
+    dialect_ = sniffCsvDialect(std::string_view(buffer_.data() + begin_, parseEnd_ - begin_),
+                               options, path);
+    numberOptions_.decimal_point = dialect_.decimalPoint;
+    // Skip a byte-order mark, blank lines and the header row.
+    if (end_ - begin_ >= 3 && std::memcmp(buffer_.data() + begin_, "\xEF\xBB\xBF", 3) == 0) begin_ += 3;
+    while (begin_ < parseEnd_ && (buffer_[begin_] == '\n' || buffer_[begin_] == '\r')) {
+        line_ += buffer_[begin_] == '\n';
+        ++begin_;
+    }
+    if (dialect_.hasHeader) {
+        const char* nl = static_cast<const char*>(
+            std::memchr(buffer_.data() + begin_, '\n', parseEnd_ - begin_));
+        begin_ = nl ? static_cast<std::size_t>(nl - buffer_.data()) + 1 : parseEnd_;
+        ++line_;
+    }
+    lastColumn_ = std::max({dialect_.timeColumn, dialect_.axisColumn[0], dialect_.axisColumn[1],
+                            dialect_.axisColumn[2], dialect_.temperatureColumn});
+    roles_.assign(static_cast<std::size_t>(lastColumn_) + 1, Role::Skip);
+    if (dialect_.timeColumn >= 0) roles_[dialect_.timeColumn] = Role::Time;
+    if (dialect_.temperatureColumn >= 0) roles_[dialect_.temperatureColumn] = Role::Temperature;
+    roles_[dialect_.axisColumn[0]] = Role::X;
+    roles_[dialect_.axisColumn[1]] = Role::Y;
+    roles_[dialect_.axisColumn[2]] = Role::Z;
+
+    info_.hasTemperature = dialect_.temperatureColumn >= 0;
+    info_.timeFormat = dialect_.timeFormat;
+    info_.timeDecimals = dialect_.timeDecimals;
+    info_.timeZone = dialect_.timeColumn >= 0 ? dialect_.timeZone : "no times in the file";
+    info_.metadata["delimiter"] = dialect_.delimiter == '\t' ? "tab" : std::string(1, dialect_.delimiter);
+    info_.metadata["decimal_mark"] = std::string(1, dialect_.decimalPoint);
+    info_.metadata["header"] = dialect_.hasHeader ? "yes" : "no";
+    auto columnName = [&](int c) { return dialect_.names[c] + " (column " + std::to_string(c + 1) + ")"; };
+    info_.metadata["column_x"] = columnName(dialect_.axisColumn[0]);
+    info_.metadata["column_y"] = columnName(dialect_.axisColumn[1]);
+    info_.metadata["column_z"] = columnName(dialect_.axisColumn[2]);
+    if (dialect_.timeColumn >= 0) info_.metadata["column_time"] = columnName(dialect_.timeColumn);
+    if (info_.hasTemperature) info_.metadata["column_temperature"] = columnName(dialect_.temperatureColumn);
+    rateHz_ = options.rateHz;
+    startS_ = options.startS;
+    decideRateAndUnits(options);
+}
+
+void CsvReader::fail(const std::string& what, const std::string& hint) const {
+    throw Error(info_.path, "line " + std::to_string(line_), what, hint);
+}
+
+bool CsvReader::fill() {
+    if (eof_) return false;
+    // Keep the unparsed tail, then read until the buffer holds a complete line.
+    std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
+    end_ -= begin_;
+    begin_ = 0;
+    for (;;) {
+        if (end_ == buffer_.size()) {
+            if (buffer_.size() >= kBlockBytes + kMaxLineBytes)
+                fail("a line is longer than 1 MiB: this is not a CSV recording");
+            buffer_.resize(buffer_.size() + kMaxLineBytes);
+        }
+        const std::size_t n = source_.read(buffer_.data() + end_, buffer_.size() - end_);
+        end_ += n;
+        if (n == 0) {
+            eof_ = true;
+            parseEnd_ = end_;
+            return end_ > 0;
+        }
+        const char* start = buffer_.data();
+        const char* last = static_cast<const char*>(memrchr(start, '\n', end_));
+        if (last) {
+            parseEnd_ = static_cast<std::size_t>(last - start) + 1;
+            return true;
+        }
+    }
+}
+
+double CsvReader::parseNumberField(const char*& p, int column) {
+    const char* end = buffer_.data() + parseEnd_;
+    double v;
+    auto r = fast_float::from_chars_advanced(p, end, v, numberOptions_);
+    if (r.ec == std::errc() && r.ptr < end &&
+        (*r.ptr == dialect_.delimiter || *r.ptr == '\n' || *r.ptr == '\r') && std::isfinite(v)) {
+        p = r.ptr;
+        return v;
+    }
+    // Slow path: spaces, quotes, a '+' sign, or a real problem to name.
+    const char* q = p;
+    while (q < end && *q != dialect_.delimiter && *q != '\n' && *q != '\r') ++q;
+    std::string_view field(p, static_cast<std::size_t>(q - p));
+    while (!field.empty() && (field.front() == ' ' || field.front() == '"' || field.front() == '+'))
+        field.remove_prefix(1);
+    while (!field.empty() && (field.back() == ' ' || field.back() == '"')) field.remove_suffix(1);
+    const std::string name = dialect_.names[column] + " (column " + std::to_string(column + 1) + ")";
+    if (field.empty()) fail(name + " is empty", "every sample needs a value");
+    r = fast_float::from_chars_advanced(field.data(), field.data() + field.size(), v, numberOptions_);
+    if (r.ec != std::errc() || r.ptr != field.data() + field.size())
+        fail(name + ": '" + std::string(field) + "' is not a number");
+    if (!std::isfinite(v))
+        fail(name + " holds " + std::string(field), "remove or fill the missing values");
+    p = q;
+    return v;
+}
+
+double CsvReader::parseTimeField(const char*& p, int column) {
+    if (dialect_.timeFormat != TimeFormat::IsoDateTime) {
+        const double v = parseNumberField(p, column);
+        return dialect_.timeFormat == TimeFormat::UnixMilliseconds ? v / 1000.0 : v;
+    }
+    const char* end = buffer_.data() + parseEnd_;
+    const char* q = p;
+    while (q < end && *q != dialect_.delimiter && *q != '\n' && *q != '\r') ++q;
+    std::string_view field(p, static_cast<std::size_t>(q - p));
+    while (!field.empty() && (field.front() == ' ' || field.front() == '"')) field.remove_prefix(1);
+    while (!field.empty() && (field.back() == ' ' || field.back() == '"')) field.remove_suffix(1);
+    const auto t = parseIsoDateTime(field);
+    if (!t) fail("the time '" + std::string(field) + "' is not an ISO-8601 date-time");
+    p = q;
+    return t->seconds;
+}
+
+void CsvReader::parseRows(SampleChunk& chunk, std::size_t maxRows) {
+    const char* p = buffer_.data() + begin_;
+    const char* end = buffer_.data() + parseEnd_;
+    const char delimiter = dialect_.delimiter;
+    const bool withT = info_.hasTemperature;
+    const bool generatedTime = dialect_.timeColumn < 0;
+    std::size_t rows = 0;
+    while (p < end && rows < maxRows) {
+        if (*p == '\n' || *p == '\r') {  // blank line
+            line_ += *p == '\n';
+            ++p;
+            continue;
+        }
+        double time = 0, value[3] = {0, 0, 0}, temperature = 0;
+        for (int c = 0; c <= lastColumn_; ++c) {
+            switch (roles_[c]) {
+                case Role::Skip:
+                    while (p < end && *p != delimiter && *p != '\n' && *p != '\r') ++p;
+                    break;
+                case Role::Time: time = parseTimeField(p, c); break;
+                case Role::X: value[0] = parseNumberField(p, c); break;
+                case Role::Y: value[1] = parseNumberField(p, c); break;
+                case Role::Z: value[2] = parseNumberField(p, c); break;
+                case Role::Temperature: temperature = parseNumberField(p, c); break;
+            }
+            if (c < lastColumn_) {
+                if (p >= end || *p != delimiter)
+                    fail("the line has " + std::to_string(c + 1) + " columns; " +
+                         std::to_string(lastColumn_ + 1) + " are needed");
+                ++p;
+            }
+        }
+        // Skip the columns nobody asked for, and the line end.
+        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+        p = nl ? nl + 1 : end;
+        if (generatedTime) {
+            time = startS_ + static_cast<double>(samples_) / rateHz_;
+        } else if (time < lastTimeS_) {
+            fail("time goes backwards: " + std::to_string(time) + " after " + std::to_string(lastTimeS_),
+                 "sort the file by time");
+        }
+        lastTimeS_ = time;
+        chunk.timeS.push_back(time);
+        chunk.x.push_back(static_cast<float>(value[0]) * unitScale_);
+        chunk.y.push_back(static_cast<float>(value[1]) * unitScale_);
+        chunk.z.push_back(static_cast<float>(value[2]) * unitScale_);
+        if (withT) chunk.temperatureC.push_back(static_cast<float>(temperature));
+        ++samples_;
+        ++line_;
+        ++rows;
+    }
+    begin_ = static_cast<std::size_t>(p - buffer_.data());
+}
+
+bool CsvReader::read(SampleChunk& chunk) {
+    chunk.clear();
+    chunk.reserve(1 << 17, info_.hasTemperature);
+    for (;;) {
+        if (begin_ < parseEnd_) {
+            parseRows(chunk, 1 << 17);
+            if (!chunk.empty()) return true;
+        }
+        if (!fill() && begin_ >= parseEnd_) return false;
+    }
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    return *mid;
+}
+
+void CsvReader::decideRateAndUnits(const ReadOptions& options) {
+    // Parse the first rows once to learn the rate and the units, then rewind.
+    const std::size_t begin = begin_;
+    const std::uint64_t line = line_;
+    if (dialect_.timeColumn < 0) rateHz_ = options.rateHz;
+    if (!(rateHz_ > 0)) rateHz_ = 1;  // only for generated times while sniffing
+    SampleChunk sniff;
+    parseRows(sniff, kSniffRows);
+    begin_ = begin;
+    line_ = line;
+    samples_ = 0;
+    lastTimeS_ = -std::numeric_limits<double>::infinity();
+    if (sniff.empty()) throw Error(info_.path, "", "the file has no data rows");
+
+    if (dialect_.timeColumn >= 0) {
+        std::vector<double> steps;
+        for (std::size_t i = 1; i < sniff.size(); ++i)
+            if (sniff.timeS[i] > sniff.timeS[i - 1]) steps.push_back(sniff.timeS[i] - sniff.timeS[i - 1]);
+        const double step = median(steps);
+        if (options.rateHz > 0) {
+            rateHz_ = options.rateHz;
+        } else if (steps.empty()) {
+            throw Error(info_.path, "", "the times do not advance, so the sample rate is unknown",
+                        "check the time column, or give the rate (--rate HZ)");
+        } else {
+            rateHz_ = 1.0 / step;
+        }
+    } else {
+        rateHz_ = options.rateHz;
+    }
+    info_.nominalRateHz = rateHz_;
+    info_.firstSampleS = dialect_.timeColumn >= 0 ? sniff.timeS.front() : startS_;
+
+    std::vector<double> magnitudes(sniff.size());
+    for (std::size_t i = 0; i < sniff.size(); ++i)
+        magnitudes[i] = std::sqrt(double(sniff.x[i]) * sniff.x[i] + double(sniff.y[i]) * sniff.y[i] +
+                                  double(sniff.z[i]) * sniff.z[i]);
+    const double m = median(magnitudes);
+    char medianText[32];
+    std::snprintf(medianText, sizeof medianText, "%.3g", m);
+    Units units = options.units;
+    if (units == Units::Auto) {
+        if (m > 0.3 && m < 3) {
+            units = Units::G;
+        } else if (m > 4 && m < 25) {
+            units = Units::MetersPerSecondSquared;
+        } else {
+            throw Error(info_.path, "",
+                        std::string("cannot tell the units: the median vector magnitude of the first "
+                                    "samples is ") + medianText +
+                            ", while about 1 (g) or 9.8 (m/s²) is expected; raw counts?",
+                        "give the units (--units g or --units m/s2)");
+        }
+    }
+    if (units == Units::MetersPerSecondSquared) {
+        unitScale_ = static_cast<float>(1.0 / kStandardGravity);
+        info_.units = "m/s² (converted to g)";
+    } else {
+        info_.units = "g";
+    }
+    if (options.units != Units::Auto) info_.units += " (as given)";
+    info_.metadata["median_magnitude_first_samples"] = medianText;
+}
+
+}  // namespace
+
+std::unique_ptr<SampleReader> openCsv(const std::string& path, const ReadOptions& options) {
+    return std::make_unique<CsvReader>(path, options);
+}
+
+}  // namespace accelcal::readers

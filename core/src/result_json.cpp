@@ -1,0 +1,147 @@
+#include "accelcal/result_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+#include "accelcal/datetime.h"
+#include "accelcal/version.h"
+
+namespace accelcal {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+
+ordered_json triple(const std::array<double, 3>& v) {
+    return ordered_json::array({number(v[0]), number(v[1]), number(v[2])});
+}
+
+ordered_json coefficientsJson(const Coefficients& c) {
+    ordered_json j;
+    j["offset_g"] = triple(c.offsetG);
+    j["scale"] = triple(c.scale);
+    j["temperature_coefficient_g_per_c"] = triple(c.temperatureCoefficientGPerC);
+    j["reference_temperature_c"] = number(c.referenceTemperatureC);
+    return j;
+}
+
+ordered_json interceptJson(const Coefficients& c) {
+    const InterceptForm f = toInterceptForm(c);
+    ordered_json j;
+    j["model"] = "cal = intercept + slope * raw + slope_t * T (actipy, biobank)";
+    j["intercept_g"] = triple(f.interceptG);
+    j["slope"] = triple(f.slope);
+    j["slope_t_g_per_c"] = triple(f.slopeTGPerC);
+    return j;
+}
+
+std::string timeText(const RecordingInfo& info, double s) {
+    if (!std::isfinite(s)) return "";
+    if (info.timeFormat == TimeFormat::ElapsedSeconds) return std::to_string(s) + " s";
+    return formatIsoDateTime(s, 3);
+}
+
+}  // namespace
+
+std::string resultToJson(const FileCalibration& f) {
+    const CalibrationResult& r = f.result;
+    const Timeline& tl = f.features.timeline;
+    const PipelineOptions& o = f.options;
+    ordered_json j;
+    j["accelcal_version"] = ACCELCAL_VERSION;
+    j["file"] = f.info.path;
+    j["format"] = f.info.format;
+    j["device"] = f.info.device;
+    j["serial"] = f.info.serial;
+    j["samples"] = tl.samples;
+    j["sample_rate_hz"] = number(tl.measuredRateHz);
+    j["nominal_rate_hz"] = number(f.info.nominalRateHz);
+    j["start_time"] = timeText(f.info, tl.firstS);
+    j["end_time"] = timeText(f.info, tl.lastS);
+    j["time_zone"] = f.info.timeZone;
+    j["duration_h"] = number(tl.durationS() / 3600);
+    j["units"] = f.info.units;
+    j["temperature_available"] = f.info.hasTemperature;
+    j["gaps"] = {{"count", tl.gaps.size()}, {"total_s", tl.gapTotalS}};
+    j["window_s"] = f.features.windowS;
+    j["threshold_mg"] = o.stillness.sdThresholdG * 1000;
+    j["guard_g"] = o.stillness.meanGuardG;
+    j["windows"] = f.features.windows.size();
+    j["complete_windows"] = f.still.completeWindows;
+    j["still_windows"] = f.still.windows.size();
+    j["still_hours"] = f.still.stillHours();
+    j["repeated_windows_dropped"] = f.still.repeatedDropped;
+    ordered_json sphere;
+    const char* axis[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) {
+        const AxisCoverage& c = r.gates.axes[a];
+        const bool any = r.stillWindows > 0;
+        sphere[axis[a]] = {{"min_g", any ? number(c.minG) : nullptr},
+                           {"max_g", any ? number(c.maxG) : nullptr},
+                           {"covered", c.covered()}};
+    }
+    sphere["criterion_g"] = r.gates.sphereCriterionG;
+    sphere["populated"] = r.gates.populated;
+    j["sphere"] = sphere;
+    j["method"] = methodName(r.method);
+    j["fitted"] = r.fitted;
+    const ordered_json coefficients = coefficientsJson(r.coefficients);
+    for (auto it = coefficients.begin(); it != coefficients.end(); ++it) j[it.key()] = it.value();
+    if (r.standardError) {
+        const CoefficientErrors& se = *r.standardError;
+        j["standard_error"] = {{"offset_g", triple(se.offsetG)},
+                               {"scale", triple(se.scale)},
+                               {"temperature_coefficient_g_per_c",
+                                r.temperatureUsed ? triple(se.temperatureCoefficientGPerC)
+                                                  : ordered_json(nullptr)}};
+    } else {
+        j["standard_error"] = nullptr;
+    }
+    j["temperature_used"] = r.temperatureUsed;
+    j["error_before_mg"] = number(r.errorBeforeMg);
+    j["error_after_mg"] = number(r.errorAfterMg);
+    j["iterations"] = r.iterations;
+    j["stop_reason"] = r.stopReason;
+    j["accepted"] = r.accepted;
+    j["qc"] = r.qc;
+    j["applied"] = coefficientsJson(r.applied());
+    j["intercept_form"] = interceptJson(r.coefficients);
+    j["options"] = {{"window_s", o.features.windowS},
+                    {"threshold_mg", o.stillness.sdThresholdG * 1000},
+                    {"guard_g", o.stillness.meanGuardG},
+                    {"min_sd_mg", o.stillness.minSdG * 1000},
+                    {"drop_repeated", o.stillness.dropRepeated},
+                    {"use_temperature", o.calibration.useTemperature},
+                    {"accept_error_mg", o.calibration.acceptErrorMg},
+                    {"min_still_windows", o.calibration.gates.minStillWindows},
+                    {"sphere_criterion_g", o.calibration.gates.sphereCriterionG}};
+    j["notes"] = f.info.notes;
+    return j.dump(2) + "\n";
+}
+
+std::string simulationTruthToJson(const SimulationOptions& o, const SimulationSummary& s) {
+    ordered_json j;
+    j["what"] = "the truth of a recording simulated by accelcal";
+    j["model"] = "true = (raw + offset) * scale + (T - reference_temperature) * temperature_coefficient";
+    const ordered_json c = coefficientsJson(o.truth);
+    for (auto it = c.begin(); it != c.end(); ++it) j[it.key()] = it.value();
+    j["intercept_form"] = interceptJson(o.truth);
+    j["accelcal_version"] = ACCELCAL_VERSION;
+    j["seed"] = o.seed;
+    j["days"] = o.days;
+    j["rate_hz"] = o.rateHz;
+    j["start_time"] = formatIsoDateTime(o.startS, 0);
+    j["noise_sd_g"] = o.noiseSdG;
+    j["temperature_channel"] = o.temperature;
+    j["non_wear_hours_per_day"] = o.nonWearHoursPerDay;
+    j["samples"] = s.samples;
+    j["still_segments"] = s.stillSegments;
+    j["moving_segments"] = s.movingSegments;
+    j["non_wear_segments"] = s.nonWearSegments;
+    j["temperature_range_c"] = {s.minTemperatureC, s.maxTemperatureC};
+    return j.dump(2) + "\n";
+}
+
+}  // namespace accelcal

@@ -1,0 +1,37 @@
+// Fast fixed-point number formatting for the large CSV files accelcal writes
+// (std::to_chars with a precision is several times slower on GCC 12).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace accelcal::text {
+
+/// Appends value with exactly `decimals` digits after the point (0..9), rounded half
+/// away from zero; "-0.0000" is written as "0.0000". Non-finite values are written "NaN".
+inline void appendFixed(std::string& out, double value, int decimals) {
+    static constexpr double kPow10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+    if (!std::isfinite(value) || std::fabs(value) * kPow10[decimals] > 9e18) {
+        out += "NaN";
+        return;
+    }
+    const double scaled = std::round(std::fabs(value) * kPow10[decimals]);
+    std::uint64_t v = static_cast<std::uint64_t>(scaled);
+    char buf[32];
+    char* end = buf + sizeof buf;
+    char* p = end;
+    for (int d = 0; d < decimals; ++d) {
+        *--p = static_cast<char>('0' + v % 10);
+        v /= 10;
+    }
+    if (decimals > 0) *--p = '.';
+    do {
+        *--p = static_cast<char>('0' + v % 10);
+        v /= 10;
+    } while (v);
+    if (value < 0 && scaled != 0) *--p = '-';
+    out.append(p, static_cast<std::size_t>(end - p));
+}
+
+}  // namespace accelcal::text

@@ -1,0 +1,19 @@
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+
+# One Qt Test executable per test file, run by CTest.
+function(accelcal_add_test name)
+    cmake_parse_arguments(T "" "" "SOURCES;LIBS;ENV" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE accelcal::core accelcal_test_support Qt6::Test ${T_LIBS})
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ACCELCAL_SHARED_DIR=${ACCELCAL_SHARED_DIR};${T_ENV}")
+endfunction()
+
+add_library(accelcal_test_support STATIC support/test_support.cpp)
+target_include_directories(accelcal_test_support PUBLIC support)
+target_link_libraries(accelcal_test_support PUBLIC accelcal::core Qt6::Core Qt6::Test)
+
+add_subdirectory(core)
+add_subdirectory(cli)
+add_subdirectory(bench)

@@ -1,0 +1,133 @@
+// The GGIR golden cases (../shared/reference/ggir): our ggir method must reproduce
+// GGIR's own fit, converged must reach what GGIR's update reaches when run to the end
+// and recover the truth, and case c must be refused.
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include "accelcal/calibration.h"
+#include "test_support.h"
+
+using namespace accelcal;
+
+namespace {
+
+nlohmann::json readJson(const std::string& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+double round5(double g) { return std::round(g * 1e5) / 1e5; }
+
+// Fails when any axis is further than tolerance; prints how close it came.
+void compareTriple(const std::array<double, 3>& got, const nlohmann::json& want, double tolerance,
+                   const char* what) {
+    double worst = 0;
+    for (int a = 0; a < 3; ++a) worst = std::max(worst, std::fabs(got[a] - want.at(a).get<double>()));
+    qInfo("%s: largest difference %.3g (tolerance %.3g)", what, worst, tolerance);
+    for (int a = 0; a < 3; ++a) {
+        const double w = want.at(a).get<double>();
+        if (std::fabs(got[a] - w) > tolerance)
+            QFAIL(qPrintable(QString("%1[%2]: got %3, GGIR %4 (tolerance %5)")
+                                 .arg(what).arg(a).arg(got[a], 0, 'g', 12).arg(w, 0, 'g', 12)
+                                 .arg(tolerance)));
+    }
+}
+
+CalibrationResult fitCase(const std::string& csv, FitMethod method, double hours) {
+    StillPoints points = test::readGgirStillWindows(csv);
+    points.completeHours = hours;
+    CalibrationOptions options;
+    options.method = method;
+    return calibrate(points, options);
+}
+
+}  // namespace
+
+class GgirGoldenTest : public QObject {
+    Q_OBJECT
+private slots:
+    void ggirMethodReproducesGgir() {
+        ACCELCAL_SHARED_FILE(csv, "reference/ggir/b_still_windows.csv");
+        ACCELCAL_SHARED_FILE(expected, "reference/ggir/b_expected.json");
+        const auto g = readJson(expected).at("ggir");
+        const CalibrationResult r = fitCase(csv, FitMethod::Ggir, 26);
+        QVERIFY(r.fitted);
+        QCOMPARE(r.stillWindows, g.at("npoints").get<std::size_t>());
+        QCOMPARE(r.iterations, g.at("iterations").get<int>());
+        QVERIFY(r.temperatureUsed);
+        QVERIFY(std::fabs(r.coefficients.referenceTemperatureC - g.at("meantempcal").get<double>()) < 1e-9);
+        compareTriple(r.coefficients.offsetG, g.at("offset"), 1e-6, "offset");
+        compareTriple(r.coefficients.scale, g.at("scale"), 1e-6, "scale");
+        compareTriple(r.coefficients.temperatureCoefficientGPerC, g.at("tempoffset"), 1e-6, "tempoffset");
+        QCOMPARE(round5(r.errorBeforeMg / 1000), g.at("cal.error.start").get<double>());
+        QCOMPARE(round5(r.errorAfterMg / 1000), g.at("cal.error.end").get<double>());
+        QVERIFY(r.accepted);
+    }
+
+    void convergedMatchesGgirRunToConvergenceAndTruth() {
+        ACCELCAL_SHARED_FILE(csv, "reference/ggir/b_still_windows.csv");
+        ACCELCAL_SHARED_FILE(expected, "reference/ggir/b_expected.json");
+        ACCELCAL_SHARED_FILE(truthFile, "reference/ggir/b_truth.json");
+        const auto g = readJson(expected).at("ggir_run_to_convergence");
+        const CalibrationResult r = fitCase(csv, FitMethod::Converged, 26);
+        QVERIFY(r.accepted);
+        compareTriple(r.coefficients.offsetG, g.at("offset"), 1e-5, "offset");
+        compareTriple(r.coefficients.scale, g.at("scale"), 1e-5, "scale");
+        compareTriple(r.coefficients.temperatureCoefficientGPerC, g.at("tempoffset"), 1e-5, "tempoffset");
+        QCOMPARE(round5(r.errorAfterMg / 1000), g.at("cal.error.end").get<double>());
+
+        // The truth, in GGIR's form (b_truth.json's note): tempcoef is 0 here, so the
+        // offset and scale are the truth's own.
+        const auto t = readJson(truthFile);
+        compareTriple(r.coefficients.offsetG, t.at("offset"), 2e-5, "truth offset");
+        compareTriple(r.coefficients.scale, t.at("scale"), 2e-5, "truth scale");
+        compareTriple(r.coefficients.temperatureCoefficientGPerC, t.at("tempcoef"), 5e-6, "truth tempcoef");
+    }
+
+    void robustRecoversTruth() {
+        ACCELCAL_SHARED_FILE(csv, "reference/ggir/b_still_windows.csv");
+        ACCELCAL_SHARED_FILE(truthFile, "reference/ggir/b_truth.json");
+        const CalibrationResult r = fitCase(csv, FitMethod::Robust, 26);
+        QVERIFY(r.accepted);
+        const auto t = readJson(truthFile);
+        compareTriple(r.coefficients.offsetG, t.at("offset"), 5e-5, "truth offset");
+        compareTriple(r.coefficients.scale, t.at("scale"), 5e-5, "truth scale");
+        compareTriple(r.coefficients.temperatureCoefficientGPerC, t.at("tempcoef"), 1e-5, "truth tempcoef");
+        QVERIFY(r.standardError.has_value());
+        for (int a = 0; a < 3; ++a) {
+            // The truth lies within a few standard errors of the estimate.
+            const double se = r.standardError->offsetG[a];
+            QVERIFY2(se > 0 && se < 1e-3, qPrintable(QString::number(se)));
+        }
+    }
+
+    void sphereNotPopulatedIsRefused_data() {
+        QTest::addColumn<int>("method");
+        QTest::newRow("ggir") << int(FitMethod::Ggir);
+        QTest::newRow("converged") << int(FitMethod::Converged);
+        QTest::newRow("robust") << int(FitMethod::Robust);
+    }
+    void sphereNotPopulatedIsRefused() {
+        QFETCH(int, method);
+        ACCELCAL_SHARED_FILE(csv, "reference/ggir/c_still_windows.csv");
+        ACCELCAL_SHARED_FILE(expected, "reference/ggir/c_expected.json");
+        const auto g = readJson(expected).at("ggir");
+        const CalibrationResult r = fitCase(csv, FitMethod(method), 100);
+        QVERIFY(!r.fitted);
+        QVERIFY(!r.accepted);
+        QVERIFY(r.applied().isIdentity());
+        QVERIFY(!r.gates.populated);
+        QCOMPARE(r.stillWindows, g.at("npoints").get<std::size_t>());
+        QCOMPARE(round5(r.errorBeforeMg / 1000), g.at("cal.error.start").get<double>());
+        bool named = false;
+        for (const std::string& s : r.qc) named = named || s.find("no still data with z below -0.3 g") != std::string::npos;
+        QVERIFY2(named, "the QC names the missing side of the sphere");
+    }
+};
+
+QTEST_APPLESS_MAIN(GgirGoldenTest)
+#include "test_ggir_golden.moc"

@@ -1,0 +1,61 @@
+#include "test_support.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace accelcal::test {
+
+std::string sharedDir() {
+    const QString dir = qEnvironmentVariable("ACCELCAL_SHARED_DIR");
+    if (dir.isEmpty() || !QFileInfo(dir).isDir()) return {};
+    return QDir(dir).absolutePath().toStdString();
+}
+
+std::string sharedPath(const std::string& relative) {
+    const std::string dir = sharedDir();
+    if (dir.empty()) return {};
+    const std::string path = dir + "/" + relative;
+    return QFileInfo::exists(QString::fromStdString(path)) ? path : std::string();
+}
+
+StillPoints readGgirStillWindows(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::string line;
+    std::getline(in, line);
+    const bool withTemperature = line.find("temperature") != std::string::npos;
+    StillPoints p;
+    while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        std::stringstream fields(line);
+        std::string cell;
+        std::vector<double> v;
+        while (std::getline(fields, cell, ',')) v.push_back(std::stod(cell));
+        p.meanG.push_back({v.at(1), v.at(2), v.at(3)});
+        if (withTemperature) p.temperatureC.push_back(v.at(7));
+    }
+    return p;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+double calibrationFunctionDistanceG(const Coefficients& fitted, const Coefficients& truth,
+                                    double t0, double t1) {
+    double worst = 0;
+    for (int a = 0; a < 3; ++a)
+        for (double raw : {-1.0, 1.0})
+            for (double t : {t0, t1})
+                worst = std::max(worst, std::fabs(fitted.apply(a, raw, t) - truth.apply(a, raw, t)));
+    return worst;
+}
+
+}  // namespace accelcal::test
