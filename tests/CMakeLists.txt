@@ -1,4 +1,6 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # One Qt Test executable per test file, run by CTest.
 function(accelcal_add_test name)

@@ -60,11 +60,12 @@ TemperatureDecision decideTemperature(const StillPoints& p, bool wanted) {
     return d;
 }
 
-// The acceptance rules: each failure is one plain sentence.
-std::vector<std::string> refusals(const CalibrationResult& r, const CalibrationOptions& o) {
+}  // namespace
+
+std::vector<std::string> acceptanceProblems(const Coefficients& c, double errorBeforeMg,
+                                            double errorAfterMg, const CalibrationOptions& o) {
     std::vector<std::string> why;
-    const Coefficients& c = r.coefficients;
-    bool finite = std::isfinite(r.errorAfterMg);
+    bool finite = std::isfinite(errorAfterMg);
     for (int a = 0; a < 3; ++a)
         finite = finite && std::isfinite(c.offsetG[a]) && std::isfinite(c.scale[a]) &&
                  std::isfinite(c.temperatureCoefficientGPerC[a]);
@@ -72,14 +73,14 @@ std::vector<std::string> refusals(const CalibrationResult& r, const CalibrationO
         why.push_back("The fit did not produce finite coefficients.");
         return why;
     }
-    if (!(r.errorAfterMg < r.errorBeforeMg))
-        why.push_back(sentence("The fit does not reduce the error (%.2f mg before, %.2f mg "
-                               "after).",
-                               r.errorBeforeMg, r.errorAfterMg));
-    if (!(r.errorAfterMg < o.acceptErrorMg))
+    if (!(errorAfterMg < errorBeforeMg))
+        why.push_back(sentence("The calibration does not reduce the error (%.2f mg before, "
+                               "%.2f mg after).",
+                               errorBeforeMg, errorAfterMg));
+    if (!(errorAfterMg < o.acceptErrorMg))
         why.push_back(sentence("The error after calibration, %.2f mg, is not below the "
                                "%.3g mg limit.",
-                               r.errorAfterMg, o.acceptErrorMg));
+                               errorAfterMg, o.acceptErrorMg));
     for (int a = 0; a < 3; ++a) {
         if (!(std::fabs(c.scale[a] - 1) < o.maxScaleDeviation))
             why.push_back(sentence("The %s gain, %.4g, is implausible: it is %.0f%% or more "
@@ -96,8 +97,6 @@ std::vector<std::string> refusals(const CalibrationResult& r, const CalibrationO
     }
     return why;
 }
-
-}  // namespace
 
 const char* methodName(FitMethod m) {
     switch (m) {
@@ -167,7 +166,8 @@ CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions&
     r.temperatureUsed = temperature.use;
     r.errorAfterMg = calibrationErrorG(points, r.coefficients) * 1000;
 
-    const std::vector<std::string> why = refusals(r, options);
+    const std::vector<std::string> why =
+        acceptanceProblems(r.coefficients, r.errorBeforeMg, r.errorAfterMg, options);
     r.accepted = why.empty();
     if (r.accepted) {
         r.qc.push_back(sentence("Accepted: the error on %zu still windows fell from %.2f mg to "

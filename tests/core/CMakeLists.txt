@@ -1,2 +1,8 @@
 set(CMAKE_AUTOMOC ON)
 accelcal_add_test(test_ggir_golden SOURCES test_ggir_golden.cpp)
+accelcal_add_test(test_csv_reader SOURCES test_csv_reader.cpp LIBS ZLIB::ZLIB)
+accelcal_add_test(test_features SOURCES test_features.cpp)
+accelcal_add_test(test_calibration SOURCES test_calibration.cpp)
+accelcal_add_test(test_stillness_gates SOURCES test_stillness_gates.cpp)
+accelcal_add_test(test_simulator SOURCES test_simulator.cpp)
+accelcal_add_test(test_text_and_files SOURCES test_text_and_files.cpp)

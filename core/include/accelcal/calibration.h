@@ -79,6 +79,11 @@ struct CalibrationResult {
 
 CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions& options = {});
 
+/// The acceptance rules (QC) for coefficients with these errors: one plain sentence per
+/// failed rule; empty when acceptable. Also used for coefficients loaded from a file.
+std::vector<std::string> acceptanceProblems(const Coefficients& coefficients, double errorBeforeMg,
+                                            double errorAfterMg, const CalibrationOptions& options);
+
 /// Mean | ||cal(m)|| - 1 | over the points, in g, with these coefficients.
 double calibrationErrorG(const StillPoints& points, const Coefficients& coefficients);
 

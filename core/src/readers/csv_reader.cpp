@@ -267,14 +267,23 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
         std::vector<double> steps;
         for (std::size_t i = 1; i < sniff.size(); ++i)
             if (sniff.timeS[i] > sniff.timeS[i - 1]) steps.push_back(sniff.timeS[i] - sniff.timeS[i - 1]);
-        const double step = median(steps);
         if (options.rateHz > 0) {
             rateHz_ = options.rateHz;
         } else if (steps.empty()) {
             throw Error(info_.path, "", "the times do not advance, so the sample rate is unknown",
                         "check the time column, or give the rate (--rate HZ)");
         } else {
-            rateHz_ = 1.0 / step;
+            // The median step finds the rate; the mean of the steps near it refines it
+            // (single steps carry the rounding of the written times).
+            const double typical = median(steps);
+            double span = 0;
+            std::size_t count = 0;
+            for (double s : steps)
+                if (s > 0.5 * typical && s < 1.5 * typical) {
+                    span += s;
+                    ++count;
+                }
+            rateHz_ = static_cast<double>(count) / span;
         }
     } else {
         rateHz_ = options.rateHz;
@@ -293,6 +302,11 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
     if (units == Units::Auto) {
         if (m > 0.3 && m < 3) {
             units = Units::G;
+        } else if (m <= 0.3) {
+            // Neither unit reads near zero at rest: a start-up artefact or a dead sensor.
+            units = Units::G;
+            info_.notes.push_back(std::string("The first samples are near zero (median magnitude ") +
+                                  medianText + "): taken to be in g.");
         } else if (m > 4 && m < 25) {
             units = Units::MetersPerSecondSquared;
         } else {

@@ -1,0 +1,155 @@
+// accelcal-cli end to end, as a user runs it: simulate a recording, calibrate it
+// (with a bad file among the good), read the JSON, check exit codes and messages.
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "test_support.h"
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    QString out, err;
+};
+
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(ACCELCAL_CLI, args);
+    if (!p.waitForFinished(120000)) {
+        p.kill();
+        return {};
+    }
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+nlohmann::json readJson(const QString& path) {
+    std::ifstream in(path.toStdString());
+    return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+class CliTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString recording_;
+
+private slots:
+    void initTestCase() {
+        recording_ = dir_.filePath("day.csv");
+        const Run r = cli({"simulate", "--days", "1", "--rate", "20", "--seed", "5", "--quiet", recording_});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(QFileInfo::exists(recording_));
+        QVERIFY(QFileInfo::exists(dir_.filePath("day.truth.json")));
+    }
+
+    void calibratesAndWritesTheJsonResult() {
+        const QString out = dir_.filePath("results");
+        const Run r = cli({"calibrate", recording_, "--out", out});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.contains("accepted"), qPrintable(r.out));
+        const auto j = readJson(out + "/day.csv.calibration.json");
+        for (const char* key : {"file", "format", "samples", "sample_rate_hz", "duration_h", "window_s",
+                                "threshold_mg", "windows", "still_windows", "sphere", "method", "offset_g",
+                                "scale", "temperature_coefficient_g_per_c", "reference_temperature_c",
+                                "standard_error", "error_before_mg", "error_after_mg", "iterations",
+                                "accepted", "qc"})
+            QVERIFY2(j.contains(key), key);
+        QCOMPARE(j["format"].get<std::string>(), std::string("csv"));
+        QCOMPARE(j["samples"].get<long>(), 86400L * 20);
+        QVERIFY(std::fabs(j["sample_rate_hz"].get<double>() - 20) < 1e-3);
+        QVERIFY(std::fabs(j["duration_h"].get<double>() - 24) < 0.01);
+        QCOMPARE(j["method"].get<std::string>(), std::string("converged"));
+        QVERIFY(j["accepted"].get<bool>());
+        QVERIFY(j["sphere"]["populated"].get<bool>());
+        QVERIFY(j["standard_error"].is_null());
+        QVERIFY(j["error_after_mg"].get<double>() < 1.0);
+        QVERIFY(j["qc"].is_array() && !j["qc"].empty());
+        // The coefficients are those of the truth file, in GGIR's form.
+        const auto truth = readJson(dir_.filePath("day.truth.json"));
+        const double tm = j["reference_temperature_c"].get<double>();
+        for (int a = 0; a < 3; ++a) {
+            const double s = truth["scale"][a].get<double>();
+            const double k = truth["temperature_coefficient_g_per_c"][a].get<double>();
+            const double o = truth["offset_g"][a].get<double>() + (tm - truth["reference_temperature_c"].get<double>()) * k / s;
+            QVERIFY(std::fabs(j["scale"][a].get<double>() - s) < 2e-4);
+            QVERIFY(std::fabs(j["offset_g"][a].get<double>() - o) < 2e-4);
+        }
+    }
+
+    void robustGivesStandardErrors() {
+        const QString out = dir_.filePath("robust");
+        const Run r = cli({"calibrate", "--method", "robust", "--threshold", "12", recording_, "--out", out});
+        QCOMPARE(r.exitCode, 0);
+        const auto j = readJson(out + "/day.csv.calibration.json");
+        QCOMPARE(j["method"].get<std::string>(), std::string("robust"));
+        QCOMPARE(j["threshold_mg"].get<double>(), 12.0);
+        QVERIFY(j["standard_error"]["scale"][0].get<double>() > 0);
+    }
+
+    void oneBadFileDoesNotStopTheOthers() {
+        const QString bad = dir_.filePath("broken.csv");
+        {
+            QFile f(bad);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("time,x,y,z\n1,2,3\n");
+        }
+        const QString missing = dir_.filePath("missing.csv");
+        const QString out = dir_.filePath("mixed");
+        const Run r = cli({"calibrate", "--quiet", bad, recording_, missing, "--out", out});
+        QCOMPARE(r.exitCode, 1);
+        const QStringList lines = r.err.trimmed().split('\n');
+        QCOMPARE(lines.size(), 2);  // one line per failed file, each naming it
+        QVERIFY2(lines[0].contains("broken.csv"), qPrintable(r.err));
+        QVERIFY2(lines[1].contains("missing.csv") && lines[1].contains("no such file"), qPrintable(r.err));
+        QVERIFY(QFileInfo::exists(out + "/day.csv.calibration.json"));
+        QVERIFY(!QFileInfo::exists(out + "/broken.csv.calibration.json"));
+        QCOMPARE(QDir(out).entryList(QDir::Files).size(), 1);  // no partial files either
+    }
+
+    void refusedCalibrationIsAResult() {
+        // A 20 minute recording: too short, refused, but processed.
+        const QString shortFile = dir_.filePath("short.csv");
+        QCOMPARE(cli({"simulate", "--days", "0.014", "--rate", "10", "--quiet", shortFile}).exitCode, 0);
+        const QString out = dir_.filePath("short-results");
+        const Run r = cli({"calibrate", shortFile, "--out", out});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.contains("not calibrated"), qPrintable(r.out));
+        const auto j = readJson(out + "/short.csv.calibration.json");
+        QVERIFY(!j["accepted"].get<bool>());
+        QVERIFY(j["error_after_mg"].is_null());
+        QCOMPARE(j["applied"]["scale"][0].get<double>(), 1.0);
+        QVERIFY(j["qc"].dump().find("too short") != std::string::npos);
+    }
+
+    void usageErrors() {
+        QCOMPARE(cli({"calibrate", recording_}).exitCode, 2);  // no --out: never next to the input unasked
+        QCOMPARE(cli({"calibrate", "--method", "magic", recording_, "--out", dir_.path()}).exitCode, 2);
+        QCOMPARE(cli({"calibrate", "--threshold", "abc", recording_, "--out", dir_.path()}).exitCode, 2);
+        QCOMPARE(cli({"frobnicate"}).exitCode, 2);
+        const Run r = cli({"calibrate", "--bogus", recording_, "--out", dir_.path()});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.contains("unknown option --bogus"));
+    }
+
+    void helpAndVersion() {
+        Run r = cli({"--version"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.startsWith("accelcal-cli "));
+        r = cli({"--help"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains("calibrate") && r.out.contains("simulate"));
+        r = cli({"calibrate", "--help"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains("--threshold MG"));
+        r = cli({"simulate", "--help"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.contains("--seed"));
+    }
+};
+
+QTEST_GUILESS_MAIN(CliTest)
+#include "test_cli.moc"

@@ -1,0 +1,261 @@
+// Fits on simulated recordings with a known truth, the refusals, and the trap.
+#include <QtTest>
+
+#include <cmath>
+
+#include "accelcal/calibration.h"
+#include "accelcal/features.h"
+#include "accelcal/pipeline.h"
+#include "accelcal/simulate.h"
+#include "test_support.h"
+
+using namespace accelcal;
+
+namespace {
+
+FeatureSet simulatedFeatures(const SimulationOptions& o) {
+    SimulatedRecording rec(o);
+    return extractFeatures(rec, FeatureOptions{});
+}
+
+StillPoints stillPoints(const FeatureSet& f) {
+    return gatherStillPoints(f, selectStill(f, StillnessOptions{}));
+}
+
+bool mentions(const CalibrationResult& r, const char* text) {
+    for (const std::string& s : r.qc)
+        if (s.find(text) != std::string::npos) return true;
+    return false;
+}
+
+QString qcText(const CalibrationResult& r) {
+    QString s;
+    for (const std::string& q : r.qc) s += QString::fromStdString(q) + " | ";
+    return s;
+}
+
+// A still sensor in one orientation for the given hours, or in motion all along.
+class SyntheticSource : public SampleReader {
+public:
+    SyntheticSource(double hours, double rateHz, bool moving)
+        : total_(static_cast<std::size_t>(hours * 3600 * rateHz)), rate_(rateHz), moving_(moving), noise_(7) {
+        info_.nominalRateHz = rateHz;
+        info_.format = "synthetic";
+    }
+    const RecordingInfo& info() const override { return info_; }
+    double fractionRead() const override { return double(next_) / double(total_); }
+    bool read(SampleChunk& c) override {
+        c.clear();
+        for (std::size_t k = 0; k < 10000 && next_ < total_; ++k, ++next_) {
+            const double t = double(next_) / rate_;
+            const double swing = moving_ ? 0.4 * std::sin(2 * M_PI * 1.8 * t) : 0.0;
+            c.timeS.push_back(t);
+            c.x.push_back(float(0.05 + swing + 0.004 * gauss()));
+            c.y.push_back(float(-0.02 + 0.004 * gauss()));
+            c.z.push_back(float(-1.01 + 0.004 * gauss()));
+        }
+        return !c.empty();
+    }
+
+private:
+    double gauss() {  // cheap, deterministic noise
+        noise_ = noise_ * 6364136223846793005ull + 1442695040888963407ull;
+        double s = 0;
+        for (int i = 0; i < 4; ++i) s += double((noise_ >> (16 * i)) & 0xffff) / 65535.0;
+        return (s - 2) * std::sqrt(3.0);
+    }
+    RecordingInfo info_;
+    std::size_t total_, next_ = 0;
+    double rate_;
+    bool moving_;
+    std::uint64_t noise_;
+};
+
+}  // namespace
+
+class CalibrationTest : public QObject {
+    Q_OBJECT
+    SimulationOptions threeDays_;
+    FeatureSet threeDayFeatures_;
+
+private slots:
+    void initTestCase() {
+        // Three days with temperature drift, 25 Hz, the default miscalibration.
+        threeDays_.days = 3;
+        threeDays_.rateHz = 25;
+        threeDays_.seed = 11;
+        threeDayFeatures_ = simulatedFeatures(threeDays_);
+    }
+
+    void recoversTheTruth_data() {
+        QTest::addColumn<int>("method");
+        QTest::addColumn<double>("limitMg");
+        // converged and robust: within 0.2 mg (GGIR's early stop: ggirStopsEarlier...).
+        QTest::newRow("converged") << int(FitMethod::Converged) << 0.2;
+        QTest::newRow("robust") << int(FitMethod::Robust) << 0.2;
+    }
+    void recoversTheTruth() {
+        QFETCH(int, method);
+        QFETCH(double, limitMg);
+        CalibrationOptions options;
+        options.method = FitMethod(method);
+        const StillPoints points = stillPoints(threeDayFeatures_);
+        const CalibrationResult r = calibrate(points, options);
+        QVERIFY2(r.accepted, qPrintable(qcText(r)));
+        QVERIFY(r.temperatureUsed);
+        const double distanceMg =
+            test::calibrationFunctionDistanceG(r.coefficients, threeDays_.truth, 20, 30) * 1000;
+        qInfo("%s: %zu still windows, error %.2f -> %.3f mg, %d iterations; calibration function "
+              "within %.4f mg of the truth (raw -1..1 g, 20-30 °C)",
+              methodName(r.method), points.size(), r.errorBeforeMg, r.errorAfterMg, r.iterations,
+              distanceMg);
+        QVERIFY2(distanceMg < limitMg, qPrintable(QString::number(distanceMg)));
+        if (r.method == FitMethod::Robust) {
+            QVERIFY(r.standardError.has_value());
+            // The estimate lies within 4 standard errors of the truth, in GGIR's form.
+            for (int a = 0; a < 3; ++a) {
+                const double se = r.standardError->scale[a];
+                QVERIFY(se > 0);
+                QVERIFY2(std::fabs(r.coefficients.scale[a] - threeDays_.truth.scale[a]) < 4 * se + 1e-5,
+                         qPrintable(QString("axis %1: %2 vs %3, se %4").arg(a).arg(r.coefficients.scale[a])
+                                        .arg(threeDays_.truth.scale[a]).arg(se)));
+            }
+        }
+    }
+
+    void ggirStopsEarlierThanConverged() {
+        const StillPoints points = stillPoints(threeDayFeatures_);
+        CalibrationOptions o;
+        o.method = FitMethod::Ggir;
+        const CalibrationResult ggir = calibrate(points, o);
+        o.method = FitMethod::Converged;
+        const CalibrationResult converged = calibrate(points, o);
+        QVERIFY(ggir.iterations < converged.iterations);
+        QVERIFY(converged.errorAfterMg < ggir.errorAfterMg);
+        const double ggirMg = test::calibrationFunctionDistanceG(ggir.coefficients, threeDays_.truth) * 1000;
+        const double convergedMg = test::calibrationFunctionDistanceG(converged.coefficients, threeDays_.truth) * 1000;
+        qInfo("ggir stops after %d iterations at %.3f mg on the still points, its calibration "
+              "function %.2f mg from the truth; converged: %d iterations, %.3f mg, %.4f mg",
+              ggir.iterations, ggir.errorAfterMg, ggirMg, converged.iterations, converged.errorAfterMg,
+              convergedMg);
+        QVERIFY(ggirMg > 10 * convergedMg);
+    }
+
+    void temperatureCanBeSwitchedOff() {
+        CalibrationOptions o;
+        o.useTemperature = false;
+        const CalibrationResult r = calibrate(stillPoints(threeDayFeatures_), o);
+        QVERIFY(r.fitted);
+        QVERIFY(!r.temperatureUsed);
+        QVERIFY(!r.coefficients.usesTemperature());
+        QVERIFY(mentions(r, "switched off"));
+    }
+
+    void constantTemperatureIsNotUsed() {
+        StillPoints p = stillPoints(threeDayFeatures_);
+        for (double& t : p.temperatureC) t = 25.0;
+        const CalibrationResult r = calibrate(p);
+        QVERIFY(!r.temperatureUsed);
+        QVERIFY(mentions(r, "less than 0.01 °C"));
+    }
+
+    void oneOrientationIsRefused() {
+        SyntheticSource table(3, 25, false);
+        const FileCalibration c = calibrateReader(table, PipelineOptions{});
+        QVERIFY(c.still.windows.size() > 1000);
+        QVERIFY(!c.result.fitted);
+        QVERIFY(!c.result.accepted);
+        QVERIFY(c.result.applied().isIdentity());
+        QVERIFY2(mentions(c.result, "no still data with x below -0.3 g"), qPrintable(qcText(c.result)));
+        QVERIFY(mentions(c.result, "no still data with z above +0.3 g"));
+    }
+
+    void tooShortIsRefused() {
+        SimulationOptions o;
+        o.days = 15.0 / 1440;  // 15 minutes
+        o.rateHz = 25;
+        const FeatureSet f = simulatedFeatures(o);
+        const CalibrationResult r = calibrate(stillPoints(f));
+        QVERIFY(!r.fitted);
+        QVERIFY2(mentions(r, "too short"), qPrintable(qcText(r)));
+    }
+
+    void tooFewStillWindowsIsRefused() {
+        SyntheticSource moving(1, 25, true);
+        const FileCalibration c = calibrateReader(moving, PipelineOptions{});
+        QCOMPARE(c.still.windows.size(), std::size_t(0));
+        QVERIFY(!c.result.accepted);
+        QVERIFY2(mentions(c.result, "Too few still windows: 0 found"), qPrintable(qcText(c.result)));
+    }
+
+    void fewStillWindowsWarn() {
+        StillPoints p = stillPoints(threeDayFeatures_);
+        // Keep 30 points spread over the recording.
+        StillPoints few;
+        few.completeHours = p.completeHours;
+        for (std::size_t i = 0; i < p.size(); i += p.size() / 30) {
+            few.meanG.push_back(p.meanG[i]);
+            few.temperatureC.push_back(p.temperatureC[i]);
+        }
+        const CalibrationResult r = calibrate(few);
+        QVERIFY(mentions(r, "fewer than 50"));
+    }
+
+    // METHOD.md's trap: with free gains, gains -> 0 and an offset (in intercept form) of
+    // length 1 put every point on one spot of the sphere with zero error. No method may
+    // return it, and the QC refuses it.
+    void theCollapseTrap() {
+        const StillPoints points = stillPoints(threeDayFeatures_);
+        // The collapse, written in our model: cal = (raw + offset) * scale with the gain
+        // ~ -2e-10 and offset * scale = d, |d| = 1 (the early write-up's 0.53/0.62/0.58).
+        const double d0[3] = {0.53, 0.62, 0.58};
+        const double dn = std::sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]);
+        Coefficients collapse;
+        for (int a = 0; a < 3; ++a) {
+            collapse.scale[a] = -2e-10;
+            collapse.offsetG[a] = (d0[a] / dn) / collapse.scale[a];
+        }
+        const double trapErrorMg = calibrationErrorG(points, collapse) * 1000;
+        const double rawErrorMg = calibrationErrorG(points, Coefficients{}) * 1000;
+        qInfo("the trap: error %.2g mg with the collapse, %.2f mg raw", trapErrorMg, rawErrorMg);
+        QVERIFY(trapErrorMg < 0.01);  // the trap is real: it "wins" on the error alone
+
+        // The QC refuses it, naming the gains.
+        const auto problems = acceptanceProblems(collapse, rawErrorMg, trapErrorMg, CalibrationOptions{});
+        QVERIFY(!problems.empty());
+        QVERIFY(problems.front().find("gain") != std::string::npos);
+
+        // No method returns it, even with the sphere gate off on one-orientation data, where
+        // the fit is least constrained.
+        SyntheticSource table(3, 25, false);
+        FeatureSet oneSide = extractFeatures(table, FeatureOptions{});
+        for (const StillPoints& p : {points, stillPoints(oneSide)}) {
+            for (FitMethod m : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust}) {
+                CalibrationOptions o;
+                o.method = m;
+                o.gates.sphereCriterionG = -10;  // a criterion no data can fail: gate off
+                const CalibrationResult r = calibrate(p, o);
+                QVERIFY(r.fitted);
+                // Every point keeps its own direction: the corrected points do not collapse.
+                double spread = 0;
+                for (int a = 0; a < 3; ++a) spread = std::max(spread, std::fabs(r.coefficients.scale[a]));
+                QVERIFY2(spread > 0.5, methodName(m));
+                for (int a = 0; a < 3; ++a) {
+                    const bool plausible = std::fabs(r.coefficients.scale[a] - 1) < 0.2 &&
+                                           std::fabs(r.coefficients.offsetG[a]) < 0.41;
+                    QVERIFY2(plausible || !r.accepted, methodName(m));
+                }
+            }
+        }
+    }
+
+    void briefReportSaysWhatHappened() {
+        const CalibrationResult r = calibrate(stillPoints(threeDayFeatures_));
+        const std::string s = r.briefReport();
+        QVERIFY2(s.find("converged") != std::string::npos && s.find("accepted") != std::string::npos, s.c_str());
+        QVERIFY(r.qc.front().rfind("Accepted", 0) == 0);
+    }
+};
+
+QTEST_APPLESS_MAIN(CalibrationTest)
+#include "test_calibration.moc"

@@ -1,0 +1,100 @@
+// Small parts everything relies on: date-times, fixed-point numbers, the coefficient
+// forms, atomic output files.
+#include <QtTest>
+
+#include <sys/stat.h>
+
+#include "../../core/src/text/number_format.h"
+#include "accelcal/coefficients.h"
+#include "accelcal/datetime.h"
+#include "accelcal/error.h"
+#include "accelcal/output_file.h"
+#include "test_support.h"
+
+using namespace accelcal;
+
+class TextAndFilesTest : public QObject {
+    Q_OBJECT
+private slots:
+    void isoDateTimes() {
+        auto t = parseIsoDateTime("2019-12-23 21:04:06.690");
+        QVERIFY(t && !t->zoneOffsetS);
+        QCOMPARE(t->decimals, 3);
+        QVERIFY(std::fabs(t->seconds - 1577135046.69) < 1e-6);
+        t = parseIsoDateTime("2019-12-23T21:04:06Z");
+        QVERIFY(t && t->zoneOffsetS == 0);
+        QCOMPARE(t->seconds, 1577135046.0);
+        t = parseIsoDateTime("2019-12-23T22:04:06+01:00");
+        QCOMPARE(t->seconds, 1577135046.0);
+        t = parseIsoDateTime("2019-12-23T16:04:06-0500");
+        QCOMPARE(t->seconds, 1577135046.0);
+        t = parseIsoDateTime("2019-12-23 21:04");
+        QCOMPARE(t->seconds, 1577135040.0);
+        QVERIFY(!parseIsoDateTime("2019-13-23 21:04:06"));
+        QVERIFY(!parseIsoDateTime("12/23/2019 21:04:06"));
+        QVERIFY(!parseIsoDateTime("2019-12-23 21:04:06.690 garbage"));
+        QCOMPARE(formatIsoDateTime(1577135046.69, 3), std::string("2019-12-23 21:04:06.690"));
+        QCOMPARE(formatIsoDateTime(1577135046.9996, 3), std::string("2019-12-23 21:04:07.000"));
+        QCOMPARE(formatIsoDateTime(-1, 0), std::string("1969-12-31 23:59:59"));
+        QCOMPARE(daysFromCivil(1970, 1, 1), std::int64_t(0));
+        QCOMPARE(daysFromCivil(2000, 3, 1), std::int64_t(11017));
+    }
+
+    void fixedPointNumbers() {
+        auto f = [](double v, int d) {
+            std::string s;
+            text::appendFixed(s, v, d);
+            return s;
+        };
+        QCOMPARE(f(0.98765, 4), std::string("0.9877"));  // rounds
+        QCOMPARE(f(-0.00004, 4), std::string("0.0000"));  // no "-0"
+        QCOMPARE(f(-1.5, 0), std::string("-2"));
+        QCOMPARE(f(1767571200.04, 2), std::string("1767571200.04"));
+        QCOMPARE(f(12.0, 3), std::string("12.000"));
+        QCOMPARE(f(std::nan(""), 2), std::string("NaN"));
+    }
+
+    void coefficientForms() {
+        Coefficients c;
+        c.offsetG = {0.01, -0.02, 0.03};
+        c.scale = {1.01, 0.99, 1.02};
+        c.temperatureCoefficientGPerC = {0.001, 0, -0.002};
+        c.referenceTemperatureC = 30;
+        const InterceptForm f = toInterceptForm(c);
+        for (int a = 0; a < 3; ++a) {
+            for (double raw : {-1.0, 0.3, 1.0})
+                for (double t : {20.0, 35.0})
+                    QVERIFY(std::fabs(c.apply(a, raw, t) -
+                                      (f.interceptG[a] + f.slope[a] * raw + f.slopeTGPerC[a] * t)) < 1e-12);
+        }
+        QVERIFY(Coefficients{}.isIdentity());
+        QVERIFY(!c.isIdentity());
+    }
+
+    void outputFilesAppearWholeOrNotAtAll() {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("out.json").toStdString();
+        {
+            OutputFile out(path);
+            out.write("partial");
+            QVERIFY(!QFileInfo::exists(QString::fromStdString(path)));
+            // Destroyed without commit: nothing left behind, not even the temporary file.
+        }
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 0);
+        writeFileAtomically(path, "{}\n");
+        QFile f(QString::fromStdString(path));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), QByteArray("{}\n"));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 1);
+        // A folder that does not exist: a clear error naming the file.
+        try {
+            writeFileAtomically(dir.filePath("no/such/folder/x.json").toStdString(), "x");
+            QFAIL("no error");
+        } catch (const Error& e) {
+            QVERIFY(std::string(e.what()).find("x.json") != std::string::npos);
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TextAndFilesTest)
+#include "test_text_and_files.moc"
