@@ -28,7 +28,7 @@ Still windows
   --min-sd MG          ... and the SD of every axis at least this, in mg (0: off)
   --keep-repeated      keep windows identical to the one before (dropped by default)
 Fit and acceptance
-  --method M           ggir | converged | robust (default converged)
+  --method M           robust | converged | ggir (default robust)
   --no-temperature     fit no temperature terms
   --accept-mg MG       accept only when the error after is below this (10)
   --min-still N        still windows needed (10)
@@ -89,7 +89,7 @@ PipelineOptions parseOptions(const Arguments& a) {
     o.stillness.minSdG = a.number("min-sd", 0) / 1000;
     o.stillness.dropRepeated = !a.has("keep-repeated");
     try {
-        o.calibration.method = parseMethod(a.text("method", "converged"));
+        o.calibration.method = parseMethod(a.text("method", "robust"));
     } catch (const Error& e) {
         throw UsageError("--method: " + e.problem() + " (" + e.hint() + ")");
     }

@@ -62,10 +62,10 @@ private slots:
         QCOMPARE(j["samples"].get<long>(), 86400L * 20);
         QVERIFY(std::fabs(j["sample_rate_hz"].get<double>() - 20) < 1e-3);
         QVERIFY(std::fabs(j["duration_h"].get<double>() - 24) < 0.01);
-        QCOMPARE(j["method"].get<std::string>(), std::string("converged"));
+        QCOMPARE(j["method"].get<std::string>(), std::string("robust"));
         QVERIFY(j["accepted"].get<bool>());
         QVERIFY(j["sphere"]["populated"].get<bool>());
-        QVERIFY(j["standard_error"].is_null());
+        QVERIFY(j["standard_error"]["offset_g"][2].get<double>() > 0);
         QVERIFY(j["error_after_mg"].get<double>() < 1.0);
         QVERIFY(j["qc"].is_array() && !j["qc"].empty());
         // The coefficients are those of the truth file, in GGIR's form.
@@ -80,14 +80,17 @@ private slots:
         }
     }
 
-    void robustGivesStandardErrors() {
-        const QString out = dir_.filePath("robust");
-        const Run r = cli({"calibrate", "--method", "robust", "--threshold", "12", recording_, "--out", out});
+    void otherMethodsAndOptions() {
+        const QString out = dir_.filePath("converged");
+        const Run r = cli({"calibrate", "--method", "converged", "--threshold", "12", "--window", "5",
+                           recording_, "--out", out});
         QCOMPARE(r.exitCode, 0);
         const auto j = readJson(out + "/day.csv.calibration.json");
-        QCOMPARE(j["method"].get<std::string>(), std::string("robust"));
+        QCOMPARE(j["method"].get<std::string>(), std::string("converged"));
         QCOMPARE(j["threshold_mg"].get<double>(), 12.0);
-        QVERIFY(j["standard_error"]["scale"][0].get<double>() > 0);
+        QCOMPARE(j["window_s"].get<double>(), 5.0);
+        QVERIFY(j["standard_error"].is_null());
+        QVERIFY(j["accepted"].get<bool>());
     }
 
     void oneBadFileDoesNotStopTheOthers() {

@@ -252,7 +252,7 @@ private slots:
     void briefReportSaysWhatHappened() {
         const CalibrationResult r = calibrate(stillPoints(threeDayFeatures_));
         const std::string s = r.briefReport();
-        QVERIFY2(s.find("converged") != std::string::npos && s.find("accepted") != std::string::npos, s.c_str());
+        QVERIFY2(s.find("robust") != std::string::npos && s.find("accepted") != std::string::npos, s.c_str());
         QVERIFY(r.qc.front().rfind("Accepted", 0) == 0);
     }
 };

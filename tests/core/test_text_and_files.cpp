@@ -4,7 +4,12 @@
 
 #include <sys/stat.h>
 
+#include <fast_float/fast_float.h>
+
+#include <random>
+
 #include "../../core/src/text/number_format.h"
+#include "../../core/src/text/simple_decimal.h"
 #include "accelcal/coefficients.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
@@ -52,6 +57,39 @@ private slots:
         QCOMPARE(f(1767571200.04, 2), std::string("1767571200.04"));
         QCOMPARE(f(12.0, 3), std::string("12.000"));
         QCOMPARE(f(std::nan(""), 2), std::string("NaN"));
+    }
+
+    // The fast decimal parser gives exactly what fast_float gives, or declines.
+    void simpleDecimalsEqualFastFloat() {
+        std::mt19937_64 rng(3);
+        int parsed = 0;
+        for (int i = 0; i < 200000; ++i) {
+            std::string s;
+            if (rng() % 2) s += '-';
+            const int intDigits = int(rng() % 12), fracDigits = int(rng() % 10);
+            for (int d = 0; d < intDigits; ++d) s += char('0' + rng() % 10);
+            if (fracDigits || rng() % 2) s += '.';
+            for (int d = 0; d < fracDigits; ++d) s += char('0' + rng() % 10);
+            s += (rng() % 2) ? ",0.5,1\n" : "\n";
+            // Also near the end of the buffer (no slack after the number).
+            for (bool padded : {true, false}) {
+                std::string buf = padded ? s + std::string(64, 'x') : s;
+                const char* p = buf.data();
+                double fast = 0, reference = 0;
+                const bool ok = text::parseSimpleDecimal(p, buf.data() + buf.size(), '.', fast);
+                auto r = fast_float::from_chars(buf.data(), buf.data() + buf.size(), reference);
+                if (!ok) continue;
+                ++parsed;
+                QVERIFY2(r.ec == std::errc(), s.c_str());
+                QVERIFY2(r.ptr == p, s.c_str());
+                QVERIFY2(fast == reference, s.c_str());
+            }
+        }
+        QVERIFY(parsed > 300000);
+        const char* comma = "0,125;";
+        double v = 0;
+        QVERIFY(text::parseSimpleDecimal(comma, comma + 6, ',', v));
+        QCOMPARE(v, 0.125);
     }
 
     void coefficientForms() {

@@ -1,7 +1,7 @@
 // Fitting the calibration: CalibrationOptions in, one calibrate() call, a
 // CalibrationResult out that says what happened (as Ceres' Options -> Solve -> Summary).
 //
-//   accelcal::CalibrationOptions options;           // converged method, 13 mg, ...
+//   accelcal::CalibrationOptions options;           // robust method, gates, QC limits
 //   accelcal::CalibrationResult r = accelcal::calibrate(points, options);
 //   if (r.accepted) use(r.coefficients);            // a refused fit is never applied
 //   std::cout << r.briefReport();
@@ -32,7 +32,9 @@ const char* methodName(FitMethod method);  // "ggir", "converged", "robust"
 FitMethod parseMethod(const std::string& name);
 
 struct CalibrationOptions {
-    FitMethod method = FitMethod::Converged;
+    /// Robust by default: it reaches the converged fit's coefficients (to 1e-4 mg on
+    /// simulated recordings) in 3-4 iterations instead of 60-1000, and gives standard errors.
+    FitMethod method = FitMethod::Robust;
     /// Fit temperature terms when the points carry a varying temperature (GGIR's rule:
     /// off when the SD is below 0.01 °C or the mean above 120 °C).
     bool useTemperature = true;
@@ -57,7 +59,7 @@ struct CoefficientErrors {
 };
 
 struct CalibrationResult {
-    FitMethod method = FitMethod::Converged;
+    FitMethod method = FitMethod::Robust;
     bool fitted = false;    // a fit ran (the gates passed)
     bool accepted = false;  // the QC accepted it: only then is it applied
     Coefficients coefficients;  // what the fit found; identity when it did not run

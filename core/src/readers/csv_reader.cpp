@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../text/byte_source.h"
+#include "../text/simple_decimal.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
 #include "csv_dialect.h"
@@ -135,6 +136,12 @@ bool CsvReader::fill() {
 double CsvReader::parseNumberField(const char*& p, int column) {
     const char* end = buffer_.data() + parseEnd_;
     double v;
+    const char* q0 = p;
+    if (text::parseSimpleDecimal(q0, end, dialect_.decimalPoint, v) && q0 < end &&
+        (*q0 == dialect_.delimiter || *q0 == '\n' || *q0 == '\r')) {
+        p = q0;
+        return v;
+    }
     auto r = fast_float::from_chars_advanced(p, end, v, numberOptions_);
     if (r.ec == std::errc() && r.ptr < end &&
         (*r.ptr == dialect_.delimiter || *r.ptr == '\n' || *r.ptr == '\r') && std::isfinite(v)) {

@@ -1,0 +1,173 @@
+// Benchmarks of the core: they print figures, they assert nothing about time.
+//
+//   accelcal-bench [--quick] [--work DIR]
+//
+// features      window features in samples per second (in-memory samples)
+// csv           CSV parsing in MB/s (plain and gzip), read only
+// fits          each fit method on 60,000 still windows
+// end-to-end    accelcal-cli calibrate on a simulated 7-day 100 Hz CSV: wall time, peak memory
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "accelcal/calibration.h"
+#include "accelcal/features.h"
+#include "accelcal/readers.h"
+#include "accelcal/simulate.h"
+#include "accelcal/stillness.h"
+
+using namespace accelcal;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+std::vector<SampleChunk> simulatedChunks(double days, double rateHz) {
+    SimulationOptions o;
+    o.days = days;
+    o.rateHz = rateHz;
+    SimulatedRecording rec(o, 1 << 20);
+    std::vector<SampleChunk> chunks;
+    SampleChunk c;
+    while (rec.read(c)) chunks.push_back(c);
+    return chunks;
+}
+
+void benchFeatures(bool quick) {
+    const std::vector<SampleChunk> chunks = simulatedChunks(quick ? 0.05 : 0.25, 100);  // 6 h at 100 Hz
+    std::size_t samples = 0;
+    for (const auto& c : chunks) samples += c.size();
+    const int passes = quick ? 1 : 10;
+    double best = 1e9;
+    for (int pass = 0; pass < passes; ++pass) {
+        FeatureExtractor fx(FeatureOptions{}, 100, true);
+        const auto start = Clock::now();
+        for (const auto& c : chunks) fx.add(c);
+        const FeatureSet f = fx.finish();
+        best = std::min(best, seconds(start));
+        if (f.windows.empty()) std::printf("no windows?\n");
+    }
+    std::printf("features     %.1f M samples/s (x, y, z, temperature; %zu samples, best of %d passes)\n",
+                samples / best / 1e6, samples, passes);
+}
+
+double readAll(const std::string& path, std::uint64_t& samples) {
+    const auto start = Clock::now();
+    auto reader = openRecording(path);
+    SampleChunk c;
+    samples = 0;
+    while (reader->read(c)) samples += c.size();
+    return seconds(start);
+}
+
+void benchCsv(const std::filesystem::path& work, bool quick) {
+    for (const char* name : {"bench-csv.csv", "bench-csv.csv.gz"}) {
+        const std::filesystem::path path = work / name;
+        SimulationOptions o;
+        o.days = quick ? 0.02 : 0.5;
+        o.rateHz = 100;
+        if (!std::filesystem::exists(path)) writeSimulatedCsv(o, path.string());
+        const double mb = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
+        std::uint64_t samples = 0;
+        double best = 1e9;
+        for (int pass = 0; pass < (quick ? 1 : 3); ++pass) best = std::min(best, readAll(path.string(), samples));
+        std::printf("csv          %-18s %7.1f MB in %.2f s: %.0f MB/s, %.1f M rows/s (file bytes)\n", name, mb,
+                    best, mb / best, samples / best / 1e6);
+    }
+}
+
+void benchFits(bool quick) {
+    // 12 days at 5 Hz give more than 60,000 still windows in many orientations.
+    SimulationOptions o;
+    o.days = quick ? 1 : 12;
+    o.rateHz = 5;
+    SimulatedRecording rec(o);
+    const FeatureSet f = extractFeatures(rec, FeatureOptions{});
+    StillPoints p = gatherStillPoints(f, selectStill(f, StillnessOptions{}));
+    const std::size_t n = quick ? std::min<std::size_t>(p.size(), 5000) : 60000;
+    if (p.size() < n) {
+        std::printf("fits         only %zu still windows\n", p.size());
+        return;
+    }
+    p.meanG.resize(n);
+    p.temperatureC.resize(n);
+    for (FitMethod m : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust}) {
+        CalibrationOptions options;
+        options.method = m;
+        const auto start = Clock::now();
+        const CalibrationResult r = calibrate(p, options);
+        const double s = seconds(start);
+        std::printf("fit          %-9s on %zu windows: %7.1f ms, %4d iterations, %.2f -> %.3f mg\n",
+                    methodName(m), n, s * 1000, r.iterations, r.errorBeforeMg, r.errorAfterMg);
+    }
+}
+
+struct ChildRun {
+    double wallS = 0;
+    double peakMb = 0;
+    int status = -1;
+};
+
+ChildRun runChild(const std::vector<std::string>& args) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const auto start = Clock::now();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage usage {};
+    wait4(pid, &status, 0, &usage);
+    return {seconds(start), usage.ru_maxrss / 1024.0, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+void benchEndToEnd(const std::filesystem::path& work, bool quick) {
+    const std::string days = quick ? "0.02" : "7";
+    const std::filesystem::path csv = work / ("bench-" + days + "d-100hz.csv");
+    if (!std::filesystem::exists(csv)) {
+        const ChildRun sim = runChild({ACCELCAL_CLI, "simulate", "--days", days, "--rate", "100", "--quiet", csv.string()});
+        std::printf("simulate     %s days at 100 Hz: %.1f s, %.0f MB peak\n", days.c_str(), sim.wallS, sim.peakMb);
+    }
+    const double gb = static_cast<double>(std::filesystem::file_size(csv)) / 1e9;
+    for (const char* method : {"converged", "robust"}) {
+        const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--method", method, csv.string(),
+                                       "--out", (work / "bench-results").string()});
+        std::printf("end-to-end   calibrate %s days at 100 Hz (%.2f GB CSV), %s: %.2f s wall, %.0f MB peak, "
+                    "exit %d\n", days.c_str(), gb, method, run.wallS, run.peakMb, run.status);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    bool quick = false;
+    std::filesystem::path work = "bench-data";
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--quick") quick = true;
+        else if (a == "--work" && i + 1 < argc) work = argv[++i];
+        else {
+            std::fprintf(stderr, "usage: accelcal-bench [--quick] [--work DIR]\n");
+            return 2;
+        }
+    }
+    std::filesystem::create_directories(work);
+    std::printf("accelcal core benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "", work.c_str());
+    benchFeatures(quick);
+    benchCsv(work, quick);
+    benchFits(quick);
+    benchEndToEnd(work, quick);
+    return 0;
+}
