@@ -23,6 +23,15 @@ constexpr double kStandardGravity = 9.80665;
 
 enum class Role : unsigned char { Skip, Time, X, Y, Z, Temperature };
 
+// Where parsing stands in a range of complete lines: the range, the line number (for
+// errors) and the last time seen (times must not go backwards).
+struct Cursor {
+    const char* p;
+    const char* end;
+    std::uint64_t line;
+    double lastTimeS = -std::numeric_limits<double>::infinity();
+};
+
 class CsvReader final : public SampleReader {
 public:
     CsvReader(const std::string& path, const ReadOptions& options);
@@ -32,10 +41,12 @@ public:
 
 private:
     bool fill();
-    void parseRows(SampleChunk& chunk, std::size_t maxRows);
-    [[noreturn]] void fail(const std::string& what, const std::string& hint = {}) const;
-    double parseNumberField(const char*& p, int column);
-    double parseTimeField(const char*& p, int column);
+    /// Parses rows from the cursor into chunk, up to maxRows; thread-safe (const).
+    void parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const;
+    void parseBlock(SampleChunk& chunk);
+    [[noreturn]] void fail(const Cursor& c, const std::string& what, const std::string& hint = {}) const;
+    double parseNumberField(Cursor& c, int column) const;
+    double parseTimeField(Cursor& c, int column) const;
     void decideRateAndUnits(const ReadOptions& options);
 
     text::ByteSource source_;
@@ -48,8 +59,8 @@ private:
     fast_float::parse_options numberOptions_;
     float unitScale_ = 1;
     double rateHz_ = 0, startS_ = 0;
-    std::uint64_t line_ = 1;     // number of the line being parsed (1-based)
-    std::uint64_t samples_ = 0;
+    std::uint64_t line_ = 1;     // number of the next line to parse (1-based)
+    std::uint64_t samples_ = 0;  // rows parsed so far (times of files without a time column)
     double lastTimeS_ = -std::numeric_limits<double>::infinity();
     RecordingInfo info_;
 };
@@ -101,8 +112,8 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options)
     decideRateAndUnits(options);
 }
 
-void CsvReader::fail(const std::string& what, const std::string& hint) const {
-    throw Error(info_.path, "line " + std::to_string(line_), what, hint);
+void CsvReader::fail(const Cursor& c, const std::string& what, const std::string& hint) const {
+    throw Error(info_.path, "line " + std::to_string(c.line), what, hint);
 }
 
 bool CsvReader::fill() {
@@ -114,7 +125,8 @@ bool CsvReader::fill() {
     for (;;) {
         if (end_ == buffer_.size()) {
             if (buffer_.size() >= kBlockBytes + kMaxLineBytes)
-                fail("a line is longer than 1 MiB: this is not a CSV recording");
+                throw Error(info_.path, "line " + std::to_string(line_),
+                            "a line is longer than 1 MiB: this is not a CSV recording");
             buffer_.resize(buffer_.size() + kMaxLineBytes);
         }
         const std::size_t n = source_.read(buffer_.data() + end_, buffer_.size() - end_);
@@ -133,8 +145,9 @@ bool CsvReader::fill() {
     }
 }
 
-double CsvReader::parseNumberField(const char*& p, int column) {
-    const char* end = buffer_.data() + parseEnd_;
+double CsvReader::parseNumberField(Cursor& c, int column) const {
+    const char*& p = c.p;
+    const char* end = c.end;
     double v;
     const char* q0 = p;
     if (text::parseSimpleDecimal(q0, end, dialect_.decimalPoint, v) && q0 < end &&
@@ -156,85 +169,92 @@ double CsvReader::parseNumberField(const char*& p, int column) {
         field.remove_prefix(1);
     while (!field.empty() && (field.back() == ' ' || field.back() == '"')) field.remove_suffix(1);
     const std::string name = dialect_.names[column] + " (column " + std::to_string(column + 1) + ")";
-    if (field.empty()) fail(name + " is empty", "every sample needs a value");
+    if (field.empty()) fail(c, name + " is empty", "every sample needs a value");
     r = fast_float::from_chars_advanced(field.data(), field.data() + field.size(), v, numberOptions_);
     if (r.ec != std::errc() || r.ptr != field.data() + field.size())
-        fail(name + ": '" + std::string(field) + "' is not a number");
+        fail(c, name + ": '" + std::string(field) + "' is not a number");
     if (!std::isfinite(v))
-        fail(name + " holds " + std::string(field), "remove or fill the missing values");
+        fail(c, name + " holds " + std::string(field), "remove or fill the missing values");
     p = q;
     return v;
 }
 
-double CsvReader::parseTimeField(const char*& p, int column) {
+double CsvReader::parseTimeField(Cursor& c, int column) const {
     if (dialect_.timeFormat != TimeFormat::IsoDateTime) {
-        const double v = parseNumberField(p, column);
+        const double v = parseNumberField(c, column);
         return dialect_.timeFormat == TimeFormat::UnixMilliseconds ? v / 1000.0 : v;
     }
-    const char* end = buffer_.data() + parseEnd_;
-    const char* q = p;
-    while (q < end && *q != dialect_.delimiter && *q != '\n' && *q != '\r') ++q;
-    std::string_view field(p, static_cast<std::size_t>(q - p));
+    const char* q = c.p;
+    while (q < c.end && *q != dialect_.delimiter && *q != '\n' && *q != '\r') ++q;
+    std::string_view field(c.p, static_cast<std::size_t>(q - c.p));
     while (!field.empty() && (field.front() == ' ' || field.front() == '"')) field.remove_prefix(1);
     while (!field.empty() && (field.back() == ' ' || field.back() == '"')) field.remove_suffix(1);
     const auto t = parseIsoDateTime(field);
-    if (!t) fail("the time '" + std::string(field) + "' is not an ISO-8601 date-time");
-    p = q;
+    if (!t) fail(c, "the time '" + std::string(field) + "' is not an ISO-8601 date-time");
+    c.p = q;
     return t->seconds;
 }
 
-void CsvReader::parseRows(SampleChunk& chunk, std::size_t maxRows) {
-    const char* p = buffer_.data() + begin_;
-    const char* end = buffer_.data() + parseEnd_;
+void CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const {
     const char delimiter = dialect_.delimiter;
     const bool withT = info_.hasTemperature;
     const bool generatedTime = dialect_.timeColumn < 0;
+    const double firstRow = static_cast<double>(samples_);
     std::size_t rows = 0;
-    while (p < end && rows < maxRows) {
-        if (*p == '\n' || *p == '\r') {  // blank line
-            line_ += *p == '\n';
-            ++p;
+    while (c.p < c.end && rows < maxRows) {
+        if (*c.p == '\n' || *c.p == '\r') {  // blank line
+            c.line += *c.p == '\n';
+            ++c.p;
             continue;
         }
         double time = 0, value[3] = {0, 0, 0}, temperature = 0;
-        for (int c = 0; c <= lastColumn_; ++c) {
-            switch (roles_[c]) {
+        for (int col = 0; col <= lastColumn_; ++col) {
+            switch (roles_[col]) {
                 case Role::Skip:
-                    while (p < end && *p != delimiter && *p != '\n' && *p != '\r') ++p;
+                    while (c.p < c.end && *c.p != delimiter && *c.p != '\n' && *c.p != '\r') ++c.p;
                     break;
-                case Role::Time: time = parseTimeField(p, c); break;
-                case Role::X: value[0] = parseNumberField(p, c); break;
-                case Role::Y: value[1] = parseNumberField(p, c); break;
-                case Role::Z: value[2] = parseNumberField(p, c); break;
-                case Role::Temperature: temperature = parseNumberField(p, c); break;
+                case Role::Time: time = parseTimeField(c, col); break;
+                case Role::X: value[0] = parseNumberField(c, col); break;
+                case Role::Y: value[1] = parseNumberField(c, col); break;
+                case Role::Z: value[2] = parseNumberField(c, col); break;
+                case Role::Temperature: temperature = parseNumberField(c, col); break;
             }
-            if (c < lastColumn_) {
-                if (p >= end || *p != delimiter)
-                    fail("the line has " + std::to_string(c + 1) + " columns; " +
-                         std::to_string(lastColumn_ + 1) + " are needed");
-                ++p;
+            if (col < lastColumn_) {
+                if (c.p >= c.end || *c.p != delimiter)
+                    fail(c, "the line has " + std::to_string(col + 1) + " columns; " +
+                                std::to_string(lastColumn_ + 1) + " are needed");
+                ++c.p;
             }
         }
         // Skip the columns nobody asked for, and the line end.
-        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-        p = nl ? nl + 1 : end;
+        const char* nl = static_cast<const char*>(std::memchr(c.p, '\n', static_cast<std::size_t>(c.end - c.p)));
+        c.p = nl ? nl + 1 : c.end;
         if (generatedTime) {
-            time = startS_ + static_cast<double>(samples_) / rateHz_;
-        } else if (time < lastTimeS_) {
-            fail("time goes backwards: " + std::to_string(time) + " after " + std::to_string(lastTimeS_),
+            time = startS_ + (firstRow + static_cast<double>(rows)) / rateHz_;
+        } else if (time < c.lastTimeS) {
+            fail(c, "time goes backwards: " + std::to_string(time) + " after " + std::to_string(c.lastTimeS),
                  "sort the file by time");
         }
-        lastTimeS_ = time;
+        c.lastTimeS = time;
         chunk.timeS.push_back(time);
         chunk.x.push_back(static_cast<float>(value[0]) * unitScale_);
         chunk.y.push_back(static_cast<float>(value[1]) * unitScale_);
         chunk.z.push_back(static_cast<float>(value[2]) * unitScale_);
         if (withT) chunk.temperatureC.push_back(static_cast<float>(temperature));
-        ++samples_;
-        ++line_;
+        ++c.line;
         ++rows;
     }
-    begin_ = static_cast<std::size_t>(p - buffer_.data());
+}
+
+// Parses the complete lines in the buffer. (Parsing the two halves of a block on two
+// threads was measured: no faster on this machine's two vCPUs, so one thread it is.)
+void CsvReader::parseBlock(SampleChunk& chunk) {
+    Cursor c{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_, lastTimeS_};
+    parseRows(c, chunk, std::numeric_limits<std::size_t>::max());
+    line_ = c.line;
+    lastTimeS_ = c.lastTimeS;
+    samples_ += chunk.size();
+    begin_ = parseEnd_;
 }
 
 bool CsvReader::read(SampleChunk& chunk) {
@@ -242,7 +262,7 @@ bool CsvReader::read(SampleChunk& chunk) {
     chunk.reserve(1 << 17, info_.hasTemperature);
     for (;;) {
         if (begin_ < parseEnd_) {
-            parseRows(chunk, 1 << 17);
+            parseBlock(chunk);
             if (!chunk.empty()) return true;
         }
         if (!fill() && begin_ >= parseEnd_) return false;
@@ -258,16 +278,11 @@ double median(std::vector<double> v) {
 
 void CsvReader::decideRateAndUnits(const ReadOptions& options) {
     // Parse the first rows once to learn the rate and the units, then rewind.
-    const std::size_t begin = begin_;
-    const std::uint64_t line = line_;
     if (dialect_.timeColumn < 0) rateHz_ = options.rateHz;
     if (!(rateHz_ > 0)) rateHz_ = 1;  // only for generated times while sniffing
     SampleChunk sniff;
-    parseRows(sniff, kSniffRows);
-    begin_ = begin;
-    line_ = line;
-    samples_ = 0;
-    lastTimeS_ = -std::numeric_limits<double>::infinity();
+    Cursor cursor{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_};
+    parseRows(cursor, sniff, kSniffRows);
     if (sniff.empty()) throw Error(info_.path, "", "the file has no data rows");
 
     if (dialect_.timeColumn >= 0) {
