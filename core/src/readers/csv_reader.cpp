@@ -306,6 +306,9 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
                     ++count;
                 }
             rateHz_ = static_cast<double>(count) / span;
+            // Written times are rounded: 30.0000015 Hz is 30 Hz, 85.69998 is 85.7.
+            const double rounded = std::round(rateHz_ * 1000) / 1000;
+            if (std::fabs(rounded - rateHz_) < 1e-5 * rateHz_) rateHz_ = rounded;
         }
     } else {
         rateHz_ = options.rateHz;
