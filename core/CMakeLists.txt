@@ -4,6 +4,9 @@ find_package(Ceres REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(FastFloat REQUIRED)
+# Debian's libzip CMake config demands the zipcmp tools; find the library directly.
+find_path(LIBZIP_INCLUDE_DIR zip.h REQUIRED)
+find_library(LIBZIP_LIBRARY zip REQUIRED)
 
 configure_file(include/accelcal/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/accelcal/version.h)
 
@@ -25,15 +28,21 @@ add_library(accelcal_core STATIC
     src/readers/csv_dialect.cpp
     src/readers/csv_reader.cpp
     src/readers/detect.cpp
+    src/readers/block_sequencer.cpp
+    src/readers/cwa_reader.cpp
+    src/readers/geneactiv_reader.cpp
+    src/readers/gt3x_reader.cpp
+    src/readers/actilife_csv.cpp
+    src/text/line_source.cpp
     src/simulate/simulated_recording.cpp
     src/simulate/simulated_csv.cpp
 )
 add_library(accelcal::core ALIAS accelcal_core)
 target_include_directories(accelcal_core
     PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include
-    PRIVATE src)
+    PRIVATE src ${LIBZIP_INCLUDE_DIR})
 target_link_libraries(accelcal_core
     PUBLIC nlohmann_json::nlohmann_json
-    PRIVATE Ceres::ceres Eigen3::Eigen ZLIB::ZLIB FastFloat::fast_float)
+    PRIVATE Ceres::ceres Eigen3::Eigen ZLIB::ZLIB FastFloat::fast_float ${LIBZIP_LIBRARY})
 # Lets the feature pass vectorise its sums without -ffast-math.
 set_source_files_properties(src/features.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")

@@ -117,6 +117,7 @@ std::string resultToJson(const FileCalibration& f) {
                     {"accept_error_mg", o.calibration.acceptErrorMg},
                     {"min_still_windows", o.calibration.gates.minStillWindows},
                     {"sphere_criterion_g", o.calibration.gates.sphereCriterionG}};
+    j["metadata"] = f.info.metadata;
     j["notes"] = f.info.notes;
     return j.dump(2) + "\n";
 }

@@ -18,6 +18,7 @@ namespace {
 bool sameWindow(const Window& a, const Window& b) {
     return a.meanG == b.meanG && a.sdG == b.sdG;
 }
+bool flat(const Window& w) { return w.sdG[0] == 0 && w.sdG[1] == 0 && w.sdG[2] == 0; }
 }  // namespace
 
 StillSelection selectStill(const FeatureSet& features, const StillnessOptions& options) {
@@ -28,7 +29,7 @@ StillSelection selectStill(const FeatureSet& features, const StillnessOptions& o
         if (!ws[i].complete) continue;
         ++s.completeWindows;
         if (!isStill(ws[i], options)) continue;
-        if (options.dropRepeated && i > 0 && sameWindow(ws[i], ws[i - 1])) {
+        if (options.dropRepeated && (flat(ws[i]) || (i > 0 && sameWindow(ws[i], ws[i - 1])))) {
             ++s.repeatedDropped;
             continue;
         }

@@ -36,16 +36,18 @@ private slots:
 
     void repeatedWindowsAreDropped() {
         FeatureSet f;
-        f.windows = {window({0, 0, 1}, {0.003, 0.003, 0.003}), window({0.5, 0, 0.8}, {0, 0, 0}),
-                     window({0.5, 0, 0.8}, {0, 0, 0}), window({0.5, 0, 0.8}, {0, 0, 0}),
-                     window({0, 1, 0}, {0.2, 0.2, 0.2})};
+        // A stuck sensor repeats a window; a device's fill is flat (SD 0 on all axes).
+        f.windows = {window({0, 0, 1}, {0.003, 0.003, 0.003}), window({0.5, 0, 0.8}, {0.002, 0.001, 0.002}),
+                     window({0.5, 0, 0.8}, {0.002, 0.001, 0.002}), window({0.5, 0, 0.8}, {0.002, 0.001, 0.002}),
+                     window({0, 1, 0}, {0.2, 0.2, 0.2}), window({0.6, 0, 0.8}, {0, 0, 0}),
+                     window({0, 0, -1}, {0, 0.001, 0})};
         StillSelection s = selectStill(f, StillnessOptions{});
-        QCOMPARE(s.windows, (std::vector<std::uint32_t>{0, 1}));
-        QCOMPARE(s.repeatedDropped, std::size_t(2));
-        QCOMPARE(s.completeWindows, std::size_t(5));
+        QCOMPARE(s.windows, (std::vector<std::uint32_t>{0, 1, 6}));
+        QCOMPARE(s.repeatedDropped, std::size_t(3));
+        QCOMPARE(s.completeWindows, std::size_t(7));
         StillnessOptions keep;
         keep.dropRepeated = false;
-        QCOMPARE(selectStill(f, keep).windows.size(), std::size_t(4));
+        QCOMPARE(selectStill(f, keep).windows.size(), std::size_t(6));
     }
 
     void gatherCarriesTemperatures() {

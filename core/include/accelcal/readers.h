@@ -29,6 +29,10 @@ struct ReadOptions {
     char delimiter = 0;        // 0: detect among ',', ';' and tab
     double rateHz = 0;         // only for files without times
     double startS = 0;         // start time for files without times (Unix seconds)
+    /// ActiGraph .gt3x: repeat the last sample over seconds without records between two
+    /// records (idle sleep above all), as ActiLife does, so the samples equal ActiLife's
+    /// export; flat windows are never taken as still. False leaves gaps.
+    bool fillIdleSleep = true;
 };
 
 /// The formats accelcal knows, as named in results ("csv", ...), found by content.

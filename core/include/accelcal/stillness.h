@@ -14,8 +14,9 @@ struct StillnessOptions {
     double sdThresholdG = 0.013;  // every axis' SD strictly below this (van Hees: 13 mg)
     double meanGuardG = 2.0;      // every axis' |mean| strictly below this (no clipping)
     double minSdG = 0;            // every axis' SD at least this (0: off); drops imputed data
-    /// Drop a window whose means and SDs all equal the previous window's: a stuck
-    /// sensor or a device's fill (ActiGraph idle sleep), not a still sensor.
+    /// Drop windows no still sensor gives: flat (SD exactly 0 on all axes) or with means
+    /// and SDs equal to the previous window's: a stuck sensor, non-wear imputation, a
+    /// device's fill (ActiGraph idle sleep repeats the last sample).
     bool dropRepeated = true;
 };
 
@@ -23,14 +24,15 @@ struct StillnessOptions {
 struct StillSelection {
     std::vector<std::uint32_t> windows;  // indices into FeatureSet::windows
     std::size_t completeWindows = 0;     // complete windows considered
-    std::size_t repeatedDropped = 0;     // windows dropped as repeats
+    std::size_t repeatedDropped = 0;     // still-looking windows dropped as flat or repeated
     double windowS = 10;
 
     double stillHours() const { return windows.size() * windowS / 3600.0; }
     double completeHours() const { return completeWindows * windowS / 3600.0; }
 };
 
-/// Is this window still under these options (ignoring repeats)?
+/// Is this window still under these options (the thresholds only; selectStill also
+/// drops repeated windows)?
 bool isStill(const Window& window, const StillnessOptions& options);
 
 StillSelection selectStill(const FeatureSet& features, const StillnessOptions& options);

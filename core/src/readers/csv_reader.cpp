@@ -34,15 +34,16 @@ struct Cursor {
 
 class CsvReader final : public SampleReader {
 public:
-    CsvReader(const std::string& path, const ReadOptions& options);
+    CsvReader(const std::string& path, const ReadOptions& options, const CsvSetup& setup);
     const RecordingInfo& info() const override { return info_; }
     bool read(SampleChunk& chunk) override;
     double fractionRead() const override { return source_.fractionRead(); }
 
 private:
     bool fill();
-    /// Parses rows from the cursor into chunk, up to maxRows; thread-safe (const).
-    void parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const;
+    /// Parses rows from the cursor into chunk, up to maxRows; returns the rows parsed
+    /// (dropped zero rows included).
+    std::size_t parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const;
     void parseBlock(SampleChunk& chunk);
     [[noreturn]] void fail(const Cursor& c, const std::string& what, const std::string& hint = {}) const;
     double parseNumberField(Cursor& c, int column) const;
@@ -61,15 +62,24 @@ private:
     double rateHz_ = 0, startS_ = 0;
     std::uint64_t line_ = 1;     // number of the next line to parse (1-based)
     std::uint64_t samples_ = 0;  // rows parsed so far (times of files without a time column)
+    bool dropZeroRows_ = false;
+    mutable std::uint64_t zeroRowsDropped_ = 0;
     double lastTimeS_ = -std::numeric_limits<double>::infinity();
     RecordingInfo info_;
 };
 
-CsvReader::CsvReader(const std::string& path, const ReadOptions& options)
-    : source_(path), buffer_(kBlockBytes), numberOptions_(fast_float::chars_format::general, '.') {
+CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const CsvSetup& setup)
+    : source_(path), buffer_(kBlockBytes), numberOptions_(fast_float::chars_format::general, '.'),
+      dropZeroRows_(setup.dropZeroRows), info_(setup.base) {
     info_.path = path;
-    info_.format = "csv";
+    if (info_.format.empty()) info_.format = "csv";
     if (!fill() || parseEnd_ == begin_) throw Error(path, "", "the file is empty");
+    for (std::size_t i = 0; i < setup.skipLines; ++i) {
+        const char* nl = static_cast<const char*>(std::memchr(buffer_.data() + begin_, '\n', parseEnd_ - begin_));
+        if (!nl) throw Error(path, "", "the file ends inside its " + std::to_string(setup.skipLines) + "-line header");
+        begin_ = static_cast<std::size_t>(nl - buffer_.data()) + 1;
+        ++line_;
+    }
     dialect_ = sniffCsvDialect(std::string_view(buffer_.data() + begin_, parseEnd_ - begin_),
                                options, path);
     numberOptions_.decimal_point = dialect_.decimalPoint;
@@ -97,7 +107,8 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options)
     info_.hasTemperature = dialect_.temperatureColumn >= 0;
     info_.timeFormat = dialect_.timeFormat;
     info_.timeDecimals = dialect_.timeDecimals;
-    info_.timeZone = dialect_.timeColumn >= 0 ? dialect_.timeZone : "no times in the file";
+    if (info_.timeZone.empty())
+        info_.timeZone = dialect_.timeColumn >= 0 ? dialect_.timeZone : "no times in the file";
     info_.metadata["delimiter"] = dialect_.delimiter == '\t' ? "tab" : std::string(1, dialect_.delimiter);
     info_.metadata["decimal_mark"] = std::string(1, dialect_.decimalPoint);
     info_.metadata["header"] = dialect_.hasHeader ? "yes" : "no";
@@ -195,7 +206,7 @@ double CsvReader::parseTimeField(Cursor& c, int column) const {
     return t->seconds;
 }
 
-void CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const {
+std::size_t CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const {
     const char delimiter = dialect_.delimiter;
     const bool withT = info_.hasTemperature;
     const bool generatedTime = dialect_.timeColumn < 0;
@@ -236,24 +247,28 @@ void CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) co
                  "sort the file by time");
         }
         c.lastTimeS = time;
+        ++c.line;
+        ++rows;
+        if (dropZeroRows_ && value[0] == 0 && value[1] == 0 && value[2] == 0) {
+            ++zeroRowsDropped_;
+            continue;
+        }
         chunk.timeS.push_back(time);
         chunk.x.push_back(static_cast<float>(value[0]) * unitScale_);
         chunk.y.push_back(static_cast<float>(value[1]) * unitScale_);
         chunk.z.push_back(static_cast<float>(value[2]) * unitScale_);
         if (withT) chunk.temperatureC.push_back(static_cast<float>(temperature));
-        ++c.line;
-        ++rows;
     }
+    return rows;
 }
 
 // Parses the complete lines in the buffer. (Parsing the two halves of a block on two
 // threads was measured: no faster on this machine's two vCPUs, so one thread it is.)
 void CsvReader::parseBlock(SampleChunk& chunk) {
     Cursor c{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_, lastTimeS_};
-    parseRows(c, chunk, std::numeric_limits<std::size_t>::max());
+    samples_ += parseRows(c, chunk, std::numeric_limits<std::size_t>::max());
     line_ = c.line;
     lastTimeS_ = c.lastTimeS;
-    samples_ += chunk.size();
     begin_ = parseEnd_;
 }
 
@@ -265,7 +280,13 @@ bool CsvReader::read(SampleChunk& chunk) {
             parseBlock(chunk);
             if (!chunk.empty()) return true;
         }
-        if (!fill() && begin_ >= parseEnd_) return false;
+        if (!fill() && begin_ >= parseEnd_) {
+            if (zeroRowsDropped_)
+                info_.notes.push_back(std::to_string(zeroRowsDropped_) +
+                                      " rows of exact zeros (the device's fill for gaps) were dropped.");
+            zeroRowsDropped_ = 0;
+            return false;
+        }
     }
 }
 
@@ -283,6 +304,7 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
     SampleChunk sniff;
     Cursor cursor{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_};
     parseRows(cursor, sniff, kSniffRows);
+    zeroRowsDropped_ = 0;  // counted again when the rows are read for real
     if (sniff.empty()) throw Error(info_.path, "", "the file has no data rows");
 
     if (dialect_.timeColumn >= 0) {
@@ -354,8 +376,9 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
 
 }  // namespace
 
-std::unique_ptr<SampleReader> openCsv(const std::string& path, const ReadOptions& options) {
-    return std::make_unique<CsvReader>(path, options);
+std::unique_ptr<SampleReader> openCsv(const std::string& path, const ReadOptions& options,
+                                      const CsvSetup& setup) {
+    return std::make_unique<CsvReader>(path, options, setup);
 }
 
 }  // namespace accelcal::readers

@@ -10,6 +10,14 @@
 
 namespace accelcal::readers {
 
-std::unique_ptr<SampleReader> openCsv(const std::string& path, const ReadOptions& options);
+/// What a format built on CSV (ActiLife's export) tells the CSV reader.
+struct CsvSetup {
+    std::size_t skipLines = 0;  // a preamble before the CSV proper
+    bool dropZeroRows = false;  // rows with x = y = z = 0 exactly are a device's fill, not data
+    RecordingInfo base;         // format, device, serial, time zone, metadata to start from
+};
+
+std::unique_ptr<SampleReader> openCsv(const std::string& path, const ReadOptions& options,
+                                      const CsvSetup& setup = {});
 
 }  // namespace accelcal::readers

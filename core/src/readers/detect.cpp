@@ -6,7 +6,11 @@
 #include "../text/byte_source.h"
 #include "accelcal/error.h"
 #include "accelcal/readers.h"
+#include "actilife_csv.h"
 #include "csv_reader.h"
+#include "cwa_reader.h"
+#include "geneactiv_reader.h"
+#include "gt3x_reader.h"
 
 namespace accelcal {
 namespace {
@@ -28,16 +32,18 @@ std::string detectFormat(const std::string& path) {
     const std::string head = text::peekBytes(path, 4096);
     if (head.empty()) throw Error(path, "", "the file is empty");
     std::string_view h(head);
-    if (startsWith(h, "PK\x03\x04"))
-        throw Error(path, "", "a zip archive (ActiGraph .gt3x?): this format is not read yet");
-    if (h.size() >= 4 && startsWith(h, "MD") && static_cast<unsigned char>(h[2]) == 0xFC &&
-        h[3] == 0x03)
-        throw Error(path, "", "an Axivity .cwa recording: this format is not read yet");
-    if (startsWith(h, "Device Identity"))
-        throw Error(path, "", "a GENEActiv .bin recording: this format is not read yet");
-    if (h.find("Data File Created By ActiGraph") != std::string_view::npos ||
-        h.find("Data Table File Created By Actigraph") != std::string_view::npos)
-        throw Error(path, "", "an ActiLife CSV export: this format is not read yet");
+    if (startsWith(h, "PK\x03\x04")) {
+        if (text::isGzip(path))
+            throw Error(path, "", "a gzip-compressed .gt3x archive", "decompress it first (gunzip)");
+        return "gt3x";
+    }
+    if (readers::looksLikeCwa(h)) return "cwa";
+    const std::string genea = readers::geneactivKind(h);
+    if (genea == "geneactiv") return "bin";
+    if (genea == "genea")
+        throw Error(path, "", "an old Unilever GENEA file (binary, first line 'GENEA/...'), not a GENEActiv .bin",
+                    "this older device's format is not supported");
+    if (readers::looksLikeActilifeCsv(h)) return "actilife-csv";
     if (looksLikeText(h.substr(0, std::min<std::size_t>(h.size(), 2048)))) return "csv";
     throw Error(path, "", "not a recording accelcal knows",
                 "accelcal reads plain CSV (time, x, y, z)");
@@ -46,6 +52,10 @@ std::string detectFormat(const std::string& path) {
 std::unique_ptr<SampleReader> openRecording(const std::string& path, const ReadOptions& options) {
     const std::string format = detectFormat(path);
     if (format == "csv") return readers::openCsv(path, options);
+    if (format == "cwa") return readers::openCwa(path, options);
+    if (format == "bin") return readers::openGeneactiv(path, options);
+    if (format == "gt3x") return readers::openGt3x(path, options);
+    if (format == "actilife-csv") return readers::openActilifeCsv(path, options);
     throw Error(path, "", "no reader for format " + format);
 }
 

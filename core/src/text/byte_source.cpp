@@ -72,6 +72,8 @@ double ByteSource::fractionRead() const {
                      : 1.0;
 }
 
+bool isGzip(const std::string& path) { return ByteSource(path).isGzip(); }
+
 std::string peekBytes(const std::string& path, std::size_t count) {
     ByteSource source(path);
     std::string bytes(count, '\0');

@@ -32,6 +32,9 @@ private:
     std::uint64_t consumed_ = 0;
 };
 
+/// True when the file starts with gzip's magic bytes.
+bool isGzip(const std::string& path);
+
 /// The first bytes of a file (decompressed when gzip), for format detection.
 std::string peekBytes(const std::string& path, std::size_t count);
 

@@ -1,0 +1,427 @@
+#include "gt3x_reader.h"
+
+#include <zip.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <vector>
+
+#include "accelcal/datetime.h"
+#include "accelcal/error.h"
+
+namespace accelcal::readers {
+namespace {
+
+constexpr double kTicksAtUnixEpoch = 621355968000000000.0;  // .NET ticks of 1970-01-01
+
+enum Record : unsigned char {
+    kActivity = 0x00,
+    kEvent = 0x03,
+    kParameters = 0x15,
+    kSensorSchema = 0x18,
+    kSensorData = 0x19,
+    kActivity2 = 0x1A,
+};
+
+// An entry of the archive, read in blocks.
+class ZipEntry {
+public:
+    ZipEntry(zip_t* archive, zip_int64_t index, std::string path) : path_(std::move(path)) {
+        file_ = zip_fopen_index(archive, static_cast<zip_uint64_t>(index), 0);
+        if (!file_) throw Error(path_, "", std::string("cannot open an entry of the archive: ") + zip_strerror(archive));
+        zip_stat_t st;
+        if (zip_stat_index(archive, static_cast<zip_uint64_t>(index), 0, &st) == 0 && (st.valid & ZIP_STAT_SIZE))
+            size_ = st.size;
+    }
+    ~ZipEntry() {
+        if (file_) zip_fclose(file_);
+    }
+    ZipEntry(const ZipEntry&) = delete;
+    ZipEntry& operator=(const ZipEntry&) = delete;
+
+    std::size_t read(unsigned char* buffer, std::size_t capacity) {
+        const zip_int64_t n = zip_fread(file_, buffer, capacity);
+        if (n < 0)
+            throw Error(path_, "", std::string("the archive is damaged: ") + zip_file_strerror(file_));
+        consumed_ += static_cast<std::uint64_t>(n);
+        return static_cast<std::size_t>(n);
+    }
+    double fraction() const { return size_ ? std::min(1.0, double(consumed_) / double(size_)) : 1.0; }
+
+private:
+    std::string path_;
+    zip_file_t* file_ = nullptr;
+    std::uint64_t size_ = 0, consumed_ = 0;
+};
+
+std::string readWholeEntry(zip_t* archive, zip_int64_t index, const std::string& path) {
+    ZipEntry entry(archive, index, path);
+    std::string text;
+    unsigned char buf[4096];
+    for (std::size_t n; (n = entry.read(buf, sizeof buf)) > 0;) text.append(reinterpret_cast<char*>(buf), n);
+    return text;
+}
+
+std::map<std::string, std::string> parseInfo(std::string text) {
+    if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+    std::map<std::string, std::string> keys;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(start, end - start);
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+        const std::size_t colon = line.find(':');
+        if (colon != std::string::npos) {
+            std::string value = line.substr(colon + 1);
+            while (!value.empty() && value.front() == ' ') value.erase(0, 1);
+            keys[line.substr(0, colon)] = value;
+        }
+        start = end + 1;
+    }
+    return keys;
+}
+
+bool number(std::string s, double& v) {
+    for (char& c : s)
+        if (c == ',') c = '.';  // "4,03"
+    char* end = nullptr;
+    v = std::strtod(s.c_str(), &end);
+    return end != s.c_str() && std::isfinite(v);
+}
+
+// .NET ticks (100 ns since 0001-01-01) of the device's local wall time, as seconds.
+bool ticksToSeconds(const std::string& text, double& seconds) {
+    double ticks;
+    if (!number(text, ticks) || ticks <= 0) return false;
+    seconds = (ticks - kTicksAtUnixEpoch) / 1e7;
+    return true;
+}
+
+// ActiLife writes g rounded to 3 decimals, half away from zero; so does read.gt3x, and
+// GGIR's test values depend on it (FORMATS.md 3.3).
+float toG(int raw, double scale) { return static_cast<float>(std::round(raw / scale * 1000.0) / 1000.0); }
+
+// The "SSP" float of PARAMETERS: signed 8-bit exponent, signed 24-bit significand.
+double sspFloat(std::uint32_t v) {
+    if (v == 0x007FFFFF) return 1e300;
+    if (v == 0x00800000) return -1e300;
+    const int exponent = static_cast<std::int8_t>(v >> 24);
+    std::int32_t significand = static_cast<std::int32_t>(v & 0x00FFFFFF);
+    if (significand & 0x00800000) significand -= 0x01000000;
+    return significand / 8388608.0 * std::pow(2.0, exponent);
+}
+
+struct Sample {
+    float x = 0, y = 0, z = 0;
+};
+
+class Gt3xReader final : public SampleReader {
+public:
+    Gt3xReader(const std::string& path, const ReadOptions& options);
+    ~Gt3xReader() override;
+    const RecordingInfo& info() const override { return info_; }
+    bool read(SampleChunk& chunk) override;
+    double fractionRead() const override { return entry_ ? entry_->fraction() : 1.0; }
+
+private:
+    bool fill();
+    bool readLogRecords(SampleChunk& chunk);
+    bool readActivityBin(SampleChunk& chunk);
+    void activity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk);
+    void emit(double timeS, Sample s, SampleChunk& chunk);
+    void finishNotes();
+
+    std::string path_;
+    zip_t* archive_ = nullptr;
+    std::unique_ptr<ZipEntry> entry_;
+    bool logFormat_ = true;  // log.bin (v2) or activity.bin (v1)
+    RecordingInfo info_;
+    double rateHz_ = 30, scale_ = 256;
+    bool fillIdleSleep_ = true;
+    std::vector<unsigned char> buffer_;
+    std::size_t position_ = 0, filled_ = 0;
+    bool eof_ = false, finished_ = false;
+    // log.bin state
+    double nextSecond_ = std::numeric_limits<double>::quiet_NaN();  // second after the last ACTIVITY
+    Sample last_;
+    bool haveLast_ = false;
+    bool sleptSinceActivity_ = false;
+    bool lastIsUsbZero_ = false;
+    std::uint64_t awakeFilledSamples_ = 0;
+    std::uint64_t samples_ = 0, filledSamples_ = 0, checksumErrors_ = 0, usbEvents_ = 0, sleepPeriods_ = 0;
+    std::uint64_t imuRecords_ = 0, scaleChangedLate_ = 0;
+    // activity.bin state
+    double startS_ = 0;
+    std::uint64_t streamIndex_ = 0;
+    std::vector<std::pair<double, Sample>> zeroRun_;  // held back: trailing zeros are padding
+    std::uint64_t paddingDropped_ = 0;
+};
+
+Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
+    : path_(path), fillIdleSleep_(options.fillIdleSleep), buffer_(1 << 20) {
+    info_.path = path;
+    info_.format = "gt3x";
+    info_.units = "g";
+    info_.hasTemperature = false;
+    info_.timeFormat = TimeFormat::IsoDateTime;
+    info_.timeDecimals = 3;
+    int error = 0;
+    archive_ = zip_open(path.c_str(), ZIP_RDONLY, &error);
+    if (!archive_) {
+        zip_error_t ze;
+        zip_error_init_with_code(&ze, error);
+        const std::string why = zip_error_strerror(&ze);
+        zip_error_fini(&ze);
+        throw Error(path, "", "not a readable .gt3x (zip) archive: " + why);
+    }
+    const zip_int64_t infoIndex = zip_name_locate(archive_, "info.txt", ZIP_FL_NOCASE | ZIP_FL_NODIR);
+    const zip_int64_t logIndex = zip_name_locate(archive_, "log.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
+    const zip_int64_t activityIndex = zip_name_locate(archive_, "activity.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
+    if (infoIndex < 0) throw Error(path, "", "the .gt3x archive has no info.txt");
+    if (logIndex < 0 && activityIndex < 0)
+        throw Error(path, "", "the .gt3x archive has neither log.bin nor activity.bin: no samples");
+    logFormat_ = logIndex >= 0;
+
+    const auto keys = parseInfo(readWholeEntry(archive_, infoIndex, path));
+    auto get = [&](const char* k) {
+        auto it = keys.find(k);
+        return it == keys.end() ? std::string() : it->second;
+    };
+    info_.serial = get("Serial Number");
+    info_.device = "ActiGraph " + (get("Device Type").empty() ? std::string("GT3X") : get("Device Type"));
+    if (!number(get("Sample Rate"), rateHz_) || !(rateHz_ > 0) || rateHz_ > 1000)
+        throw Error(path, "info.txt", "the sample rate '" + get("Sample Rate") + "' is not a rate");
+    info_.nominalRateHz = rateHz_;
+    // The scale: info.txt, else by model (FORMATS.md 3.2); a PARAMETERS record wins.
+    const std::string prefix = info_.serial.substr(0, 3);
+    scale_ = (prefix == "NEO" || prefix == "CLE" || prefix == "MRA" || !logFormat_) ? 341 : 256;
+    double s;
+    if (logFormat_ && number(get("Acceleration Scale"), s) && s > 0) scale_ = s;
+    const std::string zone = get("TimeZone");
+    info_.timeZone = zone.empty() ? "local time, zone unknown" : "local time (UTC" + std::string(zone[0] == '-' ? "" : "+") + zone + ")";
+    for (const char* k : {"Device Type", "Firmware", "Battery Voltage", "Board Revision", "Unexpected Resets",
+                          "Acceleration Scale", "Acceleration Min", "Acceleration Max", "TimeZone", "Limb", "Side",
+                          "Dominance", "Subject Name", "Sex", "Height", "Mass", "Age"})
+        if (!get(k).empty()) info_.metadata[k] = get(k);
+    for (const char* k : {"Start Date", "Stop Date", "Last Sample Time", "Download Date"}) {
+        double t;
+        if (ticksToSeconds(get(k), t)) info_.metadata[k] = formatIsoDateTime(t, 0);
+    }
+    info_.metadata["container"] = logFormat_ ? "log.bin (current format)" : "activity.bin (NHANES format)";
+    if (!logFormat_ && !ticksToSeconds(get("Start Date"), startS_))
+        throw Error(path, "info.txt", "the start date is missing: the samples of activity.bin cannot be timed");
+    entry_ = std::make_unique<ZipEntry>(archive_, logFormat_ ? logIndex : activityIndex, path);
+}
+
+Gt3xReader::~Gt3xReader() {
+    entry_.reset();
+    if (archive_) zip_discard(archive_);  // read-only: never writes the archive back
+}
+
+bool Gt3xReader::fill() {
+    std::memmove(buffer_.data(), buffer_.data() + position_, filled_ - position_);
+    filled_ -= position_;
+    position_ = 0;
+    const std::size_t before = filled_;
+    while (!eof_ && filled_ < buffer_.size()) {
+        const std::size_t n = entry_->read(buffer_.data() + filled_, buffer_.size() - filled_);
+        if (n == 0) eof_ = true;
+        filled_ += n;
+    }
+    return filled_ > before;
+}
+
+void Gt3xReader::emit(double timeS, Sample s, SampleChunk& chunk) {
+    chunk.timeS.push_back(timeS);
+    chunk.x.push_back(s.x);
+    chunk.y.push_back(s.y);
+    chunk.z.push_back(s.z);
+}
+
+// One ACTIVITY (12-bit, y x z) or ACTIVITY2 (int16, x y z) record: one second of samples.
+void Gt3xReader::activity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk) {
+    const std::size_t perSecond = static_cast<std::size_t>(std::lround(rateHz_));
+    // Seconds with no record between two records: ActiLife repeats the last sample (the
+    // device stored nothing while in idle sleep, or lost a record). After a USB event the
+    // last sample is zero, which ActiLife writes as zeros: those stay a gap here.
+    if (fillIdleSleep_ && haveLast_ && second > nextSecond_ && !lastIsUsbZero_) {
+        for (double s = nextSecond_; s < second; s += 1) {
+            for (std::size_t i = 0; i < perSecond; ++i) emit(s + static_cast<double>(i) / rateHz_, last_, chunk);
+            filledSamples_ += perSecond;
+            if (!sleptSinceActivity_) awakeFilledSamples_ += perSecond;
+        }
+    }
+    if (n == 1) {  // a USB connection event: no samples, and a zero "last sample"
+        ++usbEvents_;
+        lastIsUsbZero_ = true;
+        nextSecond_ = second + 1;
+        sleptSinceActivity_ = false;
+        return;
+    }
+    lastIsUsbZero_ = false;
+    sleptSinceActivity_ = false;
+    std::size_t count = twelveBit ? n * 2 / 9 : n / 6;
+    count = std::min(count, perSecond);
+    for (std::size_t k = 0; k < count; ++k) {
+        int v[3];
+        if (twelveBit) {
+            for (int c = 0; c < 3; ++c) {
+                const std::size_t bit = (3 * k + static_cast<std::size_t>(c)) * 12, i = bit / 8;
+                int raw = (bit % 8 == 0) ? (p[i] << 4 | p[i + 1] >> 4) : ((p[i] & 0x0F) << 8 | p[i + 1]);
+                if (raw & 0x800) raw -= 0x1000;
+                v[c] = raw;
+            }
+            std::swap(v[0], v[1]);  // stored y, x, z
+        } else {
+            for (int c = 0; c < 3; ++c) v[c] = static_cast<std::int16_t>(p[6 * k + 2 * c] | p[6 * k + 2 * c + 1] << 8);
+        }
+        last_ = {toG(v[0], scale_), toG(v[1], scale_), toG(v[2], scale_)};
+        haveLast_ = true;
+        emit(second + static_cast<double>(k) / rateHz_, last_, chunk);
+    }
+    samples_ += count;
+    if (std::isnan(info_.firstSampleS) && count) info_.firstSampleS = second;
+    nextSecond_ = second + 1;
+}
+
+bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
+    while (chunk.size() < 60000) {
+        if (filled_ - position_ < 8 + 65536 + 1 && !eof_) fill();
+        if (position_ >= filled_) return false;
+        const unsigned char* r = buffer_.data() + position_;
+        const std::size_t available = filled_ - position_;
+        if (r[0] != 0x1E) {  // padding or damage: find the next separator
+            ++position_;
+            continue;
+        }
+        if (available < 8) return false;
+        const unsigned type = r[1];
+        const double second = static_cast<double>(static_cast<std::uint32_t>(r[2] | r[3] << 8 | r[4] << 16) |
+                                                  static_cast<std::uint32_t>(r[5]) << 24);
+        const std::size_t n = static_cast<std::size_t>(r[6] | r[7] << 8);
+        if (available < 9 + n) {
+            if (eof_) {
+                info_.notes.push_back("log.bin ends in a cut record, ignored.");
+                return false;
+            }
+            fill();
+            continue;
+        }
+        unsigned char x = 0;
+        for (std::size_t i = 0; i < 8 + n; ++i) x ^= r[i];
+        if (static_cast<unsigned char>(~x) != r[8 + n]) {
+            ++checksumErrors_;
+            ++position_;  // resynchronise on the next separator
+            continue;
+        }
+        const unsigned char* payload = r + 8;
+        switch (type) {
+            case kActivity: activity(payload, n, second, true, chunk); break;
+            case kActivity2: activity(payload, n, second, false, chunk); break;
+            case kEvent:
+                if (n >= 1 && payload[0] == 0x08) {
+                    sleptSinceActivity_ = true;
+                    ++sleepPeriods_;
+                }
+                break;
+            case kParameters:
+                for (std::size_t i = 0; i + 8 <= n; i += 8) {
+                    const unsigned space = payload[i] | payload[i + 1] << 8, id = payload[i + 2] | payload[i + 3] << 8;
+                    const std::uint32_t value = static_cast<std::uint32_t>(payload[i + 4] | payload[i + 5] << 8 |
+                                                                           payload[i + 6] << 16) |
+                                                static_cast<std::uint32_t>(payload[i + 7]) << 24;
+                    if (space == 0 && id == 55) {  // ACCEL_SCALE
+                        const double scale = sspFloat(value);
+                        if (scale > 0 && scale < 1e5 && scale != scale_) {
+                            if (samples_) ++scaleChangedLate_;
+                            scale_ = scale;
+                        }
+                    }
+                }
+                break;
+            case kSensorSchema:
+            case kSensorData: ++imuRecords_; break;
+            default: break;
+        }
+        position_ += 9 + n;
+    }
+    return true;
+}
+
+// activity.bin: one 12-bit y, x, z stream from the start date, 341 LSB/g; trailing
+// all-zero samples are padding, not data.
+bool Gt3xReader::readActivityBin(SampleChunk& chunk) {
+    while (chunk.size() < 60000) {
+        if (filled_ - position_ < 9) {
+            fill();
+            if (filled_ - position_ < 9) return false;
+        }
+        // Two samples (72 bits) per 9 bytes.
+        const unsigned char* p = buffer_.data() + position_;
+        for (int k = 0; k < 2; ++k) {
+            int v[3];
+            for (int c = 0; c < 3; ++c) {
+                const std::size_t bit = static_cast<std::size_t>(3 * k + c) * 12, i = bit / 8;
+                int raw = (bit % 8 == 0) ? (p[i] << 4 | p[i + 1] >> 4) : ((p[i] & 0x0F) << 8 | p[i + 1]);
+                if (raw & 0x800) raw -= 0x1000;
+                v[c] = raw;
+            }
+            const Sample s{toG(v[1], scale_), toG(v[0], scale_), toG(v[2], scale_)};
+            const double t = startS_ + static_cast<double>(streamIndex_++) / rateHz_;
+            if (v[0] == 0 && v[1] == 0 && v[2] == 0) {
+                zeroRun_.emplace_back(t, s);
+                continue;
+            }
+            for (const auto& [zt, zs] : zeroRun_) emit(zt, zs, chunk);
+            samples_ += zeroRun_.size() + 1;
+            zeroRun_.clear();
+            emit(t, s, chunk);
+            if (std::isnan(info_.firstSampleS)) info_.firstSampleS = chunk.timeS.front();
+        }
+        position_ += 9;
+    }
+    return true;
+}
+
+void Gt3xReader::finishNotes() {
+    if (checksumErrors_) info_.notes.push_back(std::to_string(checksumErrors_) + " log.bin records failed their checksum and were skipped.");
+    if (filledSamples_) {
+        const std::uint64_t perSecond = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(rateHz_)));
+        info_.notes.push_back(std::to_string(filledSamples_ / perSecond) + " s without records (" +
+                              std::to_string((filledSamples_ - awakeFilledSamples_) / perSecond) + " s in " +
+                              std::to_string(sleepPeriods_) +
+                              " idle-sleep periods) were filled with the last sample, as ActiLife does; "
+                              "such flat windows are never taken as still.");
+    }
+    if (usbEvents_) info_.notes.push_back(std::to_string(usbEvents_) + " USB connection events; the seconds after them hold no samples.");
+    if (imuRecords_) info_.notes.push_back("IMU records (" + std::to_string(imuRecords_) + ") are present and not used.");
+    if (scaleChangedLate_) info_.notes.push_back("The acceleration scale changed after the first samples.");
+    if (!zeroRun_.empty() || paddingDropped_)
+        info_.notes.push_back(std::to_string(zeroRun_.size() + paddingDropped_) + " trailing all-zero samples (padding) were dropped.");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", scale_);
+    info_.metadata["scale_lsb_per_g"] = buf;
+}
+
+bool Gt3xReader::read(SampleChunk& chunk) {
+    chunk.clear();
+    if (finished_) return false;
+    chunk.reserve(1 << 16, false);
+    const bool more = logFormat_ ? readLogRecords(chunk) : readActivityBin(chunk);
+    if (!more) {
+        finished_ = true;
+        finishNotes();
+        if (samples_ == 0) throw Error(path_, "", "the archive holds no acceleration samples");
+    }
+    return !chunk.empty();
+}
+
+}  // namespace
+
+std::unique_ptr<SampleReader> openGt3x(const std::string& path, const ReadOptions& options) {
+    return std::make_unique<Gt3xReader>(path, options);
+}
+
+}  // namespace accelcal::readers
