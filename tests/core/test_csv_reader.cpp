@@ -17,23 +17,10 @@ using namespace accelcal;
 
 namespace {
 
-struct Read {
-    RecordingInfo info;
-    SampleChunk all;
-};
+using Read = test::Recording;
 
 Read readAll(const std::string& path, const ReadOptions& options = {}) {
-    auto reader = openRecording(path, options);
-    Read r;
-    SampleChunk chunk;
-    while (reader->read(chunk)) {
-        r.all.timeS.insert(r.all.timeS.end(), chunk.timeS.begin(), chunk.timeS.end());
-        r.all.x.insert(r.all.x.end(), chunk.x.begin(), chunk.x.end());
-        r.all.y.insert(r.all.y.end(), chunk.y.begin(), chunk.y.end());
-        r.all.z.insert(r.all.z.end(), chunk.z.begin(), chunk.z.end());
-        r.all.temperatureC.insert(r.all.temperatureC.end(), chunk.temperatureC.begin(), chunk.temperatureC.end());
-    }
-    r.info = reader->info();
+    Read r = test::readAllSamples(path, options);
     return r;
 }
 
@@ -52,12 +39,7 @@ std::string rows(int n, const char* sep = ",", bool withTemp = false, double sca
 }
 
 std::string expectError(const std::string& path, const ReadOptions& options = {}) {
-    try {
-        readAll(path, options);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
+    return test::readError(path, options);
 }
 
 }  // namespace
@@ -72,15 +54,15 @@ private slots:
         const std::string p = file("plain.csv");
         test::writeText(p, rows(50));
         const Read r = readAll(p);
-        QCOMPARE(r.all.size(), std::size_t(50));
+        QCOMPARE(r.samples.size(), std::size_t(50));
         QCOMPARE(r.info.format, std::string("csv"));
         QCOMPARE(r.info.timeFormat, TimeFormat::UnixSeconds);
         QCOMPARE(r.info.timeDecimals, 2);
         QCOMPARE(r.info.timeZone, std::string("UTC"));
         QVERIFY(std::fabs(r.info.nominalRateHz - 10) < 1e-6);
-        QCOMPARE(r.all.timeS[0], 1551178506.0);
-        QCOMPARE(r.all.x[0], 0.01f);
-        QCOMPARE(r.all.z[1], 0.991f);
+        QCOMPARE(r.samples.timeS[0], 1551178506.0);
+        QCOMPARE(r.samples.x[0], 0.01f);
+        QCOMPARE(r.samples.z[1], 0.991f);
         QVERIFY(!r.info.hasTemperature);
         QCOMPARE(r.info.units, std::string("g"));
     }
@@ -92,15 +74,15 @@ private slots:
                            "25.6,0.98,-0.03,0.02,2019-12-23T21:04:06.700Z\n"
                            "25.7,0.97,-0.04,0.03,2019-12-23T21:04:06.710Z\n");
         const Read r = readAll(p);
-        QCOMPARE(r.all.size(), std::size_t(3));
-        QCOMPARE(r.all.x[2], 0.03f);
-        QCOMPARE(r.all.z[0], 0.99f);
+        QCOMPARE(r.samples.size(), std::size_t(3));
+        QCOMPARE(r.samples.x[2], 0.03f);
+        QCOMPARE(r.samples.z[0], 0.99f);
         QVERIFY(r.info.hasTemperature);
-        QCOMPARE(r.all.temperatureC[1], 25.6f);
+        QCOMPARE(r.samples.temperatureC[1], 25.6f);
         QCOMPARE(r.info.timeFormat, TimeFormat::IsoDateTime);
         QCOMPARE(r.info.timeZone, std::string("UTC"));
         QCOMPARE(r.info.timeDecimals, 3);
-        QVERIFY(std::fabs(r.all.timeS[0] - 1577135046.690) < 1e-6);
+        QVERIFY(std::fabs(r.samples.timeS[0] - 1577135046.690) < 1e-6);
         QVERIFY(std::fabs(r.info.nominalRateHz - 100) < 1e-3);
     }
 
@@ -111,11 +93,11 @@ private slots:
                            "2020-01-01 10:00:00.50+01:00;5;5;5;0,5;0,5;0,7\n"
                            "2020-01-01 10:00:01.00+01:00;5;5;5;0,5;0,5;0,7\n");
         const Read r = readAll(p);
-        QCOMPARE(r.all.size(), std::size_t(3));
-        QCOMPARE(r.all.x[0], 0.5f);   // decimal comma, ';' delimiter, gyro columns skipped
-        QCOMPARE(r.all.z[0], 0.7f);
+        QCOMPARE(r.samples.size(), std::size_t(3));
+        QCOMPARE(r.samples.x[0], 0.5f);   // decimal comma, ';' delimiter, gyro columns skipped
+        QCOMPARE(r.samples.z[0], 0.7f);
         QCOMPARE(r.info.timeZone, std::string("+01:00"));
-        QCOMPARE(r.all.timeS[0], double(daysFromCivil(2020, 1, 1)) * 86400 + 9 * 3600);  // 10:00+01 = 09:00 UTC
+        QCOMPARE(r.samples.timeS[0], double(daysFromCivil(2020, 1, 1)) * 86400 + 9 * 3600);  // 10:00+01 = 09:00 UTC
         QVERIFY(std::fabs(r.info.nominalRateHz - 2) < 1e-9);
     }
 
@@ -124,7 +106,7 @@ private slots:
         test::writeText(p, "2019-12-23 21:04:06.690\t0.1\t0.2\t0.97\n2019-12-23 21:04:06.700\t0.1\t0.2\t0.97\n");
         const Read r = readAll(p);
         QCOMPARE(r.info.timeZone, std::string("local time, zone unknown"));
-        QCOMPARE(r.all.size(), std::size_t(2));
+        QCOMPARE(r.samples.size(), std::size_t(2));
         QCOMPARE(r.info.metadata.at("delimiter"), std::string("tab"));
     }
 
@@ -133,7 +115,7 @@ private slots:
         test::writeText(ms, "1551178506000,0,0,1\n1551178506040,0,0,1\n1551178506080,0,0,1\n");
         const Read a = readAll(ms);
         QCOMPARE(a.info.timeFormat, TimeFormat::UnixMilliseconds);
-        QVERIFY(std::fabs(a.all.timeS[1] - 1551178506.04) < 1e-6);
+        QVERIFY(std::fabs(a.samples.timeS[1] - 1551178506.04) < 1e-6);
         QVERIFY(std::fabs(a.info.nominalRateHz - 25) < 1e-3);
         const std::string el = file("elapsed.csv");
         test::writeText(el, "t,x,y,z\n0.00,0,0,1\n0.01,0,0,1\n0.02,0,0,1\n");
@@ -153,8 +135,8 @@ private slots:
         o.columns.z = 4;
         o.columns.temperature = 1;
         const Read r = readAll(p, o);
-        QCOMPARE(r.all.y[0], 0.2f);
-        QCOMPARE(r.all.temperatureC[0], 9.0f);
+        QCOMPARE(r.samples.y[0], 0.2f);
+        QCOMPARE(r.samples.temperatureC[0], 9.0f);
     }
 
     void noTimeColumnNeedsARate() {
@@ -166,7 +148,7 @@ private slots:
         o.startS = 1000;
         const Read r = readAll(p, o);
         QCOMPARE(r.info.timeFormat, TimeFormat::Generated);
-        QCOMPARE(r.all.timeS[2], 1000.04);
+        QCOMPARE(r.samples.timeS[2], 1000.04);
         QCOMPARE(r.info.nominalRateHz, 50.0);
     }
 
@@ -175,11 +157,11 @@ private slots:
         test::writeText(p, rows(30, ",", false, 9.80665));
         const Read r = readAll(p);
         QCOMPARE(r.info.units, std::string("m/s² (converted to g)"));
-        QVERIFY(std::fabs(r.all.z[0] - 0.99f) < 1e-4);
+        QVERIFY(std::fabs(r.samples.z[0] - 0.99f) < 1e-4);
         // Overridden: the same file taken as g gives the raw numbers.
         ReadOptions o;
         o.units = Units::G;
-        QVERIFY(std::fabs(readAll(p, o).all.z[0] - 0.99 * 9.80665) < 1e-4);
+        QVERIFY(std::fabs(readAll(p, o).samples.z[0] - 0.99 * 9.80665) < 1e-4);
         // Raw counts: neither g nor m/s², a clear error.
         const std::string counts = file("counts.csv");
         test::writeText(counts, rows(30, ",", false, 341));
@@ -193,9 +175,9 @@ private slots:
         gzwrite(gz, text.data(), static_cast<unsigned>(text.size()));
         gzclose(gz);
         const Read r = readAll(p);
-        QCOMPARE(r.all.size(), std::size_t(2000));
+        QCOMPARE(r.samples.size(), std::size_t(2000));
         QVERIFY(r.info.hasTemperature);
-        QCOMPARE(r.all.temperatureC[1999], 25.5f);
+        QCOMPARE(r.samples.temperatureC[1999], 25.5f);
     }
 
     void crlfBomBlankLinesAndTrailingDelimiters() {
@@ -203,8 +185,8 @@ private slots:
         test::writeText(p, "\xEF\xBB\xBFtime,x,y,z,\r\n1551178506.00,0.1,0.2,0.97,\r\n\r\n1551178506.10,0.1,0.2,0.97,\r\n"
                            "1551178506.20,0.1,0.2,0.97,\r\n");
         const Read r = readAll(p);
-        QCOMPARE(r.all.size(), std::size_t(3));
-        QCOMPARE(r.all.z[2], 0.97f);
+        QCOMPARE(r.samples.size(), std::size_t(3));
+        QCOMPARE(r.samples.z[2], 0.97f);
     }
 
     void gapsAreFoundAndReported() {
@@ -228,15 +210,15 @@ private slots:
     void realGgirExports() {
         ACCELCAL_SHARED_FILE(unix, "data/csv/GGIR_ax3_testfile_unix_timestamps.csv");
         const Read a = readAll(unix);
-        QCOMPARE(a.all.x[0], 0.328125f);
-        QCOMPARE(a.all.y[1], -0.359375f);
-        QCOMPARE(a.all.timeS[1], 1551178506.01);
+        QCOMPARE(a.samples.x[0], 0.328125f);
+        QCOMPARE(a.samples.y[1], -0.359375f);
+        QCOMPARE(a.samples.timeS[1], 1551178506.01);
         QVERIFY(std::fabs(a.info.nominalRateHz - 100) < 0.5);
         QCOMPARE(a.info.timeDecimals, 4);
         ACCELCAL_SHARED_FILE(iso, "data/csv/GGIR_ax6_testfile_formatted_timestamps.csv");
         const Read b = readAll(iso);
-        QCOMPARE(b.all.x[0], 0.007324f);
-        QCOMPARE(b.all.z[1], 0.007813f);  // columns 5-7 (gyro) are not mistaken for z
+        QCOMPARE(b.samples.x[0], 0.007324f);
+        QCOMPARE(b.samples.z[1], 0.007813f);  // columns 5-7 (gyro) are not mistaken for z
         QCOMPARE(b.info.timeZone, std::string("local time, zone unknown"));
         QVERIFY(std::fabs(b.info.nominalRateHz - 100) < 1);
     }

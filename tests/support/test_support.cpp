@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "accelcal/error.h"
+
 namespace accelcal::test {
 
 std::string sharedDir() {
@@ -40,6 +42,31 @@ StillPoints readGgirStillWindows(const std::string& path) {
         if (withTemperature) p.temperatureC.push_back(v.at(7));
     }
     return p;
+}
+
+Recording readAllSamples(const std::string& path, const ReadOptions& options) {
+    auto reader = openRecording(path, options);
+    Recording r;
+    SampleChunk chunk;
+    SampleChunk& all = r.samples;
+    while (reader->read(chunk)) {
+        all.timeS.insert(all.timeS.end(), chunk.timeS.begin(), chunk.timeS.end());
+        all.x.insert(all.x.end(), chunk.x.begin(), chunk.x.end());
+        all.y.insert(all.y.end(), chunk.y.begin(), chunk.y.end());
+        all.z.insert(all.z.end(), chunk.z.begin(), chunk.z.end());
+        all.temperatureC.insert(all.temperatureC.end(), chunk.temperatureC.begin(), chunk.temperatureC.end());
+    }
+    r.info = reader->info();
+    return r;
+}
+
+std::string readError(const std::string& path, const ReadOptions& options) {
+    try {
+        readAllSamples(path, options);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
 }
 
 void writeText(const std::string& path, const std::string& text) {

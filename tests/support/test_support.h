@@ -8,6 +8,7 @@
 #include <string>
 
 #include "accelcal/coefficients.h"
+#include "accelcal/readers.h"
 #include "accelcal/stillness.h"
 
 namespace accelcal::test {
@@ -18,11 +19,21 @@ std::string sharedDir();
 #define ACCELCAL_SHARED_FILE(var, relative)                                               \
     const std::string var = accelcal::test::sharedPath(relative);                         \
     if (var.empty()) QSKIP(qPrintable(QString("needs ../shared/%1 (set ACCELCAL_SHARED_DIR)") \
-                                          .arg(relative)));
+                                          .arg(QString::fromStdString(std::string(relative)))));
 std::string sharedPath(const std::string& relative);
 
 /// Reads a GGIR spheredata table (Euclidean Norm, meanx..z, sdx..z[, temperature]).
 StillPoints readGgirStillWindows(const std::string& path);
+
+/// Every sample of a recording, and its description after reading.
+struct Recording {
+    RecordingInfo info;
+    SampleChunk samples;
+};
+Recording readAllSamples(const std::string& path, const ReadOptions& options = {});
+
+/// The Error message reading path gives, or "(no error)".
+std::string readError(const std::string& path, const ReadOptions& options = {});
 
 /// Writes text to path (for test inputs).
 void writeText(const std::string& path, const std::string& text);
