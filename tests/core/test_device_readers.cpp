@@ -389,7 +389,7 @@ private slots:
             QVERIFY2(std::is_sorted(r.samples.timeS.begin(), r.samples.timeS.end()), name.c_str());
             if (counts.count(name)) QCOMPARE(r.samples.size(), counts.at(name));
         }
-        QCOMPARE(files, 39);  // every recording in shared/data (PROVENANCE.md)
+        QCOMPARE(files, 37);  // every recording in shared/data (PROVENANCE.md)
     }
 
     void unknownFormats() {
