@@ -16,6 +16,11 @@ add_library(accelcal_test_support STATIC support/test_support.cpp)
 target_include_directories(accelcal_test_support PUBLIC support)
 target_link_libraries(accelcal_test_support PUBLIC accelcal::core Qt6::Core Qt6::Test)
 
+# Device-format writers (simulated recordings as .cwa, .bin, .gt3x): tests and benchmarks.
+add_library(accelcal_device_writers STATIC support/device_writers.cpp)
+target_include_directories(accelcal_device_writers PUBLIC support PRIVATE ${LIBZIP_INCLUDE_DIR})
+target_link_libraries(accelcal_device_writers PUBLIC accelcal::core ${LIBZIP_LIBRARY})
+
 add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(bench)

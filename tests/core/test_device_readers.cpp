@@ -355,6 +355,22 @@ private slots:
         EXPECT_ERROR(counts, "an ActiLife count (epoch) file");
     }
 
+    // The declared date format can be wrong (FORMATS.md 4): a field above 12 decides.
+    void actilifeDeclaredDateFormatIsChecked() {
+        const std::string path = dir_.filePath("dates.csv").toStdString();
+        std::string text = "------------ Data File Created By ActiGraph GT3X+ ActiLife v6.11.9 Firmware v1.7.2 date format dd/MM/yyyy at 30 Hz  Filter Normal -----------\n"
+                           "Serial Number: TAS1D48140206\nStart Time 15:00:00\nStart Date 09-19-2017\n"
+                           "Epoch Period (hh:mm:ss) 00:00:00\nDownload Time 15:29:44\nDownload Date 09-19-2017\n"
+                           "Current Memory Address: 0\nCurrent Battery Voltage: 3.85     Mode = 12\n"
+                           "--------------------------------------------------\n";
+        for (int i = 0; i < 90; ++i) text += "0.01,0.02,0.99\n";
+        test::writeText(path, text);
+        const test::Recording r = test::readAllSamples(path);
+        QCOMPARE(r.samples.size(), std::size_t(90));
+        QVERIFY(std::fabs(r.samples.timeS[0] - naive(2017, 9, 19, 15, 0, 0)) < 1e-6);
+        QVERIFY(std::fabs(r.samples.timeS[30] - naive(2017, 9, 19, 15, 0, 1)) < 1e-6);
+    }
+
     // Every file in ../shared/data: it reads, in time order, at a plausible rate, with
     // the sample count its structure implies; or it is refused with a clear error.
     void everySharedFile() {

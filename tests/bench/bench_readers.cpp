@@ -1,0 +1,117 @@
+// Benchmarks of the device readers: they print figures, they assert nothing about time.
+//
+//   accelcal-bench-readers [--quick] [--work DIR]
+//
+// For each format, a simulated week at 100 Hz (a day for .bin, whose text is 13 bytes
+// a sample) is written once in DIR; then decoding alone and decoding + window features
+// are timed, in samples per second on one core; then accelcal-cli calibrates the .cwa
+// week end to end (wall time, peak memory).
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "accelcal/features.h"
+#include "accelcal/readers.h"
+#include "accelcal/simulate.h"
+#include "device_writers.h"
+
+using namespace accelcal;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+struct Pass {
+    double s = 1e9;
+    std::uint64_t samples = 0;
+};
+
+Pass decode(const std::string& path, bool features) {
+    const auto start = Clock::now();
+    auto reader = openRecording(path);
+    Pass p;
+    if (features) {
+        p.samples = extractFeatures(*reader, FeatureOptions{}).timeline.samples;
+    } else {
+        SampleChunk c;
+        while (reader->read(c)) p.samples += c.size();
+    }
+    p.s = seconds(start);
+    return p;
+}
+
+void bench(const char* format, double days, const std::filesystem::path& work, bool quick) {
+    const std::filesystem::path path = work / (std::string("bench-") + std::to_string(static_cast<int>(days * 24)) + "h-100hz." + format);
+    if (!std::filesystem::exists(path)) {
+        SimulationOptions o;
+        o.days = days;
+        o.rateHz = 100;
+        if (std::string(format) == "gt3x") o.temperature = false;
+        SimulatedRecording source(o);
+        const auto start = Clock::now();
+        if (std::string(format) == "cwa") test::writeCwa(source, path.string());
+        else if (std::string(format) == "bin") test::writeGeneactivBin(source, path.string());
+        else test::writeGt3x(source, path.string());
+        std::printf("  (wrote %s in %.1f s)\n", path.filename().c_str(), seconds(start));
+    }
+    const double mb = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
+    Pass best[2];
+    for (int f = 0; f < 2; ++f)
+        for (int pass = 0; pass < (quick ? 1 : 3); ++pass) {
+            const Pass p = decode(path.string(), f == 1);
+            if (p.s < best[f].s) best[f] = p;
+        }
+    std::printf("%-5s %7.1f MB, %6.1f M samples: decode %6.1f M samples/s; decode + features %6.1f M samples/s (%.2f s)\n",
+                format, mb, best[0].samples / 1e6, best[0].samples / best[0].s / 1e6, best[1].samples / best[1].s / 1e6,
+                best[1].s);
+}
+
+void endToEnd(const std::filesystem::path& work, double days) {
+    const std::filesystem::path path = work / ("bench-" + std::to_string(static_cast<int>(days * 24)) + "h-100hz.cwa");
+    std::vector<std::string> args = {ACCELCAL_CLI, "calibrate", "--quiet", path.string(), "--out", (work / "results").string()};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const auto start = Clock::now();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage usage {};
+    wait4(pid, &status, 0, &usage);
+    std::printf("end-to-end calibrate %s: %.2f s wall, %.0f MB peak, exit %d\n", path.filename().c_str(), seconds(start),
+                usage.ru_maxrss / 1024.0, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    bool quick = false;
+    std::filesystem::path work = "bench-data";
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--quick") quick = true;
+        else if (a == "--work" && i + 1 < argc) work = argv[++i];
+        else {
+            std::fprintf(stderr, "usage: accelcal-bench-readers [--quick] [--work DIR]\n");
+            return 2;
+        }
+    }
+    std::filesystem::create_directories(work);
+    const double week = quick ? 0.05 : 7;
+    std::printf("accelcal reader benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "", work.c_str());
+    bench("cwa", week, work, quick);
+    bench("gt3x", week, work, quick);
+    bench("bin", quick ? 0.05 : 1, work, quick);
+    endToEnd(work, week);
+    return 0;
+}

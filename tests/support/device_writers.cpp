@@ -1,0 +1,247 @@
+#include "device_writers.h"
+
+#include <zip.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include "accelcal/datetime.h"
+
+namespace accelcal::test {
+namespace {
+
+void put16(unsigned char* p, unsigned v) {
+    p[0] = static_cast<unsigned char>(v & 0xFF);
+    p[1] = static_cast<unsigned char>((v >> 8) & 0xFF);
+}
+void put32(unsigned char* p, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>((v >> (8 * i)) & 0xFF);
+}
+
+// Seconds (naive) -> the .cwa packed RTC time.
+std::uint32_t packTime(double seconds) {
+    const std::int64_t whole = static_cast<std::int64_t>(std::floor(seconds));
+    const std::int64_t days = whole / 86400, sod = whole % 86400;
+    const std::string iso = formatIsoDateTime(static_cast<double>(days * 86400), 0);
+    const int year = std::stoi(iso.substr(0, 4)), month = std::stoi(iso.substr(5, 2)), day = std::stoi(iso.substr(8, 2));
+    return static_cast<std::uint32_t>(year - 2000) << 26 | static_cast<std::uint32_t>(month) << 22 |
+           static_cast<std::uint32_t>(day) << 17 | static_cast<std::uint32_t>(sod / 3600) << 12 |
+           static_cast<std::uint32_t>(sod / 60 % 60) << 6 | static_cast<std::uint32_t>(sod % 60);
+}
+
+int rateCode(double rateHz) {
+    for (int code = 6; code <= 15; ++code)
+        if (std::fabs(3200.0 / (1 << (15 - code)) - rateHz) < 1e-9) return code;
+    throw std::runtime_error("no .cwa rate code for this rate");
+}
+
+// Pulls samples one at a time from a source.
+class Samples {
+public:
+    explicit Samples(SampleReader& source) : source_(source) {}
+    bool next(double& t, float v[3], float& temperature) {
+        if (i_ == chunk_.size()) {
+            if (!source_.read(chunk_)) return false;
+            i_ = 0;
+        }
+        t = chunk_.timeS[i_];
+        v[0] = chunk_.x[i_];
+        v[1] = chunk_.y[i_];
+        v[2] = chunk_.z[i_];
+        temperature = chunk_.temperatureC.empty() ? 25.0f : chunk_.temperatureC[i_];
+        ++i_;
+        return true;
+    }
+
+private:
+    SampleReader& source_;
+    SampleChunk chunk_;
+    std::size_t i_ = 0;
+};
+
+}  // namespace
+
+void writeCwa(SampleReader& source, const std::string& path, bool packed) {
+    const double fs = source.info().nominalRateHz;
+    const int code = rateCode(fs) | 0x40;  // ±8 g
+    std::ofstream out(path, std::ios::binary);
+    unsigned char header[1024];
+    std::memset(header, 0, 512);
+    std::memset(header + 512, 0xFF, 512);
+    header[0] = 'M';
+    header[1] = 'D';
+    put16(header + 2, 1020);
+    header[4] = 0x17;
+    put16(header + 5, 4321);
+    put32(header + 7, 77);
+    put16(header + 11, 0);
+    header[36] = static_cast<unsigned char>(code);
+    header[41] = 45;
+    const char annotation[] = "_sc=77&_p=left+wrist";
+    std::memset(header + 64, ' ', 448);
+    std::memcpy(header + 64, annotation, sizeof annotation - 1);
+    Samples samples(source);
+    double t;
+    float v[3], temperature;
+    bool more = samples.next(t, v, temperature);
+    put32(header + 13, packTime(t));
+    out.write(reinterpret_cast<char*>(header), sizeof header);
+    std::uint32_t sequence = 0;
+    while (more) {
+        unsigned char b[512] = {};
+        b[0] = 'A';
+        b[1] = 'X';
+        put16(b + 2, 508);
+        // The first sample's time: whole seconds, a 15-bit fraction, no offset.
+        double whole = std::floor(t);
+        int frac15 = static_cast<int>(std::lround((t - whole) * 32768));
+        if (frac15 == 32768) {
+            frac15 = 0;
+            whole += 1;
+        }
+        put16(b + 4, 0x8000u | static_cast<unsigned>(frac15));
+        put32(b + 6, 77);
+        put32(b + 10, sequence++);
+        put32(b + 14, packTime(whole));
+        put16(b + 20, static_cast<unsigned>(std::lround((temperature + 50) * 256 / 75)) & 0x3FF);
+        b[23] = 190;
+        b[24] = static_cast<unsigned char>(code);
+        b[25] = packed ? 0x30 : 0x32;  // 3 axes, packed or int16
+        put16(b + 26, static_cast<unsigned>(static_cast<std::uint16_t>(-(((frac15 << 1) * static_cast<int>(fs)) >> 16))));
+        int count = 0;
+        for (; count < (packed ? 120 : 80) && more; ++count) {
+            if (packed) {
+                // A shared exponent e so that every axis fits 10 signed bits at 1/256 g * 2^e.
+                int e = 0;
+                while (e < 3 && std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])},
+                                         [](float a, float b) { return a < b; }) * 256 / (1 << e) > 511)
+                    ++e;
+                std::uint32_t word = static_cast<std::uint32_t>(e) << 30;
+                for (int a = 0; a < 3; ++a) {
+                    long raw = std::lround(v[a] * 256 / (1 << e));
+                    raw = std::clamp(raw, -512L, 511L);
+                    word |= (static_cast<std::uint32_t>(raw) & 0x3FF) << (10 * a);
+                }
+                put32(b + 30 + 4 * count, word);
+            } else {
+                for (int a = 0; a < 3; ++a)
+                    put16(b + 30 + 6 * count + 2 * a,
+                          static_cast<std::uint16_t>(std::clamp(std::lround(v[a] * 256), -32768L, 32767L)));
+            }
+            more = samples.next(t, v, temperature);
+        }
+        put16(b + 28, static_cast<unsigned>(count));
+        std::uint16_t sum = 0;
+        for (int i = 0; i < 510; i += 2) sum = static_cast<std::uint16_t>(sum + (b[i] | b[i + 1] << 8));
+        put16(b + 510, static_cast<std::uint16_t>(-sum));
+        out.write(reinterpret_cast<char*>(b), sizeof b);
+    }
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+void writeGeneactivBin(SampleReader& source, const std::string& path) {
+    const double fs = source.info().nominalRateHz;
+    std::ofstream out(path, std::ios::binary);
+    Samples samples(source);
+    double t;
+    float v[3], temperature;
+    bool more = samples.next(t, v, temperature);
+    auto msTime = [](double s) {
+        std::string iso = formatIsoDateTime(s, 3);
+        iso[19] = ':';  // milliseconds after a colon
+        return iso;
+    };
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%g", fs);
+    out << "Device Identity\r\nDevice Unique Serial Code:012345\r\nDevice Type:GENEActiv\r\nDevice Model:1.1\r\n"
+           "Device Firmware Version:Ver06.17 test\r\nCalibration Date:2020-01-01 00:00:00:000\r\n\r\n"
+           "Device Capabilities\r\nAccelerometer Range:-8 to 8\r\nAccelerometer Resolution:0.0039\r\n"
+           "Accelerometer Units:g\r\n\r\nConfiguration Info\r\nMeasurement Frequency:"
+        << rate << " Hz\r\nMeasurement Period:168 Hours\r\nStart Time:" << msTime(t)
+        << "\r\nTime Zone:GMT +00:00\r\n\r\nTrial Info\r\nStudy Centre:test\r\n\r\nSubject Info\r\n"
+           "Device Location Code:left wrist\r\n\r\nCalibration Data\r\nx gain:25600\r\nx offset:0\r\ny gain:25600\r\n"
+           "y offset:0\r\nz gain:25600\r\nz offset:0\r\nVolts:300\r\nLux:800\r\n\r\nMemory Status\r\n"
+           "Number of Pages:0\r\n\r\n";
+    static const char hex[] = "0123456789ABCDEF";
+    for (int page = 0; more; ++page) {
+        char temperatureText[16];
+        std::snprintf(temperatureText, sizeof temperatureText, "%.1f", temperature);
+        out << "Recorded Data\r\nDevice Unique Serial Code:012345\r\nSequence Number:" << page << "\r\nPage Time:"
+            << msTime(t) << "\r\nUnassigned:\r\nTemperature:" << temperatureText
+            << "\r\nBattery voltage:4.1\r\nDevice Status:Recording\r\nMeasurement Frequency:" << rate << "\r\n";
+        std::string line;
+        for (int i = 0; i < 300 && more; ++i) {
+            for (int a = 0; a < 3; ++a) {
+                const int raw = static_cast<int>(std::clamp(std::lround(v[a] * 256), -2048L, 2047L)) & 0xFFF;
+                line += hex[raw >> 8];
+                line += hex[(raw >> 4) & 0xF];
+                line += hex[raw & 0xF];
+            }
+            line += "000";
+            more = samples.next(t, v, temperature);
+        }
+        out << line << "\r\n";
+    }
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+void writeGt3x(SampleReader& source, const std::string& path, long badChecksumRecord) {
+    const double fs = source.info().nominalRateHz;
+    const std::size_t perSecond = static_cast<std::size_t>(std::lround(fs));
+    const std::string log = path + ".log.bin";
+    double first = 0, last = 0;
+    {
+        std::ofstream out(log, std::ios::binary);
+        Samples samples(source);
+        double t;
+        float v[3], temperature;
+        bool more = samples.next(t, v, temperature);
+        first = std::floor(t);
+        std::vector<unsigned char> record(9 + 6 * perSecond);
+        long records = 0;
+        while (more) {
+            const double second = std::floor(t + 1e-6);
+            std::size_t n = 0;
+            while (more && std::floor(t + 1e-6) == second && n < perSecond) {
+                for (int a = 0; a < 3; ++a) {
+                    const long raw = std::clamp(std::lround(v[a] * 256), -32768L, 32767L);
+                    put16(record.data() + 8 + 6 * n + 2 * a, static_cast<unsigned>(static_cast<std::uint16_t>(raw)));
+                }
+                ++n;
+                more = samples.next(t, v, temperature);
+            }
+            record[0] = 0x1E;
+            record[1] = 0x1A;
+            put32(record.data() + 2, static_cast<std::uint32_t>(second));
+            put16(record.data() + 6, static_cast<unsigned>(6 * n));
+            unsigned char x = 0;
+            for (std::size_t i = 0; i < 8 + 6 * n; ++i) x ^= record[i];
+            record[8 + 6 * n] = static_cast<unsigned char>(~x ^ (records++ == badChecksumRecord ? 0x5A : 0));
+            out.write(reinterpret_cast<char*>(record.data()), static_cast<std::streamsize>(9 + 6 * n));
+            last = second;
+        }
+    }
+    auto ticks = [](double s) { return std::to_string(static_cast<long long>(s * 1e7 + 621355968000000000.0)); };
+    const std::string info = "Serial Number: TAS1E99999999\r\nDevice Type: Link\r\nFirmware: 1.7.2\r\nBattery Voltage: 4.15\r\n"
+                             "Sample Rate: " + std::to_string(perSecond) + "\r\nStart Date: " + ticks(first) +
+                             "\r\nStop Date: 0\r\nLast Sample Time: " + ticks(last + 1) +
+                             "\r\nTimeZone: 00:00:00\r\nDownload Date: " + ticks(last + 1) +
+                             "\r\nAcceleration Scale: 256.0\r\nAcceleration Min: -8.0\r\nAcceleration Max: 8.0\r\n";
+    int error = 0;
+    zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error);
+    if (!z) throw std::runtime_error("cannot create " + path);
+    zip_source_t* logSource = zip_source_file(z, log.c_str(), 0, -1);
+    const zip_int64_t logIndex = zip_file_add(z, "log.bin", logSource, ZIP_FL_OVERWRITE);
+    zip_set_file_compression(z, static_cast<zip_uint64_t>(logIndex), ZIP_CM_STORE, 0);
+    zip_source_t* infoSource = zip_source_buffer(z, info.data(), info.size(), 0);
+    zip_file_add(z, "info.txt", infoSource, ZIP_FL_OVERWRITE);
+    if (zip_close(z) != 0) throw std::runtime_error("cannot write " + path);
+    std::remove(log.c_str());
+}
+
+}  // namespace accelcal::test
