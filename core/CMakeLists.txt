@@ -23,6 +23,9 @@ add_library(accelcal_core STATIC
     src/fit/closest_point_iteration.cpp
     src/fit/robust_fit.cpp
     src/pipeline.cpp
+    src/sample_store.cpp
+    src/overview.cpp
+    src/loaded_recording.cpp
     src/result_json.cpp
     src/text/byte_source.cpp
     src/readers/csv_dialect.cpp

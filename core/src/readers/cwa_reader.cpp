@@ -95,7 +95,7 @@ CwaReader::CwaReader(const std::string& path, const ReadOptions&) : source_(path
     info_.format = "cwa";
     info_.timeZone = "local time, zone unknown";
     info_.timeFormat = TimeFormat::IsoDateTime;
-    info_.timeDecimals = 4;
+    info_.timeDecimals = 5;  // block times in 1/32768 s
     info_.hasTemperature = true;
     info_.units = "g";
     readHeader();

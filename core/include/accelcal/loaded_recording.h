@@ -1,0 +1,34 @@
+// A recording read once into memory with its features and overview: what the desktop
+// application works on. Reading fills the store, the window features and the overview
+// in one pass over the file.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "accelcal/features.h"
+#include "accelcal/overview.h"
+#include "accelcal/progress.h"
+#include "accelcal/readers.h"
+#include "accelcal/sample_store.h"
+
+namespace accelcal {
+
+struct LoadedRecording {
+    RecordingInfo info;
+    SampleStore store;
+    MinMaxPyramid overview;
+    FeatureSet features;
+
+    std::size_t bytes() const { return store.bytes() + overview.bytes() + features.windows.capacity() * sizeof(Window); }
+};
+
+/// Reads path into memory. Throws Error (file problems) or Cancelled.
+std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const ReadOptions& read,
+                                               const FeatureOptions& features, const Progress& progress = {});
+
+/// Window features of a loaded recording with other options (from memory, no file).
+FeatureSet recomputeFeatures(const LoadedRecording& recording, const FeatureOptions& options,
+                             const Progress& progress = {});
+
+}  // namespace accelcal

@@ -1,0 +1,131 @@
+#include "accelcal/sample_store.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace accelcal {
+
+// A sample joins the current run when it lies within half the tolerance of the run's
+// line; the line then pivots on the run's first sample to pass through it, which moves
+// the line by at most half the tolerance at any earlier sample.
+void TimeAxis::append(const double* t, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i, ++count_) {
+        if (!runs_.empty()) {
+            Run& r = runs_.back();
+            const double k = static_cast<double>(count_ - r.first);
+            if (r.periodS > 0) {
+                if (std::fabs(t[i] - (r.startS + k * r.periodS)) <= 0.5 * toleranceS_) {
+                    r.periodS = (t[i] - r.startS) / k;
+                    continue;
+                }
+            } else if (t[i] > r.startS && count_ - r.first == 1 && t[i] - r.startS < 3600) {
+                r.periodS = t[i] - r.startS;
+                continue;
+            }
+        }
+        runs_.push_back({count_, t[i], 0});
+    }
+}
+
+double TimeAxis::at(std::size_t i) const {
+    auto it = std::upper_bound(runs_.begin(), runs_.end(), static_cast<std::uint64_t>(i),
+                               [](std::uint64_t v, const Run& r) { return v < r.first; });
+    const Run& r = *(it - 1);
+    return r.startS + static_cast<double>(i - r.first) * r.periodS;
+}
+
+void TimeAxis::fill(std::size_t from, std::size_t n, double* out) const {
+    if (n == 0) return;
+    auto it = std::upper_bound(runs_.begin(), runs_.end(), static_cast<std::uint64_t>(from),
+                               [](std::uint64_t v, const Run& r) { return v < r.first; }) - 1;
+    for (std::size_t i = from; i < from + n; ++i) {
+        while (it + 1 != runs_.end() && (it + 1)->first <= i) ++it;
+        out[i - from] = it->startS + static_cast<double>(i - it->first) * it->periodS;
+    }
+}
+
+double timeToleranceFor(const RecordingInfo& info) {
+    double t = std::pow(10.0, -std::clamp(info.timeDecimals, 0, 6));
+    if (info.nominalRateHz > 0) t = std::min(t, 0.25 / info.nominalRateHz);
+    return std::max(t, 1e-6);
+}
+
+std::size_t TimeAxis::lowerBound(double t) const {
+    if (runs_.empty()) return 0;
+    auto it = std::upper_bound(runs_.begin(), runs_.end(), t, [](double v, const Run& r) { return v < r.startS; });
+    if (it == runs_.begin()) return 0;
+    const Run& r = *(it - 1);
+    const std::uint64_t end = it == runs_.end() ? count_ : it->first;
+    std::uint64_t i = r.first;
+    if (r.periodS > 0) {
+        const double k = std::ceil((t - r.startS) / r.periodS);
+        i = r.first + static_cast<std::uint64_t>(std::max(0.0, std::min(k, static_cast<double>(end - r.first))));
+    }
+    // Settle rounding: the first index at or after t.
+    while (i > r.first && at(static_cast<std::size_t>(i - 1)) >= t) --i;
+    while (i < end && at(static_cast<std::size_t>(i)) < t) ++i;
+    return static_cast<std::size_t>(i);
+}
+
+void SampleStore::append(const SampleChunk& c) {
+    time_.append(c.timeS.data(), c.size());
+    x_.insert(x_.end(), c.x.begin(), c.x.end());
+    y_.insert(y_.end(), c.y.begin(), c.y.end());
+    z_.insert(z_.end(), c.z.begin(), c.z.end());
+    if (!c.temperatureC.empty()) {
+        temperatureCentiC_.reserve(temperatureCentiC_.size() + c.size());
+        for (float t : c.temperatureC)
+            temperatureCentiC_.push_back(static_cast<std::int16_t>(std::clamp(std::lround(t * 100.0f), -32768L, 32767L)));
+    }
+}
+
+void SampleStore::shrinkToFit() {
+    x_.shrink_to_fit();
+    y_.shrink_to_fit();
+    z_.shrink_to_fit();
+    temperatureCentiC_.shrink_to_fit();
+}
+
+std::size_t SampleStore::bytes() const {
+    return (x_.capacity() + y_.capacity() + z_.capacity()) * sizeof(float) +
+           temperatureCentiC_.capacity() * sizeof(std::int16_t) + time_.bytes();
+}
+
+namespace {
+
+class StoreReader final : public SampleReader {
+public:
+    StoreReader(const SampleStore& store, RecordingInfo info) : store_(store), info_(std::move(info)) {}
+    const RecordingInfo& info() const override { return info_; }
+    double fractionRead() const override {
+        return store_.size() ? static_cast<double>(next_) / static_cast<double>(store_.size()) : 1.0;
+    }
+    bool read(SampleChunk& c) override {
+        c.clear();
+        const std::size_t n = std::min<std::size_t>(1 << 16, store_.size() - next_);
+        if (n == 0) return false;
+        c.reserve(n, store_.hasTemperature());
+        c.timeS.resize(n);
+        store_.time().fill(next_, n, c.timeS.data());
+        c.x.assign(store_.x().begin() + static_cast<std::ptrdiff_t>(next_), store_.x().begin() + static_cast<std::ptrdiff_t>(next_ + n));
+        c.y.assign(store_.y().begin() + static_cast<std::ptrdiff_t>(next_), store_.y().begin() + static_cast<std::ptrdiff_t>(next_ + n));
+        c.z.assign(store_.z().begin() + static_cast<std::ptrdiff_t>(next_), store_.z().begin() + static_cast<std::ptrdiff_t>(next_ + n));
+        if (store_.hasTemperature())
+            for (std::size_t i = next_; i < next_ + n; ++i) c.temperatureC.push_back(store_.temperatureC(i));
+        next_ += n;
+        return true;
+    }
+
+private:
+    const SampleStore& store_;
+    RecordingInfo info_;
+    std::size_t next_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<SampleReader> SampleStore::reader(const RecordingInfo& info) const {
+    return std::make_unique<StoreReader>(*this, info);
+}
+
+}  // namespace accelcal
