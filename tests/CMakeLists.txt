@@ -1,4 +1,4 @@
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -22,5 +22,6 @@ target_include_directories(accelcal_device_writers PUBLIC support PRIVATE ${LIBZ
 target_link_libraries(accelcal_device_writers PUBLIC accelcal::core ${LIBZIP_LIBRARY})
 
 add_subdirectory(core)
+add_subdirectory(ui)
 add_subdirectory(cli)
 add_subdirectory(bench)

@@ -1,0 +1,2 @@
+set(CMAKE_AUTOMOC ON)
+accelcal_add_test(test_main_window SOURCES test_main_window.cpp LIBS accelcal::ui accelcal_device_writers)

@@ -1,0 +1,252 @@
+// The main window driven like a user would: open a simulated recording, drag the
+// threshold line, zoom and pan, fail to open a bad file, cancel a load, change the
+// window length; the counters and the shading are checked against the core.
+#include <QtTest>
+
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QWheelEvent>
+
+#include "accelcal/gates.h"
+#include "accelcal/simulate.h"
+#include "coverage_panel.h"
+#include "device_writers.h"
+#include "main_window.h"
+#include "metadata_panel.h"
+#include "sd_histogram.h"
+#include "sd_plot.h"
+#include "session.h"
+#include "still_shading.h"
+#include "test_support.h"
+#include "time_plot.h"
+#include "view_range.h"
+
+using namespace accelcal;
+using namespace accelcal::ui;
+
+namespace {
+
+void wheel(QWidget* w, QPoint at, int clicks) {
+    QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, 120 * clicks), Qt::NoButton, Qt::NoModifier,
+                  Qt::NoScrollPhase, false);
+    QApplication::sendEvent(w, &e);
+}
+
+// The still windows the core selects at this threshold.
+std::size_t coreStillCount(const Session& s, double thresholdMg) {
+    StillnessOptions o = s.stillness();
+    o.sdThresholdG = thresholdMg / 1000;
+    return selectStill(s.features(), o).windows.size();
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString recording_, other_;
+    std::unique_ptr<MainWindow> window_;
+
+    bool waitIdle(int ms = 30000) {
+        QElapsedTimer t;
+        t.start();
+        while (window_->session()->busy() && t.elapsed() < ms) QTest::qWait(20);
+        QTest::qWait(50);
+        return !window_->session()->busy();
+    }
+
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName("accelcal-tests");
+        QSettings().clear();
+        useRecordingClock();
+        SimulationOptions o;
+        o.days = 1;
+        o.rateHz = 25;
+        o.seed = 3;
+        SimulatedRecording a(o);
+        recording_ = dir_.filePath("day.cwa");
+        test::writeCwa(a, recording_.toStdString());
+        o.days = 0.25;
+        o.seed = 4;
+        SimulatedRecording b(o);
+        other_ = dir_.filePath("morning.cwa");
+        test::writeCwa(b, other_.toStdString());
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(1400, 900);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    }
+
+    void opensARecording() {
+        window_->open(recording_);
+        QVERIFY(window_->progressBar()->isVisible() || window_->session()->hasRecording());
+        QVERIFY(waitIdle());
+        Session* s = window_->session();
+        QVERIFY(s->hasRecording());
+        QCOMPARE(s->recording()->store.size(), std::size_t(86400 * 25));
+        QCOMPARE(window_->metadata()->value("Format"), QString("cwa"));
+        QCOMPARE(window_->metadata()->value("Device"), QString("Axivity AX3"));
+        QVERIFY(window_->metadata()->value("Rate").startsWith("25 Hz nominal"));
+        QCOMPARE(window_->metadata()->value("Temperature"), QString("yes"));
+        QVERIFY(!window_->progressBar()->isVisible());
+        // The whole day is shown, and the series hold about two points per pixel column.
+        QVERIFY(std::abs(window_->viewRange()->spanS() - 86400) < 1e-6);
+        const int points = window_->timePlot()->series(kX)->count();
+        QVERIFY2(points > 500 && points <= 2 * 1400, qPrintable(QString::number(points)));
+        QCOMPARE(window_->coverage()->stillText(),
+                 QString("%1 of %2 complete windows").arg(coreStillCount(*s, 13)).arg(s->still().completeWindows));
+        QVERIFY(window_->coverage()->covered());
+        // The two time plots line up (to the pixel: margins are whole pixels).
+        QTRY_VERIFY(std::abs(window_->timePlot()->plotArea().left() - window_->sdPlot()->plotArea().left()) < 1);
+        QTRY_VERIFY(std::abs(window_->timePlot()->plotArea().right() - window_->sdPlot()->plotArea().right()) < 1);
+    }
+
+    void draggingTheThresholdLineUpdatesCountersAndShading() {
+        Session* s = window_->session();
+        SdPlot* plot = window_->sdPlot();
+        const std::size_t before = s->still().windows.size();
+        const std::size_t bandsBefore = window_->timePlot()->shading()->bands().size();
+        const int x = static_cast<int>(plot->plotArea().center().x());
+        const int y = static_cast<int>(plot->thresholdY());
+        QTest::mousePress(plot->viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(x, y));
+        QTest::mouseMove(plot->viewport(), QPoint(x, y - 20));
+        QTest::mouseMove(plot->viewport(), QPoint(x, y - 60));  // up: a higher threshold
+        QTest::mouseRelease(plot->viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(x, y - 60));
+        const double mg = s->stillness().sdThresholdG * 1000;
+        QVERIFY2(mg > 20, qPrintable(QString::number(mg)));
+        QCOMPARE(window_->thresholdBox()->value(), mg);  // the spin box follows the line
+        QCOMPARE(s->still().windows.size(), coreStillCount(*s, mg));
+        QVERIFY(s->still().windows.size() > before);
+        QCOMPARE(window_->coverage()->stillText(),
+                 QString("%1 of %2 complete windows").arg(coreStillCount(*s, mg)).arg(s->still().completeWindows));
+        QVERIFY(!window_->timePlot()->shading()->bands().empty());
+        // Down to 3 mg, below the noise floor: few still windows, the sphere no longer covered.
+        window_->thresholdBox()->setValue(3.0);
+        QCOMPARE(s->stillness().sdThresholdG, 0.003);
+        QCOMPARE(s->still().windows.size(), coreStillCount(*s, 3));
+        QVERIFY(window_->timePlot()->shading()->bands().size() < bandsBefore);
+        qInfo("threshold line at %d px for 13 mg, %.1f px for 3 mg", y, plot->thresholdY());
+        QVERIFY(std::abs(plot->thresholdY() - y) > 15);  // the line moved with the spin box
+        window_->thresholdBox()->setValue(13.0);
+    }
+
+    void histogramShowsTheNoiseFloor() {
+        const std::vector<int>& counts = window_->histogram()->counts();
+        const auto peak = std::max_element(counts.begin(), counts.end()) - counts.begin();
+        const double peakMg = SdHistogram::binEdgeMg(static_cast<int>(peak));
+        qInfo("histogram peak at %.1f mg (simulated noise 4 mg)", peakMg);
+        QVERIFY(peakMg > 2.5 && peakMg < 6);
+    }
+
+    void zoomAndPanChangeTheAxes() {
+        ViewRange* r = window_->viewRange();
+        TimePlot* plot = window_->timePlot();
+        const double span = r->spanS();
+        const QPoint centre = plot->plotArea().center().toPoint();
+        wheel(plot->viewport(), centre, 3);  // zoom in around the cursor
+        QVERIFY(r->spanS() < 0.6 * span);
+        const QDateTime axisMin = plot->timeAxis()->min();
+        QCOMPARE(axisMin.toMSecsSinceEpoch(), qint64(std::floor(r->startS() * 1000)));
+        // The SD plot follows.
+        QCOMPARE(window_->sdPlot()->timeAxis()->min(), axisMin);
+        const double start = r->startS();
+        QTest::mousePress(plot->viewport(), Qt::LeftButton, Qt::NoModifier, centre);
+        QTest::mouseMove(plot->viewport(), centre + QPoint(200, 0));
+        QTest::mouseRelease(plot->viewport(), Qt::LeftButton, Qt::NoModifier, centre + QPoint(200, 0));
+        QVERIFY(r->startS() < start);  // dragged right: earlier times
+        // Rubber band (Shift+drag) to a few seconds: the samples themselves.
+        const double t0 = r->startS();
+        QTest::mousePress(plot->viewport(), Qt::LeftButton, Qt::ShiftModifier, centre);
+        QTest::mouseMove(plot->viewport(), centre + QPoint(5, 0));
+        QTest::mouseRelease(plot->viewport(), Qt::LeftButton, Qt::ShiftModifier, centre + QPoint(5, 0));
+        QVERIFY(r->spanS() < span / 50);
+        QVERIFY(r->startS() > t0);
+        for (int i = 0; i < 12; ++i) wheel(plot->viewport(), centre, 3);
+        QVERIFY(r->spanS() < 10);
+        QVERIFY(window_->timePlot()->series(kY)->count() < 400);  // single samples
+        // The tracker names the time and the values under the mouse.
+        QTest::mouseMove(plot->viewport(), centre);
+        QVERIFY2(window_->timePlot()->trackerText().contains(" g"), qPrintable(window_->timePlot()->trackerText()));
+        // Double-click: the whole recording again.
+        QTest::mouseDClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier, centre);
+        QCOMPARE(r->spanS(), r->fullEndS() - r->fullStartS());
+    }
+
+    void aBadFileShowsAnErrorAndKeepsTheRecording() {
+        const QString bad = dir_.filePath("broken.csv");
+        test::writeText(bad.toStdString(), "this is not,a recording\nat,all\n");
+        const auto before = window_->session()->recording();
+        window_->open(bad);
+        QVERIFY(waitIdle());
+        QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
+        QVERIFY2(window_->errorBox()->text().contains("broken.csv"), qPrintable(window_->errorBox()->text()));
+        QCOMPARE(window_->session()->recording(), before);
+        QCOMPARE(window_->session()->path(), recording_);
+        window_->errorBox()->close();
+    }
+
+    void loadingCanBeCancelled() {
+        const auto before = window_->session()->recording();
+        window_->open(other_);
+        QVERIFY(window_->cancelButton()->isVisible());
+        QTest::mouseClick(window_->cancelButton(), Qt::LeftButton);
+        QVERIFY(waitIdle());
+        QCOMPARE(window_->session()->recording(), before);
+        QVERIFY(!window_->cancelButton()->isVisible());
+        QVERIFY(!window_->errorBox() || !window_->errorBox()->isVisible());
+        // And it opens when not cancelled.
+        window_->open(other_);
+        QVERIFY(waitIdle());
+        QCOMPARE(window_->session()->path(), other_);
+        window_->open(recording_);
+        QVERIFY(waitIdle());
+    }
+
+    void windowLengthIsRecomputedInTheBackground() {
+        Session* s = window_->session();
+        const std::size_t windows = s->features().windows.size();
+        window_->windowBox()->setValue(5);
+        QVERIFY(s->busy());  // the GUI thread did not compute it
+        QVERIFY(waitIdle());
+        QCOMPARE(s->features().windowS, 5.0);
+        QCOMPARE(s->features().windows.size(), 2 * windows);
+        qInfo("threshold %.1f mg", s->stillness().sdThresholdG * 1000);
+        QCOMPARE(s->still().windows.size(), coreStillCount(*s, 13));
+        window_->windowBox()->setValue(10);
+        QVERIFY(waitIdle());
+        QCOMPARE(s->features().windows.size(), windows);
+    }
+
+    void screenshotIsNotBlank() {
+        QTest::qWait(100);
+        const QImage shot = window_->grab().toImage();
+        QVERIFY(shot.width() >= 1000 && shot.height() >= 600);
+        // Count pixels far from the background: the plots, labels and panels.
+        const QRgb background = shot.pixel(2, shot.height() / 2);
+        int differing = 0;
+        QSet<QRgb> colours;
+        for (int y = 0; y < shot.height(); y += 3)
+            for (int x = 0; x < shot.width(); x += 3) {
+                const QRgb p = shot.pixel(x, y);
+                colours.insert(p);
+                if (qAbs(qRed(p) - qRed(background)) + qAbs(qGreen(p) - qGreen(background)) + qAbs(qBlue(p) - qBlue(background)) > 60)
+                    ++differing;
+            }
+        const double fraction = double(differing) / ((shot.width() / 3) * (shot.height() / 3));
+        qInfo("screenshot %dx%d: %.0f%% of pixels differ from the background, %lld colours", shot.width(), shot.height(),
+              fraction * 100, static_cast<long long>(colours.size()));
+        QVERIFY(fraction > 0.03);
+        QVERIFY(colours.size() > 50);
+        shot.save(QDir(QCoreApplication::applicationDirPath()).filePath("main_window.png"));
+    }
+
+    void cleanupTestCase() { window_.reset(); }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "test_main_window.moc"

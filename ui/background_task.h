@@ -1,0 +1,46 @@
+// Long work off the GUI thread: a task runs a function on a thread of its own, reports
+// its progress (at most 20 times a second) and can be cancelled; the GUI thread gets
+// the end through a signal. The function must not touch widgets.
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+
+#include "accelcal/progress.h"
+
+class QThread;
+
+namespace accelcal::ui {
+
+class BackgroundTask : public QObject {
+    Q_OBJECT
+public:
+    using Work = std::function<void(const Progress& progress)>;
+
+    explicit BackgroundTask(QObject* parent = nullptr);
+    ~BackgroundTask() override;  // cancels and waits
+
+    /// Starts work; false (and nothing started) when a task is still running.
+    bool start(Work work);
+    void cancel();
+    bool running() const;
+
+signals:
+    void progressed(double fraction, const QString& step);
+    /// ok: the work returned; cancelled: it stopped on cancel(); otherwise error says why.
+    void finished(bool ok, bool cancelled, const QString& error);
+
+private:
+    struct State {
+        std::atomic<bool> cancel{false};
+        std::atomic<bool> done{false};  // the work has returned (the thread is ending)
+    };
+    QThread* thread_ = nullptr;
+    std::shared_ptr<State> state_;
+};
+
+}  // namespace accelcal::ui

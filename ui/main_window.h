@@ -1,0 +1,86 @@
+// The main window: open a recording (menu, dialog, drag and drop, recent files, command
+// line), look at it against time, and set the stillness threshold by eye with live
+// counters. Settings are remembered between sessions.
+#pragma once
+
+#include <QMainWindow>
+#include <QMessageBox>
+#include <QPointer>
+
+class QDoubleSpinBox;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QAction;
+
+namespace accelcal::ui {
+
+class CoveragePanel;
+class MetadataPanel;
+class SdHistogram;
+class SdPlot;
+class Session;
+class TimePlot;
+class ViewRange;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Session* session() const { return session_; }
+    ViewRange* viewRange() const { return range_; }
+    TimePlot* timePlot() const { return timePlot_; }
+    SdPlot* sdPlot() const { return sdPlot_; }
+    SdHistogram* histogram() const { return histogram_; }
+    CoveragePanel* coverage() const { return coverage_; }
+    MetadataPanel* metadata() const { return metadata_; }
+    QDoubleSpinBox* thresholdBox() const { return threshold_; }
+    QDoubleSpinBox* windowBox() const { return window_; }
+    QProgressBar* progressBar() const { return progress_; }
+    QPushButton* cancelButton() const { return cancel_; }
+    /// The error shown for the last failed open, while it is on screen.
+    QMessageBox* errorBox() const { return errorBox_; }
+
+public slots:
+    void open(const QString& path);
+    void openDialog();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void buildActions();
+    void buildLayout();
+    void restoreSettings();
+    void saveSettings() const;
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    void recordingChanged();
+    void showError(const QString& path, const QString& message);
+
+    Session* session_;
+    ViewRange* range_;
+    TimePlot* timePlot_;
+    SdPlot* sdPlot_;
+    SdHistogram* histogram_;
+    CoveragePanel* coverage_;
+    MetadataPanel* metadata_;
+    QDoubleSpinBox* threshold_;
+    QDoubleSpinBox* window_;
+    QDoubleSpinBox* guard_;
+    QAction* magnitude_;
+    QMenu* recentMenu_;
+    QProgressBar* progress_;
+    QPushButton* cancel_;
+    QLabel* status_;
+    QPointer<QMessageBox> errorBox_;
+    QStringList recent_;
+    QString lastFolder_;
+};
+
+}  // namespace accelcal::ui

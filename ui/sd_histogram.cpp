@@ -1,0 +1,109 @@
+#include "sd_histogram.h"
+
+#include <QAreaSeries>
+#include <QMouseEvent>
+
+#include <algorithm>
+#include <cmath>
+
+#include "window_sd.h"
+
+namespace accelcal::ui {
+
+double SdHistogram::binEdgeMg(int b) {
+    return kSdAxisMinMg * std::pow(kSdAxisMaxMg / kSdAxisMinMg, static_cast<double>(b) / kBins);
+}
+
+SdHistogram::SdHistogram(Session* session, QWidget* parent) : QChartView(parent), session_(session) {
+    chart()->legend()->hide();
+    chart()->setMargins(QMargins(4, 4, 4, 4));
+    xAxis_ = new QLogValueAxis;
+    xAxis_->setBase(10);
+    xAxis_->setRange(kSdAxisMinMg, kSdAxisMaxMg);
+    xAxis_->setLabelFormat("%g");
+    xAxis_->setTitleText(tr("window SD (mg)"));
+    xAxis_->setMinorTickCount(8);
+    yAxis_ = new QValueAxis;
+    yAxis_->setLabelFormat("%d");
+    yAxis_->setTitleText(tr("windows"));
+    chart()->addAxis(xAxis_, Qt::AlignBottom);
+    chart()->addAxis(yAxis_, Qt::AlignLeft);
+    outline_ = new QLineSeries;
+    auto* area = new QAreaSeries(outline_);
+    area->setBrush(QColor(70, 120, 180, 120));
+    area->setPen(QPen(QColor(40, 80, 140), 1));
+    chart()->addSeries(area);
+    area->attachAxis(xAxis_);
+    area->attachAxis(yAxis_);
+    threshold_ = new QLineSeries;
+    threshold_->setPen(QPen(QColor(220, 60, 20), 2));
+    chart()->addSeries(threshold_);
+    threshold_->attachAxis(xAxis_);
+    threshold_->attachAxis(yAxis_);
+    setRenderHint(QPainter::Antialiasing);
+    setToolTip(tr("How many windows have each SD (the largest of x, y, z). The peak at a few mg is the still "
+                  "sensor's noise; drag the red line to just above it."));
+    connect(session_, &Session::recordingChanged, this, &SdHistogram::rebuild);
+    connect(session_, &Session::featuresChanged, this, &SdHistogram::rebuild);
+    connect(session_, &Session::selectionChanged, this, &SdHistogram::placeThreshold);
+}
+
+void SdHistogram::rebuild() {
+    counts_.assign(kBins, 0);
+    const double logMin = std::log(kSdAxisMinMg), logSpan = std::log(kSdAxisMaxMg) - logMin;
+    for (const Window& w : session_->features().windows) {
+        if (!w.complete) continue;
+        const double mg = std::clamp(largestSdMg(w), kSdAxisMinMg, kSdAxisMaxMg * 0.999);
+        ++counts_[static_cast<std::size_t>(std::clamp(static_cast<int>((std::log(mg) - logMin) / logSpan * kBins), 0, kBins - 1))];
+    }
+    QList<QPointF> points;
+    for (int b = 0; b < kBins; ++b) {
+        points.append(QPointF(binEdgeMg(b), counts_[b]));
+        points.append(QPointF(binEdgeMg(b + 1), counts_[b]));
+    }
+    outline_->replace(points);
+    const int top = counts_.empty() ? 1 : *std::max_element(counts_.begin(), counts_.end());
+    yAxis_->setRange(0, std::max(1.0, top * 1.1));
+    yAxis_->applyNiceNumbers();
+    placeThreshold();
+}
+
+void SdHistogram::placeThreshold() {
+    const double mg = session_->stillness().sdThresholdG * 1000;
+    threshold_->replace({QPointF(mg, 0), QPointF(mg, yAxis_->max())});
+}
+
+qreal SdHistogram::thresholdX() const {
+    return chart()->mapToPosition(QPointF(session_->stillness().sdThresholdG * 1000, 0), threshold_).x();
+}
+
+void SdHistogram::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton && std::fabs(event->pos().x() - thresholdX()) <= 6) {
+        dragging_ = true;
+        setCursor(Qt::SizeHorCursor);
+        return;
+    }
+    QChartView::mousePressEvent(event);
+}
+
+void SdHistogram::mouseMoveEvent(QMouseEvent* event) {
+    if (dragging_) {
+        const double mg = chart()->mapToValue(QPointF(event->pos()), threshold_).x();
+        session_->setThresholdMg(std::round(std::clamp(mg, kSdAxisMinMg, 1000.0) * 10) / 10);
+        return;
+    }
+    if (std::fabs(event->pos().x() - thresholdX()) <= 6) setCursor(Qt::SizeHorCursor);
+    else unsetCursor();
+    QChartView::mouseMoveEvent(event);
+}
+
+void SdHistogram::mouseReleaseEvent(QMouseEvent* event) {
+    if (dragging_) {
+        dragging_ = false;
+        unsetCursor();
+        return;
+    }
+    QChartView::mouseReleaseEvent(event);
+}
+
+}  // namespace accelcal::ui

@@ -1,0 +1,46 @@
+// The histogram of window SDs (log-spaced bins, complete windows only) with the
+// threshold as a vertical line that can be dragged too: the still sensor's noise floor
+// shows as a peak, and the threshold belongs just above it.
+#pragma once
+
+#include <QChartView>
+#include <QLineSeries>
+#include <QLogValueAxis>
+#include <QValueAxis>
+
+#include <vector>
+
+#include "session.h"
+
+namespace accelcal::ui {
+
+class SdHistogram : public QChartView {
+    Q_OBJECT
+public:
+    explicit SdHistogram(Session* session, QWidget* parent = nullptr);
+    const std::vector<int>& counts() const { return counts_; }
+    /// Viewport x of the threshold line.
+    qreal thresholdX() const;
+    static constexpr int kBins = 72;
+    /// The lower edge of bin b, in mg (log-spaced between the SD axis limits).
+    static double binEdgeMg(int b);
+
+protected:
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+
+private:
+    void rebuild();
+    void placeThreshold();
+
+    Session* session_;
+    QLineSeries* outline_;
+    QLineSeries* threshold_;
+    QLogValueAxis* xAxis_;
+    QValueAxis* yAxis_;
+    std::vector<int> counts_;
+    bool dragging_ = false;
+};
+
+}  // namespace accelcal::ui

@@ -1,0 +1,50 @@
+#include "still_shading.h"
+
+#include <QPainter>
+
+#include <algorithm>
+
+#include "session.h"
+#include "time_chart_view.h"
+
+namespace accelcal::ui {
+
+StillShading::StillShading(const Session* session, const TimeChartView* view) : session_(session), view_(view) {
+    setZValue(1.5);  // above the plot background (0) and shades (1), below the grid (2) and series (4)
+}
+
+QRectF StillShading::boundingRect() const { return area_; }
+
+void StillShading::setArea(const QRectF& area) {
+    prepareGeometryChange();
+    area_ = area;
+}
+
+std::vector<std::pair<qreal, qreal>> StillShading::bands() const {
+    std::vector<std::pair<qreal, qreal>> out;
+    if (!session_->hasRecording()) return out;
+    const auto& windows = session_->features().windows;
+    const auto& mask = session_->stillMask();
+    const double windowS = session_->features().windowS;
+    const double t0 = view_->timeAt(area_.left()), t1 = view_->timeAt(area_.right());
+    auto first = std::lower_bound(windows.begin(), windows.end(), t0 - windowS,
+                                  [](const Window& w, double t) { return w.startS < t; });
+    for (auto it = first; it != windows.end() && it->startS < t1; ++it) {
+        const std::size_t i = static_cast<std::size_t>(it - windows.begin());
+        if (i >= mask.size() || !mask[i]) continue;
+        const qreal x0 = std::max(area_.left(), view_->xAt(it->startS));
+        const qreal x1 = std::min(area_.right(), view_->xAt(it->startS + windowS));
+        if (x1 <= x0) continue;
+        if (!out.empty() && x0 - out.back().second < 1.0) out.back().second = std::max(out.back().second, x1);
+        else out.emplace_back(x0, x1);
+    }
+    return out;
+}
+
+void StillShading::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
+    const QColor band(60, 170, 90, 55);
+    for (const auto& [x0, x1] : bands())
+        painter->fillRect(QRectF(x0, area_.top(), std::max<qreal>(1.0, x1 - x0), area_.height()), band);
+}
+
+}  // namespace accelcal::ui

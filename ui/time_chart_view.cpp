@@ -1,0 +1,161 @@
+#include "time_chart_view.h"
+
+#include <QDateTime>
+#include <QMouseEvent>
+#include <QRubberBand>
+#include <QWheelEvent>
+
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+
+#include "still_shading.h"
+
+namespace accelcal::ui {
+
+void useRecordingClock() {
+    qputenv("TZ", "UTC");
+    tzset();
+}
+
+TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent)
+    : QChartView(parent), session_(session), range_(range) {
+    chart()->legend()->hide();
+    chart()->setMargins(QMargins(kBaseMargin, 4, kBaseMargin, 4));
+    timeAxis_ = new QDateTimeAxis;
+    timeAxis_->setTickCount(7);
+    chart()->addAxis(timeAxis_, Qt::AlignBottom);
+    shading_ = new StillShading(session, this);
+    chart()->scene()->addItem(shading_);
+    setRenderHint(QPainter::Antialiasing, false);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setMouseTracking(true);
+    setToolTip(tr("Wheel: zoom around the cursor. Drag: pan. Shift+drag or right-drag: zoom to a stretch. "
+                  "Double-click: whole recording."));
+    connect(range_, &ViewRange::changed, this, &TimeChartView::applyRange);
+    connect(chart(), &QChart::plotAreaChanged, this, [this](const QRectF& area) {
+        shading_->setArea(area);
+        refresh();
+    });
+    connect(session_, &Session::selectionChanged, this, [this] { shading_->update(); });
+}
+
+void TimeChartView::setShadingVisible(bool visible) { shading_->setVisible(visible); }
+
+QRectF TimeChartView::plotArea() const { return chart()->plotArea(); }
+
+double TimeChartView::timeAt(qreal x) const {
+    const QRectF a = plotArea();
+    return range_->startS() + (x - a.left()) / a.width() * range_->spanS();
+}
+
+qreal TimeChartView::xAt(double t) const {
+    const QRectF a = plotArea();
+    return a.left() + (t - range_->startS()) / range_->spanS() * a.width();
+}
+
+void TimeChartView::applyRange() {
+    timeAxis_->setRange(QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::floor(range_->startS() * 1000))),
+                        QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::ceil(range_->endS() * 1000))));
+    // Labels as precise as the span needs.
+    const double span = range_->spanS();
+    timeAxis_->setFormat(span > 3 * 86400 ? "ddd d MMM hh:mm" : span > 3600 ? "d MMM hh:mm" : span > 60 ? "hh:mm:ss" : "hh:mm:ss.zzz");
+    refresh();
+    shading_->update();
+}
+
+void TimeChartView::resizeEvent(QResizeEvent* event) {
+    QChartView::resizeEvent(event);
+    refresh();
+}
+
+void alignTimeAxes(const std::vector<TimeChartView*>& views) {
+    // The chart lays out its plot area as margins plus its axes' labels; giving every
+    // chart the margins that make the largest label space fit lines up the time axes.
+    auto align = [views] {
+        qreal left = 0, right = 0;
+        for (TimeChartView* v : views) {
+            const QChart* c = v->chart();
+            left = std::max(left, c->plotArea().left() - c->margins().left());
+            right = std::max(right, c->size().width() - c->plotArea().right() - c->margins().right());
+        }
+        for (TimeChartView* v : views) {
+            QChart* c = v->chart();
+            QMargins m = c->margins();
+            const int wantLeft = static_cast<int>(std::lround(TimeChartView::kBaseMargin + left - (c->plotArea().left() - m.left())));
+            const int wantRight = static_cast<int>(std::lround(TimeChartView::kBaseMargin + right - (c->size().width() - c->plotArea().right() - m.right())));
+            if (m.left() != wantLeft || m.right() != wantRight) {
+                m.setLeft(wantLeft);
+                m.setRight(wantRight);
+                c->setMargins(m);
+            }
+        }
+    };
+    for (TimeChartView* v : views) QObject::connect(v->chart(), &QChart::plotAreaChanged, v, align, Qt::QueuedConnection);
+}
+
+void TimeChartView::wheelEvent(QWheelEvent* event) {
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps == 0 || !session_->hasRecording()) return;
+    range_->zoomAround(timeAt(event->position().x()), std::pow(0.8, steps));
+    event->accept();
+}
+
+void TimeChartView::mousePressEvent(QMouseEvent* event) {
+    if (!session_->hasRecording()) return;
+    if (event->button() == Qt::LeftButton && pressContent(event)) {
+        drag_ = Drag::Content;
+        return;
+    }
+    pressAt_ = event->pos();
+    pressStartS_ = range_->startS();
+    pressEndS_ = range_->endS();
+    const bool zoom = event->button() == Qt::RightButton ||
+                      (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
+    if (zoom) {
+        drag_ = Drag::Zoom;
+        if (!rubberBand_) rubberBand_ = new QRubberBand(QRubberBand::Rectangle, viewport());
+        rubberBand_->setGeometry(QRect(pressAt_, QSize(1, static_cast<int>(plotArea().height()))));
+        rubberBand_->show();
+    } else if (event->button() == Qt::LeftButton) {
+        drag_ = Drag::Pan;
+        setCursor(Qt::ClosedHandCursor);
+    }
+}
+
+void TimeChartView::mouseMoveEvent(QMouseEvent* event) {
+    switch (drag_) {
+        case Drag::Content: moveContent(event); return;
+        case Drag::Pan: {
+            const double perPixel = (pressEndS_ - pressStartS_) / plotArea().width();
+            const double shift = -(event->pos().x() - pressAt_.x()) * perPixel;
+            range_->show(pressStartS_ + shift, pressEndS_ + shift);
+            return;
+        }
+        case Drag::Zoom: {
+            const QRectF a = plotArea();
+            const int x0 = std::min(pressAt_.x(), event->pos().x()), x1 = std::max(pressAt_.x(), event->pos().x());
+            rubberBand_->setGeometry(QRect(x0, static_cast<int>(a.top()), std::max(1, x1 - x0), static_cast<int>(a.height())));
+            return;
+        }
+        case Drag::None: moveContent(event); return;
+    }
+}
+
+void TimeChartView::mouseReleaseEvent(QMouseEvent* event) {
+    const Drag drag = drag_;
+    drag_ = Drag::None;
+    unsetCursor();
+    if (drag == Drag::Content) {
+        releaseContent(event);
+    } else if (drag == Drag::Zoom) {
+        rubberBand_->hide();
+        const int x0 = std::min(pressAt_.x(), event->pos().x()), x1 = std::max(pressAt_.x(), event->pos().x());
+        if (x1 - x0 >= 4) range_->show(timeAt(x0), timeAt(x1));
+    }
+}
+
+void TimeChartView::mouseDoubleClickEvent(QMouseEvent*) { range_->reset(); }
+
+}  // namespace accelcal::ui

@@ -1,0 +1,74 @@
+// The common part of the time-aligned plots: a chart whose x axis is the shared
+// ViewRange (date-time on the recording's clock), with wheel zoom around the cursor,
+// drag to pan, Shift+drag (or right-drag) to zoom to a stretch, double-click to reset,
+// the still windows shaded; alignTimeAxes lines several of them up.
+#pragma once
+
+#include <QChartView>
+#include <QDateTimeAxis>
+
+#include <vector>
+
+#include "session.h"
+#include "view_range.h"
+
+class QRubberBand;
+
+namespace accelcal::ui {
+
+class StillShading;
+
+class TimeChartView : public QChartView {
+    Q_OBJECT
+public:
+    TimeChartView(Session* session, ViewRange* range, QWidget* parent = nullptr);
+
+    QDateTimeAxis* timeAxis() const { return timeAxis_; }
+    /// Time (s) at a viewport x, and back.
+    double timeAt(qreal x) const;
+    qreal xAt(double timeS) const;
+    QRectF plotArea() const;
+    const StillShading* shading() const { return shading_; }
+
+    static constexpr int kBaseMargin = 6;
+
+protected:
+    /// Rebuilds the series for the visible range (called on zoom, pan, resize, data).
+    virtual void refresh() = 0;
+    /// Lets a subclass take a press (a draggable line); true when taken.
+    virtual bool pressContent(QMouseEvent*) { return false; }
+    virtual bool moveContent(QMouseEvent*) { return false; }
+    virtual bool releaseContent(QMouseEvent*) { return false; }
+    /// Whether to shade the still windows.
+    void setShadingVisible(bool visible);
+
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+
+    Session* session_;
+    ViewRange* range_;
+
+private:
+    void applyRange();
+
+    QDateTimeAxis* timeAxis_;
+    StillShading* shading_;
+    QRubberBand* rubberBand_ = nullptr;
+    enum class Drag { None, Pan, Zoom, Content } drag_ = Drag::None;
+    QPoint pressAt_;
+    double pressStartS_ = 0, pressEndS_ = 0;
+};
+
+/// Keeps the plot areas of these time plots left- and right-aligned whatever their
+/// value axes' label widths.
+void alignTimeAxes(const std::vector<TimeChartView*>& views);
+
+/// Shows sample times (naive seconds on the recording's clock) with their own digits:
+/// the process displays times as UTC, which is what the recordings' clocks are read as.
+void useRecordingClock();
+
+}  // namespace accelcal::ui
