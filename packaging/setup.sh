@@ -4,7 +4,7 @@
 # only rebuilds what changed. Runs as root, or through sudo.
 #
 #   packaging/setup.sh          set up and build
-#   packaging/setup.sh run      ... then calibrate the bundled sample recording
+#   packaging/setup.sh run      ... then open the bundled sample recording in accelcal
 #   packaging/setup.sh test     ... then run the whole test suite
 set -euo pipefail
 
@@ -52,6 +52,12 @@ case "$action" in
         configure_and_build
         cmake --build "$build" --target sample
         sample="$build/sample/accelcal-sample.csv"
+        if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+            echo "Opening $sample (its truth: ${sample%.csv}.truth.json) in accelcal"
+            exec "$build/app/gui/accelcal" "$sample"
+        fi
+        # No screen: calibrate from the command line instead, and say where the result is.
+        echo "No display (DISPLAY is unset): calibrating the sample with accelcal-cli instead."
         "$build/app/cli/accelcal-cli" calibrate "$sample" --out "$build/sample/results"
         echo "The sample recording is $sample (its truth: ${sample%.csv}.truth.json);"
         echo "its calibration result is $build/sample/results/accelcal-sample.csv.calibration.json"

@@ -1,6 +1,5 @@
 #include "sd_histogram.h"
 
-#include <QAreaSeries>
 #include <QMouseEvent>
 
 #include <algorithm>
@@ -29,17 +28,17 @@ SdHistogram::SdHistogram(Session* session, QWidget* parent) : QChartView(parent)
     chart()->addAxis(xAxis_, Qt::AlignBottom);
     chart()->addAxis(yAxis_, Qt::AlignLeft);
     outline_ = new QLineSeries;
-    auto* area = new QAreaSeries(outline_);
-    area->setBrush(QColor(70, 120, 180, 120));
-    area->setPen(QPen(QColor(40, 80, 140), 1));
-    chart()->addSeries(area);
-    area->attachAxis(xAxis_);
-    area->attachAxis(yAxis_);
-    threshold_ = new QLineSeries;
+    area_ = new QAreaSeries(outline_);
+    area_->setBrush(QColor(70, 120, 180, 120));
+    area_->setPen(QPen(QColor(40, 80, 140), 1));
+    chart()->addSeries(area_);
+    area_->attachAxis(xAxis_);
+    area_->attachAxis(yAxis_);
+    threshold_ = new QGraphicsLineItem;
     threshold_->setPen(QPen(QColor(220, 60, 20), 2));
-    chart()->addSeries(threshold_);
-    threshold_->attachAxis(xAxis_);
-    threshold_->attachAxis(yAxis_);
+    threshold_->setZValue(6);
+    chart()->scene()->addItem(threshold_);
+    connect(chart(), &QChart::plotAreaChanged, this, &SdHistogram::placeThreshold);
     setRenderHint(QPainter::Antialiasing);
     setToolTip(tr("How many windows have each SD (the largest of x, y, z). The peak at a few mg is the still "
                   "sensor's noise; drag the red line to just above it."));
@@ -69,12 +68,12 @@ void SdHistogram::rebuild() {
 }
 
 void SdHistogram::placeThreshold() {
-    const double mg = session_->stillness().sdThresholdG * 1000;
-    threshold_->replace({QPointF(mg, 0), QPointF(mg, yAxis_->max())});
+    const qreal x = thresholdX();
+    threshold_->setLine(QLineF(x, chart()->plotArea().top(), x, chart()->plotArea().bottom()));
 }
 
 qreal SdHistogram::thresholdX() const {
-    return chart()->mapToPosition(QPointF(session_->stillness().sdThresholdG * 1000, 0), threshold_).x();
+    return chart()->mapToPosition(QPointF(session_->stillness().sdThresholdG * 1000, 0), area_).x();
 }
 
 void SdHistogram::mousePressEvent(QMouseEvent* event) {
@@ -88,7 +87,7 @@ void SdHistogram::mousePressEvent(QMouseEvent* event) {
 
 void SdHistogram::mouseMoveEvent(QMouseEvent* event) {
     if (dragging_) {
-        const double mg = chart()->mapToValue(QPointF(event->pos()), threshold_).x();
+        const double mg = chart()->mapToValue(QPointF(event->pos()), area_).x();
         session_->setThresholdMg(std::round(std::clamp(mg, kSdAxisMinMg, 1000.0) * 10) / 10);
         return;
     }

@@ -3,7 +3,9 @@
 // shows as a peak, and the threshold belongs just above it.
 #pragma once
 
+#include <QAreaSeries>
 #include <QChartView>
+#include <QGraphicsLineItem>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QValueAxis>
@@ -36,7 +38,8 @@ private:
 
     Session* session_;
     QLineSeries* outline_;
-    QLineSeries* threshold_;
+    QAreaSeries* area_;
+    QGraphicsLineItem* threshold_;  // an item, not a series: moving it redraws nothing else
     QLogValueAxis* xAxis_;
     QValueAxis* yAxis_;
     std::vector<int> counts_;

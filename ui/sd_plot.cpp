@@ -24,19 +24,20 @@ SdPlot::SdPlot(Session* session, ViewRange* range, QWidget* parent) : TimeChartV
     sd_ = new QLineSeries;
     sd_->setName(tr("largest SD of x, y, z"));
     sd_->setPen(QPen(QColor(70, 70, 70), 1));
-    threshold_ = new QLineSeries;
-    threshold_->setName(tr("threshold"));
+    chart()->addSeries(sd_);
+    sd_->attachAxis(timeAxis());
+    sd_->attachAxis(valueAxis_);
+    threshold_ = new QGraphicsLineItem;
     threshold_->setPen(QPen(QColor(220, 60, 20), 2));
-    for (QLineSeries* s : {sd_, threshold_}) {
-        chart()->addSeries(s);
-        s->attachAxis(timeAxis());
-        s->attachAxis(valueAxis_);
-    }
+    threshold_->setZValue(6);
+    chart()->scene()->addItem(threshold_);
     setToolTip(tr("Each window's largest SD of x, y and z. Drag the red line to set the stillness threshold: "
                   "windows below it count as still.\n") + toolTip());
+    cacheChartItems();
     connect(session_, &Session::recordingChanged, this, &SdPlot::refresh);
     connect(session_, &Session::featuresChanged, this, &SdPlot::refresh);
     connect(session_, &Session::selectionChanged, this, &SdPlot::placeThreshold);
+    connect(chart(), &QChart::plotAreaChanged, this, &SdPlot::placeThreshold);
 }
 
 void SdPlot::refresh() {
@@ -77,17 +78,17 @@ void SdPlot::refresh() {
 }
 
 void SdPlot::placeThreshold() {
-    const double mg = session_->stillness().sdThresholdG * 1000;
-    threshold_->replace({QPointF(range_->startS() * 1000, mg), QPointF(range_->endS() * 1000, mg)});
+    const qreal y = thresholdY();
+    threshold_->setLine(QLineF(plotArea().left(), y, plotArea().right(), y));
 }
 
 qreal SdPlot::thresholdY() const {
     const double mg = session_->stillness().sdThresholdG * 1000;
-    return chart()->mapToPosition(QPointF(range_->startS() * 1000, mg), threshold_).y();
+    return chart()->mapToPosition(QPointF(range_->startS() * 1000, mg), sd_).y();
 }
 
 double SdPlot::mgAt(qreal y) const {
-    const double mg = chart()->mapToValue(QPointF(plotArea().left(), y), threshold_).y();
+    const double mg = chart()->mapToValue(QPointF(plotArea().left(), y), sd_).y();
     return std::clamp(mg, kSdAxisMinMg, 1000.0);
 }
 

@@ -3,6 +3,7 @@
 // drags. Windows below the line (and within the guard) are still.
 #pragma once
 
+#include <QGraphicsLineItem>
 #include <QLineSeries>
 #include <QLogValueAxis>
 
@@ -29,7 +30,7 @@ private:
     double mgAt(qreal y) const;
 
     QLineSeries* sd_;
-    QLineSeries* threshold_;
+    QGraphicsLineItem* threshold_;  // an item, not a series: moving it redraws nothing else
     QLogValueAxis* valueAxis_;
     bool dragging_ = false;
 };

@@ -42,7 +42,9 @@ std::vector<std::pair<qreal, qreal>> StillShading::bands() const {
 }
 
 void StillShading::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
-    const QColor band(60, 170, 90, 55);
+    // Opaque (the plot background is white): a solid fill is a memory fill, where a
+    // translucent one is blended pixel by pixel, ten times slower over a week of bands.
+    const QColor band(216, 238, 222);
     for (const auto& [x0, x1] : bands())
         painter->fillRect(QRectF(x0, area_.top(), std::max<qreal>(1.0, x1 - x0), area_.height()), band);
 }

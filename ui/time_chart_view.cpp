@@ -43,6 +43,17 @@ TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent
 
 void TimeChartView::setShadingVisible(bool visible) { shading_->setVisible(visible); }
 
+void TimeChartView::cacheChartItems() {
+    const QList<QGraphicsItem*> children = chart()->childItems();
+    std::vector<QGraphicsItem*> pending(children.begin(), children.end());
+    while (!pending.empty()) {
+        QGraphicsItem* item = pending.back();
+        pending.pop_back();
+        item->setCacheMode(QGraphicsItem::DeviceCoordinateCache);
+        for (QGraphicsItem* child : item->childItems()) pending.push_back(child);
+    }
+}
+
 QRectF TimeChartView::plotArea() const { return chart()->plotArea(); }
 
 double TimeChartView::timeAt(qreal x) const {

@@ -41,6 +41,9 @@ protected:
     virtual bool releaseContent(QMouseEvent*) { return false; }
     /// Whether to shade the still windows.
     void setShadingVisible(bool visible);
+    /// Keeps the chart's own items (series, axes, grid) as pixmaps, so that repainting the
+    /// shading when the threshold moves does not redraw thousands of line segments.
+    void cacheChartItems();
 
     void wheelEvent(QWheelEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;

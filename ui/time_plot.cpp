@@ -41,6 +41,7 @@ TimePlot::TimePlot(Session* session, ViewRange* range, QWidget* parent) : TimeCh
     trackerText_->hide();
     chart()->scene()->addItem(trackerLine_);
     chart()->scene()->addItem(trackerText_);
+    cacheChartItems();
     connect(session_, &Session::recordingChanged, this, &TimePlot::refresh);
 }
 

@@ -10,6 +10,8 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
     std::unique_ptr<SampleReader> reader = openRecording(path, read);
     auto loaded = std::make_shared<LoadedRecording>();
     loaded->store = SampleStore(timeToleranceFor(reader->info()));
+    if (const std::uint64_t n = reader->estimatedSamples())
+        loaded->store.reserve(static_cast<std::size_t>(n + n / 50 + 4096), reader->info().hasTemperature);
     try {
         FeatureExtractor extractor(featureOptions, reader->info().nominalRateHz, reader->info().hasTemperature);
         SampleChunk chunk;
@@ -31,7 +33,6 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
     }
     loaded->info = reader->info();
     if (loaded->store.size() == 0) throw Error(path, "", "the recording holds no samples");
-    loaded->store.shrinkToFit();
     progress.update(1, "building the overview");
     loaded->overview.build(loaded->store);
     return loaded;

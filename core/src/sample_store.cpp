@@ -1,7 +1,10 @@
 #include "accelcal/sample_store.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace accelcal {
 
@@ -73,22 +76,39 @@ void SampleStore::append(const SampleChunk& c) {
     y_.insert(y_.end(), c.y.begin(), c.y.end());
     z_.insert(z_.end(), c.z.begin(), c.z.end());
     if (!c.temperatureC.empty()) {
-        temperatureCentiC_.reserve(temperatureCentiC_.size() + c.size());
         for (float t : c.temperatureC)
             temperatureCentiC_.push_back(static_cast<std::int16_t>(std::clamp(std::lround(t * 100.0f), -32768L, 32767L)));
     }
 }
 
-void SampleStore::shrinkToFit() {
-    x_.shrink_to_fit();
-    y_.shrink_to_fit();
-    z_.shrink_to_fit();
-    temperatureCentiC_.shrink_to_fit();
+namespace {
+// Large stores in 2 MB pages where the system allows it (THP "madvise"): a week at
+// 100 Hz is then a few hundred page faults instead of a quarter of a million, which
+// on a virtual machine is most of the time spent loading.
+template <typename T>
+void adviseHugePages(const std::vector<T>& v) {
+    constexpr std::uintptr_t kHuge = 2 << 20;
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+    const std::uintptr_t end = (begin + v.capacity() * sizeof(T)) & ~(kHuge - 1);
+    if (end > first) ::madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
+}
+}  // namespace
+
+void SampleStore::reserve(std::size_t n, bool withTemperature) {
+    x_.reserve(n);
+    y_.reserve(n);
+    z_.reserve(n);
+    if (withTemperature) temperatureCentiC_.reserve(n);
+    adviseHugePages(x_);
+    adviseHugePages(y_);
+    adviseHugePages(z_);
+    adviseHugePages(temperatureCentiC_);
 }
 
 std::size_t SampleStore::bytes() const {
-    return (x_.capacity() + y_.capacity() + z_.capacity()) * sizeof(float) +
-           temperatureCentiC_.capacity() * sizeof(std::int16_t) + time_.bytes();
+    return (x_.size() + y_.size() + z_.size()) * sizeof(float) + temperatureCentiC_.size() * sizeof(std::int16_t) +
+           time_.bytes();
 }
 
 namespace {

@@ -11,3 +11,8 @@ target_link_libraries(accelcal-bench-readers PRIVATE accelcal::core accelcal_dev
 target_compile_definitions(accelcal-bench-readers PRIVATE ACCELCAL_CLI="$<TARGET_FILE:accelcal-cli>")
 add_dependencies(accelcal-bench-readers accelcal-cli)
 add_test(NAME bench_readers_smoke COMMAND accelcal-bench-readers --quick --work ${CMAKE_CURRENT_BINARY_DIR}/bench-readers-smoke)
+
+add_executable(accelcal-bench-gui bench_gui.cpp)
+target_link_libraries(accelcal-bench-gui PRIVATE accelcal::ui accelcal_device_writers)
+add_test(NAME bench_gui_smoke COMMAND accelcal-bench-gui --quick --work ${CMAKE_CURRENT_BINARY_DIR}/bench-gui-smoke)
+set_tests_properties(bench_gui_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -135,6 +135,20 @@ private slots:
         window_->thresholdBox()->setValue(13.0);
     }
 
+    void histogramThresholdLineDrags() {
+        SdHistogram* h = window_->histogram();
+        const int x = static_cast<int>(h->thresholdX());
+        const int y = static_cast<int>(h->chart()->plotArea().center().y());
+        QTest::mousePress(h->viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(x, y));
+        QTest::mouseMove(h->viewport(), QPoint(x + 40, y));
+        QTest::mouseRelease(h->viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(x + 40, y));
+        const double mg = window_->session()->stillness().sdThresholdG * 1000;
+        QVERIFY2(mg > 14, qPrintable(QString::number(mg)));  // right: a higher threshold
+        QCOMPARE(window_->thresholdBox()->value(), mg);
+        QVERIFY(std::abs(h->thresholdX() - (x + 40)) < 2);
+        window_->thresholdBox()->setValue(13.0);
+    }
+
     void histogramShowsTheNoiseFloor() {
         const std::vector<int>& counts = window_->histogram()->counts();
         const auto peak = std::max_element(counts.begin(), counts.end()) - counts.begin();

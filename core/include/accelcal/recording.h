@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <string>
@@ -60,6 +61,9 @@ public:
     virtual bool read(SampleChunk& chunk) = 0;
     /// How much of the input has been consumed, 0..1, for progress bars.
     virtual double fractionRead() const = 0;
+    /// About how many samples the whole input holds (from its size), 0 when unknown;
+    /// lets a caller that keeps the samples reserve memory once.
+    virtual std::uint64_t estimatedSamples() const { return 0; }
 };
 
 }  // namespace accelcal

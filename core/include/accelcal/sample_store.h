@@ -48,7 +48,9 @@ class SampleStore {
 public:
     explicit SampleStore(double timeToleranceS = 1e-6) : time_(timeToleranceS) {}
     void append(const SampleChunk& chunk);
-    void shrinkToFit();
+    /// Room for about n samples (with temperature or not), so appending never copies;
+    /// room left unused is never touched, so it takes no memory.
+    void reserve(std::size_t n, bool withTemperature);
 
     std::size_t size() const { return x_.size(); }
     bool hasTemperature() const { return !temperatureCentiC_.empty(); }
@@ -57,7 +59,7 @@ public:
     const std::vector<float>& y() const { return y_; }
     const std::vector<float>& z() const { return z_; }
     float temperatureC(std::size_t i) const { return temperatureCentiC_[i] * 0.01f; }
-    std::size_t bytes() const;
+    std::size_t bytes() const;  // of the samples held
 
     /// Replays the stored samples (for features with another window length).
     std::unique_ptr<SampleReader> reader(const RecordingInfo& info) const;

@@ -49,6 +49,7 @@ public:
     const RecordingInfo& info() const override;
     bool read(SampleChunk& chunk) override;
     double fractionRead() const override;
+    std::uint64_t estimatedSamples() const override;
     const SimulationSummary& summary() const;
 
 private:

@@ -38,6 +38,11 @@ public:
     const RecordingInfo& info() const override { return info_; }
     bool read(SampleChunk& chunk) override;
     double fractionRead() const override { return source_.fractionRead(); }
+    std::uint64_t estimatedSamples() const override {
+        // The file's size over the bytes a row took in the first block.
+        if (source_.isGzip() || sniffRows_ == 0) return 0;
+        return static_cast<std::uint64_t>(static_cast<double>(source_.fileSize()) / sniffBytesPerRow_);
+    }
 
 private:
     bool fill();
@@ -63,6 +68,8 @@ private:
     std::uint64_t line_ = 1;     // number of the next line to parse (1-based)
     std::uint64_t samples_ = 0;  // rows parsed so far (times of files without a time column)
     bool dropZeroRows_ = false;
+    std::size_t sniffRows_ = 0;
+    double sniffBytesPerRow_ = 0;
     mutable std::uint64_t zeroRowsDropped_ = 0;
     double lastTimeS_ = -std::numeric_limits<double>::infinity();
     RecordingInfo info_;
@@ -303,7 +310,9 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
     if (!(rateHz_ > 0)) rateHz_ = 1;  // only for generated times while sniffing
     SampleChunk sniff;
     Cursor cursor{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_};
-    parseRows(cursor, sniff, kSniffRows);
+    const char* sniffStart = cursor.p;
+    sniffRows_ = parseRows(cursor, sniff, kSniffRows);
+    if (sniffRows_) sniffBytesPerRow_ = static_cast<double>(cursor.p - sniffStart) / static_cast<double>(sniffRows_);
     zeroRowsDropped_ = 0;  // counted again when the rows are read for real
     if (sniff.empty()) throw Error(info_.path, "", "the file has no data rows");
 

@@ -68,6 +68,10 @@ public:
     const RecordingInfo& info() const override { return info_; }
     bool read(SampleChunk& chunk) override;
     double fractionRead() const override { return source_.fractionRead(); }
+    std::uint64_t estimatedSamples() const override {
+        // Blocks after the header, each as full as the first good one (gzip: unknown).
+        return source_.isGzip() ? 0 : (source_.fileSize() / kBlock) * samplesPerBlock_;
+    }
 
 private:
     void readHeader();
@@ -88,6 +92,7 @@ private:
     double batteryFirstV_ = -1, batteryLastV_ = -1;
     std::uint64_t samples_ = 0;
     int gyroRangeDps_ = 0;
+    std::uint64_t samplesPerBlock_ = 120;
 };
 
 CwaReader::CwaReader(const std::string& path, const ReadOptions&) : source_(path) {
@@ -131,6 +136,8 @@ void CwaReader::readHeader() {
     info_.metadata["logging_start"] = packedTimeText(u32(h + 13));
     info_.metadata["logging_end"] = packedTimeText(u32(h + 17));
     info_.metadata["last_change"] = packedTimeText(u32(h + 37));
+    // Samples a full block holds: 120 packed, 80 unpacked, 40 with a gyroscope (6 axes).
+    samplesPerBlock_ = ax6 && h[35] != 0x00 && h[35] != 0xFF ? 40 : 120;
     if (ax6 && h[35] != 0x00 && h[35] != 0xFF) {
         gyroRangeDps_ = 8000 >> (h[35] & 0x0F);
         info_.metadata["gyroscope"] = std::to_string(gyroRangeDps_) + " dps, not used for calibration";

@@ -71,6 +71,7 @@ public:
     const RecordingInfo& info() const override { return info_; }
     bool read(SampleChunk& chunk) override;
     double fractionRead() const override { return lines_.fractionRead(); }
+    std::uint64_t estimatedSamples() const override { return lines_.estimatedLines() / 10 * kSamplesPerPage; }
 
 private:
     void readHeader();

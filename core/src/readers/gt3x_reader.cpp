@@ -48,6 +48,7 @@ public:
         return static_cast<std::size_t>(n);
     }
     double fraction() const { return size_ ? std::min(1.0, double(consumed_) / double(size_)) : 1.0; }
+    std::uint64_t size() const { return size_; }
 
 private:
     std::string path_;
@@ -124,6 +125,12 @@ public:
     const RecordingInfo& info() const override { return info_; }
     bool read(SampleChunk& chunk) override;
     double fractionRead() const override { return entry_ ? entry_->fraction() : 1.0; }
+    std::uint64_t estimatedSamples() const override {
+        // log.bin: a record of 9 + 6 * rate bytes per second (at most); activity.bin: 4.5 bytes per sample.
+        if (!entry_) return 0;
+        const double bytes = static_cast<double>(entry_->size());
+        return static_cast<std::uint64_t>(logFormat_ ? bytes / (9 + 4.5 * rateHz_) * rateHz_ * 1.5 : bytes / 4.5);
+    }
 
 private:
     bool fill();

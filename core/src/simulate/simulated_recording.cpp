@@ -299,6 +299,8 @@ bool SimulatedRecording::read(SampleChunk& chunk) {
     return true;
 }
 
+std::uint64_t SimulatedRecording::estimatedSamples() const { return state_->total; }
+
 double SimulatedRecording::fractionRead() const {
     return state_->total ? static_cast<double>(state_->next) / static_cast<double>(state_->total) : 1.0;
 }

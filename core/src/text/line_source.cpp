@@ -13,6 +13,11 @@ constexpr std::size_t kMaxLine = 16 << 20;
 
 LineSource::LineSource(const std::string& path) : source_(path), buffer_(kBlock) {}
 
+std::uint64_t LineSource::estimatedLines() const {
+    const double read = source_.fractionRead();
+    return read > 0 && !source_.isGzip() ? static_cast<std::uint64_t>(static_cast<double>(line_) / read) : 0;
+}
+
 bool LineSource::next(std::string_view& line) {
     for (;;) {
         const char* start = buffer_.data() + begin_;

@@ -1,0 +1,141 @@
+// Benchmark of the GUI on a simulated week at 100 Hz (.cwa): time from opening to the
+// first plot, memory once loaded, and the time from a threshold change (or a zoom) to
+// repainted plots. Prints figures; asserts nothing about time.
+//
+//   accelcal-bench-gui [--quick] [--work DIR]      (QT_QPA_PLATFORM=offscreen works)
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "accelcal/simulate.h"
+#include "device_writers.h"
+#include "main_window.h"
+#include "sd_histogram.h"
+#include "sd_plot.h"
+#include "session.h"
+#include "time_chart_view.h"
+#include "time_plot.h"
+#include "view_range.h"
+
+using namespace accelcal;
+using namespace accelcal::ui;
+
+namespace {
+
+double rssMb() {
+    QFile f("/proc/self/status");
+    f.open(QIODevice::ReadOnly);
+    for (const QByteArray& line : f.readAll().split('\n'))
+        if (line.startsWith("VmRSS:")) return line.mid(6).trimmed().split(' ').first().toDouble() / 1024;
+    return 0;
+}
+
+void repaintAll(MainWindow& w) {
+    w.timePlot()->viewport()->repaint();
+    w.sdPlot()->viewport()->repaint();
+    w.histogram()->viewport()->repaint();
+}
+
+struct Stats {
+    double mean = 0, worst = 0;
+};
+template <typename F>
+Stats timeEach(int n, F f) {
+    Stats s;
+    for (int i = 0; i < n; ++i) {
+        QElapsedTimer t;
+        t.start();
+        f(i);
+        const double ms = t.nsecsElapsed() / 1e6;
+        s.mean += ms / n;
+        s.worst = std::max(s.worst, ms);
+    }
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    useRecordingClock();
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName("accelcal-bench");
+    const QStringList args = app.arguments();
+    const bool quick = args.contains("--quick");
+    const int w = args.indexOf("--work");
+    const QString work = w > 0 && w + 1 < args.size() ? args[w + 1] : "bench-data";
+    QDir().mkpath(work);
+    const double days = quick ? 0.05 : 7;
+    const QString path = QDir(work).filePath(QString("bench-%1h-100hz.cwa").arg(static_cast<int>(days * 24)));
+    if (!QFileInfo::exists(path)) {
+        SimulationOptions o;
+        o.days = days;
+        o.rateHz = 100;
+        SimulatedRecording source(o);
+        test::writeCwa(source, path.toStdString());
+    }
+    std::printf("accelcal GUI benchmark%s: %s (%.0f MB), platform %s\n", quick ? " (quick)" : "",
+                qPrintable(QFileInfo(path).fileName()), QFileInfo(path).size() / 1e6, qPrintable(app.platformName()));
+    const double rssBefore = rssMb();
+    MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    app.processEvents();
+
+    QElapsedTimer clock;
+    bool loaded = false;
+    qint64 readMs = 0;
+    QObject::connect(window.session(), &Session::recordingChanged, [&] {
+        readMs = clock.elapsed();
+        loaded = true;
+    });
+    clock.start();
+    window.open(path);
+    while (!loaded) app.processEvents(QEventLoop::WaitForMoreEvents, 50);
+    // The data are read (with features and overview); now the first plot.
+    QElapsedTimer plot;
+    plot.start();
+    app.processEvents();
+    repaintAll(window);
+    const double firstPlotMs = plot.nsecsElapsed() / 1e6;
+    const double rss = rssMb();
+    const auto recording = window.session()->recording();
+    std::printf("open -> data read (samples, features, overview): %.2f s\n", readMs / 1000.0);
+    std::printf("data read -> first plot painted: %.0f ms\n", firstPlotMs);
+    std::printf("memory once loaded: %.0f MB resident (%.0f MB before; recording %.0f MB for %.1f M samples)\n", rss,
+                rssBefore, recording->bytes() / 1e6, recording->store.size() / 1e6);
+
+    const double thresholds[] = {8, 10, 13, 16, 20, 25, 11, 14};
+    const Stats change = timeEach(40, [&](int i) {
+        window.session()->setThresholdMg(thresholds[i % 8] + 0.1 * i);
+        repaintAll(window);
+    });
+    std::printf("threshold change -> selection, counters and the three plots repainted: %.1f ms mean, %.1f ms worst\n",
+                change.mean, change.worst);
+    const Stats select = timeEach(40, [&](int i) { window.session()->setThresholdMg(thresholds[i % 8] + 0.1 * i); });
+    const Stats timePaint = timeEach(20, [&](int) { window.timePlot()->viewport()->repaint(); });
+    const Stats sdPaint = timeEach(20, [&](int) { window.sdPlot()->viewport()->repaint(); });
+    const Stats histogramPaint = timeEach(20, [&](int) { window.histogram()->viewport()->repaint(); });
+    std::printf("  of which: selection and counters %.1f ms; repaint time plot %.1f, SD plot %.1f, histogram %.1f ms\n",
+                select.mean, timePaint.mean, sdPaint.mean, histogramPaint.mean);
+    ViewRange* range = window.viewRange();
+    const Stats zoom = timeEach(20, [&](int i) {
+        range->zoomAround((range->fullStartS() + range->fullEndS()) / 2, i < 10 ? 0.5 : 2.0);
+        app.processEvents();
+        repaintAll(window);
+    });
+    std::printf("zoom step (x2) -> plots rebuilt and repainted: %.1f ms mean, %.1f ms worst\n", zoom.mean, zoom.worst);
+    range->reset();
+    const Stats pan = timeEach(20, [&](int i) {
+        range->show(range->fullStartS() + i * 3600, range->fullStartS() + i * 3600 + 6 * 3600);
+        app.processEvents();
+        repaintAll(window);
+    });
+    std::printf("pan over 6 h views -> plots rebuilt and repainted: %.1f ms mean, %.1f ms worst\n", pan.mean, pan.worst);
+    return 0;
+}
