@@ -27,6 +27,7 @@ add_library(accelcal_core STATIC
     src/overview.cpp
     src/loaded_recording.cpp
     src/result_json.cpp
+    src/coefficient_files.cpp
     src/text/byte_source.cpp
     src/readers/csv_dialect.cpp
     src/readers/csv_reader.cpp

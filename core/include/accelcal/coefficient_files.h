@@ -1,0 +1,40 @@
+// Coefficients in and out of files: accelcal's JSON result, and the CSV that GGIR takes
+// as backup.cal.coef (and writes itself as data_quality_report.csv). Reading them back
+// is the usual rescue for a short lab recording or a failed file: apply the coefficients
+// of another recording of the same device.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "accelcal/calibration.h"
+
+namespace accelcal {
+
+/// What a coefficient file holds for one recording.
+struct CoefficientRecord {
+    std::string source;     // the file read, and the row or key used
+    std::string recording;  // the recording they were fitted on ("" when the file does not say)
+    Coefficients coefficients;
+    double errorBeforeMg = std::numeric_limits<double>::quiet_NaN();
+    double errorAfterMg = std::numeric_limits<double>::quiet_NaN();
+    std::string serial;
+    std::string qc;
+};
+
+/// Reads accelcal's JSON (the coefficients it applied) or a GGIR CSV. From a CSV with
+/// several rows, the row whose filename is recordingName (GGIR's "meta_…RData" names
+/// included); the only row when there is one. Throws Error naming the file.
+CoefficientRecord readCoefficients(const std::string& path, const std::string& recordingName = {});
+
+/// GGIR's backup.cal.coef columns, in order.
+std::string ggirCsvHeader();
+/// One row: the coefficients to apply (identity when refused), errors in g, the still
+/// windows, the hours considered, whether temperature was used, the QC in one sentence.
+std::string ggirCsvRow(const std::string& filename, const CalibrationResult& result, double consideredHours);
+
+/// Fields of one CSV line (commas, double quotes as R writes them).
+std::vector<std::string> splitCsvLine(const std::string& line);
+
+}  // namespace accelcal

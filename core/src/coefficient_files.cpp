@@ -1,0 +1,208 @@
+#include "accelcal/coefficient_files.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "accelcal/error.h"
+
+namespace accelcal {
+namespace {
+
+double jsonNumber(const nlohmann::json& j, double fallback = std::numeric_limits<double>::quiet_NaN()) {
+    return j.is_number() ? j.get<double>() : fallback;
+}
+
+std::array<double, 3> jsonTriple(const nlohmann::json& j, const char* key, const std::string& path) {
+    if (!j.contains(key) || !j[key].is_array() || j[key].size() != 3)
+        throw Error(path, "", std::string("the coefficients lack '") + key + "'");
+    return {jsonNumber(j[key][0]), jsonNumber(j[key][1]), jsonNumber(j[key][2])};
+}
+
+CoefficientRecord fromJson(const std::string& path, std::istream& in) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+        throw Error(path, "", std::string("not valid JSON: ") + e.what());
+    }
+    CoefficientRecord r;
+    // A result file: the coefficients it applied; a bare coefficient object works too.
+    const nlohmann::json& c = j.contains("applied") ? j["applied"] : j;
+    r.coefficients.offsetG = jsonTriple(c, "offset_g", path);
+    r.coefficients.scale = jsonTriple(c, "scale", path);
+    r.coefficients.temperatureCoefficientGPerC = jsonTriple(c, "temperature_coefficient_g_per_c", path);
+    r.coefficients.referenceTemperatureC = c.contains("reference_temperature_c") ? jsonNumber(c["reference_temperature_c"]) : std::nan("");
+    r.recording = j.contains("file") && j["file"].is_string()
+                      ? std::filesystem::path(j["file"].get<std::string>()).filename().string()
+                      : "";
+    if (j.contains("error_before_mg")) r.errorBeforeMg = jsonNumber(j["error_before_mg"]);
+    if (j.contains("error_after_mg")) r.errorAfterMg = jsonNumber(j["error_after_mg"]);
+    if (j.contains("serial") && j["serial"].is_string()) r.serial = j["serial"].get<std::string>();
+    if (j.contains("accepted") && j["accepted"].is_boolean() && !j["accepted"].get<bool>())
+        r.qc = "the calibration in this file was refused: its applied coefficients are identity";
+    r.source = path + (j.contains("applied") ? " (applied coefficients)" : "");
+    return r;
+}
+
+double csvNumber(const std::string& s) {
+    if (s.empty() || s == "NA" || s == "NaN") return std::nan("");
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    return end && *end == '\0' ? v : std::nan("");
+}
+
+CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const std::string& recordingName) {
+    std::string line;
+    if (!std::getline(in, line)) throw Error(path, "", "the file is empty");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::vector<std::string> header = splitCsvLine(line);
+    auto column = [&](std::initializer_list<const char*> names) {
+        for (const char* n : names)
+            for (std::size_t i = 0; i < header.size(); ++i)
+                if (header[i] == n) return static_cast<int>(i);
+        return -1;
+    };
+    const int file = column({"filename"});
+    const int scale[3] = {column({"scale.x"}), column({"scale.y"}), column({"scale.z"})};
+    const int offset[3] = {column({"offset.x"}), column({"offset.y"}), column({"offset.z"})};
+    const int temp[3] = {column({"temperature.offset.x"}), column({"temperature.offset.y"}), column({"temperature.offset.z"})};
+    const int meanTemp = column({"meantempcal", "mean.temp"});
+    const int before = column({"cal.error.start"}), after = column({"cal.error.end"});
+    const int qc = column({"QCmessage"}), serial = column({"device.serial.number"});
+    for (int a = 0; a < 3; ++a)
+        if (scale[a] < 0 || offset[a] < 0)
+            throw Error(path, "line 1", "no scale.x..z and offset.x..z columns: not a GGIR coefficient file");
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (!line.empty()) rows.push_back(splitCsvLine(line));
+    }
+    if (rows.empty()) throw Error(path, "", "the file has a header but no coefficients");
+    // GGIR names rows after its meta files: "meta_<recording>.RData".
+    auto recordingOf = [&](const std::vector<std::string>& row) {
+        std::string n = file >= 0 && file < static_cast<int>(row.size()) ? row[file] : "";
+        if (n.rfind("meta_", 0) == 0) n = n.substr(5);
+        if (n.size() > 6 && n.compare(n.size() - 6, 6, ".RData") == 0) n.resize(n.size() - 6);
+        return n;
+    };
+    std::size_t pick = 0;
+    if (rows.size() > 1 || !recordingName.empty()) {
+        bool found = false;
+        for (std::size_t i = 0; i < rows.size() && !found; ++i)
+            if (recordingOf(rows[i]) == recordingName) {
+                pick = i;
+                found = true;
+            }
+        if (!found && rows.size() > 1)
+            throw Error(path, "", "no row for '" + recordingName + "' among its " + std::to_string(rows.size()) + " rows",
+                        "name the recording the coefficients belong to");
+    }
+    const std::vector<std::string>& row = rows[pick];
+    auto field = [&](int c) { return c >= 0 && c < static_cast<int>(row.size()) ? row[c] : std::string(); };
+    CoefficientRecord r;
+    r.recording = recordingOf(row);
+    for (int a = 0; a < 3; ++a) {
+        r.coefficients.scale[a] = csvNumber(field(scale[a]));
+        r.coefficients.offsetG[a] = csvNumber(field(offset[a]));
+        const double t = csvNumber(field(temp[a]));
+        r.coefficients.temperatureCoefficientGPerC[a] = std::isnan(t) ? 0 : t;
+        if (!std::isfinite(r.coefficients.scale[a]) || !std::isfinite(r.coefficients.offsetG[a]))
+            throw Error(path, "line " + std::to_string(pick + 2), "the row's scale or offset is not a number");
+    }
+    r.coefficients.referenceTemperatureC = csvNumber(field(meanTemp));
+    if (r.coefficients.usesTemperature() || (std::isnan(r.coefficients.referenceTemperatureC) &&
+                                             (r.coefficients.temperatureCoefficientGPerC[0] != 0 ||
+                                              r.coefficients.temperatureCoefficientGPerC[1] != 0 ||
+                                              r.coefficients.temperatureCoefficientGPerC[2] != 0))) {
+        if (std::isnan(r.coefficients.referenceTemperatureC))
+            throw Error(path, "line " + std::to_string(pick + 2),
+                        "the row has temperature offsets but no mean temperature (meantempcal or mean.temp)",
+                        "without it the temperature terms cannot be applied");
+    }
+    r.errorBeforeMg = csvNumber(field(before)) * 1000;
+    r.errorAfterMg = csvNumber(field(after)) * 1000;
+    r.qc = field(qc);
+    r.serial = field(serial);
+    r.source = path + " (row " + std::to_string(pick + 1) + (r.recording.empty() ? "" : ", " + r.recording) + ")";
+    return r;
+}
+
+std::string formatG(double v) {
+    if (!std::isfinite(v)) return "NA";
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
+
+std::string quoted(std::string s) {
+    std::string out = "\"";
+    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+
+}  // namespace
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+    std::vector<std::string> fields;
+    std::string field;
+    bool inQuotes = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (inQuotes) {
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+                field += '"';
+                ++i;
+            } else if (c == '"') {
+                inQuotes = false;
+            } else {
+                field += c;
+            }
+        } else if (c == '"') {
+            inQuotes = true;
+        } else if (c == ',') {
+            fields.push_back(field);
+            field.clear();
+        } else {
+            field += c;
+        }
+    }
+    fields.push_back(field);
+    return fields;
+}
+
+CoefficientRecord readCoefficients(const std::string& path, const std::string& recordingName) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path, "", std::filesystem::is_directory(path) ? "this is a folder, not a coefficient file" : "cannot open the file");
+    const int first = in.peek();
+    in.clear();
+    if (first == '{') return fromJson(path, in);
+    return fromGgirCsv(path, in, recordingName);
+}
+
+std::string ggirCsvHeader() {
+    return "filename,scale.x,scale.y,scale.z,offset.x,offset.y,offset.z,temperature.offset.x,temperature.offset.y,"
+           "temperature.offset.z,meantempcal,cal.error.start,cal.error.end,n.10sec.windows,n.hours.considered,"
+           "use.temperature,QCmessage\n";
+}
+
+std::string ggirCsvRow(const std::string& filename, const CalibrationResult& r, double consideredHours) {
+    const Coefficients c = r.applied();
+    std::string qc;
+    for (const std::string& s : r.qc) qc += (qc.empty() ? "" : " ") + s;
+    std::ostringstream row;
+    row << quoted(filename);
+    for (double v : c.scale) row << ',' << formatG(v);
+    for (double v : c.offsetG) row << ',' << formatG(v);
+    for (double v : c.temperatureCoefficientGPerC) row << ',' << formatG(c.usesTemperature() ? v : 0.0);
+    row << ',' << formatG(c.usesTemperature() ? c.referenceTemperatureC : std::nan("")) << ','
+        << formatG(r.errorBeforeMg / 1000) << ',' << formatG(r.errorAfterMg / 1000) << ',' << r.stillWindows << ','
+        << formatG(consideredHours) << ',' << (c.usesTemperature() ? "TRUE" : "FALSE") << ',' << quoted(qc) << '\n';
+    return row.str();
+}
+
+}  // namespace accelcal
