@@ -12,13 +12,14 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ACCELCAL_BUILD_DIR:-$root/build}"
 action="${1:-build}"
 
-# Everything the next issues need too (STACK.md): Qt 6 Widgets/Charts/OpenGL, VTK,
-# Eigen, Ceres, zlib/libzip, fast_float, nlohmann-json, Xvfb for GL tests.
+# Qt 6 Widgets/Charts, VTK, Eigen, Ceres, zlib/libzip, fast_float, nlohmann-json, and
+# Mesa's EGL + software rasteriser: the 3D view renders through a surfaceless EGL context
+# (STACK.md), so neither the tests nor the command line's report need a display.
 packages=(
     g++ cmake ninja-build
-    qt6-base-dev qt6-charts-dev libqt6opengl6-dev libvtk9-dev
+    qt6-base-dev qt6-charts-dev libvtk9-dev
     libeigen3-dev libceres-dev zlib1g-dev libzip-dev libfast-float-dev nlohmann-json3-dev
-    xvfb xauth libgl1-mesa-dri
+    libegl-dev libegl-mesa0 libgl1-mesa-dri
 )
 
 install_packages() {

@@ -2,9 +2,11 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QDir>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -14,6 +16,7 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -22,10 +25,15 @@
 #include <cmath>
 
 #include "accelcal/version.h"
+#include "accelcal/coefficient_files.h"
+#include "accelcal/output_file.h"
+#include "accelcal/result_json.h"
 #include "coverage_panel.h"
 #include "metadata_panel.h"
 #include "sd_histogram.h"
+#include "results_panel.h"
 #include "sd_plot.h"
+#include "sphere_view.h"
 #include "session.h"
 #include "time_chart_view.h"
 #include "time_plot.h"
@@ -91,9 +99,35 @@ void MainWindow::buildLayout() {
     histogram_ = new SdHistogram(session_);
     histogram_->setMinimumSize(280, 200);
     coverage_ = new CoveragePanel(session_);
-    dock(tr("Recording"), "recording", metadata_, Qt::RightDockWidgetArea);
-    dock(tr("Window SDs"), "histogram", histogram_, Qt::RightDockWidgetArea);
-    dock(tr("Still windows"), "coverage", coverage_, Qt::RightDockWidgetArea);
+    sphere_ = new SphereView(session_);
+    results_ = new ResultsPanel(session_);
+    dock(tr("Still means on the unit sphere"), "sphere", sphere_, Qt::RightDockWidgetArea);
+    auto* resultsScroll = new QScrollArea;
+    resultsScroll->setWidget(results_);
+    resultsScroll->setWidgetResizable(true);
+    resultsScroll->setFrameShape(QFrame::NoFrame);
+    dock(tr("Calibration"), "results", resultsScroll, Qt::RightDockWidgetArea);
+    QDockWidget* recording = dock(tr("Recording"), "recording", metadata_, Qt::BottomDockWidgetArea);
+    QDockWidget* sds = dock(tr("Window SDs"), "histogram", histogram_, Qt::BottomDockWidgetArea);
+    QDockWidget* still = dock(tr("Still windows"), "coverage", coverage_, Qt::BottomDockWidgetArea);
+    splitDockWidget(recording, sds, Qt::Horizontal);
+    splitDockWidget(sds, still, Qt::Horizontal);
+    // The sphere and the results take the full height on the right: the coefficient
+    // table needs it more than the panels below the plots need the width.
+    setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    connect(results_, &ResultsPanel::calibrateRequested, session_, &Session::calibrate);
+    connect(results_, &ResultsPanel::compareRequested, session_, &Session::compareMethods);
+    connect(results_, &ResultsPanel::loadRequested, this, &MainWindow::loadCoefficientsDialog);
+    connect(results_, &ResultsPanel::saveRequested, this, &MainWindow::saveCoefficientsDialog);
+    // The time plots and the sphere show the same window: a click in a plot picks it; a
+    // point picked on the sphere brings its window into view.
+    for (TimeChartView* plot : {static_cast<TimeChartView*>(timePlot_), static_cast<TimeChartView*>(sdPlot_)})
+        connect(plot, &TimeChartView::clickedAt, this, [this](double t) { session_->selectWindow(session_->windowAt(t)); });
+    connect(sphere_, &SphereView::windowPicked, this, [this](int window) {
+        const double start = session_->features().windows[static_cast<std::size_t>(window)].startS;
+        range_->show(start - 300, start + 300 + session_->features().windowS);
+    });
 
     progress_ = new QProgressBar;
     progress_->setRange(0, 1000);
@@ -118,6 +152,16 @@ void MainWindow::buildActions() {
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* calibration = menuBar()->addMenu(tr("&Calibration"));
+    QAction* calibrate = calibration->addAction(tr("&Calibrate"), session_, &Session::calibrate);
+    calibrate->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence(Qt::CTRL | Qt::Key_R)});
+    calibrate->setToolTip(tr("Fit the chosen method on the still windows selected now (F5)"));
+    calibration->addAction(tr("C&ompare methods"), session_, &Session::compareMethods)->setShortcut(Qt::SHIFT | Qt::Key_F5);
+    calibration->addSeparator();
+    calibration->addAction(tr("&Load coefficients…"), this, &MainWindow::loadCoefficientsDialog)->setShortcut(Qt::CTRL | Qt::Key_L);
+    calibration->addAction(tr("&Save coefficients…"), this, &MainWindow::saveCoefficientsDialog)->setShortcut(QKeySequence::Save);
+    calibration->addAction(tr("&Forget loaded coefficients"), session_, &Session::clearFileCoefficients);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* reset = view->addAction(tr("&Whole recording"), range_, &ViewRange::reset);
@@ -177,6 +221,18 @@ void MainWindow::buildActions() {
     connect(guard_, &QDoubleSpinBox::valueChanged, session_, &Session::setGuardG);
     bar->addWidget(guard_);
     bar->addSeparator();
+    bar->addWidget(new QLabel(tr(" Method ")));
+    method_ = new QComboBox;
+    method_->addItem("robust", static_cast<int>(FitMethod::Robust));
+    method_->addItem("converged", static_cast<int>(FitMethod::Converged));
+    method_->addItem("ggir", static_cast<int>(FitMethod::Ggir));
+    method_->setToolTip(tr("robust: Ceres least squares with a Huber loss and standard errors (default); converged: "
+                           "GGIR's update run to convergence; ggir: GGIR exactly, early stop included"));
+    connect(method_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { session_->setMethod(static_cast<FitMethod>(method_->itemData(i).toInt())); });
+    bar->addWidget(method_);
+    bar->addAction(calibrate);
+    bar->addSeparator();
     bar->addAction(reset);
     bar->addAction(magnitude_);
 }
@@ -186,6 +242,53 @@ void MainWindow::openDialog() {
         this, tr("Open a recording"), lastFolder_,
         tr("Recordings (*.cwa *.cwa.gz *.bin *.gt3x *.csv *.csv.gz *.txt);;All files (*)"));
     if (!path.isEmpty()) open(path);
+}
+
+void MainWindow::loadCoefficientsDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load calibration coefficients"), lastFolder_,
+                                                      tr("Coefficients (*.json *.csv);;All files (*)"));
+    if (!path.isEmpty() && session_->loadCoefficients(path)) status_->setText(tr("Coefficients loaded from %1").arg(path));
+}
+
+void MainWindow::saveCoefficientsDialog() {
+    if (!session_->hasRecording()) return;
+    const QString base = QFileInfo(session_->path()).fileName();
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save calibration coefficients"),
+                                                      QDir(lastFolder_).filePath(base + ".calibration.json"),
+                                                      tr("accelcal JSON (*.json);;GGIR backup.cal.coef CSV (*.csv)"));
+    if (!path.isEmpty()) saveCoefficients(path);
+}
+
+bool MainWindow::saveCoefficients(const QString& path) {
+    try {
+        CalibrationResult r;
+        if (session_->source() == Session::Source::File) r = session_->fileEvaluation();
+        else if (session_->result()) r = *session_->result();
+        if (session_->rejected() && session_->source() == Session::Source::Fit) {
+            r.accepted = false;
+            r.qc.insert(r.qc.begin(), "Rejected by the user: identity is applied.");
+        }
+        const std::string file = path.toStdString();
+        if (path.endsWith(".json", Qt::CaseInsensitive)) {
+            FileCalibration f;
+            f.info = session_->recording()->info;
+            f.features = session_->features();
+            f.still = session_->still();
+            f.options.features = session_->featureOptions();
+            f.options.stillness = session_->stillness();
+            f.options.calibration = session_->calibrationOptions();
+            f.result = r;
+            writeFileAtomically(file, resultToJson(f));
+        } else {
+            writeFileAtomically(file, ggirCsvHeader() + ggirCsvRow(QFileInfo(session_->path()).fileName().toStdString(), r,
+                                                                   session_->still().completeHours()));
+        }
+        status_->setText(tr("Coefficients written to %1").arg(path));
+        return true;
+    } catch (const std::exception& e) {
+        showError(path, QString::fromUtf8(e.what()));
+        return false;
+    }
 }
 
 void MainWindow::open(const QString& path) {
@@ -207,7 +310,7 @@ void MainWindow::recordingChanged() {
 
 void MainWindow::showError(const QString& path, const QString& message) {
     if (errorBox_) errorBox_->close();
-    errorBox_ = new QMessageBox(QMessageBox::Warning, tr("Cannot open %1").arg(QFileInfo(path).fileName()), message,
+    errorBox_ = new QMessageBox(QMessageBox::Warning, tr("Problem with %1").arg(QFileInfo(path).fileName()), message,
                                 QMessageBox::Ok, this);
     errorBox_->setInformativeText(session_->hasRecording() ? tr("The recording shown before is still open.") : QString());
     errorBox_->setAttribute(Qt::WA_DeleteOnClose);
@@ -240,6 +343,7 @@ void MainWindow::restoreSettings() {
     window_->setValue(s.value("windowS", 10.0).toDouble());
     guard_->setValue(s.value("guardG", 2.0).toDouble());
     magnitude_->setChecked(s.value("showMagnitude", false).toBool());
+    method_->setCurrentIndex(std::max(0, method_->findText(s.value("method", "robust").toString())));
 }
 
 void MainWindow::saveSettings() const {
@@ -252,6 +356,7 @@ void MainWindow::saveSettings() const {
     s.setValue("windowS", window_->value());
     s.setValue("guardG", guard_->value());
     s.setValue("showMagnitude", magnitude_->isChecked());
+    s.setValue("method", method_->currentText());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -13,11 +13,14 @@ class QMenu;
 class QProgressBar;
 class QPushButton;
 class QAction;
+class QComboBox;
 
 namespace accelcal::ui {
 
 class CoveragePanel;
 class MetadataPanel;
+class ResultsPanel;
+class SphereView;
 class SdHistogram;
 class SdPlot;
 class Session;
@@ -37,6 +40,9 @@ public:
     SdHistogram* histogram() const { return histogram_; }
     CoveragePanel* coverage() const { return coverage_; }
     MetadataPanel* metadata() const { return metadata_; }
+    SphereView* sphere() const { return sphere_; }
+    ResultsPanel* results() const { return results_; }
+    QComboBox* methodBox() const { return method_; }
     QDoubleSpinBox* thresholdBox() const { return threshold_; }
     QDoubleSpinBox* windowBox() const { return window_; }
     QProgressBar* progressBar() const { return progress_; }
@@ -47,6 +53,10 @@ public:
 public slots:
     void open(const QString& path);
     void openDialog();
+    void loadCoefficientsDialog();
+    void saveCoefficientsDialog();
+    /// Writes the coefficients: accelcal JSON for .json, GGIR's backup.cal.coef CSV otherwise.
+    bool saveCoefficients(const QString& path);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -70,6 +80,9 @@ private:
     SdHistogram* histogram_;
     CoveragePanel* coverage_;
     MetadataPanel* metadata_;
+    SphereView* sphere_;
+    ResultsPanel* results_;
+    QComboBox* method_;
     QDoubleSpinBox* threshold_;
     QDoubleSpinBox* window_;
     QDoubleSpinBox* guard_;

@@ -31,9 +31,10 @@ SdPlot::SdPlot(Session* session, ViewRange* range, QWidget* parent) : TimeChartV
     threshold_->setPen(QPen(QColor(220, 60, 20), 2));
     threshold_->setZValue(6);
     chart()->scene()->addItem(threshold_);
+    setMinimumHeight(170);
     setToolTip(tr("Each window's largest SD of x, y and z. Drag the red line to set the stillness threshold: "
                   "windows below it count as still.\n") + toolTip());
-    cacheChartItems();
+    //cacheChartItems();
     connect(session_, &Session::recordingChanged, this, &SdPlot::refresh);
     connect(session_, &Session::featuresChanged, this, &SdPlot::refresh);
     connect(session_, &Session::selectionChanged, this, &SdPlot::placeThreshold);

@@ -1,5 +1,9 @@
 #include "session.h"
 
+#include <QFileInfo>
+
+#include <algorithm>
+
 namespace accelcal::ui {
 
 Session::Session(QObject* parent) : QObject(parent), features_(std::make_shared<FeatureSet>()) {
@@ -8,7 +12,7 @@ Session::Session(QObject* parent) : QObject(parent), features_(std::make_shared<
 }
 
 void Session::open(const QString& path) {
-    if (task_.running()) {
+    if (busy()) {
         emit loadFailed(path, tr("another file is still being read"));
         return;
     }
@@ -22,11 +26,137 @@ void Session::open(const QString& path) {
     emit busyChanged(true, tr("Reading %1").arg(path));
 }
 
+void Session::setMethod(FitMethod method) {
+    if (method == calibration_.method) return;
+    calibration_.method = method;
+    markStale();
+}
+
+void Session::markStale() {
+    if (result_ && !stale_) {
+        stale_ = true;
+        emit calibrationChanged();
+    }
+    if (source_ == Source::File) {
+        evaluateFile();
+        emit calibrationChanged();
+    }
+}
+
+void Session::calibrate() {
+    if (!recording_ || busy()) return;
+    job_ = Job::Fit;
+    const StillPoints points = stillPoints();
+    const CalibrationOptions options = calibration_;
+    task_.start([this, points, options](const Progress& progress) {
+        progress.update(0, "fitting");
+        pendingResult_ = accelcal::calibrate(points, options);
+        progress.checkCancel();
+    });
+    emit busyChanged(true, tr("Fitting (%1) on %2 still windows").arg(methodName(calibration_.method)).arg(points.size()));
+}
+
+void Session::compareMethods() {
+    if (!recording_ || busy()) return;
+    job_ = Job::Compare;
+    const StillPoints points = stillPoints();
+    const CalibrationOptions options = calibration_;
+    task_.start([this, points, options](const Progress& progress) {
+        std::vector<CalibrationResult> results;
+        int done = 0;
+        for (FitMethod m : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust}) {
+            progress.update(done++ / 3.0, methodName(m));
+            CalibrationOptions o = options;
+            o.method = m;
+            results.push_back(accelcal::calibrate(points, o));
+            progress.checkCancel();
+        }
+        pendingComparison_ = std::move(results);
+    });
+    emit busyChanged(true, tr("Comparing the three methods"));
+}
+
+void Session::rejectCalibration(bool rejected) {
+    if (rejected_ == rejected) return;
+    rejected_ = rejected;
+    emit calibrationChanged();
+}
+
+bool Session::loadCoefficients(const QString& path) {
+    try {
+        file_ = readCoefficients(path.toStdString(), recording_ ? QFileInfo(path_).fileName().toStdString() : std::string());
+    } catch (const std::exception& e) {
+        emit loadFailed(path, QString::fromUtf8(e.what()));
+        return false;
+    }
+    source_ = Source::File;
+    evaluateFile();
+    emit calibrationChanged();
+    return true;
+}
+
+void Session::clearFileCoefficients() {
+    if (source_ != Source::File) return;
+    source_ = result_ ? Source::Fit : Source::None;
+    emit calibrationChanged();
+}
+
+// How coefficients from another recording do on this one's still windows, and
+// whether they pass the QC here.
+void Session::evaluateFile() {
+    const StillPoints points = stillPoints();
+    CalibrationResult& e = fileEvaluation_;
+    e = CalibrationResult{};
+    e.coefficients = file_.coefficients;
+    e.fitted = true;
+    e.stillWindows = points.size();
+    e.temperatureAvailable = points.hasTemperature();
+    e.temperatureUsed = file_.coefficients.usesTemperature();
+    e.errorBeforeMg = calibrationErrorG(points, Coefficients{}) * 1000;
+    e.errorAfterMg = calibrationErrorG(points, file_.coefficients) * 1000;
+    e.gates = checkGates(points, calibration_.gates);
+    e.stopReason = "coefficients from a file";
+    auto problems = acceptanceProblems(file_.coefficients, e.errorBeforeMg, e.errorAfterMg, calibration_);
+    if (file_.coefficients.usesTemperature() && !points.hasTemperature())
+        problems.push_back("The coefficients have temperature terms, and this recording has no temperature.");
+    e.accepted = problems.empty() && points.size() > 0;
+    e.qc.push_back(e.accepted ? "Coefficients from " + file_.source + " reduce this recording's error." :
+                                "Coefficients from " + file_.source + " are not applied here.");
+    e.qc.insert(e.qc.end(), problems.begin(), problems.end());
+}
+
+Coefficients Session::applied() const {
+    if (source_ == Source::File) return fileEvaluation_.accepted ? file_.coefficients : Coefficients{};
+    if (source_ == Source::Fit && result_ && !rejected_) return result_->applied();
+    return Coefficients{};
+}
+
+std::optional<Coefficients> Session::shown() const {
+    if (source_ == Source::File) return file_.coefficients;
+    if (result_ && result_->fitted) return result_->coefficients;
+    return std::nullopt;
+}
+
+int Session::windowAt(double t) const {
+    const auto& w = features_->windows;
+    auto it = std::upper_bound(w.begin(), w.end(), t, [](double v, const Window& x) { return v < x.startS; });
+    if (it == w.begin()) return -1;
+    --it;
+    return t < it->startS + features_->windowS ? static_cast<int>(it - w.begin()) : -1;
+}
+
+void Session::selectWindow(int index) {
+    if (index >= static_cast<int>(features_->windows.size())) index = -1;
+    if (index == selectedWindow_) return;
+    selectedWindow_ = index;
+    emit selectedWindowChanged(index);
+}
+
 void Session::setWindowS(double seconds) {
     if (seconds == featureOptions_.windowS) return;
     featureOptions_.windowS = seconds;
     if (!recording_) return;
-    if (task_.running()) return;  // recomputed when the current task ends
+    if (busy()) return;  // recomputed when the current task ends
     job_ = Job::Features;
     auto recording = recording_;
     const FeatureOptions options = featureOptions_;
@@ -42,14 +172,35 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
     const Job job = job_;
     job_ = Job::None;
     emit busyChanged(false, QString());
-    if (job == Job::Load) {
+    if (job == Job::Fit || job == Job::Compare) {
+        if (ok && job == Job::Fit) {
+            result_ = std::move(pendingResult_);
+            stale_ = false;
+            rejected_ = false;
+            if (source_ != Source::File) source_ = Source::Fit;
+        } else if (ok) {
+            comparison_ = std::move(pendingComparison_);
+        } else if (!cancelled) {
+            emit loadFailed(path_, error);
+        }
+        pendingResult_.reset();
+        pendingComparison_.clear();
+        emit calibrationChanged();
+    } else if (job == Job::Load) {
         if (ok) {
             recording_ = std::move(loaded_);
             features_ = std::shared_ptr<const FeatureSet>(recording_, &recording_->features);
             path_ = pendingPath_;
+            result_.reset();
+            comparison_.clear();
+            stale_ = rejected_ = false;
+            source_ = source_ == Source::File ? Source::File : Source::None;
+            selectedWindow_ = -1;
             select();
+            if (source_ == Source::File) evaluateFile();
             emit recordingChanged();
             emit selectionChanged();
+            emit calibrationChanged();
         } else if (!cancelled) {
             emit loadFailed(pendingPath_, error);  // the previous recording stays
         }
@@ -57,14 +208,16 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
     } else if (job == Job::Features) {
         if (ok) {
             features_ = std::move(recomputed_);
+            selectedWindow_ = -1;
             select();
             emit featuresChanged();
             emit selectionChanged();
+            markStale();
         }
         recomputed_.reset();
     }
     // The window length may have changed while another task ran.
-    if (recording_ && features_->windowS != featureOptions_.windowS && !task_.running()) {
+    if (recording_ && features_->windowS != featureOptions_.windowS && !busy()) {
         const double wanted = featureOptions_.windowS;
         featureOptions_.windowS = features_->windowS;
         setWindowS(wanted);
@@ -77,6 +230,7 @@ void Session::setThresholdMg(double mg) {
     stillness_.sdThresholdG = g;
     select();
     emit selectionChanged();
+    markStale();
 }
 
 void Session::setGuardG(double g) {
@@ -84,6 +238,7 @@ void Session::setGuardG(double g) {
     stillness_.meanGuardG = g;
     select();
     emit selectionChanged();
+    markStale();
 }
 
 void Session::select() {

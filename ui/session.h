@@ -9,7 +9,11 @@
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <vector>
 
+#include "accelcal/calibration.h"
+#include "accelcal/coefficient_files.h"
 #include "accelcal/features.h"
 #include "accelcal/gates.h"
 #include "accelcal/loaded_recording.h"
@@ -40,7 +44,37 @@ public:
     const std::array<AxisCoverage, 3>& coverage() const { return coverage_; }
     StillPoints stillPoints() const;
 
-    bool busy() const { return task_.running(); }
+    /// A background job is running, or has ended and not yet been taken in.
+    bool busy() const { return job_ != Job::None; }
+
+    // Calibration.
+    const CalibrationOptions& calibrationOptions() const { return calibration_; }
+    /// The last fit (of the chosen method), if any.
+    const std::optional<CalibrationResult>& result() const { return result_; }
+    /// All three methods on the same still windows (after compareMethods).
+    const std::vector<CalibrationResult>& comparison() const { return comparison_; }
+    /// The options or the data changed since the last fit.
+    bool resultStale() const { return stale_; }
+    /// Where the coefficients to apply come from.
+    enum class Source { None, Fit, File };
+    Source source() const { return source_; }
+    /// Coefficients loaded from a file, their description, and how they do on this
+    /// recording's still windows.
+    const CoefficientRecord& fileCoefficients() const { return file_; }
+    const CalibrationResult& fileEvaluation() const { return fileEvaluation_; }
+    /// The user rejected an accepted fit (identity is applied then).
+    bool rejected() const { return rejected_; }
+    /// The coefficients to apply now: an accepted fit the user did not reject, or
+    /// coefficients from a file that pass the QC on this recording; identity otherwise.
+    Coefficients applied() const;
+    /// The coefficients the sphere view shows corrected points with (a fit's, even
+    /// refused, so that it can be judged; or a file's).
+    std::optional<Coefficients> shown() const;
+
+    /// The window the user picked (index into features().windows), -1 for none.
+    int selectedWindow() const { return selectedWindow_; }
+    /// The window holding time t, or -1.
+    int windowAt(double timeS) const;
 
 public slots:
     void open(const QString& path);
@@ -48,6 +82,14 @@ public slots:
     void setThresholdMg(double mg);
     void setGuardG(double g);
     void setWindowS(double seconds);
+    void setMethod(FitMethod method);
+    void calibrate();
+    void compareMethods();
+    void rejectCalibration(bool rejected);
+    /// Reads coefficients (accelcal JSON or GGIR CSV); false and loadFailed on error.
+    bool loadCoefficients(const QString& path);
+    void clearFileCoefficients();
+    void selectWindow(int index);
 
 signals:
     void busyChanged(bool busy, const QString& what);
@@ -56,13 +98,18 @@ signals:
     void recordingChanged();  // a new recording (and its features)
     void featuresChanged();   // new window features for the same recording
     void selectionChanged();  // the still windows changed (threshold, guard, features)
+    void calibrationChanged();  // a fit, a comparison, file coefficients, accept/reject, staleness
+    void selectedWindowChanged(int index);
 
 private:
     void select();
     void finishTask(bool ok, bool cancelled, const QString& error);
 
     BackgroundTask task_;
-    enum class Job { None, Load, Features } job_ = Job::None;
+    void markStale();
+    void evaluateFile();
+
+    enum class Job { None, Load, Features, Fit, Compare } job_ = Job::None;
     QString pendingPath_;
     std::shared_ptr<LoadedRecording> loaded_;             // the task's result
     std::shared_ptr<FeatureSet> recomputed_;              // the task's result
@@ -76,6 +123,16 @@ private:
     StillSelection still_;
     std::vector<bool> stillMask_;
     std::array<AxisCoverage, 3> coverage_{};
+
+    CalibrationOptions calibration_;
+    std::optional<CalibrationResult> result_, pendingResult_;
+    std::vector<CalibrationResult> comparison_, pendingComparison_;
+    bool stale_ = false;
+    bool rejected_ = false;
+    Source source_ = Source::None;
+    CoefficientRecord file_;
+    CalibrationResult fileEvaluation_;
+    int selectedWindow_ = -1;
 };
 
 }  // namespace accelcal::ui

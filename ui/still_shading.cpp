@@ -47,6 +47,17 @@ void StillShading::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
     const QColor band(216, 238, 222);
     for (const auto& [x0, x1] : bands())
         painter->fillRect(QRectF(x0, area_.top(), std::max<qreal>(1.0, x1 - x0), area_.height()), band);
+    // The window the user picked (here or on the sphere), outlined.
+    const int selected = session_->selectedWindow();
+    if (selected >= 0 && session_->hasRecording()) {
+        const Window& w = session_->features().windows[static_cast<std::size_t>(selected)];
+        const qreal x0 = view_->xAt(w.startS), x1 = view_->xAt(w.startS + session_->features().windowS);
+        if (x1 >= area_.left() && x0 <= area_.right()) {
+            painter->setPen(QPen(QColor(230, 140, 0), 2));
+            painter->setBrush(QColor(250, 200, 60, 90));
+            painter->drawRect(QRectF(std::max(x0, area_.left()), area_.top() + 1, std::max<qreal>(3.0, x1 - x0), area_.height() - 2));
+        }
+    }
 }
 
 }  // namespace accelcal::ui

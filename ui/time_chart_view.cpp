@@ -3,6 +3,7 @@
 #include <QDateTime>
 #include <QMouseEvent>
 #include <QRubberBand>
+#include <QTimer>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -36,9 +37,19 @@ TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent
     connect(range_, &ViewRange::changed, this, &TimeChartView::applyRange);
     connect(chart(), &QChart::plotAreaChanged, this, [this](const QRectF& area) {
         shading_->setArea(area);
-        refresh();
+        // The envelope has a column per pixel: only a new width needs new points, and
+        // several layout passes in a row need them once.
+        if (area.width() != refreshedWidth_ && !refreshPending_) {
+            refreshPending_ = true;
+            QTimer::singleShot(0, this, [this] {
+                refreshPending_ = false;
+                refreshedWidth_ = plotArea().width();
+                refresh();
+            });
+        }
     });
     connect(session_, &Session::selectionChanged, this, [this] { shading_->update(); });
+    connect(session_, &Session::selectedWindowChanged, this, [this] { shading_->update(); });
 }
 
 void TimeChartView::setShadingVisible(bool visible) { shading_->setVisible(visible); }
@@ -49,6 +60,7 @@ void TimeChartView::cacheChartItems() {
     while (!pending.empty()) {
         QGraphicsItem* item = pending.back();
         pending.pop_back();
+        if (item == chart()->legend()) continue;  // its labels are laid out later: not cached
         item->setCacheMode(QGraphicsItem::DeviceCoordinateCache);
         for (QGraphicsItem* child : item->childItems()) pending.push_back(child);
     }
@@ -71,7 +83,9 @@ void TimeChartView::applyRange() {
                         QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::ceil(range_->endS() * 1000))));
     // Labels as precise as the span needs.
     const double span = range_->spanS();
-    timeAxis_->setFormat(span > 3 * 86400 ? "ddd d MMM hh:mm" : span > 3600 ? "d MMM hh:mm" : span > 60 ? "hh:mm:ss" : "hh:mm:ss.zzz");
+    const QString format = span > 3 * 86400 ? "ddd d MMM hh:mm" : span > 3600 ? "d MMM hh:mm" : span > 60 ? "hh:mm:ss" : "hh:mm:ss.zzz";
+    if (timeAxis_->format() != format) timeAxis_->setFormat(format);
+    refreshedWidth_ = plotArea().width();
     refresh();
     shading_->update();
 }
@@ -160,6 +174,9 @@ void TimeChartView::mouseReleaseEvent(QMouseEvent* event) {
     unsetCursor();
     if (drag == Drag::Content) {
         releaseContent(event);
+    } else if (drag == Drag::Pan && (event->pos() - pressAt_).manhattanLength() <= 3) {
+        range_->show(pressStartS_, pressEndS_);
+        emit clickedAt(timeAt(event->pos().x()));
     } else if (drag == Drag::Zoom) {
         rubberBand_->hide();
         const int x0 = std::min(pressAt_.x(), event->pos().x()), x1 = std::max(pressAt_.x(), event->pos().x());

@@ -32,6 +32,10 @@ public:
 
     static constexpr int kBaseMargin = 6;
 
+signals:
+    /// A click (no drag) at this time.
+    void clickedAt(double timeS);
+
 protected:
     /// Rebuilds the series for the visible range (called on zoom, pan, resize, data).
     virtual void refresh() = 0;
@@ -64,6 +68,8 @@ private:
     enum class Drag { None, Pan, Zoom, Content } drag_ = Drag::None;
     QPoint pressAt_;
     double pressStartS_ = 0, pressEndS_ = 0;
+    qreal refreshedWidth_ = -1;   // plot width the series were last built for
+    bool refreshPending_ = false;
 };
 
 /// Keeps the plot areas of these time plots left- and right-aligned whatever their

@@ -32,6 +32,7 @@ TimePlot::TimePlot(Session* session, ViewRange* range, QWidget* parent) : TimeCh
     series_[3]->setVisible(false);
     chart()->legend()->show();
     chart()->legend()->setAlignment(Qt::AlignTop);
+    chart()->legend()->setLabelColor(QColor(40, 40, 40));
     trackerLine_ = new QGraphicsLineItem;
     trackerLine_->setPen(QPen(QColor(0, 0, 0, 120), 1, Qt::DashLine));
     trackerLine_->setZValue(10);
@@ -41,7 +42,7 @@ TimePlot::TimePlot(Session* session, ViewRange* range, QWidget* parent) : TimeCh
     trackerText_->hide();
     chart()->scene()->addItem(trackerLine_);
     chart()->scene()->addItem(trackerText_);
-    cacheChartItems();
+    //cacheChartItems();
     connect(session_, &Session::recordingChanged, this, &TimePlot::refresh);
 }
 

@@ -7,7 +7,7 @@
 #include "time_chart_view.h"
 
 int main(int argc, char** argv) {
-    accelcal::ui::useRecordingClock();  // times on the recording's own clock
+    accelcal::ui::useRecordingClock();    // times on the recording's own clock
     QApplication app(argc, argv);
     QApplication::setApplicationName("accelcal");
     QApplication::setOrganizationName("accelcal");

@@ -21,7 +21,11 @@
 #include "session.h"
 #include "time_chart_view.h"
 #include "time_plot.h"
+#include "sphere_view.h"
 #include "view_range.h"
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+#include "vtk_view.h"
 
 using namespace accelcal;
 using namespace accelcal::ui;
@@ -36,10 +40,13 @@ double rssMb() {
     return 0;
 }
 
+// Paints a plot now into an image, whatever the window system would have repainted.
+void paint(QWidget* w) { (void)w->grab(); }
+
 void repaintAll(MainWindow& w) {
-    w.timePlot()->viewport()->repaint();
-    w.sdPlot()->viewport()->repaint();
-    w.histogram()->viewport()->repaint();
+    paint(w.timePlot());
+    paint(w.sdPlot());
+    paint(w.histogram());
 }
 
 struct Stats {
@@ -118,9 +125,11 @@ int main(int argc, char** argv) {
     std::printf("threshold change -> selection, counters and the three plots repainted: %.1f ms mean, %.1f ms worst\n",
                 change.mean, change.worst);
     const Stats select = timeEach(40, [&](int i) { window.session()->setThresholdMg(thresholds[i % 8] + 0.1 * i); });
-    const Stats timePaint = timeEach(20, [&](int) { window.timePlot()->viewport()->repaint(); });
-    const Stats sdPaint = timeEach(20, [&](int) { window.sdPlot()->viewport()->repaint(); });
-    const Stats histogramPaint = timeEach(20, [&](int) { window.histogram()->viewport()->repaint(); });
+    const Stats timePaint = timeEach(20, [&](int) { paint(window.timePlot()); });
+    const Stats sdPaint = timeEach(20, [&](int) { paint(window.sdPlot()); });
+    const Stats histogramPaint = timeEach(20, [&](int) { paint(window.histogram()); });
+    std::printf("  (time plot %dx%d, SD plot %dx%d, histogram %dx%d)\n", window.timePlot()->width(), window.timePlot()->height(),
+                window.sdPlot()->width(), window.sdPlot()->height(), window.histogram()->width(), window.histogram()->height());
     std::printf("  of which: selection and counters %.1f ms; repaint time plot %.1f, SD plot %.1f, histogram %.1f ms\n",
                 select.mean, timePaint.mean, sdPaint.mean, histogramPaint.mean);
     ViewRange* range = window.viewRange();
@@ -137,5 +146,25 @@ int main(int argc, char** argv) {
         repaintAll(window);
     });
     std::printf("pan over 6 h views -> plots rebuilt and repainted: %.1f ms mean, %.1f ms worst\n", pan.mean, pan.worst);
+    // The sphere view: the still means (raw and corrected) of every window, rotating.
+    window.session()->setThresholdMg(1000);
+    window.session()->calibrate();
+    while (window.session()->busy()) app.processEvents(QEventLoop::WaitForMoreEvents, 20);
+    SphereView* sphere = window.sphere();
+    sphere->rebuild();
+    app.processEvents();
+    vtkCamera* camera = sphere->view()->renderer()->GetActiveCamera();
+    const auto rotate = [&](int) {
+        camera->Azimuth(6);
+        (void)sphere->view()->frame();  // renders now and reads the frame back
+    };
+    const Stats still = timeEach(10, rotate);
+    sphere->view()->setInteracting(true);  // as while the mouse drags
+    const Stats moving = timeEach(30, rotate);
+    sphere->view()->setInteracting(false);
+    std::printf("sphere view %dx%d, %d raw + %d corrected points: %.1f ms a frame (%.1f worst) with every point; "
+                "%.1f ms (%.1f worst) while the camera moves\n",
+                sphere->view()->width(), sphere->view()->height(), sphere->pointCount(0), sphere->pointCount(1), still.mean,
+                still.worst, moving.mean, moving.worst);
     return 0;
 }

@@ -23,6 +23,7 @@
 #include "test_support.h"
 #include "time_plot.h"
 #include "view_range.h"
+#include "vtk_view.h"
 
 using namespace accelcal;
 using namespace accelcal::ui;
@@ -71,7 +72,8 @@ private slots:
         SimulatedRecording a(o);
         recording_ = dir_.filePath("day.cwa");
         test::writeCwa(a, recording_.toStdString());
-        o.days = 0.25;
+        o.days = 3;  // large enough that a cancel lands while it is read
+        o.rateHz = 50;
         o.seed = 4;
         SimulatedRecording b(o);
         other_ = dir_.filePath("morning.cwa");
@@ -262,5 +264,9 @@ private slots:
     void cleanupTestCase() { window_.reset(); }
 };
 
-QTEST_MAIN(MainWindowTest)
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    MainWindowTest test;
+    return QTest::qExec(&test, argc, argv);
+}
 #include "test_main_window.moc"

@@ -1,0 +1,307 @@
+// Calibrating from the GUI: the fit runs in the background and gives the core's
+// numbers, can be cancelled, goes stale when settings change; the sphere view renders
+// the points and the sphere; a window picked on the sphere shows in the time plots and
+// back; coefficients are saved and loaded.
+#include <QtTest>
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QTableWidget>
+
+#include "accelcal/coefficient_files.h"
+#include "accelcal/simulate.h"
+#include "device_writers.h"
+#include "main_window.h"
+#include "results_panel.h"
+#include "session.h"
+#include "sphere_view.h"
+#include "test_support.h"
+#include "time_plot.h"
+#include "view_range.h"
+#include "vtk_view.h"
+
+using namespace accelcal;
+using namespace accelcal::ui;
+
+namespace {
+
+// Pixels of roughly this colour in the image.
+int countColour(const QImage& image, QColor colour, int tolerance = 60) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor p = image.pixelColor(x, y);
+            if (std::abs(p.red() - colour.red()) + std::abs(p.green() - colour.green()) + std::abs(p.blue() - colour.blue()) < tolerance)
+                ++n;
+        }
+    return n;
+}
+
+}  // namespace
+
+class CalibrationGuiTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    SimulationOptions simulation_;
+    std::unique_ptr<MainWindow> window_;
+
+    Session* session() { return window_->session(); }
+    bool waitIdle(int ms = 60000) {
+        QElapsedTimer t;
+        t.start();
+        while (session()->busy() && t.elapsed() < ms) QTest::qWait(10);
+        QTest::qWait(50);
+        return !session()->busy();
+    }
+
+private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("accelcal-tests");
+        QSettings().clear();
+        useRecordingClock();
+        simulation_.days = 2;
+        simulation_.rateHz = 25;
+        simulation_.seed = 8;
+        SimulatedRecording source(simulation_);
+        const QString path = dir_.filePath("two-days.cwa");
+        test::writeCwa(source, path.toStdString());
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(1600, 1000);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        window_->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window_.get()));  // for the keyboard shortcuts
+        window_->open(path);
+        QVERIFY(waitIdle());
+        QVERIFY(session()->hasRecording());
+    }
+
+    void fitInTheBackgroundGivesTheCoresNumbers() {
+        QVERIFY(!session()->result());
+        QTest::keyClick(window_.get(), Qt::Key_F5);  // the shortcut
+        QVERIFY(session()->busy());
+        QVERIFY(waitIdle());
+        QVERIFY(session()->result().has_value());
+        const CalibrationResult core = calibrate(session()->stillPoints(), session()->calibrationOptions());
+        const CalibrationResult& gui = *session()->result();
+        QCOMPARE(gui.method, FitMethod::Robust);
+        QCOMPARE(gui.stillWindows, core.stillWindows);
+        QCOMPARE(gui.iterations, core.iterations);
+        for (int a = 0; a < 3; ++a) {
+            QCOMPARE(gui.coefficients.offsetG[a], core.coefficients.offsetG[a]);
+            QCOMPARE(gui.coefficients.scale[a], core.coefficients.scale[a]);
+            QCOMPARE(gui.coefficients.temperatureCoefficientGPerC[a], core.coefficients.temperatureCoefficientGPerC[a]);
+        }
+        QCOMPARE(gui.errorAfterMg, core.errorAfterMg);
+        QVERIFY(gui.accepted);
+        QVERIFY(test::calibrationFunctionDistanceG(gui.coefficients, simulation_.truth) < 0.001);
+        // The panel shows it: the table, the errors, the verdict in green.
+        ResultsPanel* p = window_->results();
+        QVERIFY(p->coefficients()->item(1, 0)->text().startsWith(QString::number(gui.coefficients.scale[0], 'f', 5)));
+        QVERIFY(p->coefficients()->item(1, 0)->text().contains("±"));  // robust: standard errors
+        QVERIFY(p->summary().contains(QString::number(gui.errorAfterMg, 'f', 2) + " mg after"));
+        QVERIFY(p->verdict().contains("Applied.") && p->verdict().contains("#1a7f37"));
+        for (int a = 0; a < 3; ++a) QCOMPARE(session()->applied().scale[a], gui.coefficients.scale[a]);
+    }
+
+    void settingsMakeTheResultStale() {
+        QVERIFY(!session()->resultStale());
+        window_->thresholdBox()->setValue(14);
+        QVERIFY(session()->resultStale());
+        window_->thresholdBox()->setValue(13);
+        QTest::keyClick(window_.get(), Qt::Key_F5);
+        QVERIFY(waitIdle());
+        QVERIFY(!session()->resultStale());
+        window_->methodBox()->setCurrentText("converged");
+        QVERIFY(session()->resultStale());
+        QTest::keyClick(window_.get(), Qt::Key_F5);
+        QVERIFY(waitIdle());
+        QCOMPARE(session()->result()->method, FitMethod::Converged);
+        window_->methodBox()->setCurrentText("robust");
+    }
+
+    void theEventLoopRunsDuringALongFit() {
+        // Converged on all windows with the gates open: many iterations over many points.
+        int ticks = 0;
+        QTimer timer;
+        timer.setTimerType(Qt::PreciseTimer);
+        connect(&timer, &QTimer::timeout, [&] { ++ticks; });
+        timer.start(5);
+        window_->thresholdBox()->setValue(1000);
+        window_->methodBox()->setCurrentText("converged");
+        QTest::qWait(300);  // let the plots and the sphere repaint first
+        QElapsedTimer t;
+        t.start();
+        session()->compareMethods();
+        int ticksWhileBusy = 0;
+        const int ticksAtStart = ticks;
+        while (session()->busy()) {
+            QTest::qWait(1);
+            ticksWhileBusy = ticks - ticksAtStart;
+        }
+        qInfo("comparison of three fits on %zu windows: %lld ms, %d timer ticks meanwhile", session()->still().windows.size(),
+              static_cast<long long>(t.elapsed()), ticksWhileBusy);
+        QVERIFY(ticksWhileBusy > 3);
+        QCOMPARE(session()->comparison().size(), std::size_t(3));
+        QVERIFY(window_->results()->comparison()->isVisible());
+        QTableWidget* table = window_->results()->comparison();
+        QCOMPARE(table->rowCount(), 13);
+        for (int col = 0; col < 3; ++col) QVERIFY(table->item(12, col) && !table->item(12, col)->text().isEmpty());
+        window_->thresholdBox()->setValue(13);
+        window_->methodBox()->setCurrentText("robust");
+    }
+
+    void aFitCanBeCancelled() {
+        const auto before = session()->comparison();
+        window_->thresholdBox()->setValue(1000);
+        session()->compareMethods();
+        session()->cancel();
+        QVERIFY(waitIdle());
+        QCOMPARE(session()->comparison().size(), before.size());
+        for (std::size_t i = 0; i < before.size(); ++i)
+            QCOMPARE(session()->comparison()[i].errorAfterMg, before[i].errorAfterMg);
+        window_->thresholdBox()->setValue(13);
+        QTest::keyClick(window_.get(), Qt::Key_F5);
+        QVERIFY(waitIdle());
+    }
+
+    void theSphereViewRendersPointsAndSphere() {
+        SphereView* sphere = window_->sphere();
+        QTRY_COMPARE(sphere->pointCount(0), static_cast<int>(session()->still().windows.size()));
+        QCOMPARE(sphere->pointCount(1), sphere->pointCount(0));
+        const QImage all = sphere->view()->frame();
+        all.save(QDir(QCoreApplication::applicationDirPath()).filePath("sphere_view.png"));
+        QVERIFY(all.width() > 300 && all.height() > 250);
+        // Each layer alone: the corrected points lie close to the raw ones and hide many of them.
+        sphere->setLayerVisible(1, false);
+        const int raw = countColour(sphere->view()->frame(), QColor(237, 125, 33));
+        sphere->setLayerVisible(1, true);
+        sphere->setLayerVisible(0, false);
+        const int corrected = countColour(sphere->view()->frame(), QColor(31, 102, 204));
+        sphere->setLayerVisible(1, false);
+        const QImage sphereOnly = sphere->view()->frame();
+        const int grey = countColour(sphereOnly, QColor(230, 231, 233), 20);
+        const int white = countColour(sphereOnly, QColor(255, 255, 255), 6);
+        sphere->setLayerVisible(2, false);
+        const QImage empty = sphere->view()->frame();
+        const int whiteEmpty = countColour(empty, QColor(255, 255, 255), 6);
+        qInfo("sphere view %dx%d: %d raw (orange) and %d corrected (blue) pixels; sphere %d grey pixels; white %d -> %d "
+              "without the sphere; frame %.1f ms", all.width(), all.height(), raw, corrected, grey, white, whiteEmpty,
+              sphere->view()->lastRenderMs());
+        QVERIFY(raw > 60);  // a few dozen distinct orientations, 4-pixel points
+        QVERIFY(corrected > 60);
+        QVERIFY(whiteEmpty > white + 5000);  // the sphere covered that much
+        for (int layer = 0; layer < 3; ++layer) sphere->setLayerVisible(layer, true);
+        sphere->setColouring(SphereView::Colouring::Residual);
+        QCOMPARE(sphere->legendTitle(), QString("||v|| - 1 (mg)"));
+        // The points change colour: count the pixels that differ from the layer colouring.
+        const QImage residual = sphere->view()->frame();
+        int recoloured = 0;
+        for (int y = 0; y < all.height(); ++y)
+            for (int x = 0; x < all.width(); ++x) recoloured += residual.pixel(x, y) != all.pixel(x, y);
+        QVERIFY2(recoloured > corrected, qPrintable(QString("%1 pixels recoloured").arg(recoloured)));
+        sphere->setColouring(SphereView::Colouring::Temperature);
+        sphere->view()->frame();  // the pending render, before the grab
+        window_->grab().save(QDir(QCoreApplication::applicationDirPath()).filePath("calibrated_window.png"));
+        sphere->setColouring(SphereView::Colouring::Layer);
+    }
+
+    void draggingRotatesTheCameraAndDrawsFewerPoints() {
+        SphereView* sphere = window_->sphere();
+        VtkView* view = sphere->view();
+        const QImage before = view->frame();
+        QSignalSpy moving(view, &VtkView::interactionChanged);
+        const QPoint from = view->rect().center();
+        QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, from);
+        for (int step = 1; step <= 5; ++step) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(12 * step, 4 * step)), view->mapToGlobal(QPointF(from)),
+                             Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+            QCoreApplication::sendEvent(view, &move);
+        }
+        QVERIFY(view->interacting());
+        const QImage dragged = view->frame();
+        const int previewBlue = countColour(dragged, QColor(31, 102, 204));
+        QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, from + QPoint(60, 20));
+        QVERIFY(!view->interacting());
+        QCOMPARE(moving.size(), 2);  // started, then ended
+        const QImage after = view->frame();
+        int changed = 0;
+        for (int y = 0; y < before.height(); ++y)
+            for (int x = 0; x < before.width(); ++x) changed += before.pixel(x, y) != after.pixel(x, y);
+        const int fullBlue = countColour(after, QColor(31, 102, 204));
+        qInfo("drag: %d pixels changed; %d blue pixels while moving, %d after", changed, previewBlue, fullBlue);
+        QVERIFY(changed > 2000);  // the camera turned
+        QVERIFY(previewBlue > 20);
+        QVERIFY(previewBlue <= fullBlue);
+        sphere->resetCamera();
+    }
+
+    void pickingLinksTheSphereAndTheTimePlots() {
+        SphereView* sphere = window_->sphere();
+        sphere->setLayerVisible(1, false);  // pick among the raw points
+        sphere->view()->frame();
+        // Find a raw point that is not hidden behind others: try a few.
+        bool picked = false;
+        for (int i = 0; i < sphere->pointCount(0) && !picked; i += std::max(1, sphere->pointCount(0) / 40)) {
+            const QPoint at = sphere->screenPosition(0, i);
+            if (!sphere->view()->rect().contains(at)) continue;
+            session()->selectWindow(-1);
+            QTest::mouseClick(sphere->view(), Qt::LeftButton, Qt::NoModifier, at);
+            const int w = session()->selectedWindow();
+            if (w < 0) continue;
+            picked = true;
+            // Its window is now in view in the time plots.
+            const Window& win = session()->features().windows[static_cast<std::size_t>(w)];
+            QVERIFY(window_->viewRange()->startS() <= win.startS && win.startS < window_->viewRange()->endS());
+            QVERIFY(window_->viewRange()->spanS() < 3600);
+        }
+        QVERIFY2(picked, "no point could be picked");
+        sphere->setLayerVisible(1, true);
+        // The other way: a click on a still window in the time plot marks it on the sphere.
+        window_->viewRange()->reset();
+        TimePlot* plot = window_->timePlot();
+        const int still = static_cast<int>(session()->still().windows[session()->still().windows.size() / 2]);
+        const Window& target = session()->features().windows[static_cast<std::size_t>(still)];
+        window_->viewRange()->show(target.startS - 60, target.startS + 70);
+        const int x = static_cast<int>(plot->xAt(target.startS + 5));
+        QTest::mouseClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(x, static_cast<int>(plot->plotArea().center().y())));
+        QCOMPARE(session()->selectedWindow(), still);
+    }
+
+    void coefficientsSaveAndLoad() {
+        const QString json = dir_.filePath("coefficients.json"), csv = dir_.filePath("coefficients.csv");
+        QVERIFY(window_->saveCoefficients(json));
+        QVERIFY(window_->saveCoefficients(csv));
+        const CoefficientRecord fromJson = readCoefficients(json.toStdString());
+        const CoefficientRecord fromCsv = readCoefficients(csv.toStdString(), "two-days.cwa");
+        const Coefficients applied = session()->applied();
+        for (int a = 0; a < 3; ++a) {
+            QCOMPARE(fromJson.coefficients.scale[a], applied.scale[a]);
+            QVERIFY(std::fabs(fromCsv.coefficients.scale[a] - applied.scale[a]) < 1e-9);
+            QVERIFY(std::fabs(fromCsv.coefficients.offsetG[a] - applied.offsetG[a]) < 1e-9);
+        }
+        QVERIFY(session()->loadCoefficients(csv));
+        QCOMPARE(session()->source(), Session::Source::File);
+        QVERIFY(session()->fileEvaluation().accepted);
+        QVERIFY(window_->results()->verdict().contains("Applied."));
+        QVERIFY(std::fabs(session()->fileEvaluation().errorAfterMg - session()->result()->errorAfterMg) < 1e-3);
+        session()->clearFileCoefficients();
+        QCOMPARE(session()->source(), Session::Source::Fit);
+        // Rejecting an accepted fit applies identity.
+        window_->results()->rejectButton()->click();
+        QVERIFY(session()->applied().isIdentity());
+        QVERIFY(window_->results()->verdict().contains("Rejected by you"));
+        window_->results()->rejectButton()->click();
+        QVERIFY(!session()->applied().isIdentity());
+    }
+
+    void cleanupTestCase() { window_.reset(); }
+};
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    CalibrationGuiTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+#include "test_calibration_gui.moc"

@@ -1,0 +1,171 @@
+#include "results_panel.h"
+
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+#include "session.h"
+
+namespace accelcal::ui {
+
+namespace {
+QString number(double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QString("–"); }
+QString plusMinus(double v, const std::optional<double>& se, int decimals) {
+    QString s = number(v, decimals);
+    if (se && std::isfinite(*se)) s += QString(" ± %1").arg(QString::number(*se, 'g', 2));
+    return s;
+}
+const char* kAxes[3] = {"x", "y", "z"};
+}  // namespace
+
+ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent), session_(session) {
+    auto* layout = new QVBoxLayout(this);
+    auto* buttons = new QGridLayout;
+    auto* calibrate = new QPushButton(tr("Calibrate"));
+    calibrate->setToolTip(tr("Fit with the chosen method on the still windows now selected (F5)"));
+    auto* compare = new QPushButton(tr("Compare methods"));
+    compare->setToolTip(tr("Fit ggir, converged and robust on the same still windows and show them side by side"));
+    reject_ = new QPushButton(tr("Reject"));
+    reject_->setCheckable(true);
+    reject_->setToolTip(tr("Do not apply this calibration even though the QC accepts it (identity is applied)"));
+    auto* load = new QPushButton(tr("Load coefficients…"));
+    load->setToolTip(tr("Apply the coefficients of another recording of the same device (accelcal JSON or GGIR CSV)"));
+    auto* save = new QPushButton(tr("Save coefficients…"));
+    save->setToolTip(tr("Write the coefficients as accelcal JSON (.json) or as the CSV GGIR takes as backup.cal.coef (.csv)"));
+    buttons->addWidget(calibrate, 0, 0);
+    buttons->addWidget(compare, 0, 1);
+    buttons->addWidget(reject_, 0, 2);
+    buttons->addWidget(load, 1, 0);
+    buttons->addWidget(save, 1, 1);
+    layout->addLayout(buttons);
+    connect(calibrate, &QPushButton::clicked, this, &ResultsPanel::calibrateRequested);
+    connect(compare, &QPushButton::clicked, this, &ResultsPanel::compareRequested);
+    connect(load, &QPushButton::clicked, this, &ResultsPanel::loadRequested);
+    connect(save, &QPushButton::clicked, this, &ResultsPanel::saveRequested);
+    connect(reject_, &QPushButton::toggled, session_, &Session::rejectCalibration);
+
+    status_ = new QLabel;
+    status_->setWordWrap(true);
+    layout->addWidget(status_);
+    table_ = new QTableWidget(4, 3);
+    table_->setHorizontalHeaderLabels({"x", "y", "z"});
+    table_->setVerticalHeaderLabels({tr("offset (g)"), tr("scale"), tr("temp. slope (g/°C)"), tr("intercept (g)")});
+    table_->verticalHeaderItem(0)->setToolTip(tr("cal = (raw + offset) × scale + (T − Tref) × slope (GGIR's form)"));
+    table_->verticalHeaderItem(3)->setToolTip(tr("The same model as cal = intercept + scale × raw + slope × T (actipy's form)"));
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setMinimumHeight(4 * 26 + 30);
+    table_->setMaximumHeight(4 * 30 + 34);
+    layout->addWidget(table_);
+    summary_ = new QLabel;
+    summary_->setWordWrap(true);
+    summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(summary_);
+    verdict_ = new QLabel;
+    verdict_->setWordWrap(true);
+    verdict_->setTextFormat(Qt::RichText);
+    layout->addWidget(verdict_);
+    comparison_ = new QTableWidget(0, 3);
+    comparison_->setHorizontalHeaderLabels({"ggir", "converged", "robust"});
+    comparison_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    comparison_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    comparison_->setMinimumHeight(13 * 26 + 30);
+    comparison_->hide();
+    layout->addWidget(comparison_, 1);
+    layout->addStretch();
+    connect(session_, &Session::calibrationChanged, this, &ResultsPanel::update);
+    connect(session_, &Session::recordingChanged, this, &ResultsPanel::update);
+    update();
+}
+
+QString ResultsPanel::verdict() const { return verdict_->text(); }
+QString ResultsPanel::summary() const { return summary_->text(); }
+
+void ResultsPanel::update() {
+    const bool fromFile = session_->source() == Session::Source::File;
+    const std::optional<CalibrationResult>& fit = session_->result();
+    const CalibrationResult* r = fromFile ? &session_->fileEvaluation() : (fit ? &*fit : nullptr);
+    if (!session_->hasRecording()) status_->setText(tr("Open a recording."));
+    else if (fromFile) status_->setText(tr("Coefficients from %1.").arg(QString::fromStdString(session_->fileCoefficients().source)));
+    else if (!r) status_->setText(tr("Not calibrated yet: set the threshold, then Calibrate (F5)."));
+    else if (session_->resultStale()) status_->setText(tr("<b>Stale:</b> the settings changed since this %1 fit. Calibrate again (F5).").arg(methodName(r->method)));
+    else status_->setText(tr("%1 fit on the still windows selected now.").arg(methodName(r->method)));
+    const bool show = r && r->fitted;
+    for (int a = 0; a < 3; ++a) {
+        const auto se = [&](int which) -> std::optional<double> {
+            if (!show || fromFile || !r->standardError) return std::nullopt;
+            const CoefficientErrors& e = *r->standardError;
+            return which == 0 ? e.offsetG[a] : which == 1 ? e.scale[a] : e.temperatureCoefficientGPerC[a];
+        };
+        const Coefficients& c = show ? r->coefficients : Coefficients{};
+        const InterceptForm f = toInterceptForm(c);
+        const QString cells[4] = {show ? plusMinus(c.offsetG[a], se(0), 5) : "–", show ? plusMinus(c.scale[a], se(1), 5) : "–",
+                                  show ? plusMinus(c.usesTemperature() ? c.temperatureCoefficientGPerC[a] : 0.0, se(2), 6) : "–",
+                                  show ? number(f.interceptG[a], 5) : "–"};
+        for (int row = 0; row < 4; ++row) {
+            auto* item = new QTableWidgetItem(cells[row]);
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            table_->setItem(row, a, item);
+        }
+    }
+    if (r) {
+        QStringList lines;
+        lines << tr("Error: %1 mg before, %2 mg after (mean | ||v|| − 1 | over the still windows)")
+                     .arg(number(r->errorBeforeMg, 2), number(r->errorAfterMg, 2));
+        lines << tr("Still windows: %1").arg(r->stillWindows);
+        if (!fromFile) lines << tr("Iterations: %1 (%2)").arg(r->iterations).arg(QString::fromStdString(r->stopReason));
+        lines << tr("Reference temperature: %1").arg(r->coefficients.usesTemperature()
+                                                          ? tr("%1 °C").arg(r->coefficients.referenceTemperatureC, 0, 'f', 2)
+                                                          : tr("none (no temperature terms)"));
+        summary_->setText(lines.join("\n"));
+        const bool applied = r->accepted && !(session_->rejected() && !fromFile);
+        QStringList qc;
+        for (const std::string& s : r->qc) qc << QString::fromStdString(s).toHtmlEscaped();
+        const QString head = applied ? tr("Applied.") : r->accepted ? tr("Rejected by you: identity is applied.") : tr("Not applied.");
+        verdict_->setText(QString("<div style='color:%1'><b>%2</b> %3</div>").arg(applied ? "#1a7f37" : "#cf222e", head, qc.join("<br>")));
+    } else {
+        summary_->clear();
+        verdict_->clear();
+    }
+    reject_->setEnabled(r && r->accepted && !fromFile);
+    if (!reject_->isEnabled() && reject_->isChecked()) {
+        const QSignalBlocker block(reject_);
+        reject_->setChecked(false);
+    }
+    fillComparison();
+}
+
+void ResultsPanel::fillComparison() {
+    const auto& results = session_->comparison();
+    comparison_->setVisible(!results.empty());
+    if (results.empty()) return;
+    QStringList rows;
+    for (const char* a : kAxes) rows << tr("offset %1 (g)").arg(a);
+    for (const char* a : kAxes) rows << tr("scale %1").arg(a);
+    for (const char* a : kAxes) rows << tr("slope %1 (g/°C)").arg(a);
+    rows << tr("error before (mg)") << tr("error after (mg)") << tr("iterations") << tr("verdict");
+    comparison_->setRowCount(rows.size());
+    comparison_->setVerticalHeaderLabels(rows);
+    for (int col = 0; col < 3 && col < static_cast<int>(results.size()); ++col) {
+        const CalibrationResult& r = results[static_cast<std::size_t>(col)];
+        QStringList cells;
+        for (int a = 0; a < 3; ++a) cells << (r.fitted ? number(r.coefficients.offsetG[a], 5) : "–");
+        for (int a = 0; a < 3; ++a) cells << (r.fitted ? number(r.coefficients.scale[a], 5) : "–");
+        for (int a = 0; a < 3; ++a) cells << (r.fitted && r.temperatureUsed ? number(r.coefficients.temperatureCoefficientGPerC[a], 6) : "–");
+        cells << number(r.errorBeforeMg, 2) << number(r.errorAfterMg, 3) << QString::number(r.iterations)
+              << (r.accepted ? tr("accepted") : r.fitted ? tr("refused") : tr("not fitted"));
+        for (int row = 0; row < cells.size(); ++row) {
+            auto* item = new QTableWidgetItem(cells[row]);
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            comparison_->setItem(row, col, item);
+        }
+    }
+}
+
+}  // namespace accelcal::ui

@@ -1,0 +1,85 @@
+// The still-window means on the unit sphere, in VTK: before calibration and after,
+// against a translucent or wireframe sphere with its axes and the ±0.3 g coverage
+// circles. Layers can be toggled; points coloured by layer, temperature, residual
+// (||v|| - 1) or time, with a legend; rotate, zoom and pan with the mouse, reset or look
+// along an axis; a click picks a window, and the picked window is marked.
+#pragma once
+
+#include <QWidget>
+
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+class QComboBox;
+class QTimer;
+class QLabel;
+class vtkActor;
+class vtkPoints;
+class vtkPolyData;
+class vtkScalarBarActor;
+class vtkTextActor;
+
+namespace accelcal::ui {
+
+class Session;
+class VtkView;
+
+class SphereView : public QWidget {
+    Q_OBJECT
+public:
+    enum class Colouring { Layer, Temperature, Residual, Time };
+
+    explicit SphereView(Session* session, QWidget* parent = nullptr);
+    VtkView* view() const { return view_; }
+
+    void setColouring(Colouring colouring);
+    Colouring colouring() const { return colouring_; }
+    void setLayerVisible(int layer, bool visible);  // 0 raw, 1 corrected, 2 sphere
+    bool layerVisible(int layer) const;
+    void setWireframe(bool wireframe);
+    void resetCamera();
+    void viewAlong(int axis);  // 0 x, 1 y, 2 z
+
+    /// Points shown in a layer (0 raw, 1 corrected).
+    int pointCount(int layer) const;
+    /// Widget coordinates of a layer's point i (for tests), as the camera sees it now.
+    QPoint screenPosition(int layer, int i) const;
+    /// The legend's title ("" when colouring by layer).
+    QString legendTitle() const;
+
+public slots:
+    void rebuild();
+    /// Rebuilds soon, once for a burst of changes (a threshold being dragged).
+    void scheduleRebuild();
+
+signals:
+    /// The user clicked a window's point (index into the session's windows).
+    void windowPicked(int window);
+
+private:
+    void pick(QPoint at);
+    void markSelection();
+    void applyColours();
+    void buildScene();
+    /// Full layers when the camera is still, their previews while it moves.
+    void showPoints();
+
+    Session* session_;
+    VtkView* view_;
+    QComboBox* colouringBox_;
+    QLabel* hint_;
+    Colouring colouring_ = Colouring::Layer;
+    vtkSmartPointer<vtkPolyData> points_[2];    // every still window, raw and corrected
+    vtkSmartPointer<vtkPolyData> previews_[2];  // the same points, fewer of them drawn
+    vtkSmartPointer<vtkActor> pointActors_[2], previewActors_[2];
+    bool layerShown_[3] = {true, true, true};   // raw, corrected, sphere
+    vtkSmartPointer<vtkActor> sphere_, circles_, marker_;
+    vtkSmartPointer<vtkActor> axes_;
+    vtkSmartPointer<vtkScalarBarActor> legend_;
+    vtkSmartPointer<vtkTextActor> layerLegend_;
+    std::vector<int> windows_;  // point i of each layer is window windows_[i]
+    QTimer* rebuildTimer_;
+};
+
+}  // namespace accelcal::ui
