@@ -146,10 +146,26 @@ int main(int argc, char** argv) {
         repaintAll(window);
     });
     std::printf("pan over 6 h views -> plots rebuilt and repainted: %.1f ms mean, %.1f ms worst\n", pan.mean, pan.worst);
+    // Calibrate -> results shown (fit in the worker, results panel and sphere rebuilt), for
+    // each method, on the simulation's still windows and then on every window.
+    for (const double thresholdMg : {13.0, 1000.0}) {
+        window.session()->setThresholdMg(thresholdMg);
+        app.processEvents();
+        for (const FitMethod method : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust}) {
+            window.session()->setMethod(method);
+            QElapsedTimer t;
+            t.start();
+            window.session()->calibrate();
+            while (window.session()->busy()) app.processEvents(QEventLoop::WaitForMoreEvents, 5);
+            app.processEvents();
+            repaintAll(window);
+            (void)window.sphere()->view()->frame();
+            std::printf("Calibrate -> results shown, %s on %zu still windows: %.0f ms (%d iterations)\n",
+                        methodName(method), window.session()->still().windows.size(), t.nsecsElapsed() / 1e6,
+                        window.session()->result() ? window.session()->result()->iterations : -1);
+        }
+    }
     // The sphere view: the still means (raw and corrected) of every window, rotating.
-    window.session()->setThresholdMg(1000);
-    window.session()->calibrate();
-    while (window.session()->busy()) app.processEvents(QEventLoop::WaitForMoreEvents, 20);
     SphereView* sphere = window.sphere();
     sphere->rebuild();
     app.processEvents();
