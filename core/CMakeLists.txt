@@ -16,6 +16,7 @@ add_library(accelcal_core STATIC
     src/coefficients.cpp
     src/datetime.cpp
     src/output_file.cpp
+    src/export/sample_csv_writer.cpp
     src/features.cpp
     src/stillness.cpp
     src/gates.cpp

@@ -280,8 +280,8 @@ bool MainWindow::saveCoefficients(const QString& path) {
             f.result = r;
             writeFileAtomically(file, resultToJson(f));
         } else {
-            writeFileAtomically(file, ggirCsvHeader() + ggirCsvRow(QFileInfo(session_->path()).fileName().toStdString(), r,
-                                                                   session_->still().completeHours()));
+            const std::string recording = QFileInfo(session_->path()).fileName().toStdString();
+            writeFileAtomically(file, ggirCsvHeader() + ggirCsvRow(recordOf(r, recording, session_->still().completeHours())));
         }
         status_->setText(tr("Coefficients written to %1").arg(path));
         return true;

@@ -96,7 +96,7 @@ void ResultsPanel::update() {
     else if (!r) status_->setText(tr("Not calibrated yet: set the threshold, then Calibrate (F5)."));
     else if (session_->resultStale()) status_->setText(tr("<b>Stale:</b> the settings changed since this %1 fit. Calibrate again (F5).").arg(methodName(r->method)));
     else status_->setText(tr("%1 fit on the still windows selected now.").arg(methodName(r->method)));
-    const bool show = r && r->fitted;
+    const bool show = r && r->hasCoefficients();
     for (int a = 0; a < 3; ++a) {
         const auto se = [&](int which) -> std::optional<double> {
             if (!show || fromFile || !r->standardError) return std::nullopt;

@@ -104,35 +104,18 @@ void Session::clearFileCoefficients() {
 // How coefficients from another recording do on this one's still windows, and
 // whether they pass the QC here.
 void Session::evaluateFile() {
-    const StillPoints points = stillPoints();
-    CalibrationResult& e = fileEvaluation_;
-    e = CalibrationResult{};
-    e.coefficients = file_.coefficients;
-    e.fitted = true;
-    e.stillWindows = points.size();
-    e.temperatureAvailable = points.hasTemperature();
-    e.temperatureUsed = file_.coefficients.usesTemperature();
-    e.errorBeforeMg = calibrationErrorG(points, Coefficients{}) * 1000;
-    e.errorAfterMg = calibrationErrorG(points, file_.coefficients) * 1000;
-    e.gates = checkGates(points, calibration_.gates);
-    e.stopReason = "coefficients from a file";
-    auto problems = acceptanceProblems(file_.coefficients, e.errorBeforeMg, e.errorAfterMg, calibration_);
-    if (file_.coefficients.usesTemperature() && !points.hasTemperature())
-        problems.push_back("The coefficients have temperature terms, and this recording has no temperature.");
-    e.accepted = problems.empty() && points.size() > 0;
-    e.qc.push_back(e.accepted ? "Coefficients from " + file_.source + " reduce this recording's error." :
-                                "Coefficients from " + file_.source + " are not applied here.");
-    e.qc.insert(e.qc.end(), problems.begin(), problems.end());
+    fileEvaluation_ = evaluateGivenCoefficients(stillPoints(), file_.coefficients, file_.source,
+                                                recording_ && recording_->info.hasTemperature, calibration_);
 }
 
 Coefficients Session::applied() const {
-    if (source_ == Source::File) return fileEvaluation_.accepted ? file_.coefficients : Coefficients{};
+    if (source_ == Source::File) return fileEvaluation_.applied();
     if (source_ == Source::Fit && result_ && !rejected_) return result_->applied();
     return Coefficients{};
 }
 
 std::optional<Coefficients> Session::shown() const {
-    if (source_ == Source::File) return file_.coefficients;
+    if (source_ == Source::File) return fileEvaluation_.coefficients;
     if (result_ && result_->fitted) return result_->coefficients;
     return std::nullopt;
 }

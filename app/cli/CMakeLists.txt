@@ -3,7 +3,10 @@ add_executable(accelcal-cli
     arguments.cpp
     progress_line.cpp
     calibrate_command.cpp
+    inputs.cpp
+    batch.cpp
     simulate_command.cpp
+    summarize_command.cpp
 )
 target_link_libraries(accelcal-cli PRIVATE accelcal::core)
 install(TARGETS accelcal-cli RUNTIME DESTINATION bin)

@@ -1,3 +1,5 @@
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -6,21 +8,42 @@
 #include "accelcal/error.h"
 #include "accelcal/output_file.h"
 #include "accelcal/pipeline.h"
-#include "accelcal/result_json.h"
 #include "arguments.h"
+#include "batch.h"
 #include "commands.h"
+#include "inputs.h"
 #include "progress_line.h"
 
 namespace accelcal::cli {
 
-const char* const kCalibrateHelp = R"(usage: accelcal-cli calibrate [options] FILE... --out DIR
+const char* const kCalibrateHelp = R"(usage: accelcal-cli calibrate [options] INPUT... --out DIR
 
-Calibrates each recording and writes DIR/<file name>.calibration.json. A file
-that fails is reported on stderr (one line naming it) and the others go on.
+Calibrates each recording and writes DIR/<file name>.calibration.json, then a
+summary of the run (DIR/accelcal-summary.csv: a row per file) and the
+coefficients in GGIR's backup.cal.coef form (DIR/accelcal-ggir-coefficients.csv).
+INPUT is a file, a folder (its .csv, .cwa, .bin, .gt3x recordings) or a quoted
+glob pattern. A file that fails is reported on stderr (one line naming it) and
+the others go on. Files whose result is already in DIR, newer than the file and
+made with the same options, are skipped (--force redoes them). Ctrl-C stops
+cleanly: no half-written file is left.
 
-Output
+Inputs and outputs
   --out DIR            folder for the results (created when missing)
-  --quiet              no progress, no summary lines
+  --list FILE          also the recordings listed in FILE, one path per line
+  --recursive          look for recordings in subfolders of a folder too
+  --corrected          also write DIR/<file name>.corrected.csv: the recording
+                       with the calibration applied (time,x,y,z[,temperature])
+  --gzip               ... compressed (.corrected.csv.gz)
+  --force-identity     write the corrected file even when the calibration is
+                       refused (the values then pass unchanged)
+  --coefficients FILE  apply these coefficients instead of fitting: an accelcal
+                       JSON result, or a GGIR CSV (the row named after each file,
+                       or its only row); the still windows only judge them
+  --force              redo files whose results are up to date
+  --jobs N             calibrate N files at once (default 1; 2 uses both cores)
+  --summary NAME       name of the summary CSV in DIR (accelcal-summary.csv)
+  --ggir-csv NAME      name of the GGIR CSV in DIR (accelcal-ggir-coefficients.csv)
+  --quiet              no progress, no result lines
 Still windows
   --window S           window length in seconds (default 10)
   --threshold MG       still when the SD of every axis is below this, in mg (13)
@@ -41,7 +64,8 @@ CSV input
   --delimiter C        , or ; or tab (default: detected)
 
 Exit status: 0 when every file was processed (a refused calibration is a
-result), 1 when some file could not be, 2 when the command line is wrong.
+result), 1 when some file could not be, 2 when the command line is wrong,
+130 when interrupted.
 )";
 
 namespace {
@@ -113,68 +137,84 @@ PipelineOptions parseOptions(const Arguments& a) {
     return o;
 }
 
-std::string resultName(const std::string& input) {
-    return std::filesystem::path(input).filename().string() + ".calibration.json";
+std::atomic<bool> interrupted{false};
+
+extern "C" void onInterrupt(int) {
+    interrupted = true;
+    std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C stops at once
 }
 
 }  // namespace
 
 int runCalibrate(const std::vector<std::string>& args) {
     const Arguments a(args,
-                      {"out", "window", "threshold", "guard", "min-sd", "method", "accept-mg",
-                       "min-still", "sphere", "units", "columns", "rate", "delimiter"},
-                      {"quiet", "keep-repeated", "no-temperature", "help"});
+                      {"out", "window", "threshold", "guard", "min-sd", "method", "accept-mg", "min-still", "sphere",
+                       "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list", "summary", "ggir-csv"},
+                      {"quiet", "keep-repeated", "no-temperature", "help", "corrected", "gzip", "force-identity",
+                       "force", "recursive"});
     if (a.has("help")) {
         std::cout << kCalibrateHelp;
         return kExitOk;
     }
-    const PipelineOptions options = parseOptions(a);
-    if (a.positional().empty()) throw UsageError("calibrate needs at least one FILE");
+    PipelineOptions options = parseOptions(a);
+    if (a.has("coefficients")) {
+        options.coefficientsFile = a.text("coefficients", "");
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(options.coefficientsFile, ec))
+            throw UsageError("--coefficients: " + options.coefficientsFile + " is not a file");
+    }
+    BatchOptions batch;
+    batch.corrected = a.has("corrected") || a.has("gzip");
+    batch.gzip = a.has("gzip");
+    batch.forceIdentity = a.has("force-identity");
+    batch.force = a.has("force");
+    batch.quiet = a.has("quiet");
+    const long long jobs = a.integer("jobs", 1);
+    if (jobs < 1 || jobs > 256) throw UsageError("--jobs must be from 1 to 256");
+    batch.jobs = static_cast<int>(jobs);
+    batch.summaryName = a.text("summary", batch.summaryName);
+    batch.ggirName = a.text("ggir-csv", batch.ggirName);
+    for (const std::string& name : {batch.summaryName, batch.ggirName})
+        if (name.empty() || name.find('/') != std::string::npos)
+            throw UsageError("--summary and --ggir-csv take a file name (written in --out DIR), not '" + name + "'");
+    std::vector<std::string> lists;
+    if (a.has("list")) lists.push_back(a.text("list", ""));
+    const std::vector<std::string> inputs = expandInputs(a.positional(), lists, {a.has("recursive")});
+    if (inputs.empty())
+        throw UsageError(a.positional().empty() && lists.empty() ? "calibrate needs at least one FILE"
+                                                                 : "no recordings found in the inputs given");
     if (!a.has("out")) throw UsageError("calibrate needs --out DIR: results are never written next to the inputs unasked");
-    const std::filesystem::path outDir = a.text("out", "");
+    batch.outDir = a.text("out", "");
     std::error_code ec;
-    std::filesystem::create_directories(outDir, ec);
-    if (ec || !std::filesystem::is_directory(outDir)) {
-        std::cerr << "accelcal-cli: " << outDir.string() << ": cannot create the output folder"
+    std::filesystem::create_directories(batch.outDir, ec);
+    if (ec || !std::filesystem::is_directory(batch.outDir)) {
+        std::cerr << "accelcal-cli: " << batch.outDir << ": cannot create the output folder"
                   << (ec ? ": " + ec.message() : "") << "\n";
         return kExitFileFailed;
     }
-    const bool quiet = a.has("quiet");
-    ProgressLine progress(!quiet);
-    std::map<std::string, std::string> owners;  // result name -> input, to avoid overwrites
-    int failed = 0, accepted = 0, refused = 0;
-    const std::size_t n = a.positional().size();
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::string& file = a.positional()[i];
-        const std::string name = resultName(file);
-        const std::string out = (outDir / name).string();
-        try {
-            if (auto [it, fresh] = owners.emplace(name, file); !fresh)
-                throw Error(file, "", "its result would overwrite that of " + it->second,
-                            "give files with different names, or run them into different folders");
-            const std::string label = "[" + std::to_string(i + 1) + "/" + std::to_string(n) + "] " +
-                                      std::filesystem::path(file).filename().string();
-            const FileCalibration c = calibrateFile(file, options, progress.progressFor(label));
-            writeFileAtomically(out, resultToJson(c));
-            progress.clear();
-            (c.result.accepted ? accepted : refused)++;
-            if (!quiet)
-                std::cout << file << ": " << c.result.briefReport() << " -> " << out << "\n"
-                          << std::flush;
-        } catch (const Error& e) {
-            progress.clear();
-            ++failed;
-            std::cerr << "accelcal-cli: error: " << (e.file().empty() ? file + ": " : "") << e.what() << "\n";
-        } catch (const std::exception& e) {
-            progress.clear();
-            ++failed;
-            std::cerr << "accelcal-cli: error: " << file << ": " << e.what() << "\n";
-        }
+    interrupted = false;
+    std::signal(SIGINT, onInterrupt);
+    ProgressLine progress(!batch.quiet);
+    const std::vector<FileOutcome> outcomes = runBatch(inputs, options, batch, progress, interrupted);
+    std::signal(SIGINT, SIG_DFL);
+    std::map<FileStatus, int> count;
+    for (const FileOutcome& o : outcomes) ++count[o.status];
+    const std::filesystem::path out = batch.outDir;
+    try {
+        writeFileAtomically((out / batch.summaryName).string(), summaryCsv(outcomes));
+        writeFileAtomically((out / batch.ggirName).string(), ggirCsv(outcomes));
+    } catch (const Error& e) {
+        std::cerr << "accelcal-cli: error: " << e.what() << "\n";
+        return kExitFileFailed;
     }
-    if (!quiet && n > 1)
-        std::cout << n << " files: " << accepted << " accepted, " << refused << " refused, "
-                  << failed << " failed; results in " << outDir.string() << "\n";
-    return failed ? kExitFileFailed : kExitOk;
+    if (!batch.quiet && (outcomes.size() > 1 || interrupted))
+        std::cout << outcomes.size() << " files: " << count[FileStatus::Calibrated] << " calibrated, "
+                  << count[FileStatus::Refused] << " refused, " << count[FileStatus::Skipped] << " up to date, "
+                  << count[FileStatus::Failed] << " failed"
+                  << (count[FileStatus::Cancelled] ? ", " + std::to_string(count[FileStatus::Cancelled]) + " interrupted" : "")
+                  << "; summary in " << (out / batch.summaryName).string() << "\n";
+    if (interrupted) return kExitInterrupted;
+    return count[FileStatus::Failed] ? kExitFileFailed : kExitOk;
 }
 
 }  // namespace accelcal::cli

@@ -13,7 +13,9 @@ const char* const kHelp = R"(usage: accelcal-cli COMMAND [options]
 Auto-calibration of accelerometer recordings (van Hees et al. 2014).
 
 Commands
-  calibrate FILE... --out DIR   fit and write a JSON result per file
+  calibrate INPUT... --out DIR  fit (or apply given coefficients), write a JSON
+                                result per file, a summary, and corrected data
+  summarize DIR                 one summary of the results in DIR
   simulate OUT.csv              write a synthetic recording with a known truth
 
   accelcal-cli COMMAND --help   the options of a command
@@ -37,10 +39,11 @@ int main(int argc, char** argv) {
     try {
         if (command == "calibrate") return runCalibrate(args);
         if (command == "simulate") return runSimulate(args);
+        if (command == "summarize") return runSummarize(args);
         throw UsageError("unknown command '" + command + "'");
     } catch (const UsageError& e) {
         std::cerr << "accelcal-cli: " << e.what() << "\n(see accelcal-cli "
-                  << (command == "calibrate" || command == "simulate" ? command + " " : "") << "--help)\n";
+                  << (command == "calibrate" || command == "simulate" || command == "summarize" ? command + " " : "") << "--help)\n";
         return kExitUsage;
     }
 }

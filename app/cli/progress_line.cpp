@@ -2,36 +2,77 @@
 
 #include <unistd.h>
 
-#include <cstdio>
-
 namespace accelcal::cli {
 
 ProgressLine::ProgressLine(bool enabled) : enabled_(enabled && ::isatty(STDERR_FILENO)) {}
 
 ProgressLine::~ProgressLine() { clear(); }
 
-Progress ProgressLine::progressFor(std::string label) {
-    label_ = std::move(label);
+Progress ProgressLine::task(int slot, std::string label, const std::atomic<bool>* cancel) {
+    {
+        std::lock_guard lock(mutex_);
+        tasks_[slot] = Task{std::move(label), "", 0};
+    }
     Progress p;
-    if (enabled_) p.report = [this](double f, std::string_view step) { show(f, step); };
+    p.cancel = cancel;
+    if (enabled_) p.report = [this, slot](double f, std::string_view step) { update(slot, f, step); };
     return p;
 }
 
-void ProgressLine::show(double fraction, std::string_view step) {
+void ProgressLine::taskDone(int slot) {
+    std::lock_guard lock(mutex_);
+    tasks_.erase(slot);
+}
+
+void ProgressLine::setCounts(std::size_t done, std::size_t total) {
+    std::lock_guard lock(mutex_);
+    done_ = done;
+    total_ = total;
+}
+
+void ProgressLine::update(int slot, double fraction, std::string_view step) {
+    std::lock_guard lock(mutex_);
+    Task& t = tasks_[slot];
+    t.fraction = fraction;
+    t.step.assign(step);
     const auto now = std::chrono::steady_clock::now();
     if (shown_ && now - last_ < std::chrono::milliseconds(100)) return;
     last_ = now;
-    std::fprintf(stderr, "\r\033[K%s: %.*s %3.0f%%", label_.c_str(), static_cast<int>(step.size()),
-                 step.data(), fraction * 100);
+    draw();
+}
+
+void ProgressLine::draw() {
+    std::string line = total_ > 1 ? "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] " : "";
+    bool first = true;
+    for (const auto& [slot, t] : tasks_) {
+        char percent[16];
+        std::snprintf(percent, sizeof percent, " %3.0f%%", t.fraction * 100);
+        line += (first ? "" : " | ") + t.label + ": " + t.step + percent;
+        first = false;
+    }
+    std::fprintf(stderr, "\r\033[K%s", line.c_str());
     std::fflush(stderr);
     shown_ = true;
 }
 
-void ProgressLine::clear() {
+void ProgressLine::eraseLine() {
     if (!shown_) return;
     std::fprintf(stderr, "\r\033[K");
     std::fflush(stderr);
     shown_ = false;
+}
+
+void ProgressLine::print(std::FILE* out, const std::string& line) {
+    std::lock_guard lock(mutex_);
+    eraseLine();
+    std::fputs(line.c_str(), out);
+    std::fputc('\n', out);
+    std::fflush(out);
+}
+
+void ProgressLine::clear() {
+    std::lock_guard lock(mutex_);
+    eraseLine();
 }
 
 }  // namespace accelcal::cli

@@ -72,7 +72,7 @@ int runSimulate(const std::vector<std::string>& args) {
     const std::string out = a.positional()[0];
     try {
         ProgressLine progress(!a.has("quiet"));
-        const SimulationSummary summary = writeSimulatedCsv(o, out, progress.progressFor(out));
+        const SimulationSummary summary = writeSimulatedCsv(o, out, progress.task(0, out));
         progress.clear();
         const std::string truth = truthPath(out);
         writeFileAtomically(truth, simulationTruthToJson(o, summary));

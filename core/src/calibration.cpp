@@ -62,25 +62,11 @@ TemperatureDecision decideTemperature(const StillPoints& p, bool wanted) {
 
 }  // namespace
 
-std::vector<std::string> acceptanceProblems(const Coefficients& c, double errorBeforeMg,
-                                            double errorAfterMg, const CalibrationOptions& o) {
+namespace {
+
+// The bounds any applied coefficients must keep (omconvert's checks).
+std::vector<std::string> implausibleCoefficients(const Coefficients& c, const CalibrationOptions& o) {
     std::vector<std::string> why;
-    bool finite = std::isfinite(errorAfterMg);
-    for (int a = 0; a < 3; ++a)
-        finite = finite && std::isfinite(c.offsetG[a]) && std::isfinite(c.scale[a]) &&
-                 std::isfinite(c.temperatureCoefficientGPerC[a]);
-    if (!finite) {
-        why.push_back("The fit did not produce finite coefficients.");
-        return why;
-    }
-    if (!(errorAfterMg < errorBeforeMg))
-        why.push_back(sentence("The calibration does not reduce the error (%.2f mg before, "
-                               "%.2f mg after).",
-                               errorBeforeMg, errorAfterMg));
-    if (!(errorAfterMg < o.acceptErrorMg))
-        why.push_back(sentence("The error after calibration, %.2f mg, is not below the "
-                               "%.3g mg limit.",
-                               errorAfterMg, o.acceptErrorMg));
     for (int a = 0; a < 3; ++a) {
         if (!(std::fabs(c.scale[a] - 1) < o.maxScaleDeviation))
             why.push_back(sentence("The %s gain, %.4g, is implausible: it is %.0f%% or more "
@@ -96,6 +82,83 @@ std::vector<std::string> acceptanceProblems(const Coefficients& c, double errorB
                                    o.maxTemperatureCoefficientGPerC));
     }
     return why;
+}
+
+bool finiteCoefficients(const Coefficients& c) {
+    bool finite = true;
+    for (int a = 0; a < 3; ++a)
+        finite = finite && std::isfinite(c.offsetG[a]) && std::isfinite(c.scale[a]) &&
+                 std::isfinite(c.temperatureCoefficientGPerC[a]);
+    return finite;
+}
+
+}  // namespace
+
+std::vector<std::string> acceptanceProblems(const Coefficients& c, double errorBeforeMg,
+                                            double errorAfterMg, const CalibrationOptions& o) {
+    if (!finiteCoefficients(c) || !std::isfinite(errorAfterMg))
+        return {"The fit did not produce finite coefficients."};
+    std::vector<std::string> why;
+    // As GGIR, which compares the errors rounded to 0.01 mg: a recording already
+    // calibrated gets a fit at identity, not a refusal over a rounding difference.
+    if (!(errorAfterMg <= errorBeforeMg + kErrorResolutionMg))
+        why.push_back(sentence("The calibration increases the error (%.2f mg before, "
+                               "%.2f mg after).",
+                               errorBeforeMg, errorAfterMg));
+    if (!(errorAfterMg < o.acceptErrorMg))
+        why.push_back(sentence("The error after calibration, %.2f mg, is not below the "
+                               "%.3g mg limit.",
+                               errorAfterMg, o.acceptErrorMg));
+    const std::vector<std::string> bounds = implausibleCoefficients(c, o);
+    why.insert(why.end(), bounds.begin(), bounds.end());
+    return why;
+}
+
+CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const Coefficients& given,
+                                            const std::string& source, bool recordingHasTemperature,
+                                            const CalibrationOptions& options) {
+    CalibrationResult r;
+    r.method = options.method;
+    r.coefficientsFrom = source;
+    r.coefficients = given;
+    r.stillWindows = points.size();
+    r.temperatureAvailable = recordingHasTemperature;
+    r.gates = checkGates(points, options.gates);
+    r.stopReason = "coefficients given, not fitted";
+    std::string note;
+    if (given.usesTemperature() && (!recordingHasTemperature || (points.size() > 0 && !points.hasTemperature()))) {
+        // Without temperature the terms cannot be applied: what remains is the model at
+        // the reference temperature.
+        r.coefficients.temperatureCoefficientGPerC = {0, 0, 0};
+        r.coefficients.referenceTemperatureC = std::nan("");
+        note = "Their temperature terms were dropped: this recording has no temperature.";
+    }
+    r.temperatureUsed = r.coefficients.usesTemperature();
+    std::vector<std::string> why;
+    if (!finiteCoefficients(r.coefficients)) why.push_back("They are not finite numbers.");
+    else why = implausibleCoefficients(r.coefficients, options);
+    if (points.size() > 0) {
+        r.errorBeforeMg = calibrationErrorG(points, Coefficients{}) * 1000;
+        r.errorAfterMg = calibrationErrorG(points, r.coefficients) * 1000;
+        if (!(r.errorAfterMg <= r.errorBeforeMg + kGivenCoefficientsToleranceMg))
+            why.push_back(sentence("They make this recording's error worse: %.2f mg before, %.2f mg after.",
+                                   r.errorBeforeMg, r.errorAfterMg));
+    } else {
+        r.errorBeforeMg = r.errorAfterMg = std::nan("");
+    }
+    r.accepted = why.empty();
+    if (r.accepted && points.size() > 0)
+        r.qc.push_back(sentence("Applied: coefficients from %s; the error on %zu still windows went from %.2f mg "
+                                "to %.2f mg.",
+                                source.c_str(), points.size(), r.errorBeforeMg, r.errorAfterMg));
+    else if (r.accepted)
+        r.qc.push_back("Applied: coefficients from " + source +
+                       " (this recording has no still windows to check them on).");
+    else
+        r.qc.push_back("Not applied: coefficients from " + source + " do not suit this recording.");
+    r.qc.insert(r.qc.end(), why.begin(), why.end());
+    if (!note.empty()) r.qc.push_back(note);
+    return r;
 }
 
 const char* methodName(FitMethod m) {
@@ -184,6 +247,11 @@ CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions&
 }
 
 std::string CalibrationResult::briefReport() const {
+    if (!coefficientsFrom.empty()) {
+        std::string s = "coefficients from " + coefficientsFrom + sentence(", %zu still windows", stillWindows);
+        if (std::isfinite(errorBeforeMg)) s += sentence(", error %.2f -> %.2f mg", errorBeforeMg, errorAfterMg);
+        return s + (accepted ? ", applied" : ", not applied");
+    }
     std::string s = sentence("method %s, %zu still windows, error %.2f mg", methodName(method),
                              stillWindows, errorBeforeMg);
     if (fitted) s += sentence(" -> %.2f mg, %d iterations", errorAfterMg, iterations);

@@ -37,14 +37,22 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
     r.coefficients.scale = jsonTriple(c, "scale", path);
     r.coefficients.temperatureCoefficientGPerC = jsonTriple(c, "temperature_coefficient_g_per_c", path);
     r.coefficients.referenceTemperatureC = c.contains("reference_temperature_c") ? jsonNumber(c["reference_temperature_c"]) : std::nan("");
-    r.recording = j.contains("file") && j["file"].is_string()
-                      ? std::filesystem::path(j["file"].get<std::string>()).filename().string()
-                      : "";
+    const auto text = [&](const char* key) {
+        return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+    };
+    r.recording = text("file").empty() ? "" : std::filesystem::path(text("file")).filename().string();
     if (j.contains("error_before_mg")) r.errorBeforeMg = jsonNumber(j["error_before_mg"]);
     if (j.contains("error_after_mg")) r.errorAfterMg = jsonNumber(j["error_after_mg"]);
-    if (j.contains("serial") && j["serial"].is_string()) r.serial = j["serial"].get<std::string>();
-    if (j.contains("accepted") && j["accepted"].is_boolean() && !j["accepted"].get<bool>())
-        r.qc = "the calibration in this file was refused: its applied coefficients are identity";
+    if (j.contains("still_windows") && j["still_windows"].is_number_unsigned())
+        r.stillWindows = j["still_windows"].get<std::size_t>();
+    if (j.contains("considered_hours")) r.consideredHours = jsonNumber(j["considered_hours"]);
+    if (j.contains("accepted") && j["accepted"].is_boolean()) r.accepted = j["accepted"].get<bool>();
+    r.method = text("method");
+    r.coefficientsFrom = text("coefficients_from");
+    r.serial = text("serial");
+    if (j.contains("qc") && j["qc"].is_array())
+        for (const auto& sentence : j["qc"])
+            if (sentence.is_string()) r.qc += (r.qc.empty() ? "" : " ") + sentence.get<std::string>();
     r.source = path + (j.contains("applied") ? " (applied coefficients)" : "");
     return r;
 }
@@ -126,6 +134,9 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     }
     r.errorBeforeMg = csvNumber(field(before)) * 1000;
     r.errorAfterMg = csvNumber(field(after)) * 1000;
+    const double windows = csvNumber(field(column({"n.10sec.windows"})));
+    if (windows >= 0) r.stillWindows = static_cast<std::size_t>(windows);
+    r.consideredHours = csvNumber(field(column({"n.hours.considered"})));
     r.qc = field(qc);
     r.serial = field(serial);
     r.source = path + " (row " + std::to_string(pick + 1) + (r.recording.empty() ? "" : ", " + r.recording) + ")";
@@ -135,14 +146,8 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
 std::string formatG(double v) {
     if (!std::isfinite(v)) return "NA";
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
+    std::snprintf(buf, sizeof buf, "%.15g", v);  // read back to the last bit that matters
     return buf;
-}
-
-std::string quoted(std::string s) {
-    std::string out = "\"";
-    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return out + "\"";
 }
 
 }  // namespace
@@ -190,18 +195,46 @@ std::string ggirCsvHeader() {
            "use.temperature,QCmessage\n";
 }
 
-std::string ggirCsvRow(const std::string& filename, const CalibrationResult& r, double consideredHours) {
-    const Coefficients c = r.applied();
-    std::string qc;
-    for (const std::string& s : r.qc) qc += (qc.empty() ? "" : " ") + s;
+namespace {
+// In double quotes, as R writes its strings.
+std::string quoted(const std::string& text) {
+    std::string out = "\"";
+    for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+}  // namespace
+
+std::string csvField(const std::string& text) {
+    return text.find_first_of(",\"\n\r") == std::string::npos ? text : quoted(text);
+}
+
+CoefficientRecord recordOf(const CalibrationResult& result, const std::string& recording, double consideredHours) {
+    CoefficientRecord r;
+    r.source = recording;
+    r.recording = recording;
+    r.coefficients = result.applied();
+    r.errorBeforeMg = result.errorBeforeMg;
+    r.errorAfterMg = result.errorAfterMg;
+    r.stillWindows = result.stillWindows;
+    r.consideredHours = consideredHours;
+    r.accepted = result.accepted;
+    r.method = result.coefficientsFrom.empty() ? methodName(result.method) : "given";
+    r.coefficientsFrom = result.coefficientsFrom;
+    for (const std::string& s : result.qc) r.qc += (r.qc.empty() ? "" : " ") + s;
+    return r;
+}
+
+std::string ggirCsvRow(const CoefficientRecord& r) {
+    const Coefficients& c = r.coefficients;
+    const bool t = c.usesTemperature();
     std::ostringstream row;
-    row << quoted(filename);
+    row << quoted(r.recording);
     for (double v : c.scale) row << ',' << formatG(v);
     for (double v : c.offsetG) row << ',' << formatG(v);
-    for (double v : c.temperatureCoefficientGPerC) row << ',' << formatG(c.usesTemperature() ? v : 0.0);
-    row << ',' << formatG(c.usesTemperature() ? c.referenceTemperatureC : std::nan("")) << ','
-        << formatG(r.errorBeforeMg / 1000) << ',' << formatG(r.errorAfterMg / 1000) << ',' << r.stillWindows << ','
-        << formatG(consideredHours) << ',' << (c.usesTemperature() ? "TRUE" : "FALSE") << ',' << quoted(qc) << '\n';
+    for (double v : c.temperatureCoefficientGPerC) row << ',' << formatG(t ? v : 0.0);
+    row << ',' << formatG(t ? c.referenceTemperatureC : std::nan("")) << ',' << formatG(r.errorBeforeMg / 1000) << ','
+        << formatG(r.errorAfterMg / 1000) << ',' << r.stillWindows << ',' << formatG(r.consideredHours) << ','
+        << (t ? "TRUE" : "FALSE") << ',' << quoted(r.qc) << '\n';
     return row.str();
 }
 

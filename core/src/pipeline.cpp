@@ -1,5 +1,9 @@
 #include "accelcal/pipeline.h"
 
+#include <filesystem>
+
+#include "accelcal/coefficient_files.h"
+
 namespace accelcal {
 
 FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
@@ -10,7 +14,14 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
     out.options = options;
     out.still = selectStill(out.features, options.stillness);
     const StillPoints points = gatherStillPoints(out.features, out.still);
-    out.result = calibrate(points, options.calibration);
+    if (options.coefficientsFile.empty()) {
+        out.result = calibrate(points, options.calibration);
+    } else {
+        const CoefficientRecord given = readCoefficients(
+            options.coefficientsFile, std::filesystem::path(out.info.path).filename().string());
+        out.result = evaluateGivenCoefficients(points, given.coefficients, given.source, out.info.hasTemperature,
+                                               options.calibration);
+    }
     return out;
 }
 

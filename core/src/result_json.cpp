@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
 
 #include "accelcal/datetime.h"
 #include "accelcal/version.h"
@@ -35,6 +36,27 @@ ordered_json interceptJson(const Coefficients& c) {
     j["slope"] = triple(f.slope);
     j["slope_t_g_per_c"] = triple(f.slopeTGPerC);
     return j;
+}
+
+ordered_json optionsJson(const PipelineOptions& o) {
+    const ReadOptions& r = o.read;
+    const CsvColumns& c = r.columns;
+    return {{"units", r.units == Units::Auto ? "auto" : r.units == Units::G ? "g" : "m/s2"},
+            {"columns", {c.time, c.x, c.y, c.z, c.temperature, c.noTime, c.noTemperature}},
+            {"delimiter", std::string(r.delimiter ? 1 : 0, r.delimiter)},
+            {"rate_hz", r.rateHz},
+            {"fill_idle_sleep", r.fillIdleSleep},
+            {"window_s", o.features.windowS},
+            {"threshold_mg", o.stillness.sdThresholdG * 1000},
+            {"guard_g", o.stillness.meanGuardG},
+            {"min_sd_mg", o.stillness.minSdG * 1000},
+            {"drop_repeated", o.stillness.dropRepeated},
+            {"method", methodName(o.calibration.method)},
+            {"use_temperature", o.calibration.useTemperature},
+            {"accept_error_mg", o.calibration.acceptErrorMg},
+            {"min_still_windows", o.calibration.gates.minStillWindows},
+            {"sphere_criterion_g", o.calibration.gates.sphereCriterionG},
+            {"coefficients_file", o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile)}};
 }
 
 std::string timeText(const RecordingInfo& info, double s) {
@@ -72,6 +94,7 @@ std::string resultToJson(const FileCalibration& f) {
     j["complete_windows"] = f.still.completeWindows;
     j["still_windows"] = f.still.windows.size();
     j["still_hours"] = f.still.stillHours();
+    j["considered_hours"] = f.still.completeHours();
     j["repeated_windows_dropped"] = f.still.repeatedDropped;
     ordered_json sphere;
     const char* axis[3] = {"x", "y", "z"};
@@ -85,7 +108,8 @@ std::string resultToJson(const FileCalibration& f) {
     sphere["criterion_g"] = r.gates.sphereCriterionG;
     sphere["populated"] = r.gates.populated;
     j["sphere"] = sphere;
-    j["method"] = methodName(r.method);
+    j["method"] = r.coefficientsFrom.empty() ? methodName(r.method) : "given";
+    j["coefficients_from"] = r.coefficientsFrom.empty() ? ordered_json(nullptr) : ordered_json(r.coefficientsFrom);
     j["fitted"] = r.fitted;
     const ordered_json coefficients = coefficientsJson(r.coefficients);
     for (auto it = coefficients.begin(); it != coefficients.end(); ++it) j[it.key()] = it.value();
@@ -108,18 +132,23 @@ std::string resultToJson(const FileCalibration& f) {
     j["qc"] = r.qc;
     j["applied"] = coefficientsJson(r.applied());
     j["intercept_form"] = interceptJson(r.coefficients);
-    j["options"] = {{"window_s", o.features.windowS},
-                    {"threshold_mg", o.stillness.sdThresholdG * 1000},
-                    {"guard_g", o.stillness.meanGuardG},
-                    {"min_sd_mg", o.stillness.minSdG * 1000},
-                    {"drop_repeated", o.stillness.dropRepeated},
-                    {"use_temperature", o.calibration.useTemperature},
-                    {"accept_error_mg", o.calibration.acceptErrorMg},
-                    {"min_still_windows", o.calibration.gates.minStillWindows},
-                    {"sphere_criterion_g", o.calibration.gates.sphereCriterionG}};
+    j["options"] = optionsJson(o);
     j["metadata"] = f.info.metadata;
     j["notes"] = f.info.notes;
     return j.dump(2) + "\n";
+}
+
+std::string optionsToJson(const PipelineOptions& options) { return optionsJson(options).dump(); }
+
+bool resultMadeWith(const std::string& resultPath, const PipelineOptions& options) {
+    std::ifstream in(resultPath, std::ios::binary);
+    if (!in) return false;
+    try {
+        const ordered_json stored = ordered_json::parse(in);
+        return stored.contains("options") && stored["options"] == optionsJson(options);
+    } catch (const std::exception&) {
+        return false;
+    }
 }
 
 std::string simulationTruthToJson(const SimulationOptions& o, const SimulationSummary& s) {

@@ -2,35 +2,12 @@
 // (with a bad file among the good), read the JSON, check exit codes and messages.
 #include <QtTest>
 
-#include <nlohmann/json.hpp>
-
-#include <fstream>
-
+#include "cli_runner.h"
 #include "test_support.h"
 
-namespace {
-
-struct Run {
-    int exitCode = -1;
-    QString out, err;
-};
-
-Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(ACCELCAL_CLI, args);
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        return {};
-    }
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
-
-nlohmann::json readJson(const QString& path) {
-    std::ifstream in(path.toStdString());
-    return nlohmann::json::parse(in);
-}
-
-}  // namespace
+using accelcal::test::cli;
+using accelcal::test::readJson;
+using Run = accelcal::test::CliRun;
 
 class CliTest : public QObject {
     Q_OBJECT
@@ -110,7 +87,9 @@ private slots:
         QVERIFY2(lines[1].contains("missing.csv") && lines[1].contains("no such file"), qPrintable(r.err));
         QVERIFY(QFileInfo::exists(out + "/day.csv.calibration.json"));
         QVERIFY(!QFileInfo::exists(out + "/broken.csv.calibration.json"));
-        QCOMPARE(QDir(out).entryList(QDir::Files).size(), 1);  // no partial files either
+        // The result, the run's summary and its GGIR CSV: no partial files.
+        QCOMPARE(QDir(out).entryList(QDir::Files),
+                 QStringList({"accelcal-ggir-coefficients.csv", "accelcal-summary.csv", "day.csv.calibration.json"}));
     }
 
     void refusedCalibrationIsAResult() {

@@ -10,3 +10,4 @@ accelcal_add_test(test_device_readers SOURCES test_device_readers.cpp LIBS ${LIB
 target_include_directories(test_device_readers PRIVATE ${LIBZIP_INCLUDE_DIR})
 accelcal_add_test(test_device_roundtrip SOURCES test_device_roundtrip.cpp LIBS accelcal_device_writers)
 accelcal_add_test(test_sample_store SOURCES test_sample_store.cpp LIBS accelcal_device_writers)
+accelcal_add_test(test_exports SOURCES test_exports.cpp)

@@ -86,8 +86,8 @@ void writeCwa(SampleReader& source, const std::string& path, bool packed) {
     std::memset(header + 64, ' ', 448);
     std::memcpy(header + 64, annotation, sizeof annotation - 1);
     Samples samples(source);
-    double t;
-    float v[3], temperature;
+    double t = 0;
+    float v[3] = {0, 0, 0}, temperature = 0;
     bool more = samples.next(t, v, temperature);
     put32(header + 13, packTime(t));
     out.write(reinterpret_cast<char*>(header), sizeof header);
@@ -148,8 +148,8 @@ void writeGeneactivBin(SampleReader& source, const std::string& path) {
     const double fs = source.info().nominalRateHz;
     std::ofstream out(path, std::ios::binary);
     Samples samples(source);
-    double t;
-    float v[3], temperature;
+    double t = 0;
+    float v[3] = {0, 0, 0}, temperature = 0;
     bool more = samples.next(t, v, temperature);
     auto msTime = [](double s) {
         std::string iso = formatIsoDateTime(s, 3);
@@ -198,8 +198,8 @@ void writeGt3x(SampleReader& source, const std::string& path, long badChecksumRe
     {
         std::ofstream out(log, std::ios::binary);
         Samples samples(source);
-        double t;
-        float v[3], temperature;
+        double t = 0;
+        float v[3] = {0, 0, 0}, temperature = 0;
         bool more = samples.next(t, v, temperature);
         first = std::floor(t);
         std::vector<unsigned char> record(9 + 6 * perSecond);

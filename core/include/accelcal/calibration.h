@@ -73,6 +73,11 @@ struct CalibrationResult {
     std::string stopReason;    // why the solver stopped
     GateReport gates;
     std::vector<std::string> qc;  // plain sentences: the verdict, refusals, warnings
+    /// Where the coefficients came from when they were given, not fitted ("" for a fit).
+    std::string coefficientsFrom;
+
+    /// A fit ran, or coefficients were given: either way there are coefficients to show.
+    bool hasCoefficients() const { return fitted || !coefficientsFrom.empty(); }
 
     /// The coefficients to apply: the fit's when accepted, identity otherwise.
     Coefficients applied() const { return accepted ? coefficients : Coefficients{}; }
@@ -81,10 +86,24 @@ struct CalibrationResult {
 
 CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions& options = {});
 
+/// Errors closer than this count as equal (GGIR rounds them to 5 decimals of g).
+constexpr double kErrorResolutionMg = 0.01;
+
 /// The acceptance rules (QC) for coefficients with these errors: one plain sentence per
 /// failed rule; empty when acceptable. Also used for coefficients loaded from a file.
 std::vector<std::string> acceptanceProblems(const Coefficients& coefficients, double errorBeforeMg,
                                             double errorAfterMg, const CalibrationOptions& options);
+
+/// Coefficients from elsewhere (another recording of the same device, for a short or
+/// failed recording), judged on this recording's still points. Accepted (applied) when
+/// they are plausible and, where there are still points to check them on, they do not
+/// raise the error by more than kGivenCoefficientsToleranceMg. Temperature terms are
+/// dropped, with a note, when the recording has no temperature. source: where they came from.
+CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const Coefficients& given,
+                                            const std::string& source, bool recordingHasTemperature,
+                                            const CalibrationOptions& options);
+/// The error given coefficients may add before they are refused: a few windows' noise.
+constexpr double kGivenCoefficientsToleranceMg = 1.0;
 
 /// Mean | ||cal(m)|| - 1 | over the points, in g, with these coefficients.
 double calibrationErrorG(const StillPoints& points, const Coefficients& coefficients);

@@ -12,16 +12,25 @@
 
 namespace accelcal {
 
-/// What a coefficient file holds for one recording.
+/// What a coefficient file holds for one recording: one row of GGIR's CSV, or what an
+/// accelcal result says.
 struct CoefficientRecord {
     std::string source;     // the file read, and the row or key used
     std::string recording;  // the recording they were fitted on ("" when the file does not say)
-    Coefficients coefficients;
+    Coefficients coefficients;  // the ones to apply (identity for a refused calibration)
     double errorBeforeMg = std::numeric_limits<double>::quiet_NaN();
     double errorAfterMg = std::numeric_limits<double>::quiet_NaN();
+    std::size_t stillWindows = 0;
+    double consideredHours = std::numeric_limits<double>::quiet_NaN();
+    bool accepted = true;   // false: the calibration was refused (coefficients are identity)
+    std::string method;     // "robust", ..., "given"; "" when the file does not say
+    std::string coefficientsFrom;  // for a result that applied given coefficients
     std::string serial;
-    std::string qc;
+    std::string qc;         // the QC sentences, in one line
 };
+
+/// The record of a calibration result: what it applies, and its figures.
+CoefficientRecord recordOf(const CalibrationResult& result, const std::string& recording, double consideredHours);
 
 /// Reads accelcal's JSON (the coefficients it applied) or a GGIR CSV. From a CSV with
 /// several rows, the row whose filename is recordingName (GGIR's "meta_…RData" names
@@ -30,11 +39,13 @@ CoefficientRecord readCoefficients(const std::string& path, const std::string& r
 
 /// GGIR's backup.cal.coef columns, in order.
 std::string ggirCsvHeader();
-/// One row: the coefficients to apply (identity when refused), errors in g, the still
-/// windows, the hours considered, whether temperature was used, the QC in one sentence.
-std::string ggirCsvRow(const std::string& filename, const CalibrationResult& result, double consideredHours);
+/// One row: the coefficients to apply, errors in g, the still windows, the hours
+/// considered, whether temperature was used, the QC in one sentence.
+std::string ggirCsvRow(const CoefficientRecord& record);
 
 /// Fields of one CSV line (commas, double quotes as R writes them).
 std::vector<std::string> splitCsvLine(const std::string& line);
+/// A CSV field, in double quotes when it needs them.
+std::string csvField(const std::string& text);
 
 }  // namespace accelcal

@@ -18,6 +18,9 @@ struct PipelineOptions {
     FeatureOptions features;
     StillnessOptions stillness;
     CalibrationOptions calibration;
+    /// When set: apply this file's coefficients (accelcal JSON, or a GGIR CSV's row for
+    /// the recording) instead of fitting; the still windows only judge them.
+    std::string coefficientsFile;
 };
 
 struct FileCalibration {
@@ -28,7 +31,8 @@ struct FileCalibration {
     CalibrationResult result;
 };
 
-/// Fits on features already extracted (re-run when the threshold or method changes).
+/// Fits on features already extracted (re-run when the threshold or method changes), or
+/// judges the given coefficients. Throws Error when the coefficient file cannot be used.
 FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
                                   const PipelineOptions& options);
 

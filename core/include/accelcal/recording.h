@@ -31,6 +31,8 @@ struct RecordingInfo {
     std::string timeZone;        // "UTC", "+01:00", or "local time, zone unknown"
     TimeFormat timeFormat = TimeFormat::UnixSeconds;
     int timeDecimals = 0;        // decimals of the seconds in the input's times
+    char isoSeparator = ' ';     // 'T' or ' ' between date and time (IsoDateTime)
+    int valueDecimals = 0;       // decimals of the acceleration as the file writes it (0: binary)
     bool hasTemperature = false;
     std::string units;           // how acceleration was found: "g", "m/s² (converted to g)"
     std::map<std::string, std::string> metadata;  // anything else the header says

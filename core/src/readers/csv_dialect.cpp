@@ -200,6 +200,18 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
                         "column " + std::to_string(c + 1) + " was asked for, but the line has only " +
                             std::to_string(columns) + " columns");
 
+    for (std::size_t l = d.hasHeader ? 1 : 0; l < lines.size(); ++l) {
+        const auto fields = splitFields(lines[l], d.delimiter);
+        for (int c : d.axisColumn) {
+            if (c >= static_cast<int>(fields.size())) continue;
+            const std::string_view v = fields[c];
+            const std::size_t dot = v.find(d.decimalPoint);
+            if (dot == std::string_view::npos) continue;
+            std::size_t digits = 0;
+            while (dot + 1 + digits < v.size() && v[dot + 1 + digits] >= '0' && v[dot + 1 + digits] <= '9') ++digits;
+            d.valueDecimals = std::max(d.valueDecimals, static_cast<int>(digits));
+        }
+    }
     if (d.timeColumn < 0) {
         if (!(user.rateHz > 0))
             throw Error(path, "", "the file has no time column, so its sample rate is unknown",
@@ -211,6 +223,7 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
     if (auto iso = parseIsoDateTime(t)) {
         d.timeFormat = TimeFormat::IsoDateTime;
         d.timeDecimals = iso->decimals;
+        d.isoSeparator = t.size() > 10 && t[10] == 'T' ? 'T' : ' ';
         if (!iso->zoneOffsetS) {
             d.timeZone = "local time, zone unknown";
         } else if (*iso->zoneOffsetS == 0) {

@@ -21,6 +21,8 @@ struct CsvDialect {
     int temperatureColumn = -1;
     TimeFormat timeFormat = TimeFormat::Generated;
     int timeDecimals = 0;
+    char isoSeparator = ' ';
+    int valueDecimals = 0;           // most decimals of an x, y or z value in the first lines
     std::string timeZone;            // from the first time: "UTC", "+01:00", or unknown
 };
 

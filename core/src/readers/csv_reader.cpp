@@ -114,6 +114,8 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const 
     info_.hasTemperature = dialect_.temperatureColumn >= 0;
     info_.timeFormat = dialect_.timeFormat;
     info_.timeDecimals = dialect_.timeDecimals;
+    info_.isoSeparator = dialect_.isoSeparator;
+    info_.valueDecimals = dialect_.valueDecimals;
     if (info_.timeZone.empty())
         info_.timeZone = dialect_.timeColumn >= 0 ? dialect_.timeZone : "no times in the file";
     info_.metadata["delimiter"] = dialect_.delimiter == '\t' ? "tab" : std::string(1, dialect_.delimiter);

@@ -1,0 +1,56 @@
+// Recordings written as CSV: "time,x,y,z[,temperature]", the time in the input's own
+// form (Unix seconds or milliseconds, ISO date-time with its zone, elapsed seconds),
+// acceleration in g, temperature in °C. The corrected export applies coefficients on the
+// way, sample by sample, streaming: memory stays flat for a week at 100 Hz.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "accelcal/coefficients.h"
+#include "accelcal/output_file.h"
+#include "accelcal/progress.h"
+#include "accelcal/recording.h"
+
+namespace accelcal {
+
+class SampleCsvWriter {
+public:
+    /// Opens path (gzip when it ends in ".gz") through an OutputFile: nothing appears at
+    /// path until commit(). valueDecimals: digits after the point of x, y, z (0..9).
+    SampleCsvWriter(const std::string& path, const RecordingInfo& info, int valueDecimals);
+    ~SampleCsvWriter();
+    /// Appends the chunk with coefficients applied (identity writes the values as read).
+    void write(const SampleChunk& chunk, const Coefficients& coefficients = {});
+    void commit();
+
+    std::uint64_t samples() const { return samples_; }
+    std::uint64_t textBytes() const { return textBytes_; }  // before any compression
+
+private:
+    struct TimeFormatter;
+    OutputFile out_;
+    std::unique_ptr<TimeFormatter> time_;
+    int valueDecimals_;
+    bool temperature_;
+    std::string text_;
+    std::uint64_t samples_ = 0, textBytes_ = 0;
+};
+
+/// Digits for corrected values: the input's own, and at least 5 (10 µg, finer than any
+/// device's resolution), at most 7 (float32 precision).
+int correctedValueDecimals(const RecordingInfo& info);
+
+struct CorrectedExport {
+    std::string path;
+    std::uint64_t samples = 0;
+    std::uint64_t textBytes = 0;
+};
+
+/// Reads every sample of reader, applies coefficients and writes the CSV at path.
+/// Throws Error (reading or writing) or Cancelled; either way nothing is left at path.
+CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients, const std::string& path,
+                                  const Progress& progress = {});
+
+}  // namespace accelcal

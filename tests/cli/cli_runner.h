@@ -1,0 +1,34 @@
+// Runs accelcal-cli as a user would, for the command-line tests.
+#pragma once
+
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace accelcal::test {
+
+struct CliRun {
+    int exitCode = -1;
+    QString out, err;
+};
+
+inline CliRun cli(const QStringList& args) {
+    QProcess p;
+    p.start(ACCELCAL_CLI, args);
+    if (!p.waitForFinished(120000)) {
+        p.kill();
+        return {};
+    }
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+inline nlohmann::json readJson(const QString& path) {
+    std::ifstream in(path.toStdString());
+    return nlohmann::json::parse(in);
+}
+
+}  // namespace accelcal::test

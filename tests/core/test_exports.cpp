@@ -1,0 +1,284 @@
+// Exports and coefficient reuse: the corrected CSV follows the model exactly and keeps
+// the input's time form; re-calibrating it gives identity; an interrupted export leaves
+// nothing; GGIR's coefficient CSV round-trips and GGIR's own report is read; given
+// coefficients are judged as documented.
+#include <QtTest>
+
+#include <cmath>
+#include <filesystem>
+
+#include "accelcal/coefficient_files.h"
+#include "accelcal/error.h"
+#include "accelcal/pipeline.h"
+#include "accelcal/sample_csv_writer.h"
+#include "accelcal/simulate.h"
+#include "test_support.h"
+
+using namespace accelcal;
+using accelcal::test::readAllSamples;
+using accelcal::test::writeText;
+
+namespace {
+
+SimulationOptions smallSimulation(double days = 0.5) {
+    SimulationOptions o;
+    o.days = days;
+    o.rateHz = 10;
+    o.seed = 42;
+    return o;
+}
+
+Coefficients someCoefficients() {
+    Coefficients c;
+    c.offsetG = {0.011, -0.023, 0.0371};
+    c.scale = {0.981, 1.0123, 1.0042};
+    c.temperatureCoefficientGPerC = {0.0008, -0.0004, 0.0011};
+    c.referenceTemperatureC = 27.5;
+    return c;
+}
+
+std::vector<std::string> filesIn(const QString& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir.toStdString())) names.push_back(e.path().filename().string());
+    return names;
+}
+
+}  // namespace
+
+class ExportsTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+
+    std::string path(const char* name) const { return dir_.filePath(name).toStdString(); }
+
+private slots:
+    void correctedValuesFollowTheModel() {
+        const SimulationOptions o = smallSimulation();
+        const Coefficients c = someCoefficients();
+        SimulatedRecording source(o);
+        const CorrectedExport e = writeCorrectedCsv(source, c, path("model.csv"));
+        // The raw samples again, and the file read back by accelcal's own CSV reader.
+        SimulatedRecording again(o);
+        SampleChunk raw, chunk;
+        while (again.read(chunk)) {
+            raw.timeS.insert(raw.timeS.end(), chunk.timeS.begin(), chunk.timeS.end());
+            raw.x.insert(raw.x.end(), chunk.x.begin(), chunk.x.end());
+            raw.y.insert(raw.y.end(), chunk.y.begin(), chunk.y.end());
+            raw.z.insert(raw.z.end(), chunk.z.begin(), chunk.z.end());
+            raw.temperatureC.insert(raw.temperatureC.end(), chunk.temperatureC.begin(), chunk.temperatureC.end());
+        }
+        ReadOptions g;
+        g.units = Units::G;
+        const auto back = readAllSamples(e.path, g);
+        QCOMPARE(e.samples, static_cast<std::uint64_t>(raw.size()));
+        QCOMPARE(back.samples.size(), raw.size());
+        QCOMPARE(back.info.valueDecimals, 5);
+        double worstG = 0, worstTimeS = 0, worstTemperature = 0;
+        const std::vector<float>* axes[3] = {&raw.x, &raw.y, &raw.z};
+        const std::vector<float>* read[3] = {&back.samples.x, &back.samples.y, &back.samples.z};
+        for (std::size_t i = 0; i < raw.size(); ++i) {
+            for (int a = 0; a < 3; ++a) {
+                const double expected = c.apply(a, (*axes[a])[i], raw.temperatureC[i]);
+                worstG = std::max(worstG, std::fabs((*read[a])[i] - expected));
+            }
+            worstTimeS = std::max(worstTimeS, std::fabs(back.samples.timeS[i] - raw.timeS[i]));
+            worstTemperature = std::max(worstTemperature, std::fabs(double(back.samples.temperatureC[i]) - raw.temperatureC[i]));
+        }
+        qInfo("%zu samples: worst |written - model| %.2g g, time %.2g s, temperature %.2g °C; %.1f MB of text",
+              raw.size(), worstG, worstTimeS, worstTemperature, e.textBytes / 1e6);
+        QVERIFY(worstG <= 0.5e-5 + 1e-6);  // 5 decimals, float32 read back
+        QVERIFY(worstTimeS < 1e-6);
+        QVERIFY(worstTemperature <= 0.005 + 1e-4);
+    }
+
+    void recalibratingTheCorrectedRecordingGivesIdentity() {
+        const SimulationOptions o = smallSimulation(2);
+        SimulatedRecording source(o);
+        const FileCalibration first = calibrateReader(source, {});
+        QVERIFY(first.result.accepted);
+        SimulatedRecording again(o);
+        writeCorrectedCsv(again, first.result.applied(), path("corrected.csv"));
+        const FileCalibration second = calibrateFile(path("corrected.csv"), {});
+        const Coefficients& c = second.result.coefficients;
+        double offsetMg = 0, scale = 0, slope = 0;
+        for (int a = 0; a < 3; ++a) {
+            offsetMg = std::max(offsetMg, std::fabs(c.offsetG[a]) * 1000);
+            scale = std::max(scale, std::fabs(c.scale[a] - 1));
+            slope = std::max(slope, std::fabs(c.temperatureCoefficientGPerC[a]));
+        }
+        qInfo("first fit %.2f -> %.3f mg; re-fit of the corrected file: |offset| %.4f mg, |scale - 1| %.2g, "
+              "|slope| %.2g g/°C, error %.3f -> %.3f mg, %s",
+              first.result.errorBeforeMg, first.result.errorAfterMg, offsetMg, scale, slope, second.result.errorBeforeMg,
+              second.result.errorAfterMg, second.result.accepted ? "accepted" : "refused");
+        QVERIFY(second.result.accepted);  // an already calibrated recording is not "refused"
+        QVERIFY(second.result.errorBeforeMg < 2);
+        QVERIFY(second.result.errorAfterMg < 2);
+        QVERIFY(offsetMg < 0.05);
+        QVERIFY(scale < 1e-4);
+        QVERIFY(slope < 1e-5);
+    }
+
+    void timesKeepTheInputsForm_data() {
+        QTest::addColumn<QString>("header");
+        QTest::addColumn<QStringList>("times");
+        QTest::newRow("iso with T and zone") << "time,x,y,z"
+                                             << QStringList{"2024-03-01T10:00:00.000+01:00", "2024-03-01T10:00:00.040+01:00",
+                                                            "2024-03-01T10:00:00.080+01:00"};
+        QTest::newRow("iso utc") << "timestamp,x,y,z"
+                                 << QStringList{"2024-03-01 10:00:59.96Z", "2024-03-01 10:00:59.98Z", "2024-03-01 10:01:00.00Z"};
+        QTest::newRow("unix ms") << "time,x,y,z" << QStringList{"1709283600000", "1709283600040", "1709283600080"};
+        QTest::newRow("unix s") << "time,x,y,z" << QStringList{"1709283600.000", "1709283600.040", "1709283600.080"};
+        QTest::newRow("elapsed") << "time,x,y,z" << QStringList{"0.00", "0.04", "0.08"};
+    }
+
+    void timesKeepTheInputsForm() {
+        QFETCH(QString, header);
+        QFETCH(QStringList, times);
+        std::string text = header.toStdString() + "\n";
+        for (const QString& t : times) text += t.toStdString() + ",0.0100,-0.0200,0.9900\n";
+        const std::string in = path("times-in.csv"), out = path("times-out.csv");
+        writeText(in, text);
+        ReadOptions g;
+        g.units = Units::G;
+        auto reader = openRecording(in, g);
+        writeCorrectedCsv(*reader, Coefficients{}, out);
+        QFile f(QString::fromStdString(out));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(f.readAll()).trimmed().split('\n');
+        QCOMPARE(lines.size(), times.size() + 1);
+        QCOMPARE(lines[0], QString("time,x,y,z"));
+        for (int i = 0; i < times.size(); ++i) {
+            QCOMPARE(lines[i + 1].section(',', 0, 0), times[i]);
+            QCOMPARE(lines[i + 1].section(',', 1), QString("0.01000,-0.02000,0.99000"));
+        }
+    }
+
+    void anInterruptedExportLeavesNothing() {
+        const QString folder = dir_.filePath("interrupted");
+        QDir().mkpath(folder);
+        SimulatedRecording source(smallSimulation(1));
+        std::atomic<bool> cancel{false};
+        Progress p;
+        p.cancel = &cancel;
+        int reports = 0;
+        p.report = [&](double, std::string_view) {
+            if (++reports == 3) cancel = true;  // a few chunks in
+        };
+        const std::string target = (folder + "/out.csv.gz").toStdString();
+        QVERIFY_THROWS_EXCEPTION(Cancelled, writeCorrectedCsv(source, someCoefficients(), target, p));
+        QVERIFY(filesIn(folder).empty());  // neither the file nor its partial temporary
+        // A reading error halfway: the same.
+        std::string broken = "time,x,y,z\n";
+        for (int i = 0; i < 200000; ++i) broken += std::to_string(i * 0.04) + ",0,0,1\n";
+        writeText((folder + "/broken.csv").toStdString(), broken + "8000.00,zero,0,1\n");
+        auto reader = openRecording((folder + "/broken.csv").toStdString());
+        QVERIFY_THROWS_EXCEPTION(Error, writeCorrectedCsv(*reader, Coefficients{}, (folder + "/broken.out.csv").toStdString()));
+        QCOMPARE(filesIn(folder), std::vector<std::string>{"broken.csv"});
+    }
+
+    void temperatureTermsNeedATemperature() {
+        SimulationOptions o = smallSimulation(0.1);
+        o.temperature = false;
+        SimulatedRecording source(o);
+        try {
+            writeCorrectedCsv(source, someCoefficients(), path("no-temperature.csv"));
+            QFAIL("no error");
+        } catch (const Error& e) {
+            QVERIFY2(std::string(e.what()).find("no temperature") != std::string::npos, e.what());
+        }
+        QVERIFY(!QFileInfo::exists(QString::fromStdString(path("no-temperature.csv"))));
+    }
+
+    void ggirCsvRoundTrips() {
+        SimulatedRecording source(smallSimulation(2));
+        const FileCalibration f = calibrateReader(source, {});
+        QVERIFY(f.result.accepted);
+        const CoefficientRecord written = recordOf(f.result, "day one.cwa", f.still.completeHours());
+        writeText(path("ggir.csv"), ggirCsvHeader() + ggirCsvRow(recordOf(CalibrationResult{}, "other.bin", 3)) +
+                                        ggirCsvRow(written));
+        const CoefficientRecord back = readCoefficients(path("ggir.csv"), "day one.cwa");
+        for (int a = 0; a < 3; ++a) {
+            QCOMPARE(back.coefficients.offsetG[a], written.coefficients.offsetG[a]);
+            QCOMPARE(back.coefficients.scale[a], written.coefficients.scale[a]);
+            QCOMPARE(back.coefficients.temperatureCoefficientGPerC[a], written.coefficients.temperatureCoefficientGPerC[a]);
+        }
+        QCOMPARE(back.coefficients.referenceTemperatureC, written.coefficients.referenceTemperatureC);
+        QVERIFY(std::fabs(back.errorBeforeMg - written.errorBeforeMg) < 1e-9);
+        QVERIFY(std::fabs(back.errorAfterMg - written.errorAfterMg) < 1e-9);
+        QCOMPARE(back.stillWindows, written.stillWindows);
+        QCOMPARE(back.consideredHours, written.consideredHours);
+        QCOMPARE(back.qc, written.qc);
+        QCOMPARE(back.recording, std::string("day one.cwa"));
+        // Two rows and no name: which one is meant is unknown, and the error says so.
+        try {
+            readCoefficients(path("ggir.csv"), "third.gt3x");
+            QFAIL("no error");
+        } catch (const Error& e) {
+            QVERIFY2(std::string(e.what()).find("third.gt3x") != std::string::npos, e.what());
+        }
+    }
+
+    void readsGgirsOwnQualityReport() {
+        // The layout of GGIR's QC/data_quality_report.csv: more columns than backup.cal.coef
+        // needs, mean.temp for the reference temperature, NA for a file that failed.
+        writeText(path("data_quality_report.csv"),
+                  "\"filename\",\"file.corrupt\",\"file.too.short\",\"use.temperature\",\"scale.x\",\"scale.y\","
+                  "\"scale.z\",\"offset.x\",\"offset.y\",\"offset.z\",\"temperature.offset.x\",\"temperature.offset.y\","
+                  "\"temperature.offset.z\",\"cal.error.start\",\"cal.error.end\",\"n.10sec.windows\","
+                  "\"n.hours.considered\",\"QCmessage\",\"mean.temp\",\"device.serial.number\"\n"
+                  "\"broken.bin\",TRUE,FALSE,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,\"\",NA,\"\"\n"
+                  "\"wrist.bin\",FALSE,FALSE,TRUE,1.01204,0.99123,0.98765,0.01234,-0.02345,0.00345,0.000123,-0.00045,"
+                  "0.00067,0.02123,0.00234,1234,168,\"recalibration done, no problems detected\",23.456,\"012345\"\n");
+        const CoefficientRecord r = readCoefficients(path("data_quality_report.csv"), "wrist.bin");
+        QCOMPARE(r.coefficients.scale[0], 1.01204);
+        QCOMPARE(r.coefficients.offsetG[1], -0.02345);
+        QCOMPARE(r.coefficients.temperatureCoefficientGPerC[2], 0.00067);
+        QCOMPARE(r.coefficients.referenceTemperatureC, 23.456);
+        QVERIFY(std::fabs(r.errorAfterMg - 2.34) < 1e-9);
+        QCOMPARE(r.stillWindows, std::size_t(1234));
+        QCOMPARE(r.serial, std::string("012345"));
+        QCOMPARE(r.qc, std::string("recalibration done, no problems detected"));
+        try {
+            readCoefficients(path("data_quality_report.csv"), "broken.bin");
+            QFAIL("no error");
+        } catch (const Error& e) {
+            QVERIFY2(std::string(e.what()).find("not a number") != std::string::npos, e.what());
+        }
+    }
+
+    void givenCoefficientsAreJudged() {
+        const SimulationOptions o = smallSimulation(2);
+        SimulatedRecording source(o);
+        const FileCalibration f = calibrateReader(source, {});
+        const StillPoints points = gatherStillPoints(f.features, f.still);
+        const CalibrationOptions options;
+        // The simulation's truth helps: applied, error down.
+        const CalibrationResult good = evaluateGivenCoefficients(points, o.truth, "truth.json", true, options);
+        QVERIFY(good.accepted);
+        QVERIFY(good.errorAfterMg < 1);
+        QCOMPARE(good.coefficientsFrom, std::string("truth.json"));
+        QVERIFY(good.briefReport().find("applied") != std::string::npos);
+        // Coefficients of another device that make it worse: not applied.
+        Coefficients wrong = o.truth;
+        wrong.offsetG = {-0.05, 0.06, -0.04};
+        const CalibrationResult bad = evaluateGivenCoefficients(points, wrong, "other.json", true, options);
+        QVERIFY(!bad.accepted);
+        QVERIFY(bad.qc.size() >= 2 && bad.qc[1].find("worse") != std::string::npos);
+        QVERIFY(bad.applied().isIdentity());
+        // No still windows to judge them on (a short lab recording): applied, and said so.
+        const CalibrationResult blind = evaluateGivenCoefficients(StillPoints{}, o.truth, "truth.json", true, options);
+        QVERIFY(blind.accepted);
+        QVERIFY(blind.qc[0].find("no still windows") != std::string::npos);
+        // A recording without temperature: the terms are dropped, and said so.
+        const CalibrationResult flat = evaluateGivenCoefficients(StillPoints{}, o.truth, "truth.json", false, options);
+        QVERIFY(flat.accepted && !flat.coefficients.usesTemperature());
+        QVERIFY(flat.qc.back().find("no temperature") != std::string::npos);
+        // Implausible ones never apply.
+        Coefficients implausible = o.truth;
+        implausible.scale[1] = 0.5;
+        QVERIFY(!evaluateGivenCoefficients(points, implausible, "x", true, options).accepted);
+    }
+};
+
+QTEST_GUILESS_MAIN(ExportsTest)
+#include "test_exports.moc"
