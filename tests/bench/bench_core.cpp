@@ -141,11 +141,49 @@ void benchEndToEnd(const std::filesystem::path& work, bool quick) {
         std::printf("simulate     %s days at 100 Hz: %.1f s, %.0f MB peak\n", days.c_str(), sim.wallS, sim.peakMb);
     }
     const double gb = static_cast<double>(std::filesystem::file_size(csv)) / 1e9;
+    const std::string results = (work / "bench-results").string();
+    double robustS = 0;
     for (const char* method : {"converged", "robust"}) {
-        const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--method", method, csv.string(),
-                                       "--out", (work / "bench-results").string()});
+        const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--method", method, csv.string(),
+                                       "--out", results});
         std::printf("end-to-end   calibrate %s days at 100 Hz (%.2f GB CSV), %s: %.2f s wall, %.0f MB peak, "
                     "exit %d\n", days.c_str(), gb, method, run.wallS, run.peakMb, run.status);
+        robustS = run.wallS;
+    }
+    // The corrected export: a second pass over the input, values applied and written.
+    for (const bool gzip : {false, true}) {
+        const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--force-identity",
+                                       gzip ? "--gzip" : "--corrected", csv.string(), "--out", results});
+        const std::filesystem::path written =
+            std::filesystem::path(results) / (csv.filename().string() + (gzip ? ".corrected.csv.gz" : ".corrected.csv"));
+        const double mb = std::filesystem::exists(written) ? std::filesystem::file_size(written) / 1e6 : 0;
+        const double exportS = std::max(1e-3, run.wallS - robustS);
+        std::printf("export       corrected %s days at 100 Hz%s: %.2f s wall (%.2f s more than calibrating), "
+                    "%.0f MB written: %.0f MB/s, %.1f M samples/s; %.0f MB peak, exit %d\n",
+                    days.c_str(), gzip ? " gzip" : "", run.wallS, exportS, mb, mb / exportS,
+                    std::stod(days) * 86400 * 100 / exportS / 1e6, run.peakMb, run.status);
+        std::filesystem::remove(written);  // gigabytes
+    }
+}
+
+// Files per minute for a study of one-day recordings, on one core and on both.
+void benchBatch(const std::filesystem::path& work, bool quick) {
+    const int files = quick ? 3 : 12;
+    const std::string days = quick ? "0.05" : "1";
+    const std::filesystem::path study = work / "bench-study";
+    std::filesystem::create_directories(study);
+    for (int i = 0; i < files; ++i) {
+        const std::filesystem::path f = study / ("day-" + std::to_string(i) + ".csv");
+        if (!std::filesystem::exists(f))
+            runChild({ACCELCAL_CLI, "simulate", "--days", days, "--rate", "30", "--seed",
+                      std::to_string(i + 1), "--quiet", f.string()});
+    }
+    for (const char* jobs : {"1", "2"}) {
+        const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--jobs", jobs, study.string(),
+                                       "--out", (work / "bench-study-results").string()});
+        std::printf("batch        %d files of %s days at 30 Hz (CSV), --jobs %s: %.2f s wall, %.0f files/min, %.0f MB "
+                    "peak, exit %d\n",
+                    files, days.c_str(), jobs, run.wallS, files / run.wallS * 60, run.peakMb, run.status);
     }
 }
 
@@ -169,5 +207,6 @@ int main(int argc, char** argv) {
     benchCsv(work, quick);
     benchFits(quick);
     benchEndToEnd(work, quick);
+    benchBatch(work, quick);
     return 0;
 }
