@@ -20,6 +20,7 @@ add_library(accelcal_ui STATIC
     main_window.cpp
     offscreen_vtk.cpp
     vtk_view.cpp
+    sphere_scene.cpp
     sphere_view.cpp
     results_panel.cpp
 )

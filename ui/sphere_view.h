@@ -7,22 +7,17 @@
 
 #include <QWidget>
 
-#include <vtkSmartPointer.h>
-
+#include <memory>
 #include <vector>
 
 class QComboBox;
 class QTimer;
 class QLabel;
-class vtkActor;
-class vtkPoints;
-class vtkPolyData;
-class vtkScalarBarActor;
-class vtkTextActor;
 
 namespace accelcal::ui {
 
 class Session;
+class SphereScene;
 class VtkView;
 
 class SphereView : public QWidget {
@@ -31,6 +26,7 @@ public:
     enum class Colouring { Layer, Temperature, Residual, Time };
 
     explicit SphereView(Session* session, QWidget* parent = nullptr);
+    ~SphereView() override;
     VtkView* view() const { return view_; }
 
     void setColouring(Colouring colouring);
@@ -61,25 +57,15 @@ private:
     void pick(QPoint at);
     void markSelection();
     void applyColours();
-    void buildScene();
-    /// Full layers when the camera is still, their previews while it moves.
-    void showPoints();
 
     Session* session_;
     VtkView* view_;
     QComboBox* colouringBox_;
     QLabel* hint_;
     Colouring colouring_ = Colouring::Layer;
-    vtkSmartPointer<vtkPolyData> points_[2];    // every still window, raw and corrected
-    vtkSmartPointer<vtkPolyData> previews_[2];  // the same points, fewer of them drawn
-    vtkSmartPointer<vtkActor> pointActors_[2], previewActors_[2];
-    bool layerShown_[3] = {true, true, true};   // raw, corrected, sphere
-    vtkSmartPointer<vtkActor> sphere_, circles_, marker_;
-    vtkSmartPointer<vtkActor> axes_;
-    vtkSmartPointer<vtkScalarBarActor> legend_;
-    vtkSmartPointer<vtkTextActor> layerLegend_;
+    std::unique_ptr<SphereScene> scene_;  // none when this machine has no OpenGL
     std::vector<int> windows_;  // point i of each layer is window windows_[i]
-    QTimer* rebuildTimer_;
+    QTimer* rebuildTimer_ = nullptr;
 };
 
 }  // namespace accelcal::ui

@@ -53,6 +53,8 @@ void FeatureExtractor::closeWindow() {
         w.meanG[a] = shift_[a] + sum_[a] / n;
         const double var = count_ > 1 ? (sumSq_[a] - sum_[a] * sum_[a] / n) / (n - 1) : 0.0;
         w.sdG[a] = std::sqrt(std::max(var, 0.0));
+        w.minG[a] = min_[a];
+        w.maxG[a] = max_[a];
     }
     w.meanMagnitudeG = sumMagnitude_ / n;
     if (set_.hasTemperature) w.meanTemperatureC = sumTemperature_ / n;
@@ -100,9 +102,9 @@ void FeatureExtractor::add(const SampleChunk& chunk) {
             }
         }
         if (count_ == 0) {
-            shift_[0] = x[i];
-            shift_[1] = y[i];
-            shift_[2] = z[i];
+            shift_[0] = min_[0] = max_[0] = x[i];
+            shift_[1] = min_[1] = max_[1] = y[i];
+            shift_[2] = min_[2] = max_[2] = z[i];
         }
         // Fast path: the run of samples from i that stays in this window without a gap.
         const double end = windowEndS();
@@ -125,6 +127,17 @@ void FeatureExtractor::add(const SampleChunk& chunk) {
             q1 += dy * dy;
             q2 += dz * dz;
             m += std::sqrt(vx * vx + vy * vy + vz * vz);
+        }
+        for (int a = 0; a < 3; ++a) {
+            const float* v = a == 0 ? x : a == 1 ? y : z;
+            float lo = min_[a], hi = max_[a];
+#pragma omp simd reduction(min : lo) reduction(max : hi)
+            for (std::size_t k = i; k < j; ++k) {
+                lo = v[k] < lo ? v[k] : lo;
+                hi = v[k] > hi ? v[k] : hi;
+            }
+            min_[a] = lo;
+            max_[a] = hi;
         }
         if (temp) {
 #pragma omp simd reduction(+ : tt)

@@ -26,7 +26,9 @@ double naive(int y, unsigned mo, unsigned d, int h, int mi, double s) {
 
 double sumXyz(const SampleChunk& c, std::size_t from = 0, std::size_t to = SIZE_MAX) {
     double s = 0;
-    for (std::size_t i = from; i < std::min(to, c.size()); ++i) s += double(c.x[i]) + double(c.y[i]) + double(c.z[i]);
+    const std::size_t end = std::min(to, c.size());
+    const float *x = c.x.data(), *y = c.y.data(), *z = c.z.data();
+    for (std::size_t i = from; i < end; ++i) s += double(x[i]) + double(y[i]) + double(z[i]);
     return s;
 }
 

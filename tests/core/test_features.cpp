@@ -68,6 +68,9 @@ private slots:
                 const double sd = std::sqrt(static_cast<double>(ss / 249));
                 QVERIFY(std::fabs(win.meanG[a] - static_cast<double>(mean)) < 1e-12);
                 QVERIFY(std::fabs(win.sdG[a] - sd) < 1e-12);
+                const auto first = axes[a]->begin() + static_cast<long>(w * 250), last = first + 250;
+                QCOMPARE(win.minG[a], *std::min_element(first, last));
+                QCOMPARE(win.maxG[a], *std::max_element(first, last));
             }
             double temp = 0, mag = 0;
             for (std::size_t i = w * 250; i < (w + 1) * 250; ++i) {
@@ -93,6 +96,8 @@ private slots:
                 for (int a = 0; a < 3; ++a) {
                     QVERIFY(std::fabs(parts.windows[w].meanG[a] - whole.windows[w].meanG[a]) < 1e-12);
                     QVERIFY(std::fabs(parts.windows[w].sdG[a] - whole.windows[w].sdG[a]) < 1e-12);
+                    QCOMPARE(parts.windows[w].minG[a], whole.windows[w].minG[a]);
+                    QCOMPARE(parts.windows[w].maxG[a], whole.windows[w].maxG[a]);
                 }
             }
         }

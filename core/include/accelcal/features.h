@@ -1,6 +1,6 @@
 // Window features: one streaming pass over the samples gives, per window (10 s by
-// default), the mean and sample SD of each axis, the mean vector magnitude and the mean
-// temperature. Everything after this works on windows: a week at 100 Hz is 60M samples
+// default), the mean, sample SD and extremes of each axis, the mean vector magnitude and
+// the mean temperature. Everything after this works on windows: a week at 100 Hz is 60M samples
 // per axis but only 60,480 ten-second windows. Memory is O(windows).
 #pragma once
 
@@ -28,6 +28,7 @@ struct Window {
     double startS = 0;              // start of the window on the file's clock
     Vec3 meanG{};                   // mean of x, y, z
     Vec3 sdG{};                     // sample SD (n - 1) of x, y, z
+    std::array<float, 3> minG{}, maxG{};  // extremes of x, y, z (plots of a whole recording)
     double meanMagnitudeG = 0;      // mean of sqrt(x² + y² + z²) (GGIR's "Euclidean Norm")
     double meanTemperatureC = std::numeric_limits<double>::quiet_NaN();
     std::uint32_t samples = 0;
@@ -89,6 +90,7 @@ private:
     double shift_[3] = {0, 0, 0};
     double sum_[3] = {0, 0, 0}, sumSq_[3] = {0, 0, 0};
     double sumMagnitude_ = 0, sumTemperature_ = 0;
+    float min_[3] = {0, 0, 0}, max_[3] = {0, 0, 0};
     std::uint32_t count_ = 0;
 };
 
