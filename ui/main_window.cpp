@@ -31,6 +31,7 @@
 #include "coverage_panel.h"
 #include "metadata_panel.h"
 #include "sd_histogram.h"
+#include "report.h"
 #include "results_panel.h"
 #include "sd_plot.h"
 #include "sphere_view.h"
@@ -56,6 +57,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     connect(session_, &Session::recordingChanged, this, &MainWindow::recordingChanged);
     connect(session_, &Session::loadFailed, this, &MainWindow::showError);
+    connect(session_, &Session::exported, this, [this](const QString& path, const QString& summary) {
+        status_->setText(tr("Corrected recording written to %1 (%2)").arg(path, summary));
+    });
     connect(session_, &Session::busyChanged, this, [this](bool busy, const QString& what) {
         progress_->setVisible(busy);
         cancel_->setVisible(busy);
@@ -149,6 +153,14 @@ void MainWindow::buildActions() {
     open->setShortcut(QKeySequence::Open);
     open->setToolTip(tr("Open a recording: .cwa, .bin, .gt3x, ActiLife CSV or plain CSV (Ctrl+O)"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addSeparator();
+    QAction* exportCsv = file->addAction(tr("&Export corrected recording…"), this, &MainWindow::exportCorrectedDialog);
+    exportCsv->setShortcut(Qt::CTRL | Qt::Key_E);
+    exportCsv->setToolTip(tr("Write the recording with the calibration applied as CSV (or .csv.gz), in the background"));
+    QAction* exportPng = file->addAction(tr("Export &report (PNG)…"), this, &MainWindow::exportReportDialog);
+    exportPng->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_E);
+    exportPng->setToolTip(tr("A one-page image of the recording, the fit, the sphere and the verdict"));
+    file->addAction(tr("Save &coefficients…"), this, &MainWindow::saveCoefficientsDialog);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -261,31 +273,57 @@ void MainWindow::saveCoefficientsDialog() {
 
 bool MainWindow::saveCoefficients(const QString& path) {
     try {
-        CalibrationResult r;
-        if (session_->source() == Session::Source::File) r = session_->fileEvaluation();
-        else if (session_->result()) r = *session_->result();
-        if (session_->rejected() && session_->source() == Session::Source::Fit) {
-            r.accepted = false;
-            r.qc.insert(r.qc.begin(), "Rejected by the user: identity is applied.");
-        }
+        const FileCalibration f = session_->snapshot();
         const std::string file = path.toStdString();
         if (path.endsWith(".json", Qt::CaseInsensitive)) {
-            FileCalibration f;
-            f.info = session_->recording()->info;
-            f.features = session_->features();
-            f.still = session_->still();
-            f.options.features = session_->featureOptions();
-            f.options.stillness = session_->stillness();
-            f.options.calibration = session_->calibrationOptions();
-            f.result = r;
             writeFileAtomically(file, resultToJson(f));
         } else {
             const std::string recording = QFileInfo(session_->path()).fileName().toStdString();
-            writeFileAtomically(file, ggirCsvHeader() + ggirCsvRow(recordOf(r, recording, session_->still().completeHours())));
+            writeFileAtomically(file, ggirCsvHeader() + ggirCsvRow(recordOf(f.result, recording, f.still.completeHours())));
         }
         status_->setText(tr("Coefficients written to %1").arg(path));
         return true;
     } catch (const std::exception& e) {
+        showError(path, QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+void MainWindow::exportCorrectedDialog() {
+    if (!session_->hasRecording() || session_->busy()) return;
+    const bool applied = !session_->applied().isIdentity();
+    if (!applied &&
+        QMessageBox::question(this, tr("No calibration applied"),
+                              tr("No accepted calibration is applied: the exported values would be those of the "
+                                 "file. Export the recording unchanged?")) != QMessageBox::Yes)
+        return;
+    const QString base = QFileInfo(session_->path()).fileName();
+    // The dialog asks before replacing a file.
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the corrected recording"),
+                                                      QDir(lastFolder_).filePath(base + ".corrected.csv"),
+                                                      tr("CSV (*.csv);;Compressed CSV (*.csv.gz)"));
+    if (!path.isEmpty()) exportCorrected(path);
+}
+
+void MainWindow::exportCorrected(const QString& path) { session_->exportCorrected(path, session_->applied()); }
+
+void MainWindow::exportReportDialog() {
+    if (!session_->hasRecording()) return;
+    const QString base = QFileInfo(session_->path()).fileName();
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the report"),
+                                                      QDir(lastFolder_).filePath(base + ".report.png"), tr("PNG (*.png)"));
+    if (!path.isEmpty()) exportReport(path);
+}
+
+bool MainWindow::exportReport(const QString& path) {
+    QGuiApplication::setOverrideCursor(Qt::WaitCursor);
+    try {
+        writeReportPng(session_->snapshot(), path.toStdString());
+        QGuiApplication::restoreOverrideCursor();
+        status_->setText(tr("Report written to %1").arg(path));
+        return true;
+    } catch (const std::exception& e) {
+        QGuiApplication::restoreOverrideCursor();
         showError(path, QString::fromUtf8(e.what()));
         return false;
     }

@@ -57,6 +57,12 @@ public slots:
     void saveCoefficientsDialog();
     /// Writes the coefficients: accelcal JSON for .json, GGIR's backup.cal.coef CSV otherwise.
     bool saveCoefficients(const QString& path);
+    void exportCorrectedDialog();
+    /// Starts writing the corrected recording to path (in the background, with progress).
+    void exportCorrected(const QString& path);
+    void exportReportDialog();
+    /// Writes the one-page report as PNG; false (and an error shown) when it cannot.
+    bool exportReport(const QString& path);
 
 protected:
     void closeEvent(QCloseEvent* event) override;

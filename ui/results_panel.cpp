@@ -10,17 +10,13 @@
 
 #include <cmath>
 
+#include "coefficient_text.h"
 #include "session.h"
 
 namespace accelcal::ui {
 
 namespace {
-QString number(double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QString("–"); }
-QString plusMinus(double v, const std::optional<double>& se, int decimals) {
-    QString s = number(v, decimals);
-    if (se && std::isfinite(*se)) s += QString(" ± %1").arg(QString::number(*se, 'g', 2));
-    return s;
-}
+QString number(double v, int decimals) { return decimalText(v, decimals); }
 const char* kAxes[3] = {"x", "y", "z"};
 }  // namespace
 
@@ -55,7 +51,9 @@ ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent),
     layout->addWidget(status_);
     table_ = new QTableWidget(4, 3);
     table_->setHorizontalHeaderLabels({"x", "y", "z"});
-    table_->setVerticalHeaderLabels({tr("offset (g)"), tr("scale"), tr("temp. slope (g/°C)"), tr("intercept (g)")});
+    QStringList rowNames;
+    for (int row = 0; row < kCoefficientRows; ++row) rowNames << coefficientRowName(CoefficientRow(row));
+    table_->setVerticalHeaderLabels(rowNames);
     table_->verticalHeaderItem(0)->setToolTip(tr("cal = (raw + offset) × scale + (T − Tref) × slope (GGIR's form)"));
     table_->verticalHeaderItem(3)->setToolTip(tr("The same model as cal = intercept + scale × raw + slope × T (actipy's form)"));
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -96,34 +94,14 @@ void ResultsPanel::update() {
     else if (!r) status_->setText(tr("Not calibrated yet: set the threshold, then Calibrate (F5)."));
     else if (session_->resultStale()) status_->setText(tr("<b>Stale:</b> the settings changed since this %1 fit. Calibrate again (F5).").arg(methodName(r->method)));
     else status_->setText(tr("%1 fit on the still windows selected now.").arg(methodName(r->method)));
-    const bool show = r && r->hasCoefficients();
-    for (int a = 0; a < 3; ++a) {
-        const auto se = [&](int which) -> std::optional<double> {
-            if (!show || fromFile || !r->standardError) return std::nullopt;
-            const CoefficientErrors& e = *r->standardError;
-            return which == 0 ? e.offsetG[a] : which == 1 ? e.scale[a] : e.temperatureCoefficientGPerC[a];
-        };
-        const Coefficients& c = show ? r->coefficients : Coefficients{};
-        const InterceptForm f = toInterceptForm(c);
-        const QString cells[4] = {show ? plusMinus(c.offsetG[a], se(0), 5) : "–", show ? plusMinus(c.scale[a], se(1), 5) : "–",
-                                  show ? plusMinus(c.usesTemperature() ? c.temperatureCoefficientGPerC[a] : 0.0, se(2), 6) : "–",
-                                  show ? number(f.interceptG[a], 5) : "–"};
-        for (int row = 0; row < 4; ++row) {
-            auto* item = new QTableWidgetItem(cells[row]);
+    for (int a = 0; a < 3; ++a)
+        for (int row = 0; row < kCoefficientRows; ++row) {
+            auto* item = new QTableWidgetItem(r ? coefficientCell(*r, CoefficientRow(row), a) : QString("–"));
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             table_->setItem(row, a, item);
         }
-    }
     if (r) {
-        QStringList lines;
-        lines << tr("Error: %1 mg before, %2 mg after (mean | ||v|| − 1 | over the still windows)")
-                     .arg(number(r->errorBeforeMg, 2), number(r->errorAfterMg, 2));
-        lines << tr("Still windows: %1").arg(r->stillWindows);
-        if (!fromFile) lines << tr("Iterations: %1 (%2)").arg(r->iterations).arg(QString::fromStdString(r->stopReason));
-        lines << tr("Reference temperature: %1").arg(r->coefficients.usesTemperature()
-                                                          ? tr("%1 °C").arg(r->coefficients.referenceTemperatureC, 0, 'f', 2)
-                                                          : tr("none (no temperature terms)"));
-        summary_->setText(lines.join("\n"));
+        summary_->setText(summaryLines(*r).join("\n"));
         const bool applied = r->accepted && !(session_->rejected() && !fromFile);
         QStringList qc;
         for (const std::string& s : r->qc) qc << QString::fromStdString(s).toHtmlEscaped();

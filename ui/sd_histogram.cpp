@@ -9,9 +9,7 @@
 
 namespace accelcal::ui {
 
-double SdHistogram::binEdgeMg(int b) {
-    return kSdAxisMinMg * std::pow(kSdAxisMaxMg / kSdAxisMinMg, static_cast<double>(b) / kBins);
-}
+double SdHistogram::binEdgeMg(int b) { return sdBinEdgeMg(b); }
 
 SdHistogram::SdHistogram(Session* session, QWidget* parent) : QChartView(parent), session_(session) {
     chart()->legend()->hide();
@@ -48,13 +46,7 @@ SdHistogram::SdHistogram(Session* session, QWidget* parent) : QChartView(parent)
 }
 
 void SdHistogram::rebuild() {
-    counts_.assign(kBins, 0);
-    const double logMin = std::log(kSdAxisMinMg), logSpan = std::log(kSdAxisMaxMg) - logMin;
-    for (const Window& w : session_->features().windows) {
-        if (!w.complete) continue;
-        const double mg = std::clamp(largestSdMg(w), kSdAxisMinMg, kSdAxisMaxMg * 0.999);
-        ++counts_[static_cast<std::size_t>(std::clamp(static_cast<int>((std::log(mg) - logMin) / logSpan * kBins), 0, kBins - 1))];
-    }
+    counts_ = sdHistogram(session_->features());
     QList<QPointF> points;
     for (int b = 0; b < kBins; ++b) {
         points.append(QPointF(binEdgeMg(b), counts_[b]));

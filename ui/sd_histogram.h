@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "session.h"
+#include "window_sd.h"
 
 namespace accelcal::ui {
 
@@ -23,7 +24,7 @@ public:
     const std::vector<int>& counts() const { return counts_; }
     /// Viewport x of the threshold line.
     qreal thresholdX() const;
-    static constexpr int kBins = 72;
+    static constexpr int kBins = kSdHistogramBins;
     /// The lower edge of bin b, in mg (log-spaced between the SD axis limits).
     static double binEdgeMg(int b);
 

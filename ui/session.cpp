@@ -76,6 +76,48 @@ void Session::compareMethods() {
     emit busyChanged(true, tr("Comparing the three methods"));
 }
 
+void Session::exportCorrected(const QString& path, const Coefficients& coefficients) {
+    if (!recording_ || busy()) return;
+    job_ = Job::Export;
+    pendingPath_ = path;
+    auto recording = recording_;
+    const std::string file = path.toStdString();
+    task_.start([this, recording, coefficients, file](const Progress& progress) {
+        const std::unique_ptr<SampleReader> samples = recording->store.reader(recording->info);
+        pendingExport_ = writeCorrectedCsv(*samples, coefficients, file, progress);
+    });
+    emit busyChanged(true, tr("Writing %1").arg(path));
+}
+
+FileCalibration Session::snapshot() const {
+    FileCalibration f;
+    if (!recording_) return f;
+    f.info = recording_->info;
+    f.features = *features_;
+    f.still = still_;
+    f.options.features = featureOptions_;
+    f.options.stillness = stillness_;
+    f.options.calibration = calibration_;
+    f.options.calibration.gates.sphereCriterionG = sphereCriterionG_;
+    if (source_ == Source::File) {
+        f.result = fileEvaluation_;
+    } else if (result_) {
+        f.result = *result_;
+        if (rejected_) {
+            f.result.accepted = false;
+            f.result.qc.insert(f.result.qc.begin(), "Rejected by the user: identity is applied.");
+        }
+    } else {
+        // Not calibrated yet: the still windows as they are, and the gates' verdict.
+        const StillPoints points = stillPoints();
+        f.result.stillWindows = points.size();
+        f.result.errorBeforeMg = calibrationErrorG(points, Coefficients{}) * 1000;
+        f.result.gates = checkGates(points, calibration_.gates);
+        f.result.qc.push_back("Not calibrated yet.");
+    }
+    return f;
+}
+
 void Session::rejectCalibration(bool rejected) {
     if (rejected_ == rejected) return;
     rejected_ = rejected;
@@ -188,6 +230,13 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             emit loadFailed(pendingPath_, error);  // the previous recording stays
         }
         loaded_.reset();
+    } else if (job == Job::Export) {
+        if (ok)
+            emit exported(pendingPath_, tr("%1 samples, %2 MB of text")
+                                            .arg(pendingExport_.samples)
+                                            .arg(pendingExport_.textBytes / 1e6, 0, 'f', 1));
+        else if (!cancelled)
+            emit loadFailed(pendingPath_, error);
     } else if (job == Job::Features) {
         if (ok) {
             features_ = std::move(recomputed_);

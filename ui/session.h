@@ -17,6 +17,8 @@
 #include "accelcal/features.h"
 #include "accelcal/gates.h"
 #include "accelcal/loaded_recording.h"
+#include "accelcal/pipeline.h"
+#include "accelcal/sample_csv_writer.h"
 #include "accelcal/stillness.h"
 #include "background_task.h"
 
@@ -71,6 +73,11 @@ public:
     /// refused, so that it can be judged; or a file's).
     std::optional<Coefficients> shown() const;
 
+    /// The calibration as it stands, for saving and reports: the recording, its
+    /// windows, the options and the result shown (a fit, file coefficients judged here,
+    /// or a fit the user rejected, which then says so and applies identity).
+    FileCalibration snapshot() const;
+
     /// The window the user picked (index into features().windows), -1 for none.
     int selectedWindow() const { return selectedWindow_; }
     /// The window holding time t, or -1.
@@ -90,6 +97,10 @@ public slots:
     bool loadCoefficients(const QString& path);
     void clearFileCoefficients();
     void selectWindow(int index);
+    /// Writes the recording with these coefficients applied as CSV (gzip for ".gz") in
+    /// the background; exported() when done. Nothing is left at path if it fails or is
+    /// cancelled.
+    void exportCorrected(const QString& path, const Coefficients& coefficients);
 
 signals:
     void busyChanged(bool busy, const QString& what);
@@ -100,6 +111,7 @@ signals:
     void selectionChanged();  // the still windows changed (threshold, guard, features)
     void calibrationChanged();  // a fit, a comparison, file coefficients, accept/reject, staleness
     void selectedWindowChanged(int index);
+    void exported(const QString& path, const QString& summary);
 
 private:
     void select();
@@ -109,8 +121,9 @@ private:
     void markStale();
     void evaluateFile();
 
-    enum class Job { None, Load, Features, Fit, Compare } job_ = Job::None;
+    enum class Job { None, Load, Features, Fit, Compare, Export } job_ = Job::None;
     QString pendingPath_;
+    CorrectedExport pendingExport_;                       // the task's result
     std::shared_ptr<LoadedRecording> loaded_;             // the task's result
     std::shared_ptr<FeatureSet> recomputed_;              // the task's result
 

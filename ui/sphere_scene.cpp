@@ -214,8 +214,13 @@ void SphereScene::colourByLayer() {
         for (vtkActor* actor : {pointActors_[layer].Get(), previewActors_[layer].Get()})
             actor->GetMapper()->SetScalarVisibility(false);
     legend_->VisibilityOff();
-    layerLegend_->VisibilityOn();
+    layerLegend_->SetVisibility(layerLegendShown_);
     byValues_ = false;
+}
+
+void SphereScene::showLayerLegend(bool show) {
+    layerLegendShown_ = show;
+    layerLegend_->SetVisibility(show && !byValues_);
 }
 
 std::string SphereScene::legendTitle() const { return byValues_ && legend_->GetTitle() ? legend_->GetTitle() : ""; }

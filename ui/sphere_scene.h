@@ -37,6 +37,8 @@ public:
     /// Colours by layer (orange raw, blue corrected), with a legend that says so.
     void colourByLayer();
     std::string legendTitle() const;  // "" when colouring by layer
+    /// The "orange: raw, blue: corrected" line (off for pictures of one layer).
+    void showLayerLegend(bool show);
 
     void setLayerVisible(int layer, bool visible);
     bool layerVisible(int layer) const { return shown_[layer]; }
@@ -65,6 +67,7 @@ private:
     bool shown_[3] = {true, true, true};
     bool moving_ = false;
     bool byValues_ = false;
+    bool layerLegendShown_ = true;
 };
 
 }  // namespace accelcal::ui

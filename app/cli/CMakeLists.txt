@@ -8,5 +8,5 @@ add_executable(accelcal-cli
     simulate_command.cpp
     summarize_command.cpp
 )
-target_link_libraries(accelcal-cli PRIVATE accelcal::core)
+target_link_libraries(accelcal-cli PRIVATE accelcal::core accelcal::report)
 install(TARGETS accelcal-cli RUNTIME DESTINATION bin)

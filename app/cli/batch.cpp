@@ -10,6 +10,7 @@
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
 #include "accelcal/sample_csv_writer.h"
+#include "report.h"
 
 namespace accelcal::cli {
 
@@ -31,6 +32,7 @@ bool newerOrSame(const std::string& output, const std::string& input) {
 bool upToDate(const FileOutcome& o, const PipelineOptions& options, const BatchOptions& b) {
     if (!newerOrSame(o.resultPath, o.input) || !resultMadeWith(o.resultPath, options)) return false;
     if (!options.coefficientsFile.empty() && !newerOrSame(o.resultPath, options.coefficientsFile)) return false;
+    if (b.report && !newerOrSame(o.reportPath, o.input)) return false;
     if (!b.corrected) return true;
     const bool wantsCorrected = b.forceIdentity || readCoefficients(o.resultPath).accepted;
     return !wantsCorrected || newerOrSame(o.correctedPath, o.input);
@@ -42,6 +44,7 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
     o.input = input;
     o.resultPath = (fs::path(b.outDir) / resultName(input)).string();
     if (b.corrected) o.correctedPath = (fs::path(b.outDir) / correctedName(input, b.gzip)).string();
+    if (b.report) o.reportPath = (fs::path(b.outDir) / reportName(input)).string();
     if (!b.force && upToDate(o, options, b)) {
         o.status = FileStatus::Skipped;
         o.record = readCoefficients(o.resultPath);
@@ -63,7 +66,11 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
             note = " No corrected file: the calibration was refused (--force-identity writes one unchanged).";
         }
     }
-    // The result last: its presence says the file is done, corrected data included.
+    if (b.report) {
+        progress.update(1, "drawing the report");
+        ui::writeReportPng(c, o.reportPath);
+    }
+    // The result last: its presence says the file is done, corrected data and report included.
     writeFileAtomically(o.resultPath, resultToJson(c));
     o.record = recordOf(c.result, fileName(input), c.still.completeHours());
     o.status = c.result.accepted ? FileStatus::Calibrated : FileStatus::Refused;
@@ -98,6 +105,8 @@ const char* statusName(FileStatus s) {
 }
 
 std::string resultName(const std::string& input) { return fileName(input) + ".calibration.json"; }
+
+std::string reportName(const std::string& input) { return fileName(input) + ".report.png"; }
 
 std::string correctedName(const std::string& input, bool gzip) {
     return fileName(input) + (gzip ? ".corrected.csv.gz" : ".corrected.csv");
@@ -138,7 +147,8 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
             if (o.status == FileStatus::Failed) {
                 progress.print(stderr, "accelcal-cli: error: " + o.message);
             } else if (!b.quiet && o.status != FileStatus::Cancelled) {
-                const std::string outputs = o.resultPath + (o.correctedPath.empty() ? "" : ", " + o.correctedPath);
+                const std::string outputs = o.resultPath + (o.correctedPath.empty() ? "" : ", " + o.correctedPath) +
+                                            (o.reportPath.empty() ? "" : ", " + o.reportPath);
                 progress.print(stdout, o.input + ": " + o.brief + " -> " + outputs);
             }
         }

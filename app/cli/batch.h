@@ -18,6 +18,7 @@ struct BatchOptions {
     bool corrected = false;      // also write <name>.corrected.csv[.gz]
     bool gzip = false;           // ... compressed
     bool forceIdentity = false;  // write the corrected file even when the calibration is refused
+    bool report = false;         // also write <name>.report.png
     bool force = false;          // redo files whose results are up to date
     int jobs = 1;
     bool quiet = false;
@@ -34,12 +35,14 @@ struct FileOutcome {
     CoefficientRecord record;  // set unless failed or cancelled
     std::string message;       // the error, or the QC in a line
     std::string brief;         // the result in a few words, for the terminal
-    std::string resultPath, correctedPath;
+    std::string resultPath, correctedPath, reportPath;
 };
 
-/// Output names for an input: <file name>.calibration.json, <file name>.corrected.csv[.gz].
+/// Output names for an input: <file name>.calibration.json, <file name>.corrected.csv[.gz],
+/// <file name>.report.png.
 std::string resultName(const std::string& input);
 std::string correctedName(const std::string& input, bool gzip);
+std::string reportName(const std::string& input);
 
 /// Runs every input; cancel (Ctrl-C) stops the work in progress, leaving no partial file.
 std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const PipelineOptions& options,

@@ -1,5 +1,8 @@
+#include <QGuiApplication>
+
 #include <atomic>
 #include <csignal>
+#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -39,6 +42,8 @@ Inputs and outputs
   --coefficients FILE  apply these coefficients instead of fitting: an accelcal
                        JSON result, or a GGIR CSV (the row named after each file,
                        or its only row); the still windows only judge them
+  --report             also write DIR/<file name>.report.png: the one-page report
+                       (drawn without a screen: no X server needed)
   --force              redo files whose results are up to date
   --jobs N             calibrate N files at once (default 1; 2 uses both cores)
   --summary NAME       name of the summary CSV in DIR (accelcal-summary.csv)
@@ -151,7 +156,7 @@ int runCalibrate(const std::vector<std::string>& args) {
                       {"out", "window", "threshold", "guard", "min-sd", "method", "accept-mg", "min-still", "sphere",
                        "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list", "summary", "ggir-csv"},
                       {"quiet", "keep-repeated", "no-temperature", "help", "corrected", "gzip", "force-identity",
-                       "force", "recursive"});
+                       "force", "recursive", "report"});
     if (a.has("help")) {
         std::cout << kCalibrateHelp;
         return kExitOk;
@@ -167,6 +172,7 @@ int runCalibrate(const std::vector<std::string>& args) {
     batch.corrected = a.has("corrected") || a.has("gzip");
     batch.gzip = a.has("gzip");
     batch.forceIdentity = a.has("force-identity");
+    batch.report = a.has("report");
     batch.force = a.has("force");
     batch.quiet = a.has("quiet");
     const long long jobs = a.integer("jobs", 1);
@@ -191,6 +197,20 @@ int runCalibrate(const std::vector<std::string>& args) {
         std::cerr << "accelcal-cli: " << batch.outDir << ": cannot create the output folder"
                   << (ec ? ": " + ec.message() : "") << "\n";
         return kExitFileFailed;
+    }
+    // The report is drawn with Qt: an application on the offscreen platform, no screen.
+    std::unique_ptr<QGuiApplication> gui;
+    if (batch.report) {
+        static int argc = 1;
+        static char name[] = "accelcal-cli";
+        static char* argv[] = {name, nullptr};
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        // Qt's notes about the desktop (no XDG_RUNTIME_DIR on a cluster node...) are not
+        // the user's business here; its errors still are.
+        qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& message) {
+            if (type == QtCriticalMsg || type == QtFatalMsg) std::fprintf(stderr, "accelcal-cli: Qt: %s\n", qPrintable(message));
+        });
+        gui = std::make_unique<QGuiApplication>(argc, argv);
     }
     interrupted = false;
     std::signal(SIGINT, onInterrupt);

@@ -1,6 +1,6 @@
 set(CMAKE_AUTOMOC ON)
 foreach(name test_cli test_batch)
-    accelcal_add_test(${name} SOURCES ${name}.cpp LIBS nlohmann_json::nlohmann_json)
+    accelcal_add_test(${name} SOURCES ${name}.cpp LIBS nlohmann_json::nlohmann_json Qt6::Gui)
     target_compile_definitions(${name} PRIVATE ACCELCAL_CLI="$<TARGET_FILE:accelcal-cli>")
     add_dependencies(${name} accelcal-cli)
 endforeach()

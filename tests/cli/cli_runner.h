@@ -16,8 +16,12 @@ struct CliRun {
     QString out, err;
 };
 
-inline CliRun cli(const QStringList& args) {
+/// Runs accelcal-cli with args; without: environment variables to unset (DISPLAY...).
+inline CliRun cli(const QStringList& args, const QStringList& without = {}) {
     QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const QString& name : without) env.remove(name);
+    p.setProcessEnvironment(env);
     p.start(ACCELCAL_CLI, args);
     if (!p.waitForFinished(120000)) {
         p.kill();

@@ -4,6 +4,8 @@
 // and Ctrl-C in the middle of an export.
 #include <QtTest>
 
+#include <QImage>
+
 #include <signal.h>
 
 #include "cli_runner.h"
@@ -162,6 +164,28 @@ private slots:
         QCOMPARE(all.size(), 4);
         QCOMPARE(all[3][0], QString("p3.csv"));
         QCOMPARE(all[3][1], QString("calibrated"));
+    }
+
+    void aReportWithoutAScreen() {
+        const QString out = dir_.filePath("reports");
+        const CliRun r = cli({"calibrate", study_ + "/p1.csv", "--out", out, "--report"},
+                             {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM", "XAUTHORITY"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.contains("p1.csv.report.png"), qPrintable(r.out + r.err));
+        const QImage png(out + "/p1.csv.report.png");
+        QCOMPARE(png.size(), QSize(1600, 1200));
+        const auto j = readJson(out + "/p1.csv.calibration.json");
+        QCOMPARE(png.text("verdict"), QString("accepted"));
+        QCOMPARE(png.text("error_after_mg"), QString::number(j["error_after_mg"].get<double>(), 'f', 2));
+        QVERIFY(png.text("scale_z").startsWith(QString::number(j["scale"][2].get<double>(), 'f', 5)));
+        // The sphere was drawn (not the "cannot be drawn here" placeholder): orange points before.
+        int orange = 0;
+        for (int y = 547; y < 945; ++y)
+            for (int x = 33; x < 431; ++x) {
+                const QColor c = png.pixelColor(x, y);
+                orange += c.red() > 190 && c.green() > 80 && c.green() < 170 && c.blue() < 100;
+            }
+        QVERIFY2(orange > 100, qPrintable(QString::number(orange)));
     }
 
     void ctrlCInTheMiddleOfAnExportLeavesNoPartialFile() {

@@ -10,6 +10,8 @@
 #include <QTableWidget>
 
 #include "accelcal/coefficient_files.h"
+#include "accelcal/datetime.h"
+#include "accelcal/sample_csv_writer.h"
 #include "accelcal/simulate.h"
 #include "device_writers.h"
 #include "main_window.h"
@@ -294,6 +296,68 @@ private slots:
         QVERIFY(window_->results()->verdict().contains("Rejected by you"));
         window_->results()->rejectButton()->click();
         QVERIFY(!session()->applied().isIdentity());
+    }
+
+    void exportsTheCorrectedRecordingInTheBackground() {
+        QVERIFY(!session()->applied().isIdentity());
+        const QString path = dir_.filePath("two-days.corrected.csv");
+        QSignalSpy exported(session(), &Session::exported);
+        window_->exportCorrected(path);
+        QVERIFY(session()->busy());
+        QVERIFY(!QFileInfo::exists(path));  // nothing there until it is complete
+        QVERIFY(waitIdle());
+        QCOMPARE(exported.size(), 1);
+        QCOMPARE(exported[0][0].toString(), path);
+        // What the core writes from the file itself: the same temperatures, times within
+        // the store's tolerance (the file's last decimal), values within a few µg (the
+        // store keeps temperature to 0.01 °C, which moves the temperature term by up to
+        // 0.005 °C times its slope).
+        const std::string core = dir_.filePath("core.corrected.csv").toStdString();
+        auto reader = openRecording(session()->path().toStdString());
+        writeCorrectedCsv(*reader, session()->applied(), core);
+        QFile a(path), b(QString::fromStdString(core));
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        QCOMPARE(a.readLine(), b.readLine());  // the header
+        double worstG = 0, worstS = 0;
+        std::size_t lines = 0;
+        while (!a.atEnd() && !b.atEnd()) {
+            const QList<QByteArray> x = a.readLine().trimmed().split(','), y = b.readLine().trimmed().split(',');
+            QCOMPARE(x.size(), 5);
+            worstS = std::max(worstS, std::fabs(parseIsoDateTime(x[0].toStdString())->seconds -
+                                                parseIsoDateTime(y[0].toStdString())->seconds));
+            QCOMPARE(x[4], y[4]);  // temperature
+            for (int axis = 1; axis <= 3; ++axis) worstG = std::max(worstG, std::fabs(x[axis].toDouble() - y[axis].toDouble()));
+            ++lines;
+        }
+        QVERIFY(a.atEnd() && b.atEnd());
+        qInfo("GUI export: %zu samples; worst difference from the core's export of the file: %.1g g, %.1g s", lines,
+              worstG, worstS);
+        QVERIFY(worstS <= 2.01e-5);  // the tolerance, and half a last decimal of rounding each
+        QCOMPARE(lines, std::size_t(simulation_.days * 86400 * simulation_.rateHz));
+        QVERIFY(worstG <= 2.01e-5);
+    }
+
+    void aCancelledExportLeavesNoFile() {
+        const QString folder = dir_.filePath("cancelled");
+        QDir().mkpath(folder);
+        window_->exportCorrected(folder + "/out.csv.gz");
+        QVERIFY(session()->busy());
+        QTest::qWait(30);
+        session()->cancel();
+        QVERIFY(waitIdle());
+        QVERIFY(QDir(folder).entryList(QDir::Files | QDir::Hidden).isEmpty());
+    }
+
+    void exportsTheReport() {
+        const QString path = dir_.filePath("two-days.report.png");
+        QVERIFY(window_->exportReport(path));
+        const QImage image(path);
+        QCOMPARE(image.size(), QSize(1600, 1200));
+        const FileCalibration shown = session()->snapshot();
+        QCOMPARE(image.text("verdict"), QString("accepted"));
+        QCOMPARE(image.text("still_windows"), QString::number(shown.still.windows.size()));
+        QCOMPARE(image.text("error_after_mg"), QString::number(shown.result.errorAfterMg, 'f', 2));
+        QVERIFY(image.text("scale_x").startsWith(QString::number(shown.result.coefficients.scale[0], 'f', 5)));
     }
 
     void cleanupTestCase() { window_.reset(); }
