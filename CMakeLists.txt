@@ -23,8 +23,9 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(ui)
+add_subdirectory(resources)  # before app/: the GUI embeds the icon drawn here
 add_subdirectory(app)
-add_subdirectory(resources)
+add_subdirectory(packaging)
 if(ACCELCAL_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

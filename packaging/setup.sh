@@ -14,12 +14,14 @@ action="${1:-build}"
 
 # Qt 6 Widgets/Charts, VTK, Eigen, Ceres, zlib/libzip, fast_float, nlohmann-json, and
 # Mesa's EGL + software rasteriser: the 3D view renders through a surfaceless EGL context
-# (STACK.md), so neither the tests nor the command line's report need a display.
+# (STACK.md), so neither the tests nor the command line's report need a display; the
+# report's font; dpkg-dev, desktop-file-utils and appstream to build and check the .deb.
 packages=(
     g++ cmake ninja-build
     qt6-base-dev qt6-charts-dev libvtk9-dev
     libeigen3-dev libceres-dev zlib1g-dev libzip-dev libfast-float-dev nlohmann-json3-dev
-    libegl-dev libegl-mesa0 libgl1-mesa-dri
+    libegl-dev libegl-mesa0 libgl1-mesa-dri fonts-dejavu-core
+    dpkg-dev desktop-file-utils appstream
 )
 
 install_packages() {
