@@ -28,12 +28,15 @@ std::string after(const std::string& line, const std::string& label) {
     return v;
 }
 
+// The runs of digits in s, as numbers; a run too long for an int (no date or time has
+// one) saturates, so that it fails the checks after instead of overflowing.
 std::vector<int> numbersIn(const std::string& s) {
+    constexpr int kSaturated = 1000000000;
     std::vector<int> out;
     int current = -1;
     for (char c : s) {
         if (c >= '0' && c <= '9') {
-            current = (current < 0 ? 0 : current * 10) + (c - '0');
+            current = current < 0 ? c - '0' : current >= kSaturated / 10 ? kSaturated : current * 10 + (c - '0');
         } else if (current >= 0) {
             out.push_back(current);
             current = -1;
@@ -102,8 +105,10 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
     const bool dayFirst = first.find("date format d") != std::string::npos || first.find("date format D") != std::string::npos;
     int month = dayFirst ? d[1] : d[0], day = dayFirst ? d[0] : d[1];
     if (month > 12 && day <= 12) std::swap(month, day);
-    if (month < 1 || month > 12 || day < 1 || day > 31 || d[2] < 1900)
+    if (month < 1 || month > 12 || day < 1 || day > 31 || d[2] < 1900 || d[2] > 9999)
         throw Error(path, "line 4", "the start date '" + startDate + "' is not a date");
+    if (t[0] > 23 || t[1] > 59 || (t.size() > 2 && t[2] > 60))
+        throw Error(path, "line 3", "the start time '" + startTime + "' is not a time of day");
     ReadOptions o = options;
     o.rateHz = rate;
     o.startS = static_cast<double>(daysFromCivil(d[2], static_cast<unsigned>(month), static_cast<unsigned>(day)) * 86400 +

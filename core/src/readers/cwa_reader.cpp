@@ -88,6 +88,7 @@ private:
     bool finished_ = false;
     // What was skipped, for the notes.
     std::size_t checksumFailures_ = 0, badTimestamps_ = 0, otherBlocks_ = 0, badCounts_ = 0;
+    std::size_t blankRun_ = 0, blankInside_ = 0;  // blank blocks: since the last data block, and before one
     std::vector<std::uint64_t> failedBlocks_;
     double batteryFirstV_ = -1, batteryLastV_ = -1;
     std::uint64_t samples_ = 0;
@@ -108,12 +109,15 @@ CwaReader::CwaReader(const std::string& path, const ReadOptions&) : source_(path
 }
 
 void CwaReader::readHeader() {
-    buffer_.resize(kBlock * kBlocksPerRead);
-    while (filled_ < 1024) {
-        const std::size_t n = source_.read(reinterpret_cast<char*>(buffer_.data()) + filled_, buffer_.size() - filled_);
-        if (n == 0) break;
-        filled_ += n;
-    }
+    buffer_.resize(std::max<std::size_t>(4096, source_.bufferSize(kBlock * kBlocksPerRead)));
+    auto fillTo = [&](std::size_t bytes) {
+        while (filled_ < bytes) {
+            const std::size_t n = source_.read(reinterpret_cast<char*>(buffer_.data()) + filled_, buffer_.size() - filled_);
+            if (n == 0) break;
+            filled_ += n;
+        }
+    };
+    fillTo(1024);
     const unsigned char* h = buffer_.data();
     if (filled_ < 1024) throw Error(info_.path, "header", "the file is cut short: its 1024-byte header is incomplete");
     if (h[0] != 'M' || h[1] != 'D') throw Error(info_.path, "header", "not an Axivity .cwa file (no 'MD' header)");
@@ -121,6 +125,11 @@ void CwaReader::readHeader() {
     const std::size_t dataOffset = (packetLength + 4 + kBlock - 1) / kBlock * kBlock;
     if (packetLength < 64 || dataOffset > 4096)
         throw Error(info_.path, "header", "the header length " + std::to_string(packetLength) + " is not plausible");
+    // The header may claim more than was read so far: the blocks start after it.
+    fillTo(dataOffset);
+    if (filled_ < dataOffset)
+        throw Error(info_.path, "header", "the file is cut short: it ends inside its " + std::to_string(dataOffset) +
+                                              "-byte header");
     const unsigned hardware = h[4];
     const bool ax6 = hardware == 0x64;
     info_.device = ax6 ? "Axivity AX6" : "Axivity AX3";
@@ -191,7 +200,7 @@ bool CwaReader::decodeBlock(const unsigned char* b, DeviceBlock& block) {
         // Unused sectors after the data read as 0xFF or 0x00; anything else is noted.
         bool blank = true;
         for (std::size_t i = 0; i < kBlock && blank; ++i) blank = b[i] == 0xFF || b[i] == 0x00;
-        if (!blank) ++otherBlocks_;
+        blank ? ++blankRun_ : ++otherBlocks_;
         return false;
     }
     const unsigned rateCode = b[24];
@@ -219,7 +228,8 @@ bool CwaReader::decodeBlock(const unsigned char* b, DeviceBlock& block) {
     if (fractional & 0x8000) {
         const int frac = (fractional & 0x7FFF) << 1;  // 1/65536 s
         fraction = frac / 65536.0;
-        offset += (frac * static_cast<int>(fs)) >> 16;
+        // 64 bits: a very old block's rate is any 16-bit number, and 65534 * 65535 overflows int.
+        offset += static_cast<double>((static_cast<std::int64_t>(frac) * static_cast<std::int64_t>(fs)) >> 16);
     }
     const double start = t + fraction - offset / fs;
 
@@ -273,6 +283,7 @@ bool CwaReader::decodeBlock(const unsigned char* b, DeviceBlock& block) {
 }
 
 void CwaReader::finishNotes() {
+    if (source_.cutShort()) info_.notes.push_back(text::ByteSource::kCutShortNote);
     if (checksumFailures_) {
         std::string list;
         for (std::uint64_t i : failedBlocks_) list += (list.empty() ? "" : ", ") + std::to_string(i);
@@ -282,6 +293,8 @@ void CwaReader::finishNotes() {
     }
     if (badTimestamps_) info_.notes.push_back(std::to_string(badTimestamps_) + " blocks with an impossible timestamp were skipped.");
     if (badCounts_) info_.notes.push_back(std::to_string(badCounts_) + " blocks with an impossible sample layout were skipped.");
+    if (blankInside_)
+        info_.notes.push_back(std::to_string(blankInside_) + " blank blocks (all zeros or erased) between data blocks were skipped.");
     if (otherBlocks_) info_.notes.push_back(std::to_string(otherBlocks_) + " blocks that are not data blocks were skipped.");
     if (sequencer_.overlappingBlocksSkipped())
         info_.notes.push_back(std::to_string(sequencer_.overlappingBlocksSkipped()) +
@@ -297,7 +310,7 @@ void CwaReader::finishNotes() {
 bool CwaReader::read(SampleChunk& chunk) {
     chunk.clear();
     if (finished_) return false;
-    chunk.reserve(1 << 16, true);
+    chunk.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(1 << 16, estimatedSamples() + 1024)), true);
     const unsigned char* b;
     DeviceBlock block;
     while (chunk.size() < 60000) {
@@ -312,7 +325,12 @@ bool CwaReader::read(SampleChunk& chunk) {
             }
             break;
         }
-        if (decodeBlock(b, block)) sequencer_.push(std::move(block), chunk);
+        if (decodeBlock(b, block)) {
+            // Blank blocks before a data block are lost data, not the unused end.
+            blankInside_ += blankRun_;
+            blankRun_ = 0;
+            sequencer_.push(std::move(block), chunk);
+        }
         block = DeviceBlock{};
     }
     return !chunk.empty();
