@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -20,6 +21,15 @@ constexpr std::size_t kBlockBytes = 4 << 20;
 constexpr std::size_t kMaxLineBytes = 1 << 20;
 constexpr std::size_t kSniffRows = 20000;   // rows used to find the rate and the units
 constexpr double kStandardGravity = 9.80665;
+// No wearable measures beyond ±400 g; a value above this (in g, or m/s² before they are
+// converted) is a wrong column or a broken export, not a movement.
+constexpr double kMostPlausibleAcceleration = 10000;
+
+std::string shortNumber(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
 
 enum class Role : unsigned char { Skip, Time, X, Y, Z, Temperature };
 
@@ -50,6 +60,7 @@ private:
     /// (dropped zero rows included).
     std::size_t parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const;
     void parseBlock(SampleChunk& chunk);
+    bool readUnterminatedLine(SampleChunk& chunk);
     [[noreturn]] void fail(const Cursor& c, const std::string& what, const std::string& hint = {}) const;
     double parseNumberField(Cursor& c, int column) const;
     double parseTimeField(Cursor& c, int column) const;
@@ -59,6 +70,7 @@ private:
     std::vector<char> buffer_;
     std::size_t begin_ = 0, parseEnd_ = 0, end_ = 0;
     bool eof_ = false;
+    bool unterminatedLine_ = false;  // the file's last line has no line end: read it last
     CsvDialect dialect_;
     std::vector<Role> roles_;
     int lastColumn_ = 0;
@@ -76,7 +88,7 @@ private:
 };
 
 CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const CsvSetup& setup)
-    : source_(path), buffer_(kBlockBytes), numberOptions_(fast_float::chars_format::general, '.'),
+    : source_(path), buffer_(source_.bufferSize(kBlockBytes)), numberOptions_(fast_float::chars_format::general, '.'),
       dropZeroRows_(setup.dropZeroRows), info_(setup.base) {
     info_.path = path;
     if (info_.format.empty()) info_.format = "csv";
@@ -87,8 +99,9 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const 
         begin_ = static_cast<std::size_t>(nl - buffer_.data()) + 1;
         ++line_;
     }
-    dialect_ = sniffCsvDialect(std::string_view(buffer_.data() + begin_, parseEnd_ - begin_),
-                               options, path);
+    // (A whole small file, its last line too even without a line end.)
+    const std::size_t sniffEnd = unterminatedLine_ ? end_ : parseEnd_;
+    dialect_ = sniffCsvDialect(std::string_view(buffer_.data() + begin_, sniffEnd - begin_), options, path);
     numberOptions_.decimal_point = dialect_.decimalPoint;
     // Skip a byte-order mark, blank lines and the header row.
     if (end_ - begin_ >= 3 && std::memcmp(buffer_.data() + begin_, "\xEF\xBB\xBF", 3) == 0) begin_ += 3;
@@ -154,7 +167,15 @@ bool CsvReader::fill() {
         if (n == 0) {
             eof_ = true;
             parseEnd_ = end_;
-            return end_ > 0;
+            // A last line without a line end may be cut (a download or a copy that
+            // stopped): it is read last and on its own, and dropped with a note if broken.
+            if (end_ > begin_ && buffer_[end_ - 1] != '\n' && buffer_[end_ - 1] != '\r') {
+                const char* start = buffer_.data() + begin_;
+                const char* last = static_cast<const char*>(memrchr(start, '\n', end_ - begin_));
+                parseEnd_ = last ? static_cast<std::size_t>(last + 1 - buffer_.data()) : begin_;
+                unterminatedLine_ = true;
+            }
+            return end_ > begin_;
         }
         const char* start = buffer_.data();
         const char* last = static_cast<const char*>(memrchr(start, '\n', end_));
@@ -188,13 +209,15 @@ double CsvReader::parseNumberField(Cursor& c, int column) const {
     while (!field.empty() && (field.front() == ' ' || field.front() == '"' || field.front() == '+'))
         field.remove_prefix(1);
     while (!field.empty() && (field.back() == ' ' || field.back() == '"')) field.remove_suffix(1);
-    const std::string name = dialect_.names[column] + " (column " + std::to_string(column + 1) + ")";
+    const std::string number = "column " + std::to_string(column + 1);
+    const std::string name = dialect_.names[column] == number ? number : dialect_.names[column] + " (" + number + ")";
     if (field.empty()) fail(c, name + " is empty", "every sample needs a value");
     r = fast_float::from_chars_advanced(field.data(), field.data() + field.size(), v, numberOptions_);
     if (r.ec != std::errc() || r.ptr != field.data() + field.size())
         fail(c, name + ": '" + std::string(field) + "' is not a number");
     if (!std::isfinite(v))
-        fail(c, name + " holds " + std::string(field), "remove or fill the missing values");
+        fail(c, name + " holds '" + std::string(field) + "', which is not a finite number",
+             std::isnan(v) ? "remove or fill the missing values" : "check how the file was exported");
     p = q;
     return v;
 }
@@ -246,6 +269,11 @@ std::size_t CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxR
                 ++c.p;
             }
         }
+        for (double a : value)
+            if (std::fabs(a) > kMostPlausibleAcceleration)
+                fail(c, shortNumber(a) + " is not a plausible acceleration (more than " +
+                            shortNumber(kMostPlausibleAcceleration) + " in g or m/s²)",
+                     "check the columns and the units");
         // Skip the columns nobody asked for, and the line end.
         const char* nl = static_cast<const char*>(std::memchr(c.p, '\n', static_cast<std::size_t>(c.end - c.p)));
         c.p = nl ? nl + 1 : c.end;
@@ -283,13 +311,19 @@ void CsvReader::parseBlock(SampleChunk& chunk) {
 
 bool CsvReader::read(SampleChunk& chunk) {
     chunk.clear();
-    chunk.reserve(1 << 17, info_.hasTemperature);
+    chunk.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(1 << 17, estimatedSamples() + 1024)),
+                  info_.hasTemperature);
     for (;;) {
         if (begin_ < parseEnd_) {
             parseBlock(chunk);
             if (!chunk.empty()) return true;
         }
         if (!fill() && begin_ >= parseEnd_) {
+            if (unterminatedLine_) {
+                unterminatedLine_ = false;
+                if (readUnterminatedLine(chunk)) return true;
+            }
+            if (source_.cutShort()) info_.notes.push_back(text::ByteSource::kCutShortNote);
             if (zeroRowsDropped_)
                 info_.notes.push_back(std::to_string(zeroRowsDropped_) +
                                       " rows of exact zeros (the device's fill for gaps) were dropped.");
@@ -297,6 +331,27 @@ bool CsvReader::read(SampleChunk& chunk) {
             return false;
         }
     }
+}
+
+bool CsvReader::readUnterminatedLine(SampleChunk& chunk) {
+    parseEnd_ = end_;
+    Cursor c{buffer_.data() + begin_, buffer_.data() + end_, line_, lastTimeS_};
+    const std::size_t before = chunk.size();
+    try {
+        samples_ += parseRows(c, chunk, std::numeric_limits<std::size_t>::max());
+        lastTimeS_ = c.lastTimeS;
+    } catch (const Error&) {
+        chunk.timeS.resize(before);
+        chunk.x.resize(before);
+        chunk.y.resize(before);
+        chunk.z.resize(before);
+        if (info_.hasTemperature) chunk.temperatureC.resize(before);
+        info_.notes.push_back("The last line (line " + std::to_string(line_) +
+                              ") is cut short, without a line end: it was ignored.");
+    }
+    line_ = c.line;
+    begin_ = end_;
+    return chunk.size() > before;
 }
 
 double median(std::vector<double> v) {
@@ -314,6 +369,12 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
     Cursor cursor{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_};
     const char* sniffStart = cursor.p;
     sniffRows_ = parseRows(cursor, sniff, kSniffRows);
+    if (sniffRows_ == 0 && unterminatedLine_) {  // the only data row lacks a line end
+        unterminatedLine_ = false;
+        parseEnd_ = end_;
+        cursor = Cursor{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_};
+        sniffRows_ = parseRows(cursor, sniff, kSniffRows);
+    }
     if (sniffRows_) sniffBytesPerRow_ = static_cast<double>(cursor.p - sniffStart) / static_cast<double>(sniffRows_);
     zeroRowsDropped_ = 0;  // counted again when the rows are read for real
     if (sniff.empty()) throw Error(info_.path, "", "the file has no data rows");

@@ -1,5 +1,6 @@
 #include "geneactiv_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -13,6 +14,9 @@ namespace {
 
 constexpr std::size_t kSamplesPerPage = 300;
 constexpr std::size_t kHexPerSample = 12;
+// Plausible header values (FORMATS.md 3): gains near 25600, offsets of a few hundred,
+// rates of 10-100 Hz.
+constexpr double kSmallestGain = 100, kLargestOffset = 1e6, kHighestRateHz = 1000;
 
 // "Key:Value" with the value's padding (spaces, NULs) removed; key "" when no colon.
 std::pair<std::string_view, std::string_view> keyValue(std::string_view line) {
@@ -140,10 +144,17 @@ void GeneactivReader::readHeader() {
         double g = 0, o = 0;
         if (!number(get(std::string(axes[a]) + " gain"), g) || g == 0 || !number(get(std::string(axes[a]) + " offset"), o))
             throw Error(info_.path, "header", std::string("the calibration data for ") + axes[a] + " are missing or zero");
+        // Devices write gains near 25600 (LSB per 100 g) and offsets of a few hundred; a
+        // gain that would turn the 12-bit samples into thousands of g is damage.
+        if (!(std::fabs(g) >= kSmallestGain) || !(std::fabs(o) <= kLargestOffset))
+            throw Error(info_.path, "header", std::string("the calibration data for ") + axes[a] + " (gain " +
+                                                  get(std::string(axes[a]) + " gain") + ", offset " +
+                                                  get(std::string(axes[a]) + " offset") + ") are not plausible");
         gain_[a] = g;
         offset_[a] = o;
     }
-    if (!number(get("Measurement Frequency"), info_.nominalRateHz) || !(info_.nominalRateHz > 0))
+    if (!number(get("Measurement Frequency"), info_.nominalRateHz) || !(info_.nominalRateHz > 0) ||
+        info_.nominalRateHz > kHighestRateHz)
         throw Error(info_.path, "header", "the measurement frequency '" + get("Measurement Frequency") + "' is not a rate");
     info_.device = "GENEActiv" + (get("Device Model").empty() ? std::string() : " " + get("Device Model"));
     info_.serial = get("Device Unique Serial Code");
@@ -234,11 +245,12 @@ bool GeneactivReader::readPage(SampleChunk& chunk) {
 bool GeneactivReader::read(SampleChunk& chunk) {
     chunk.clear();
     if (finished_) return false;
-    chunk.reserve(1 << 16, true);
+    chunk.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(1 << 16, estimatedSamples() + 1024)), true);
     while (chunk.size() < 60000) {
         if (!readPage(chunk)) {
             finished_ = true;
             if (!cutPage_.empty()) info_.notes.push_back(cutPage_);
+            if (lines_.cutShort()) info_.notes.push_back(text::ByteSource::kCutShortNote);
             if (skippedPages_)
                 info_.notes.push_back(std::to_string(skippedPages_) + " pages without a readable time or data were skipped.");
             if (gapsFound_)

@@ -2,6 +2,7 @@
 
 #include <zip.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -140,9 +141,14 @@ private:
     void emit(double timeS, Sample s, SampleChunk& chunk);
     void finishNotes();
 
+    // Read-only: discarded, never written back. A unique_ptr, so that a constructor
+    // that refuses the file after opening it still closes it.
+    struct Discard {
+        void operator()(zip_t* archive) const { zip_discard(archive); }
+    };
     std::string path_;
-    zip_t* archive_ = nullptr;
-    std::unique_ptr<ZipEntry> entry_;
+    std::unique_ptr<zip_t, Discard> archive_;
+    std::unique_ptr<ZipEntry> entry_;  // after archive_: closed before it
     bool logFormat_ = true;  // log.bin (v2) or activity.bin (v1)
     RecordingInfo info_;
     double rateHz_ = 30, scale_ = 256;
@@ -167,7 +173,7 @@ private:
 };
 
 Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
-    : path_(path), fillIdleSleep_(options.fillIdleSleep), buffer_(1 << 20) {
+    : path_(path), fillIdleSleep_(options.fillIdleSleep) {
     info_.path = path;
     info_.format = "gt3x";
     info_.units = "g";
@@ -175,23 +181,27 @@ Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
     info_.timeFormat = TimeFormat::IsoDateTime;
     info_.timeDecimals = 3;
     int error = 0;
-    archive_ = zip_open(path.c_str(), ZIP_RDONLY, &error);
+    archive_.reset(zip_open(path.c_str(), ZIP_RDONLY, &error));
     if (!archive_) {
         zip_error_t ze;
         zip_error_init_with_code(&ze, error);
         const std::string why = zip_error_strerror(&ze);
         zip_error_fini(&ze);
-        throw Error(path, "", "not a readable .gt3x (zip) archive: " + why);
+        throw Error(path, "", "not a readable .gt3x (zip) archive: " + why,
+                    error == ZIP_ER_NOZIP || error == ZIP_ER_INCONS
+                        ? "a zip keeps its table of contents at its end, so a file cut short cannot be opened: "
+                          "copy it again from the device or the original"
+                        : "");
     }
-    const zip_int64_t infoIndex = zip_name_locate(archive_, "info.txt", ZIP_FL_NOCASE | ZIP_FL_NODIR);
-    const zip_int64_t logIndex = zip_name_locate(archive_, "log.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
-    const zip_int64_t activityIndex = zip_name_locate(archive_, "activity.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
+    const zip_int64_t infoIndex = zip_name_locate(archive_.get(), "info.txt", ZIP_FL_NOCASE | ZIP_FL_NODIR);
+    const zip_int64_t logIndex = zip_name_locate(archive_.get(), "log.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
+    const zip_int64_t activityIndex = zip_name_locate(archive_.get(), "activity.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
     if (infoIndex < 0) throw Error(path, "", "the .gt3x archive has no info.txt");
     if (logIndex < 0 && activityIndex < 0)
         throw Error(path, "", "the .gt3x archive has neither log.bin nor activity.bin: no samples");
     logFormat_ = logIndex >= 0;
 
-    const auto keys = parseInfo(readWholeEntry(archive_, infoIndex, path));
+    const auto keys = parseInfo(readWholeEntry(archive_.get(), infoIndex, path));
     auto get = [&](const char* k) {
         auto it = keys.find(k);
         return it == keys.end() ? std::string() : it->second;
@@ -219,13 +229,12 @@ Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
     info_.metadata["container"] = logFormat_ ? "log.bin (current format)" : "activity.bin (NHANES format)";
     if (!logFormat_ && !ticksToSeconds(get("Start Date"), startS_))
         throw Error(path, "info.txt", "the start date is missing: the samples of activity.bin cannot be timed");
-    entry_ = std::make_unique<ZipEntry>(archive_, logFormat_ ? logIndex : activityIndex, path);
+    entry_ = std::make_unique<ZipEntry>(archive_.get(), logFormat_ ? logIndex : activityIndex, path);
+    // Room for the largest record (8 + 65535 + 1 bytes), up to 1 MiB for a large log.
+    buffer_.resize(std::clamp<std::uint64_t>(entry_->size() + 1, 8 + 65536 + 1, 1 << 20));
 }
 
-Gt3xReader::~Gt3xReader() {
-    entry_.reset();
-    if (archive_) zip_discard(archive_);  // read-only: never writes the archive back
-}
+Gt3xReader::~Gt3xReader() = default;
 
 bool Gt3xReader::fill() {
     std::memmove(buffer_.data(), buffer_.data() + position_, filled_ - position_);
@@ -303,7 +312,10 @@ bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
             ++position_;
             continue;
         }
-        if (available < 8) return false;
+        if (available < 8) {  // (fill() above read all there is)
+            info_.notes.push_back("log.bin ends in a cut record, ignored.");
+            return false;
+        }
         const unsigned type = r[1];
         const double second = static_cast<double>(static_cast<std::uint32_t>(r[2] | r[3] << 8 | r[4] << 16) |
                                                   static_cast<std::uint32_t>(r[5]) << 24);
@@ -415,7 +427,7 @@ void Gt3xReader::finishNotes() {
 bool Gt3xReader::read(SampleChunk& chunk) {
     chunk.clear();
     if (finished_) return false;
-    chunk.reserve(1 << 16, false);
+    chunk.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(1 << 16, estimatedSamples() + 1024)), false);
     const bool more = logFormat_ ? readLogRecords(chunk) : readActivityBin(chunk);
     if (!more) {
         finished_ = true;

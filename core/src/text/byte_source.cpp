@@ -49,7 +49,17 @@ std::size_t ByteSource::read(char* buffer, std::size_t capacity) {
         if (n < 0) {
             int code = 0;
             const char* msg = gzerror(gz, &code);
+            if (code == Z_BUF_ERROR) {  // "unexpected end of file": the stream is cut
+                cutShort_ = true;
+                consumed_ = fileSize_;
+                return 0;
+            }
             throw Error(path_, "", std::string("the gzip data is damaged: ") + (msg ? msg : "?"));
+        }
+        if (n == 0) {  // zlib ends a cut stream as if it were whole, but remembers why
+            int code = 0;
+            gzerror(gz, &code);
+            cutShort_ = code == Z_BUF_ERROR;
         }
         const z_off_t offset = gzoffset(gz);
         if (offset > 0) consumed_ = static_cast<std::uint64_t>(offset);

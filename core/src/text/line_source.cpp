@@ -1,5 +1,6 @@
 #include "line_source.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "accelcal/error.h"
@@ -11,7 +12,7 @@ constexpr std::size_t kBlock = 1 << 20;
 constexpr std::size_t kMaxLine = 16 << 20;
 }  // namespace
 
-LineSource::LineSource(const std::string& path) : source_(path), buffer_(kBlock) {}
+LineSource::LineSource(const std::string& path) : source_(path), buffer_(std::max<std::size_t>(64, source_.bufferSize(kBlock))) {}
 
 std::uint64_t LineSource::estimatedLines() const {
     const double read = source_.fractionRead();

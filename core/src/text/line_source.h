@@ -19,6 +19,7 @@ public:
     /// 1-based number of the line last returned.
     std::uint64_t lineNumber() const { return line_; }
     double fractionRead() const { return source_.fractionRead(); }
+    bool cutShort() const { return source_.cutShort(); }
     /// Lines the whole file holds, judged from its size and the lines read so far.
     std::uint64_t estimatedLines() const;
     const std::string& path() const { return source_.path(); }
