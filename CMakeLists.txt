@@ -12,6 +12,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ACCELCAL_BUILD_TESTS "Build the Qt Test suite and the benchmarks" ON)
+# Reliability builds (README, "Sanitizers and fuzzing"): the whole project with
+# AddressSanitizer + UndefinedBehaviorSanitizer, and the readers' libFuzzer targets.
+option(ACCELCAL_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ACCELCAL_FUZZ "Build the fuzz targets with libFuzzer (clang only)" OFF)
 # Where the real recordings and GGIR golden cases live (never copied into the repo).
 set(ACCELCAL_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder")
 
@@ -19,6 +23,17 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 warns falsely about std::string concatenation (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-Wno-restrict)
+endif()
+
+if(ACCELCAL_SANITIZE)
+    # Any undefined behaviour stops the program, so a test cannot pass over it.
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                        -gline-tables-only)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(ACCELCAL_FUZZ AND NOT (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND ACCELCAL_SANITIZE))
+    message(FATAL_ERROR "ACCELCAL_FUZZ needs clang (libFuzzer) and ACCELCAL_SANITIZE: "
+                        "-DCMAKE_CXX_COMPILER=clang++ -DACCELCAL_SANITIZE=ON")
 endif()
 
 add_subdirectory(core)

@@ -27,6 +27,7 @@ add_library(accelcal_core STATIC
     src/sample_store.cpp
     src/overview.cpp
     src/loaded_recording.cpp
+    src/memory_budget.cpp
     src/result_json.cpp
     src/coefficient_files.cpp
     src/text/byte_source.cpp
@@ -49,5 +50,9 @@ target_include_directories(accelcal_core
 target_link_libraries(accelcal_core
     PUBLIC nlohmann_json::nlohmann_json
     PRIVATE Ceres::ceres Eigen3::Eigen ZLIB::ZLIB FastFloat::fast_float ${LIBZIP_LIBRARY})
+# Coverage for libFuzzer in the code it explores (the readers live here).
+if(ACCELCAL_FUZZ)
+    target_compile_options(accelcal_core PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 # Lets the feature pass vectorise its sums without -ffast-math.
 set_source_files_properties(src/features.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")

@@ -5,23 +5,30 @@
 #
 #   packaging/setup.sh          set up and build
 #   packaging/setup.sh run      ... then open the bundled sample recording in accelcal
-#   packaging/setup.sh test     ... then run the whole test suite
+#   packaging/setup.sh test     ... then run the whole test suite, in this build and in a
+#                               clang build with AddressSanitizer + UndefinedBehaviorSanitizer
+#                               (build-sanitize/), which also fuzzes each reader briefly
+#   packaging/setup.sh sanitize ... only the sanitizer build and its tests
+#   packaging/setup.sh fuzz [S] ... fuzz each reader for S seconds (default 600)
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ACCELCAL_BUILD_DIR:-$root/build}"
+sanitize_build="${ACCELCAL_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 action="${1:-build}"
 
 # Qt 6 Widgets/Charts, VTK, Eigen, Ceres, zlib/libzip, fast_float, nlohmann-json, and
 # Mesa's EGL + software rasteriser: the 3D view renders through a surfaceless EGL context
 # (STACK.md), so neither the tests nor the command line's report need a display; the
-# report's font; dpkg-dev, desktop-file-utils and appstream to build and check the .deb.
+# report's font; dpkg-dev, desktop-file-utils and appstream to build and check the .deb;
+# clang with its sanitizer and libFuzzer runtimes, and llvm's symbolizer for their traces.
 packages=(
     g++ cmake ninja-build
     qt6-base-dev qt6-charts-dev libvtk9-dev
     libeigen3-dev libceres-dev zlib1g-dev libzip-dev libfast-float-dev nlohmann-json3-dev
     libegl-dev libegl-mesa0 libgl1-mesa-dri fonts-dejavu-core
     dpkg-dev desktop-file-utils appstream
+    clang libclang-rt-14-dev llvm-14
 )
 
 install_packages() {
@@ -43,6 +50,31 @@ configure_and_build() {
         cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
     fi
     cmake --build "$build"
+}
+
+# The same project built by clang with ASan + UBSan (every test, every program) and the
+# readers' libFuzzer targets; the sanitizers' settings are in tests/sanitizers/.
+configure_and_build_sanitized() {
+    if [ ! -f "$sanitize_build/build.ninja" ]; then
+        cmake -S "$root" -B "$sanitize_build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+            -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+            -DACCELCAL_SANITIZE=ON -DACCELCAL_FUZZ=ON -DACCELCAL_FUZZ_SECONDS="${ACCELCAL_FUZZ_SECONDS:-30}"
+    fi
+    cmake --build "$sanitize_build"
+}
+
+sanitizer_environment() {
+    local settings="$root/tests/sanitizers"
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$settings/ubsan.supp"
+    export LSAN_OPTIONS="suppressions=$settings/lsan.supp:print_suppressions=0"
+}
+
+test_sanitized() {
+    configure_and_build_sanitized
+    sanitizer_environment
+    # The package test ran in the normal build; a package of sanitized programs is no use.
+    ctest --test-dir "$sanitize_build" --output-on-failure -j 2 -E '^package_installs$'
 }
 
 case "$action" in
@@ -69,9 +101,29 @@ case "$action" in
         install_packages
         configure_and_build
         ctest --test-dir "$build" --output-on-failure -j 2
+        test_sanitized
+        ;;
+    sanitize)
+        install_packages
+        test_sanitized
+        ;;
+    fuzz)
+        install_packages
+        configure_and_build_sanitized
+        sanitizer_environment
+        seconds="${2:-600}"
+        ctest --test-dir "$sanitize_build" -R '^fuzz_seeds$' --output-on-failure
+        for target in csv cwa bin gt3x actilife detect; do
+            corpus="$sanitize_build/tests/fuzz/corpus/$target"
+            echo "fuzz_$target: $seconds s"
+            "$sanitize_build/tests/fuzz/fuzz_$target" "$corpus" "$sanitize_build/tests/fuzz/seeds/$target" \
+                "$root/tests/fuzz/regressions/$target" -max_total_time="$seconds" -timeout=10 \
+                -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 \
+                -artifact_prefix="$sanitize_build/tests/fuzz/crashes/$target/" 2>&1 | grep -E "^(#|stat::|==|SUMMARY|Done)" | tail -12
+        done
         ;;
     *)
-        echo "usage: $0 [build | run | test]" >&2
+        echo "usage: $0 [build | run | test | sanitize | fuzz [SECONDS]]" >&2
         exit 2
         ;;
 esac

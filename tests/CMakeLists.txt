@@ -25,6 +25,7 @@ add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(cli)
 add_subdirectory(bench)
+add_subdirectory(fuzz)
 
 # The Debian package, built, installed and run (needs root or passwordless sudo).
 add_test(NAME package_installs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package.sh ${CMAKE_BINARY_DIR})
