@@ -11,7 +11,10 @@ BackgroundTask::BackgroundTask(QObject* parent) : QObject(parent) {}
 
 BackgroundTask::~BackgroundTask() {
     cancel();
-    if (thread_) thread_->wait();
+    if (thread_) {
+        thread_->wait();
+        delete thread_;
+    }
 }
 
 bool BackgroundTask::running() const { return state_ && !state_->done; }

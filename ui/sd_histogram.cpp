@@ -25,7 +25,7 @@ SdHistogram::SdHistogram(Session* session, QWidget* parent) : QChartView(parent)
     yAxis_->setTitleText(tr("windows"));
     chart()->addAxis(xAxis_, Qt::AlignBottom);
     chart()->addAxis(yAxis_, Qt::AlignLeft);
-    outline_ = new QLineSeries;
+    outline_ = new QLineSeries(this);  // an area series does not own its outline
     area_ = new QAreaSeries(outline_);
     area_->setBrush(QColor(70, 120, 180, 120));
     area_->setPen(QPen(QColor(40, 80, 140), 1));
