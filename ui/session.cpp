@@ -20,8 +20,9 @@ void Session::open(const QString& path) {
     pendingPath_ = path;
     const std::string file = path.toStdString();
     const FeatureOptions options = featureOptions_;
-    task_.start([this, file, options](const Progress& progress) {
-        loaded_ = loadRecording(file, ReadOptions{}, options, progress);
+    const std::uint64_t budget = memoryBudgetBytes_;
+    task_.start([this, file, options, budget](const Progress& progress) {
+        loaded_ = loadRecording(file, ReadOptions{}, options, progress, budget);
     });
     emit busyChanged(true, tr("Reading %1").arg(path));
 }

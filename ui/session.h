@@ -85,6 +85,8 @@ public:
 
 public slots:
     void open(const QString& path);
+    /// The most memory a recording may take (bytes; 0: what the system has free).
+    void setMemoryBudget(std::uint64_t bytes) { memoryBudgetBytes_ = bytes; }
     void cancel();
     void setThresholdMg(double mg);
     void setGuardG(double g);
@@ -124,6 +126,7 @@ private:
     enum class Job { None, Load, Features, Fit, Compare, Export } job_ = Job::None;
     QString pendingPath_;
     CorrectedExport pendingExport_;                       // the task's result
+    std::uint64_t memoryBudgetBytes_ = 0;
     std::shared_ptr<LoadedRecording> loaded_;             // the task's result
     std::shared_ptr<FeatureSet> recomputed_;              // the task's result
 

@@ -206,6 +206,28 @@ private slots:
         window_->errorBox()->close();
     }
 
+    // A recording larger than the memory it may take is refused with a message that
+    // says how much it needs and what to do, before it is read (the .cwa's size tells);
+    // the window and the recording it shows stay.
+    void aRecordingTooLargeForMemoryIsRefused() {
+        const auto before = window_->session()->recording();
+        const std::uint64_t needs = bytesToHold(3 * 86400 * 50, true);  // morning.cwa: 3 days at 50 Hz
+        window_->session()->setMemoryBudget(needs / 4);
+        QElapsedTimer t;
+        t.start();
+        window_->open(other_);
+        QVERIFY(waitIdle());
+        qInfo("refused in %lld ms", static_cast<long long>(t.elapsed()));
+        QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
+        const QString text = window_->errorBox()->text();
+        QVERIFY2(text.contains("morning.cwa") && text.contains("too large to show") && text.contains("13 million samples") &&
+                     text.contains("accelcal-cli"),
+                 qPrintable(text));
+        QCOMPARE(window_->session()->recording(), before);
+        window_->errorBox()->close();
+        window_->session()->setMemoryBudget(0);
+    }
+
     void loadingCanBeCancelled() {
         const auto before = window_->session()->recording();
         window_->open(other_);

@@ -23,9 +23,16 @@ struct LoadedRecording {
     std::size_t bytes() const { return store.bytes() + overview.bytes() + features.windows.capacity() * sizeof(Window); }
 };
 
-/// Reads path into memory. Throws Error (file problems) or Cancelled.
+/// Reads path into memory. Throws Error (file problems) or Cancelled. A recording that
+/// would need more than memoryBudgetBytes (0: nine tenths of availableMemoryBytes()) is
+/// refused with an Error that says so and points to the command line, which streams:
+/// before reading when its size tells, or as soon as the samples read pass the budget.
 std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const ReadOptions& read,
-                                               const FeatureOptions& features, const Progress& progress = {});
+                                               const FeatureOptions& features, const Progress& progress = {},
+                                               std::uint64_t memoryBudgetBytes = 0);
+
+/// What holding n samples takes, with the overview and the features (bytes).
+std::uint64_t bytesToHold(std::uint64_t samples, bool withTemperature);
 
 /// Window features of a loaded recording with other options (from memory, no file).
 FeatureSet recomputeFeatures(const LoadedRecording& recording, const FeatureOptions& options,
