@@ -1,6 +1,11 @@
 set(CMAKE_AUTOMOC ON)
-foreach(name test_cli test_batch)
+foreach(name test_cli test_batch test_output_faults)
     accelcal_add_test(${name} SOURCES ${name}.cpp LIBS nlohmann_json::nlohmann_json Qt6::Gui)
     target_compile_definitions(${name} PRIVATE ACCELCAL_CLI="$<TARGET_FILE:accelcal-cli>")
     add_dependencies(${name} accelcal-cli)
 endforeach()
+
+accelcal_add_test(test_limits SOURCES test_limits.cpp LIBS nlohmann_json::nlohmann_json accelcal_device_writers)
+target_compile_definitions(test_limits PRIVATE ACCELCAL_CLI="$<TARGET_FILE:accelcal-cli>")
+add_dependencies(test_limits accelcal-cli)
+set_tests_properties(test_limits PROPERTIES TIMEOUT 600)

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <functional>
 
 namespace accelcal::test {
 
@@ -16,9 +17,12 @@ struct CliRun {
     QString out, err;
 };
 
-/// Runs accelcal-cli with args; without: environment variables to unset (DISPLAY...).
-inline CliRun cli(const QStringList& args, const QStringList& without = {}) {
+/// Runs accelcal-cli with args; without: environment variables to unset (DISPLAY...);
+/// inChild: run in the child before accelcal-cli starts (resource limits, say).
+inline CliRun cli(const QStringList& args, const QStringList& without = {},
+                  const std::function<void()>& inChild = {}) {
     QProcess p;
+    if (inChild) p.setChildProcessModifier(inChild);
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     for (const QString& name : without) env.remove(name);
     p.setProcessEnvironment(env);

@@ -1,6 +1,8 @@
 #include "test_support.h"
 
+#include <QCryptographicHash>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 
 #include <cmath>
@@ -67,6 +69,14 @@ std::string readError(const std::string& path, const ReadOptions& options) {
         return e.what();
     }
     return "(no error)";
+}
+
+QByteArray sha256(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    hash.addData(&f);
+    return hash.result().toHex();
 }
 
 void writeText(const std::string& path, const std::string& text) {

@@ -2,6 +2,7 @@
 // still-window tables, and the calibration function's distance from a truth.
 #pragma once
 
+#include <QByteArray>
 #include <QString>
 #include <QTemporaryDir>
 
@@ -34,6 +35,10 @@ Recording readAllSamples(const std::string& path, const ReadOptions& options = {
 
 /// The Error message reading path gives, or "(no error)".
 std::string readError(const std::string& path, const ReadOptions& options = {});
+
+/// The SHA-256 of a file's bytes, in hex ("" when it cannot be read): inputs are
+/// checked byte for byte before and after.
+QByteArray sha256(const QString& path);
 
 /// Writes text to path (for test inputs).
 void writeText(const std::string& path, const std::string& text);

@@ -4,6 +4,10 @@
 // back; coefficients are saved and loaded.
 #include <QtTest>
 
+#include <sys/resource.h>
+
+#include <csignal>
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QPushButton>
@@ -345,6 +349,44 @@ private slots:
         QTest::qWait(30);
         session()->cancel();
         QVERIFY(waitIdle());
+        QVERIFY(QDir(folder).entryList(QDir::Files | QDir::Hidden).isEmpty());
+    }
+
+    // A write the system refuses (a file-size limit, as a full disk would) during the
+    // corrected export and the report: the error box names the file and the reason, the
+    // folder holds nothing half-written, and the recording is as it was.
+    void writeFailuresLeaveNothingAndSayWhy() {
+        const QString folder = dir_.filePath("refused");
+        QDir().mkpath(folder);
+        const QByteArray inputBefore = test::sha256(session()->path());
+        std::signal(SIGXFSZ, SIG_IGN);
+        rlimit unlimited{};
+        getrlimit(RLIMIT_FSIZE, &unlimited);
+        const rlimit small{256 << 10, unlimited.rlim_max};
+        QVERIFY(setrlimit(RLIMIT_FSIZE, &small) == 0);
+        window_->exportCorrected(folder + "/two-days.corrected.csv");
+        QVERIFY(waitIdle());
+        const bool reportWritten = window_->exportReport(folder + "/two-days.report.png");
+        QVERIFY(setrlimit(RLIMIT_FSIZE, &unlimited) == 0);
+        QVERIFY(!reportWritten);
+        QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
+        QVERIFY2(window_->errorBox()->text().contains("two-days.report.png") &&
+                     window_->errorBox()->text().contains("File too large"),
+                 qPrintable(window_->errorBox()->text()));
+        window_->errorBox()->close();
+        QVERIFY2(QDir(folder).entryList(QDir::Files | QDir::Hidden).isEmpty(),
+                 qPrintable(QDir(folder).entryList(QDir::Files | QDir::Hidden).join(", ")));
+        QCOMPARE(test::sha256(session()->path()), inputBefore);
+        // The export's own failure was shown first (the report's replaced it): check it alone.
+        QVERIFY(setrlimit(RLIMIT_FSIZE, &small) == 0);
+        window_->exportCorrected(folder + "/two-days.corrected.csv");
+        QVERIFY(waitIdle());
+        QVERIFY(setrlimit(RLIMIT_FSIZE, &unlimited) == 0);
+        QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
+        QVERIFY2(window_->errorBox()->text().contains("two-days.corrected.csv") &&
+                     window_->errorBox()->text().contains("File too large"),
+                 qPrintable(window_->errorBox()->text()));
+        window_->errorBox()->close();
         QVERIFY(QDir(folder).entryList(QDir::Files | QDir::Hidden).isEmpty());
     }
 
