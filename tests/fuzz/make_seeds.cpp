@@ -96,6 +96,10 @@ int main(int argc, char** argv) {
             made += 1;
         }
     }
+    if (made == 0) {  // like the tests that need ../shared, go on without: fuzzing starts from nothing
+        std::printf("no recordings in %s: the fuzz targets start without seeds\n", data.c_str());
+        return 0;
+    }
     std::printf("made %zu seeds in %s\n", made, out.c_str());
-    return made > 0 ? 0 : 1;
+    return 0;
 }
