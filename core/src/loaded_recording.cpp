@@ -1,7 +1,6 @@
 #include "accelcal/loaded_recording.h"
 
 #include <algorithm>
-
 #include <new>
 
 #include "accelcal/error.h"

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <random>
 
+#include "accelcal/error.h"
 #include "accelcal/loaded_recording.h"
+#include "accelcal/memory_budget.h"
 #include "accelcal/simulate.h"
 #include "device_writers.h"
 #include "test_support.h"
@@ -41,6 +43,39 @@ private slots:
         qInfo("300k samples at 30 Hz rounded to 1 ms: %zu runs, worst time error %.2g s", axis.runs(), worst);
         QVERIFY(worst <= 0.002);
         QVERIFY(axis.runs() < 100);
+    }
+
+    // A recording that does not fit the memory budget is refused: before reading when
+    // the file's size tells (.cwa), part way when it cannot (.cwa.gz), never half-loaded.
+    void aRecordingLargerThanTheBudgetIsRefused() {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("day.cwa").toStdString();
+        SimulationOptions o;
+        o.days = 1;
+        o.rateHz = 25;
+        SimulatedRecording source(o);
+        test::writeCwa(source, path);
+        const std::uint64_t needs = bytesToHold(86400 * 25, true);
+        for (const std::string& file : {path, path + ".gz"}) {
+            if (file != path)
+                QVERIFY(QProcess::execute("sh", {"-c", QString("gzip -kf '%1'").arg(QString::fromStdString(path))}) == 0);
+            try {
+                loadRecording(file, ReadOptions{}, FeatureOptions{}, {}, needs / 3);
+                QFAIL("loaded although larger than the budget");
+            } catch (const Error& e) {
+                const std::string m = e.what();
+                // (From gzip, the size is extrapolated from the part read.)
+                const char* count = file == path ? "its 2 million samples" : "million samples";
+                QVERIFY2(m.find(file) == 0 && m.find("too large to show") != std::string::npos &&
+                             m.find(count) != std::string::npos && m.find("accelcal-cli") != std::string::npos,
+                         m.c_str());
+            }
+            QVERIFY(loadRecording(file, ReadOptions{}, FeatureOptions{}, {}, needs * 2) != nullptr);
+        }
+        // What the system leaves: some memory, and no more than it has.
+        const std::uint64_t free = availableMemoryBytes();
+        QVERIFY(free > (64u << 20));
+        qInfo("available to this process: %s", formatBytes(free).c_str());
     }
 
     void loadsOnceAndRecomputesFeaturesFromMemory() {
