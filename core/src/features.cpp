@@ -161,6 +161,13 @@ void FeatureExtractor::add(const SampleChunk& chunk) {
     if (tl.samples) tl.lastS = previousS_;
 }
 
+void FeatureExtractor::reserveFor(std::uint64_t samples) {
+    const double perWindow = options_.windowS / periodS_;
+    if (!(perWindow >= 1)) return;
+    const double windows = static_cast<double>(samples) / perWindow * 1.02 + 16;
+    set_.windows.reserve(static_cast<std::size_t>(std::min(windows, 1e8)));
+}
+
 FeatureSet FeatureExtractor::finish() {
     closeWindow();
     count_ = 0;
@@ -175,6 +182,7 @@ FeatureSet extractFeatures(SampleReader& reader, const FeatureOptions& options,
     const RecordingInfo& info = reader.info();
     try {
         FeatureExtractor extractor(options, info.nominalRateHz, info.hasTemperature);
+        extractor.reserveFor(reader.estimatedSamples());
         SampleChunk chunk;
         progress.update(0, "reading");
         while (reader.read(chunk)) {

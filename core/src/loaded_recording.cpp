@@ -49,6 +49,7 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
     };
     try {
         FeatureExtractor extractor(featureOptions, reader->info().nominalRateHz, reader->info().hasTemperature);
+        extractor.reserveFor(reader->estimatedSamples());
         SampleChunk chunk;
         progress.update(0, "reading");
         while (reader->read(chunk)) {

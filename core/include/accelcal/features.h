@@ -69,6 +69,9 @@ class FeatureExtractor {
 public:
     FeatureExtractor(const FeatureOptions& options, double nominalRateHz, bool hasTemperature);
     void add(const SampleChunk& chunk);
+    /// Room for the windows of about this many samples (a reader's estimate), so that
+    /// the window list never grows by copying: a month at 100 Hz is 259,200 windows.
+    void reserveFor(std::uint64_t samples);
     FeatureSet finish();
 
 private:
