@@ -16,6 +16,18 @@ using namespace accelcal;
 
 class SampleStoreTest : public QObject {
     Q_OBJECT
+
+    // A simulated recording of this many days at 25 Hz, as dir/day.cwa.
+    static std::string simulatedCwa(const QTemporaryDir& dir, double days) {
+        const std::string path = dir.filePath("day.cwa").toStdString();
+        SimulationOptions o;
+        o.days = days;
+        o.rateHz = 25;
+        SimulatedRecording source(o);
+        test::writeCwa(source, path);
+        return path;
+    }
+
 private slots:
     void timeAxisIsExactForEvenRunsAndFindsTimes() {
         std::vector<double> t;
@@ -49,12 +61,7 @@ private slots:
     // the file's size tells (.cwa), part way when it cannot (.cwa.gz), never half-loaded.
     void aRecordingLargerThanTheBudgetIsRefused() {
         QTemporaryDir dir;
-        const std::string path = dir.filePath("day.cwa").toStdString();
-        SimulationOptions o;
-        o.days = 1;
-        o.rateHz = 25;
-        SimulatedRecording source(o);
-        test::writeCwa(source, path);
+        const std::string path = simulatedCwa(dir, 1);
         const std::uint64_t needs = bytesToHold(86400 * 25, true);
         for (const std::string& file : {path, path + ".gz"}) {
             if (file != path)
@@ -80,12 +87,7 @@ private slots:
 
     void loadsOnceAndRecomputesFeaturesFromMemory() {
         QTemporaryDir dir;
-        const std::string path = dir.filePath("day.cwa").toStdString();
-        SimulationOptions o;
-        o.days = 0.5;
-        o.rateHz = 25;
-        SimulatedRecording source(o);
-        test::writeCwa(source, path);
+        const std::string path = simulatedCwa(dir, 0.5);
         const auto loaded = loadRecording(path, ReadOptions{}, FeatureOptions{});
         QCOMPARE(loaded->store.size(), std::size_t(0.5 * 86400 * 25));
         QCOMPARE(loaded->info.format, std::string("cwa"));
