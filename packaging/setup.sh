@@ -113,14 +113,21 @@ case "$action" in
         sanitizer_environment
         seconds="${2:-600}"
         ctest --test-dir "$sanitize_build" -R '^fuzz_seeds$' --output-on-failure
+        failed=0
         for target in csv cwa bin gt3x actilife detect; do
-            corpus="$sanitize_build/tests/fuzz/corpus/$target"
-            echo "fuzz_$target: $seconds s"
-            "$sanitize_build/tests/fuzz/fuzz_$target" "$corpus" "$sanitize_build/tests/fuzz/seeds/$target" \
-                "$root/tests/fuzz/regressions/$target" -max_total_time="$seconds" -timeout=10 \
-                -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 \
-                -artifact_prefix="$sanitize_build/tests/fuzz/crashes/$target/" 2>&1 | grep -E "^(#|stat::|==|SUMMARY|Done)" | tail -12
+            log="$sanitize_build/tests/fuzz/fuzz_$target.log"
+            echo "fuzz_$target: $seconds s (log: $log)"
+            if "$sanitize_build/tests/fuzz/fuzz_$target" "$sanitize_build/tests/fuzz/corpus/$target" \
+                "$sanitize_build/tests/fuzz/seeds/$target" "$root/tests/fuzz/regressions/$target" \
+                -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
+                -print_final_stats=1 -artifact_prefix="$sanitize_build/tests/fuzz/crashes/$target/" >"$log" 2>&1; then
+                grep -E "^stat::(number_of_executed_units|average_exec_per_sec)|DONE" "$log" | sed 's/^/  /'
+            else
+                failed=1
+                grep -E "SUMMARY|Test unit written" "$log" | sed 's/^/  /'
+            fi
         done
+        [ "$failed" -eq 0 ] || { echo "fuzzing found a crash: fix it, and keep its input in tests/fuzz/regressions/" >&2; exit 1; }
         ;;
     *)
         echo "usage: $0 [build | run | test | sanitize | fuzz [SECONDS]]" >&2
