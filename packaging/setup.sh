@@ -117,10 +117,8 @@ case "$action" in
         for target in csv cwa bin gt3x actilife detect; do
             log="$sanitize_build/tests/fuzz/fuzz_$target.log"
             echo "fuzz_$target: $seconds s (log: $log)"
-            if "$sanitize_build/tests/fuzz/fuzz_$target" "$sanitize_build/tests/fuzz/corpus/$target" \
-                "$sanitize_build/tests/fuzz/seeds/$target" "$root/tests/fuzz/regressions/$target" \
-                -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
-                -print_final_stats=1 -artifact_prefix="$sanitize_build/tests/fuzz/crashes/$target/" >"$log" 2>&1; then
+            if sh "$root/tests/fuzz/run_fuzzer.sh" "$sanitize_build/tests/fuzz/fuzz_$target" "$target" "$seconds" \
+                "$sanitize_build/tests/fuzz" >"$log" 2>&1; then
                 grep -E "^stat::(number_of_executed_units|average_exec_per_sec)|DONE" "$log" | sed 's/^/  /'
             else
                 failed=1

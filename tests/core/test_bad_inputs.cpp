@@ -19,6 +19,7 @@
 
 #include "accelcal/error.h"
 #include "accelcal/readers.h"
+#include "reader_promises.h"
 #include "test_support.h"
 
 using namespace accelcal;
@@ -48,21 +49,9 @@ Outcome readOutcome(const std::string& path) {
     Outcome o;
     try {
         auto reader = openRecording(path);
-        SampleChunk chunk;
-        double last = -INFINITY;
-        while (reader->read(chunk)) {
-            const bool temperature = reader->info().hasTemperature;
-            if (chunk.x.size() != chunk.size() || chunk.y.size() != chunk.size() || chunk.z.size() != chunk.size() ||
-                chunk.temperatureC.size() != (temperature ? chunk.size() : 0))
-                o.broken = "columns of different lengths";
-            for (std::size_t i = 0; i < chunk.size() && o.broken.empty(); ++i) {
-                if (!std::isfinite(chunk.timeS[i]) || chunk.timeS[i] < last) o.broken = "times not finite or not in order";
-                if (!std::isfinite(chunk.x[i]) || !std::isfinite(chunk.y[i]) || !std::isfinite(chunk.z[i]))
-                    o.broken = "a value that is not finite";
-                last = chunk.timeS[i];
-            }
-            o.samples += chunk.size();
-        }
+        const test::ReadToTheEnd read = test::readToTheEnd(*reader);
+        o.samples = read.samples;
+        o.broken = read.broken;
         o.notes = reader->info().notes;
     } catch (const accelcal::Error& e) {
         o.refused = true;

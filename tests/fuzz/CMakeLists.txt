@@ -27,7 +27,7 @@ foreach(format csv cwa bin gt3x actilife detect)
     endif()
     target_compile_definitions(${target} PRIVATE ACCELCAL_FUZZ_FORMAT="${format}")
     # The readers' own headers: a fuzz target calls one reader, not the detection.
-    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/tests/support)
     target_link_libraries(${target} PRIVATE accelcal::core)
 
     # Every build: the kept inputs and the seeds, each read once. libFuzzer (-runs=0:
@@ -42,13 +42,8 @@ foreach(format csv cwa bin gt3x actilife detect)
     endif()
     set_tests_properties(${target}_replay PROPERTIES FIXTURES_REQUIRED fuzz_seeds)
     if(ACCELCAL_FUZZ)
-        # New inputs go to a corpus in the build tree; a crash is written to crashes/.
-        set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${format})
-        set(crashes ${CMAKE_CURRENT_BINARY_DIR}/crashes/${format}/)
-        file(MAKE_DIRECTORY ${corpus} ${crashes})
-        add_test(NAME ${target} COMMAND ${target} ${corpus} ${seeds}/${format} ${kept}
-                 -max_total_time=${ACCELCAL_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
-                 -malloc_limit_mb=1024 -print_final_stats=1 -artifact_prefix=${crashes})
+        add_test(NAME ${target} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:${target}>
+                 ${format} ${ACCELCAL_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR})
         set_tests_properties(${target} PROPERTIES FIXTURES_REQUIRED fuzz_seeds LABELS fuzz)
     endif()
 endforeach()

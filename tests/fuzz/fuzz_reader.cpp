@@ -6,7 +6,6 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +18,7 @@
 #include "readers/cwa_reader.h"
 #include "readers/geneactiv_reader.h"
 #include "readers/gt3x_reader.h"
+#include "reader_promises.h"
 
 namespace {
 
@@ -56,42 +56,17 @@ std::unique_ptr<SampleReader> open(const std::string& path) {
     return openRecording(path, options);  // "detect": whatever the content says
 }
 
-void check(bool ok, const char* what) {
-    if (ok) return;
-    std::fprintf(stderr, "broken invariant: %s\n", what);
-    std::abort();
-}
-
-// What every reader promises of the samples it hands out (recording.h).
-void readToTheEnd(SampleReader& reader) {
-    SampleChunk chunk;
-    double lastTimeS = -INFINITY;
-    const bool withTemperature = reader.info().hasTemperature;
-    while (reader.read(chunk)) {
-        check(!chunk.empty(), "read() returned true with an empty chunk");
-        const std::size_t n = chunk.size();
-        check(chunk.x.size() == n && chunk.y.size() == n && chunk.z.size() == n, "axes of different lengths");
-        check(chunk.temperatureC.size() == (withTemperature ? n : 0), "temperature of the wrong length");
-        for (std::size_t i = 0; i < n; ++i) {
-            check(std::isfinite(chunk.timeS[i]), "a time that is not finite");
-            check(chunk.timeS[i] >= lastTimeS, "times out of order");
-            lastTimeS = chunk.timeS[i];
-            check(std::isfinite(chunk.x[i]) && std::isfinite(chunk.y[i]) && std::isfinite(chunk.z[i]),
-                  "an acceleration that is not finite");
-        }
-        const double fraction = reader.fractionRead();
-        check(fraction >= 0 && fraction <= 1.000001, "fractionRead() outside 0..1");
-    }
-    check(chunk.empty(), "read() returned false with samples in the chunk");
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     MemoryFile file(data, size);
     try {
         auto reader = open(file.path());
-        readToTheEnd(*reader);
+        const test::ReadToTheEnd read = test::readToTheEnd(*reader);
+        if (!read.broken.empty()) {
+            std::fprintf(stderr, "broken invariant: %s\n", read.broken.c_str());
+            std::abort();
+        }
     } catch (const Error&) {
         // A clear refusal is the right answer to most of what a fuzzer makes.
     }

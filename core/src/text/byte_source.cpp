@@ -49,11 +49,6 @@ std::size_t ByteSource::read(char* buffer, std::size_t capacity) {
         if (n < 0) {
             int code = 0;
             const char* msg = gzerror(gz, &code);
-            if (code == Z_BUF_ERROR) {  // "unexpected end of file": the stream is cut
-                cutShort_ = true;
-                consumed_ = fileSize_;
-                return 0;
-            }
             throw Error(path_, "", std::string("the gzip data is damaged: ") + (msg ? msg : "?"));
         }
         if (n == 0) {  // zlib ends a cut stream as if it were whole, but remembers why
