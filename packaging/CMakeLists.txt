@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installation beyond the programs, and the Debian package (cpack -G DEB, or the
 # "package" target): the desktop entry, the AppStream metadata, the README.
 install(FILES org.accelcal.accelcal.desktop DESTINATION share/applications)

@@ -1,4 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
+<!-- SPDX-License-Identifier: CC0-1.0 -->
 <component type="desktop-application">
   <id>org.accelcal.accelcal</id>
   <metadata_license>CC0-1.0</metadata_license>

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # accelcal setup: installs the Debian 12 packages the project needs, configures with
 # CMake + Ninja into build/, and builds. Idempotent: a second run installs nothing and
 # only rebuilds what changed. Runs as root, or through sudo.
@@ -10,6 +11,7 @@
 #                               (build-sanitize/), which also fuzzes each reader briefly
 #   packaging/setup.sh sanitize ... only the sanitizer build and its tests
 #   packaging/setup.sh fuzz [S] ... fuzz each reader for S seconds (default 600)
+#   packaging/setup.sh packages     print the Debian packages it installs, one per line
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,18 +19,22 @@ build="${ACCELCAL_BUILD_DIR:-$root/build}"
 sanitize_build="${ACCELCAL_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 action="${1:-build}"
 
-# Qt 6 Widgets/Charts, VTK, Eigen, Ceres, zlib/libzip, fast_float, nlohmann-json, and
-# Mesa's EGL + software rasteriser: the 3D view renders through a surfaceless EGL context
-# (STACK.md), so neither the tests nor the command line's report need a display; the
-# report's font; dpkg-dev, desktop-file-utils and appstream to build and check the .deb;
-# clang with its sanitizer and libFuzzer runtimes, and llvm's symbolizer for their traces.
+# Qt 6 Widgets/Charts (Charts needs Qt6::OpenGL, which qt6-base-dev only recommends),
+# VTK, Eigen, Ceres, zlib/libzip, fast_float, nlohmann-json, and Mesa's EGL + software
+# rasteriser: the 3D view renders through a surfaceless EGL context (docs/building.md),
+# so neither the tests nor the command line's report need a display; the report's font;
+# to build and check the .deb: dpkg-dev, `file` (CPack's DEB generator runs it), help2man
+# (the man pages), desktop-file-utils, appstream, shared-mime-info, bash-completion and
+# lintian; clang with its sanitizer and libFuzzer runtimes, and `llvm` for the
+# unversioned llvm-symbolizer the sanitizers look for (llvm-14 has only a versioned one).
+# packaging/check-packages.sh proves after each build that nothing else was used.
 packages=(
     g++ cmake ninja-build
-    qt6-base-dev qt6-charts-dev libvtk9-dev
+    qt6-base-dev qt6-charts-dev libqt6opengl6-dev libvtk9-dev
     libeigen3-dev libceres-dev zlib1g-dev libzip-dev libfast-float-dev nlohmann-json3-dev
     libegl-dev libegl-mesa0 libgl1-mesa-dri fonts-dejavu-core
-    dpkg-dev desktop-file-utils appstream
-    clang libclang-rt-14-dev llvm-14
+    dpkg-dev file help2man desktop-file-utils appstream shared-mime-info bash-completion lintian
+    clang libclang-rt-14-dev llvm-14 llvm
 )
 
 install_packages() {
@@ -39,7 +45,13 @@ install_packages() {
     [ ${#missing[@]} -eq 0 ] && return 0
     echo "setup: installing ${missing[*]}"
     local sudo=()
-    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+    if [ "$(id -u)" -ne 0 ]; then
+        command -v sudo >/dev/null || {
+            echo "setup: these packages are missing and installing them needs root: run as root, or install sudo" >&2
+            exit 1
+        }
+        sudo=(sudo)
+    fi
     export DEBIAN_FRONTEND=noninteractive
     "${sudo[@]}" apt-get update -qq
     "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
@@ -72,6 +84,7 @@ sanitizer_environment() {
 
 test_sanitized() {
     configure_and_build_sanitized
+    "$root/packaging/check-packages.sh" "$sanitize_build"
     sanitizer_environment
     # The package test ran in the normal build; a package of sanitized programs is no use.
     ctest --test-dir "$sanitize_build" --output-on-failure -j 2 -E '^package_installs$'
@@ -100,6 +113,7 @@ case "$action" in
     test)
         install_packages
         configure_and_build
+        "$root/packaging/check-packages.sh" "$build"
         ctest --test-dir "$build" --output-on-failure -j 2
         test_sanitized
         ;;
@@ -127,8 +141,11 @@ case "$action" in
         done
         [ "$failed" -eq 0 ] || { echo "fuzzing found a crash: fix it, and keep its input in tests/fuzz/regressions/" >&2; exit 1; }
         ;;
+    packages)
+        printf '%s\n' "${packages[@]}"
+        ;;
     *)
-        echo "usage: $0 [build | run | test | sanitize | fuzz [SECONDS]]" >&2
+        echo "usage: $0 [build | run | test | sanitize | fuzz [SECONDS] | packages]" >&2
         exit 2
         ;;
 esac

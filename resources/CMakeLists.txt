@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The bundled sample recording is made, not stored: this recipe simulates it with the
 # command line (two days at 30 Hz with the default miscalibration and temperature drift).
 set(ACCELCAL_SAMPLE_ARGS --days 2 --rate 30 --seed 20261214 --quiet)

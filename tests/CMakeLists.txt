@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -30,3 +31,8 @@ add_subdirectory(fuzz)
 # The Debian package, built, installed and run (needs root or passwordless sudo).
 add_test(NAME package_installs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(package_installs PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# setup.sh installs every Debian package the build used, and the check says when not.
+add_test(NAME package_list_complete
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package_list.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(package_list_complete PROPERTIES SKIP_RETURN_CODE 77)

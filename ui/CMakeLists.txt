@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The Qt 6 side of accelcal: the report (Qt Gui and VTK, no widgets: the command line
 # draws it on machines without a screen) and the widgets of the desktop application.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts)

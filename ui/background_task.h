@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Long work off the GUI thread: a task runs a function on a thread of its own, reports
 // its progress (at most 20 times a second) and can be cancelled; the GUI thread gets
 // the end through a signal. The function must not touch widgets.

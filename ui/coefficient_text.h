@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Calibration figures as text, the same in the results panel and the report: the
 // coefficient table's cells (with standard errors when the fit gave them) and the
 // summary lines.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Live counters as the threshold moves: still windows, hours of still data, and the
 // sphere coverage per axis (the ±0.3 g test) with a pass/fail mark and what is missing.
 #pragma once

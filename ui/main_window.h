@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window: open a recording (menu, dialog, drag and drop, recent files, command
 // line), look at it against time, and set the stillness threshold by eye with live
 // counters. Settings are remembered between sessions.

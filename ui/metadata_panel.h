@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the file says and what reading it found: device, serial, rates, start, duration,
 // gaps, temperature, and the reader's notes.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A VTK render window that draws into an OpenGL context of its own, made with Mesa's
 // surfaceless EGL platform: it needs no display and no window, so the same rendering
 // serves the desktop application (as an image in a plain widget, which keeps the main

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one-page calibration report, as an image (1600 x 1200) a researcher can paste into
 // a lab notebook or a supplement: the recording and its device, acceleration against
 // time with the still windows shaded, the window-SD histogram with the threshold, the

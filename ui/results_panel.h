@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The fit, read off: coefficients per axis with their standard errors (robust), the
 // reference temperature, the error before and after in mg, still windows, iterations,
 // and the QC verdict in plain words, green or red; and, after a comparison, the three

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The histogram of window SDs (log-spaced bins, complete windows only) with the
 // threshold as a vertical line that can be dragged too: the still sensor's noise floor
 // shows as a peak, and the threshold belongs just above it.

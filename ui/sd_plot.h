@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The threshold, visually: the largest SD of each window (log scale) against time,
 // aligned with the acceleration plot, with the threshold as a horizontal line the user
 // drags. Windows below the line (and within the guard) are still.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The session: the recording the user works on, its window features, the stillness
 // options and the still windows they select. Views observe it through signals and never
 // call each other. Loading and recomputing features run in a background task; the

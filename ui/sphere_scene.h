@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The VTK scene of still-window means on the unit sphere, with no widget: a translucent
 // (or wireframe) sphere, its axes, the ±0.3 g circles of the coverage test, the points
 // before (orange) and after (blue) calibration, a marker and a legend. The sphere view

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The still-window means on the unit sphere, in VTK: before calibration and after,
 // against a translucent or wireframe sphere with its axes and the ±0.3 g coverage
 // circles. Layers can be toggled; points coloured by layer, temperature, residual

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shades the still windows behind a time plot: consecutive still windows become one
 // band, and bands narrower than a pixel merge, so a week of windows paints quickly.
 #pragma once

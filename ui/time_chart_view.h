@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The common part of the time-aligned plots: a chart whose x axis is the shared
 // ViewRange (date-time on the recording's clock), with wheel zoom around the cursor,
 // drag to pan, Shift+drag (or right-drag) to zoom to a stretch, double-click to reset,

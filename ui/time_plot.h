@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Acceleration against time: x, y, z (and optionally the vector magnitude) from the
 // overview pyramid, two points per pixel column so every spike shows, down to the
 // single samples when zoomed in; a tracker gives the time and values under the mouse.

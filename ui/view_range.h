@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The stretch of time the plots show, shared by the time-aligned plots: zoom, pan and
 // reset act on it, and every plot follows it. Times in seconds on the recording's clock.
 #pragma once

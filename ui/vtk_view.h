@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A VTK scene in a plain Qt widget: the scene renders into an offscreen OpenGL context
 // (OffscreenVtk) and the widget paints the frame, so the main window never becomes an
 // OpenGL-composited window (which costs tens of milliseconds a repaint on a software

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The number each window is judged by: the largest SD of its three axes, in mg.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A small command-line parser: "--name value" options and positional arguments, with
 // errors that say which option was wrong and why.
 #pragma once

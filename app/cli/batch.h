@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Calibrating many recordings: one worker per job takes the next file, so a failed or
 // slow file never stops the others; results are written per file as they finish, and a
 // summary CSV (a row per file, in the order given) and GGIR's coefficient CSV at the end.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The subcommands of accelcal-cli. Each parses its own options and returns the exit
 // status: 0 all went well, 1 some file failed, 2 the command line was wrong, 130 interrupted.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The recordings a batch runs on, from what the user typed: files, folders (their
 // recordings, by extension), glob patterns the shell left alone, and list files (one
 // path per line, for GNU parallel or a Slurm array to split a study between machines).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // accelcal-cli: calibrate recordings, or simulate one, from the command line.
 #include <iostream>
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Progress on stderr, only when stderr is a terminal: one line, rewritten in place at
 // most ten times a second, cleared when the work ends. Files calibrated at once (--jobs)
 // share the line; print() writes result lines without tearing it. Thread-safe.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // accelcal-cli summarize: one summary for results written by several runs (machines of
 // a cluster, each given part of a study) into one folder.
 #include <algorithm>

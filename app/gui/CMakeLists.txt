@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_executable(accelcal main.cpp)
 target_link_libraries(accelcal PRIVATE accelcal::ui)
 # The window icon, built into the program (the drawn 256 px icon).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // accelcal: the desktop application. Argument parsing only; the window is ui/.
 #include <QApplication>
 #include <QCommandLineParser>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "accelcal/coefficient_files.h"
 
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "accelcal/memory_budget.h"
 
 #include <sys/resource.h>

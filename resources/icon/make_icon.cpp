@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Draws accelcal's icon (the unit sphere with its axes and still points, some off the
 // sphere before calibration) as PNG at the sizes the desktop asks for. Run at build time,
 // so the repository holds the recipe, not the pixels.

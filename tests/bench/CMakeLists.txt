@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Benchmarks print figures; they are not timed tests. CTest runs a quick pass only to
 # keep them from rotting; run build/tests/bench/accelcal-bench for the real figures.
 add_executable(accelcal-bench bench_core.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmarks of the core: they print figures, they assert nothing about time.
 //
 //   accelcal-bench [--quick] [--work DIR]

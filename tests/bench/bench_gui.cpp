@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmark of the GUI on a simulated week at 100 Hz (.cwa): time from opening to the
 // first plot, memory once loaded, and the time from a threshold change (or a zoom) to
 // repainted plots. Prints figures; asserts nothing about time.

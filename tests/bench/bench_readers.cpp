@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmarks of the device readers: they print figures, they assert nothing about time.
 //
 //   accelcal-bench-readers [--quick] [--work DIR]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 set(CMAKE_AUTOMOC ON)
 foreach(name test_cli test_batch test_output_faults)
     accelcal_add_test(${name} SOURCES ${name}.cpp LIBS nlohmann_json::nlohmann_json Qt6::Gui)

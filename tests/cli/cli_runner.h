@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs accelcal-cli as a user would, for the command-line tests.
 #pragma once
 

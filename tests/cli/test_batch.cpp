@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // accelcal-cli over many files: a folder with a corrupt file among good ones, both cores,
 // the summary and GGIR CSVs, skipping what is up to date, coefficients from a file,
 // corrected exports (refused files write none unless forced), list files, summarize,

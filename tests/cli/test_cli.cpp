@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // accelcal-cli end to end, as a user runs it: simulate a recording, calibrate it
 // (with a bad file among the good), read the JSON, check exit codes and messages.
 #include <QtTest>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Limits: a month at 100 Hz (259 million samples per axis, 3.1 GB as float32 values,
 // a 1.1 GB .cwa) calibrates from the command line inside a 1 GB address-space limit,
 // far less than the recording takes in memory: the command line streams. The figures

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Faults while writing: the disk fills (a small tmpfs, when the test may mount one) or
 // the system refuses a write (a file-size limit, set on accelcal-cli alone) in the
 // middle of the corrected export and of the report. Each run must say which file could

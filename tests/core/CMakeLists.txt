@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 set(CMAKE_AUTOMOC ON)
 accelcal_add_test(test_ggir_golden SOURCES test_ggir_golden.cpp)
 accelcal_add_test(test_csv_reader SOURCES test_csv_reader.cpp LIBS ZLIB::ZLIB)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bad-input corpus: real recordings from ../shared/data damaged the ways files are
 // damaged in the field (a cable pulled mid-download, an old disk, a device that died),
 // and files that are not recordings at all. Each must give either samples that keep

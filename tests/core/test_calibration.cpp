@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fits on simulated recordings with a known truth, the refusals, and the trap.
 #include <QtTest>
 

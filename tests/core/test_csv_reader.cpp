@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The plain CSV reader: every variant the issue lists, the real GGIR test files, and
 // bad input with a clear error each.
 #include <QtTest>

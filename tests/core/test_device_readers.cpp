@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The device readers on the real files of ../shared/data, against the values other
 // readers produced (PROVENANCE.md, FORMATS.md, and the peers' own tests: GGIRread,
 // GGIR, read.gt3x, pygt3x, AGread, GENEAcore). Times are the devices' naive local

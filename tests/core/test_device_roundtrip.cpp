@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A simulated recording with a known truth, written in each device format, read back
 // by accelcal's readers and calibrated: the samples survive to the format's resolution
 // and every format recovers the truth. (The readers are checked against real files in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Exports and coefficient reuse: the corrected CSV follows the model exactly and keeps
 // the input's time form; re-calibrating it gives identity; an interrupted export leaves
 // nothing; GGIR's coefficient CSV round-trips and GGIR's own report is read; given

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Window features: exact means and sample SDs, chunk boundaries that do not matter,
 // gaps and incomplete windows excluded, temperature means.
 #include <QtTest>

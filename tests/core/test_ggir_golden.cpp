@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The GGIR golden cases (../shared/reference/ggir): our ggir method must reproduce
 // GGIR's own fit, converged must reach what GGIR's update reaches when run to the end
 // and recover the truth, and case c must be refused.

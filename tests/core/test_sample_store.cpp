@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The in-memory recording of the desktop application: compressed times, replay, the
 // overview pyramid, and loading in one pass.
 #include <QtTest>

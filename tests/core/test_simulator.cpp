@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The simulator: deterministic by seed, realistic enough to exercise every step, and
 // its CSV reads back as what it generated.
 #include <QtTest>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Still-window selection and the gates, on hand-made windows.
 #include <QtTest>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Small parts everything relies on: date-times, fixed-point numbers, the coefficient
 // forms, atomic output files.
 #include <QtTest>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzz targets, one per reader and one for format detection (fuzz_reader.cpp).
 # With ACCELCAL_FUZZ (clang), they are libFuzzer programs and CTest fuzzes each for
 # ACCELCAL_FUZZ_SECONDS from seeds cut from ../shared/data; in any build they also

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One fuzz target per reader, and one for format detection: the bytes libFuzzer makes
 // are handed to the reader as a file (an anonymous in-memory one) and read to the end.
 // A reader may refuse the bytes with an accelcal::Error; anything else it throws, any

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seeds for the fuzz targets, made from the real recordings in ../shared/data (never
 // copied into the repository): the head of each file, small enough that libFuzzer runs
 // thousands of inputs a second. A .gt3x is a zip, so its head is not one: the seed is a

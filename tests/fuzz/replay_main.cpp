@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Without libFuzzer (a GCC build), the fuzz targets replay files instead: the kept
 // regression inputs and the seeds, so every build checks the bugs fuzzing once found.
 #include <cstdint>

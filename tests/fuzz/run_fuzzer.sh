@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzzes one target for SECONDS, for CTest and for `packaging/setup.sh fuzz`: the one
 # place that says how. New inputs go to DIR/corpus/FORMAT, a crash to DIR/crashes/FORMAT/;
 # it starts from the seeds (DIR/seeds/FORMAT) and the kept regressions.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The Debian package, as a user gets it: build it with cpack, check its metadata,
 # install it on this machine, run the installed programs (the command line draws a
 # report with no screen), and remove it again. Needs root or passwordless sudo

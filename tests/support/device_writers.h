@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Writers of device formats, for tests and benchmarks only: they turn a sample source
 // (the simulator) into an Axivity .cwa (AX3 packed), a GENEActiv .bin or an ActiGraph
 // .gt3x (log.bin, ACTIVITY2), so that a recording with a known truth can go through

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What every SampleReader promises of the samples it hands out (recording.h), checked
 // while reading to the end: by the fuzz targets and by the bad-input corpus. Header
 // only and Qt-free, so that the fuzz targets need nothing but the core.

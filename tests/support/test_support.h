@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers shared by the tests: where ../shared is, scratch folders, the GGIR golden
 // still-window tables, and the calibration function's distance from a truth.
 #pragma once

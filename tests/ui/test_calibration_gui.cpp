@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Calibrating from the GUI: the fit runs in the background and gives the core's
 // numbers, can be cancelled, goes stale when settings change; the sphere view renders
 // the points and the sphere; a window picked on the sphere shows in the time plots and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window driven like a user would: open a simulated recording, drag the
 // threshold line, zoom and pan, fail to open a bad file, cancel a load, change the
 // window length; the counters and the shading are checked against the core.

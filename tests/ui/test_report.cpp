@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The PNG report, drawn for the simulated sample as the command line draws it: its
 // size, its figures against the JSON result, pixel statistics of each panel (the
 // spheres are not empty), a refused calibration, and a baseline image compared with a

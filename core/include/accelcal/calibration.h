@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fitting the calibration: CalibrationOptions in, one calibrate() call, a
 // CalibrationResult out that says what happened (as Ceres' Options -> Solve -> Summary).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Coefficients in and out of files: accelcal's JSON result, and the CSV that GGIR takes
 // as backup.cal.coef (and writes itself as data_quality_report.csv). Reading them back
 // is the usual rescue for a short lab recording or a failed file: apply the coefficients

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The calibration model, in GGIR's convention (METHOD.md 1.1):
 //     cal = (raw + offset) * scale + (T - Tref) * temperatureCoefficient
 // per axis, with T the temperature in °C and Tref the mean temperature of the still

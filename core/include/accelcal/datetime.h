@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Calendar time without a time-zone database: files give times as Unix seconds or as
 // ISO-8601 text, with or without a zone. Times are kept as seconds on the file's clock.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one error type of accelcal: what went wrong, in which file, where in it, and
 // what the user can do about it. The CLI prints it as one line; the GUI shows it in a
 // dialog. Code never prints and carries on: it throws an Error.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Window features: one streaming pass over the samples gives, per window (10 s by
 // default), the mean, sample SD and extremes of each axis, the mean vector magnitude and
 // the mean temperature. Everything after this works on windows: a week at 100 Hz is 60M samples

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Gates before a fit: without enough still windows, or with the sphere not populated
 // on every side, the fit is not trustworthy and is not applied (METHOD.md, step 3).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A recording read once into memory with its features and overview: what the desktop
 // application works on. Reading fills the store, the window features and the overview
 // in one pass over the file.

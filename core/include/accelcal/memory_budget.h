@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // How much memory this process may still take before the system refuses it or kills
 // it, so that the desktop application can refuse a recording too large to hold, with
 // a message, instead of being ended by the kernel halfway through reading it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every file accelcal writes goes through OutputFile: it is written under a temporary
 // name in the destination folder and renamed only by commit(), so a failed or
 // cancelled write never leaves a partial file, and an existing file is replaced whole.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One recording from file to calibration result: read -> window features -> still
 // selection -> gates -> fit -> QC. The CLI calls calibrateFile per file; the GUI runs
 // the same steps one by one so it can show each.

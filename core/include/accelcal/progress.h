@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Long work (reading, features, exports) reports progress and can be cancelled: the
 // caller passes a Progress; the UI runs the work in a worker thread.
 #pragma once

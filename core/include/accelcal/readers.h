@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Opening a recording: the format is found from the file's content, not its name, and
 // the matching reader is returned. One reader per format lives in core/src/readers/.
 #pragma once

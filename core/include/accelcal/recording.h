@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a reader hands to the rest of accelcal: the recording's description and its
 // samples, chunk by chunk, so that nothing ever holds a whole week of samples twice.
 #pragma once

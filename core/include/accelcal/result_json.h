@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The JSON result of a calibration: a stable interface that other tools read. The keys
 // listed in resultToJson's comment never change meaning; new keys may be added.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Recordings written as CSV: "time,x,y,z[,temperature]", the time in the input's own
 // form (Unix seconds or milliseconds, ISO date-time with its zone, elapsed seconds),
 // acceleration in g, temperature in °C. The corrected export applies coefficients on the

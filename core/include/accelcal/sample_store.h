@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A recording held in memory for the desktop application: x, y, z as float32, the
 // temperature in hundredths of a degree (int16), and the times compressed into runs of
 // evenly spaced samples. A week at 100 Hz (60M samples) takes about 0.85 GB. It replays

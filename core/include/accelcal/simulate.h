@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A realistic synthetic recording with a known truth: days of wear with sleep, sitting,
 // walking and non-wear, still periods in many orientations, sensor noise, a daily
 // temperature cycle, and a chosen miscalibration. Deterministic by seed: the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Which windows count as still: the sensor then measures gravity only, so their means
 // should lie on the 1 g sphere. The threshold is what the user tunes by eye.
 #pragma once

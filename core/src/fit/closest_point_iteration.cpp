@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GGIR's fit (Zhou Fang's code in g.calibrate.R), one small function per step so the
 // quirks that decide where it stops are visible: the residual "res" uses the weights
 // from before the update and is divided by both n and the sum of the weights.

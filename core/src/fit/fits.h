@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The fit methods behind calibrate(): each takes still-window means (and centred
 // temperatures) and returns coefficients in GGIR's convention, started at identity.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The robust method: nonlinear least squares on the distance of each calibrated still
 // mean from the unit sphere, ||cal(m)|| - 1, with a Huber loss so that windows that were
 // not quite still weigh less. Gains are bounded, so the collapse of METHOD.md (gains

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ActiGraph ActiLife CSV exports: a 10-line header (rate, start date and time, serial,
 // epoch period), then x, y, z in g with no times, or a Timestamp column in IMU exports.
 // Count (epoch) files share the header and are refused. FORMATS.md section 4.

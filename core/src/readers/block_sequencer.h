@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Device formats store samples in blocks (.cwa blocks, .bin pages), each with the time
 // of its first sample. The true rate differs from the nominal one, so the times of a
 // block's samples come from the blocks: they are spread evenly up to the next block's

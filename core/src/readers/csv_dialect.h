@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // How a plain CSV file is written, found from its first lines: the delimiter, the
 // decimal mark, whether a header row names the columns, which column holds what, and
 // how times are written.

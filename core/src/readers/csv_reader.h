@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Plain CSV recordings: header row or none; columns found by name or position;
 // time as Unix seconds or milliseconds, elapsed seconds, or ISO-8601; units g or m/s²
 // (from the median vector magnitude, overridable); ',' ';' or tab; gzip read directly.

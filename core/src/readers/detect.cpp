@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Format detection by content: the first bytes say what a file is, whatever its name.
 // A new device format is one reader file plus one line here.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GENEActiv .bin (Activinsights): a text header of "Key:Value" lines, then pages of
 // 300 samples in hex, each page with its time and temperature. FORMATS.md section 2.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "gt3x_reader.h"
 
 #include <zip.h>

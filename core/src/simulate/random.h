@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A small, portable random generator (xoshiro256**, seeded by splitmix64) and
 // Box-Muller normals: the same seed gives the same recording on every platform, which
 // std::normal_distribution does not promise.

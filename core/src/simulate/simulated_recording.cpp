@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The simulated wearer: a schedule of segments (sleep postures, rests, fidgeting,
 // walking, light activity, the device off on a table), each still posture in its own
 // orientation, joined by movements; a skin/room temperature that follows wear with a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading a file's bytes, plain or gzip-compressed (detected by its magic bytes), in
 // large blocks, opened read-only: inputs are never modified.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Lines of a text file (plain or gzip), one at a time, without copying: each line is a
 // view into a large buffer, valid until the next call. Both LF and CRLF endings.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fast fixed-point number formatting for the large CSV files accelcal writes
 // (std::to_chars with a precision is several times slower on GCC 12).
 #pragma once

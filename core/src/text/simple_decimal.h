@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The common case of numbers in recordings, "[-]digits[.digits]" with at most 19
 // digits, parsed without the generality of fast_float: the digits make an integer
 // mantissa m < 2^53, and m / 10^k is one correctly rounded division (Clinger's fast
