@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 cmake_minimum_required(VERSION 3.25)
-# C is needed too: VTK's config looks for MPI::MPI_C (STACK.md).
-project(accelcal VERSION 0.1.0 LANGUAGES C CXX
+# C is needed too: VTK's config looks for MPI::MPI_C (docs/building.md).
+project(accelcal VERSION 0.2.0 LANGUAGES C CXX
         DESCRIPTION "Auto-calibration of wrist-worn accelerometer recordings")
 
 set(CMAKE_CXX_STANDARD 20)

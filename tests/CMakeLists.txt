@@ -36,3 +36,8 @@ set_tests_properties(package_installs PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL 
 add_test(NAME package_list_complete
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package_list.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(package_list_complete PROPERTIES SKIP_RETURN_CODE 77)
+
+# The file types the package declares, compiled by shared-mime-info and asked through Qt.
+accelcal_add_test(test_file_types SOURCES packaging/test_file_types.cpp)
+set_target_properties(test_file_types PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_file_types PRIVATE ACCELCAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

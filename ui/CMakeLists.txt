@@ -3,7 +3,7 @@
 # draws it on machines without a screen) and the widgets of the desktop application.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
-# Always name the components: without them VTK's config asks for Qt 5 (STACK.md).
+# Always name the components: without them VTK's config asks for Qt 5 (docs/building.md).
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources RenderingCore
              RenderingOpenGL2 RenderingAnnotation RenderingFreeType InteractionStyle IOImage)
 set(CMAKE_AUTOMOC ON)

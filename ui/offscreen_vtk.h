@@ -2,7 +2,7 @@
 // A VTK render window that draws into an OpenGL context of its own, made with Mesa's
 // surfaceless EGL platform: it needs no display and no window, so the same rendering
 // serves the desktop application (as an image in a plain widget, which keeps the main
-// window out of OpenGL compositing) and the command line on a cluster node (STACK.md:
+// window out of OpenGL compositing) and the command line on a cluster node (docs/building.md:
 // Debian's VTK is GLX-only, OSMesa crashes it, a surfaceless EGL context works).
 #pragma once
 

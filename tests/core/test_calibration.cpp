@@ -202,7 +202,7 @@ private slots:
         QVERIFY(mentions(r, "fewer than 50"));
     }
 
-    // METHOD.md's trap: with free gains, gains -> 0 and an offset (in intercept form) of
+    // The trap of docs/method.md 8: with free gains, gains -> 0 and an offset (in intercept form) of
     // length 1 put every point on one spot of the sphere with zero error. No method may
     // return it, and the QC refuses it.
     void theCollapseTrap() {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The device readers on the real files of ../shared/data, against the values other
-// readers produced (PROVENANCE.md, FORMATS.md, and the peers' own tests: GGIRread,
+// readers produced (../shared/data/PROVENANCE.md, docs/formats.md, and the peers' own tests: GGIRread,
 // GGIR, read.gt3x, pygt3x, AGread, GENEAcore). Times are the devices' naive local
 // clocks; GGIRread's Europe/Berlin or London values are converted to those.
 #include <QtTest>
@@ -358,7 +358,7 @@ private slots:
         EXPECT_ERROR(counts, "an ActiLife count (epoch) file");
     }
 
-    // The declared date format can be wrong (FORMATS.md 4): a field above 12 decides.
+    // The declared date format can be wrong (docs/formats.md 4): a field above 12 decides.
     void actilifeDeclaredDateFormatIsChecked() {
         const std::string path = dir_.filePath("dates.csv").toStdString();
         std::string text = "------------ Data File Created By ActiGraph GT3X+ ActiLife v6.11.9 Firmware v1.7.2 date format dd/MM/yyyy at 30 Hz  Filter Normal -----------\n"

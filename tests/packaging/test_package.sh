@@ -29,10 +29,28 @@ done
 contents="$(dpkg-deb -c "$deb")"
 for path in ./usr/bin/accelcal ./usr/bin/accelcal-cli ./usr/share/applications/org.accelcal.accelcal.desktop \
     ./usr/share/metainfo/org.accelcal.accelcal.metainfo.xml ./usr/share/icons/hicolor/256x256/apps/accelcal.png \
-    ./usr/share/icons/hicolor/48x48/apps/accelcal.png; do
+    ./usr/share/icons/hicolor/48x48/apps/accelcal.png ./usr/share/man/man1/accelcal.1.gz \
+    ./usr/share/man/man1/accelcal-cli.1.gz ./usr/share/doc/accelcal/copyright ./usr/share/doc/accelcal/changelog.gz \
+    ./usr/share/doc/accelcal/docs/method.md ./usr/share/bash-completion/completions/accelcal-cli \
+    ./usr/share/mime/packages/accelcal.xml; do
     grep -q " $path\$" <<<"$contents" || fail "the package lacks $path"
 done
 if grep -q "test_\|bench" <<<"$contents"; then fail "test programs in the package"; fi
+grep -q "^Maintainer: .*<.*@.*>" <(dpkg-deb -f "$deb") || fail "no maintainer with an address"
+grep -qv "localhost" <<<"$(dpkg-deb -f "$deb" Maintainer)" || fail "a maintainer at localhost"
+# Stripped: no symbol table left in the programs.
+dpkg-deb -x "$deb" "$work/unpacked"
+for program in accelcal accelcal-cli; do
+    if readelf -S "$work/unpacked/usr/bin/$program" | grep -q "\.symtab"; then fail "$program is not stripped"; fi
+done
+# Debian's own package checker: warnings are listed, errors fail.
+if command -v lintian >/dev/null; then
+    lintian --tag-display-limit 0 "$deb" >"$work/lintian.log" 2>&1 || true
+    cat "$work/lintian.log"
+    if grep -q "^E: " "$work/lintian.log"; then fail "lintian reports errors"; fi
+else
+    fail "lintian is not installed (packaging/setup.sh installs it)"
+fi
 
 was_installed="$(dpkg-query -W -f='${Status}' accelcal 2>/dev/null || true)"
 "${sudo[@]}" dpkg -i "$deb" >"$work/dpkg.log" 2>&1 || { cat "$work/dpkg.log"; fail "dpkg -i"; }
@@ -51,6 +69,24 @@ env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM /usr/bin/accelcal --version
 if command -v desktop-file-validate >/dev/null; then
     desktop-file-validate /usr/share/applications/org.accelcal.accelcal.desktop || fail "desktop entry"
 fi
+grep -q "^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/" /usr/share/doc/accelcal/copyright ||
+    fail "the copyright file is not machine-readable"
+grep -q "^License: GPL-3+" /usr/share/doc/accelcal/copyright || fail "the copyright file names no GPL-3+"
+for page in accelcal accelcal-cli; do
+    man_text="$(MANWIDTH=80 man -l "/usr/share/man/man1/$page.1.gz" 2>/dev/null || zcat "/usr/share/man/man1/$page.1.gz")"
+    grep -q -- "--version" <<<"$man_text" || fail "the $page man page shows no options"
+done
+zcat /usr/share/man/man1/accelcal-cli.1.gz | grep -q -- "--threshold" || fail "the accelcal-cli man page lacks calibrate's options"
+# dpkg's trigger compiled the file types into the system's MIME database.
+[ -f /usr/share/mime/application/x-axivity-cwa.xml ] || fail "the MIME database has no application/x-axivity-cwa"
+# The completion, as bash runs it: commands, then a command's options and choices.
+completion="$(bash -c '
+    source /usr/share/bash-completion/bash_completion
+    source /usr/share/bash-completion/completions/accelcal-cli
+    try() { COMP_WORDS=("$@"); COMP_CWORD=$(( ${#COMP_WORDS[@]} - 1 )); COMP_LINE="$*"; COMP_POINT=${#COMP_LINE}
+            COMPREPLY=(); _accelcal_cli; echo "${COMPREPLY[*]}"; }
+    try accelcal-cli cal; try accelcal-cli calibrate --thr; try accelcal-cli calibrate --method ""')"
+[ "$completion" = $'calibrate\n--threshold\nrobust converged ggir' ] || fail "bash completion gave: $completion"
 if command -v appstreamcli >/dev/null; then
     appstreamcli validate --no-net /usr/share/metainfo/org.accelcal.accelcal.metainfo.xml >"$work/appstream.log" 2>&1 ||
         { cat "$work/appstream.log"; fail "AppStream metadata"; }

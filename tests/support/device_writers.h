@@ -3,7 +3,7 @@
 // (the simulator) into an Axivity .cwa (AX3 packed), a GENEActiv .bin or an ActiGraph
 // .gt3x (log.bin, ACTIVITY2), so that a recording with a known truth can go through
 // each reader, and so that week-long files exist to measure decoding speed. They follow
-// FORMATS.md; the readers are checked against real files independently of them.
+// docs/formats.md; the readers are checked against real files independently of them.
 #pragma once
 
 #include <string>

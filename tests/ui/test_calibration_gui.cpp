@@ -112,6 +112,25 @@ private slots:
         for (int a = 0; a < 3; ++a) QCOMPARE(session()->applied().scale[a], gui.coefficients.scale[a]);
     }
 
+    // The screenshot the AppStream metadata shows (packaging/screenshots/): the window on
+    // a laptop's 1366 x 768 screen after a fit. Written to the build folder each run;
+    // ACCELCAL_UPDATE_BASELINES=1 puts it in the source tree for the next release.
+    void takesTheScreenshotOfThePackage() {
+        window_->resize(1366, 768);
+        QTest::qWait(800);  // the plots and the sphere repaint at the new size
+        const QImage shot = window_->grab().toImage();
+        QVERIFY(!shot.isNull());
+        QVERIFY(countColour(shot, QColor(255, 255, 255), 30) < shot.width() * shot.height());  // not blank
+        const QString built = QStringLiteral(ACCELCAL_SCREENSHOT_DIR "/main-window.png");
+        QVERIFY(QDir().mkpath(QFileInfo(built).path()));
+        QVERIFY(shot.save(built));
+        const QString kept = QStringLiteral(ACCELCAL_SOURCE_DIR "/packaging/screenshots/main-window.png");
+        if (qEnvironmentVariableIsSet("ACCELCAL_UPDATE_BASELINES")) QVERIFY(shot.save(kept));
+        QVERIFY2(QFile::exists(kept), qPrintable("no " + kept + " (ACCELCAL_UPDATE_BASELINES=1 writes it)"));
+        window_->resize(1600, 1000);
+        QTest::qWait(200);
+    }
+
     void settingsMakeTheResultStale() {
         QVERIFY(!session()->resultStale());
         window_->thresholdBox()->setValue(14);

@@ -8,7 +8,7 @@
 //   std::cout << r.briefReport();
 //
 // Every method starts at identity and keeps each still point's own direction, so none
-// can fall into the trap of METHOD.md (gains -> 0, every point collapsed onto one
+// can fall into the trap of docs/method.md 8 (gains -> 0, every point collapsed onto one
 // point of the sphere); the QC also refuses implausible coefficients.
 #pragma once
 

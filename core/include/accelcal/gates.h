@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Gates before a fit: without enough still windows, or with the sphere not populated
-// on every side, the fit is not trustworthy and is not applied (METHOD.md, step 3).
+// on every side, the fit is not trustworthy and is not applied (docs/method.md 3).
 #pragma once
 
 #include <array>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A min/max pyramid over a stored recording, so that a plot of a week at 100 Hz shows
 // every spike at any zoom while handing the chart only about two points per pixel
-// column (STACK.md: never give Qt Charts raw samples). Level k holds, per bucket of
+// column (docs/building.md: never give Qt Charts raw samples). Level k holds, per bucket of
 // 64 * 4^k samples, the minimum and maximum of x, y, z and the vector magnitude.
 #pragma once
 

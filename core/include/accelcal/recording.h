@@ -40,7 +40,7 @@ struct RecordingInfo {
     std::vector<std::string> notes;  // things the reader noticed that did not stop it
 };
 
-/// A run of consecutive samples. Acceleration in g (float32, DESIGN.md); time in seconds
+/// A run of consecutive samples. Acceleration in g (float32: ample for sensors of 12-16 bits); time in seconds
 /// on the file's clock (Unix seconds; naive local time when the file gives no zone).
 struct SampleChunk {
     std::vector<double> timeS;

@@ -27,7 +27,7 @@ struct FitOutcome {
     std::optional<CoefficientErrors> standardError;
 };
 
-/// GGIR's g.calibrate update (METHOD.md 1.4). With ggirStoppingRule it stops exactly
+/// GGIR's g.calibrate update (docs/method.md 5.1 and 10). With ggirStoppingRule it stops exactly
 /// where GGIR does (|change of res| < tol); otherwise when no coefficient moves more
 /// than options.convergedStepG.
 FitOutcome fitClosestPointIteration(const FitInput& input, bool ggirStoppingRule,

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The robust method: nonlinear least squares on the distance of each calibrated still
 // mean from the unit sphere, ||cal(m)|| - 1, with a Huber loss so that windows that were
-// not quite still weigh less. Gains are bounded, so the collapse of METHOD.md (gains
+// not quite still weigh less. Gains are bounded, so the collapse of docs/method.md 8 (gains
 // -> 0, every point on one spot of the sphere) is outside the search space.
 #include <Eigen/Dense>
 #include <ceres/ceres.h>

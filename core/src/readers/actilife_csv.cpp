@@ -100,7 +100,7 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
     if (!(rate > 0)) throw Error(path, "line 1", "the header does not give the sample rate ('at N Hz')");
 
     // Start date in the declared order (M/d/yyyy or dd/MM/yyyy), which can be wrong: a
-    // field above 12 cannot be a month and settles it (FORMATS.md 4).
+    // field above 12 cannot be a month and settles it (docs/formats.md 4).
     const std::vector<int> d = numbersIn(startDate), t = numbersIn(startTime);
     if (d.size() != 3 || t.size() < 2) throw Error(path, "line 3-4", "the start date or time is missing");
     const bool dayFirst = first.find("date format d") != std::string::npos || first.find("date format D") != std::string::npos;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // ActiGraph ActiLife CSV exports: a 10-line header (rate, start date and time, serial,
 // epoch period), then x, y, z in g with no times, or a Timestamp column in IMU exports.
-// Count (epoch) files share the header and are refused. FORMATS.md section 4.
+// Count (epoch) files share the header and are refused. docs/formats.md section 4.
 #pragma once
 
 #include <memory>

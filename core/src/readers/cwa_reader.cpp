@@ -222,7 +222,7 @@ bool CwaReader::decodeBlock(const unsigned char* b, DeviceBlock& block) {
         return false;
     }
     // The first sample's time: the whole-second timestamp, its fraction, and the
-    // offset of that moment in samples (FORMATS.md 1.4).
+    // offset of that moment in samples (docs/formats.md 1.4).
     double offset = veryOld ? 0 : s16(b + 26);
     const std::uint16_t fractional = u16(b + 4);
     double fraction = 0;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Axivity .cwa (AX3 packed and unpacked, AX6): a 1024-byte header and 512-byte data
 // blocks with checksums, block timestamps with a fractional part, one temperature per
-// block. FORMATS.md section 1.
+// block. docs/formats.md section 1.
 #pragma once
 
 #include <memory>

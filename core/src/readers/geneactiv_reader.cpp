@@ -15,7 +15,7 @@ namespace {
 
 constexpr std::size_t kSamplesPerPage = 300;
 constexpr std::size_t kHexPerSample = 12;
-// Plausible header values (FORMATS.md 2): gains near 25600, offsets of a few hundred,
+// Plausible header values (docs/formats.md 2): gains near 25600, offsets of a few hundred,
 // rates of 10-100 Hz.
 constexpr double kSmallestGain = 100, kLargestOffset = 1e6, kHighestRateHz = 1000;
 

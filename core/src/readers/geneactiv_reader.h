@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // GENEActiv .bin (Activinsights): a text header of "Key:Value" lines, then pages of
-// 300 samples in hex, each page with its time and temperature. FORMATS.md section 2.
+// 300 samples in hex, each page with its time and temperature. docs/formats.md section 2.
 #pragma once
 
 #include <memory>

@@ -103,7 +103,7 @@ bool ticksToSeconds(const std::string& text, double& seconds) {
 }
 
 // ActiLife writes g rounded to 3 decimals, half away from zero; so does read.gt3x, and
-// GGIR's test values depend on it (FORMATS.md 3.3).
+// GGIR's test values depend on it (docs/formats.md 3.3).
 float toG(int raw, double scale) { return static_cast<float>(std::round(raw / scale * 1000.0) / 1000.0); }
 
 // The "SSP" float of PARAMETERS: signed 8-bit exponent, signed 24-bit significand.
@@ -212,7 +212,7 @@ Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
     if (!number(get("Sample Rate"), rateHz_) || !(rateHz_ > 0) || rateHz_ > 1000)
         throw Error(path, "info.txt", "the sample rate '" + get("Sample Rate") + "' is not a rate");
     info_.nominalRateHz = rateHz_;
-    // The scale: info.txt, else by model (FORMATS.md 3.2); a PARAMETERS record wins.
+    // The scale: info.txt, else by model (docs/formats.md 3.2); a PARAMETERS record wins.
     const std::string prefix = info_.serial.substr(0, 3);
     scale_ = (prefix == "NEO" || prefix == "CLE" || prefix == "MRA" || !logFormat_) ? 341 : 256;
     double s;
