@@ -21,6 +21,8 @@ add_library(accelcal_core STATIC
     src/features.cpp
     src/stillness.cpp
     src/gates.cpp
+    src/findings.cpp
+    src/identifiability.cpp
     src/calibration.cpp
     src/fit/closest_point_iteration.cpp
     src/fit/robust_fit.cpp

@@ -22,6 +22,11 @@ add_library(accelcal_device_writers STATIC support/device_writers.cpp)
 target_include_directories(accelcal_device_writers PUBLIC support PRIVATE ${LIBZIP_INCLUDE_DIR})
 target_link_libraries(accelcal_device_writers PUBLIC accelcal::core ${LIBZIP_LIBRARY})
 
+# The identifiability study's simulated recordings (posture layouts with a known truth).
+add_library(accelcal_posture_study STATIC support/posture_study.cpp)
+target_include_directories(accelcal_posture_study PUBLIC support)
+target_link_libraries(accelcal_posture_study PUBLIC accelcal::core)
+
 add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(cli)

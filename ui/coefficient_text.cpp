@@ -50,11 +50,23 @@ QString coefficientCell(const CalibrationResult& r, CoefficientRow row, int a) {
     return s;
 }
 
+QString uncertaintyText(const CalibrationResult& r) {
+    if (std::isinf(r.calibrationUncertaintyMg)) return tr("undetermined");
+    if (std::isnan(r.calibrationUncertaintyMg)) return tr("not known");
+    return tr("up to %1 mg").arg(decimalText(r.calibrationUncertaintyMg, 1));
+}
+
 QStringList summaryLines(const CalibrationResult& r) {
     QStringList lines;
     lines << tr("Error: %1 mg before, %2 mg after (mean | ||v|| − 1 | over the still windows)")
                  .arg(decimalText(r.errorBeforeMg, 2), decimalText(r.errorAfterMg, 2));
-    lines << tr("Still windows: %1").arg(r.stillWindows);
+    lines << tr("||v||: mean %1 g, SD %2 mg before; mean %3 g, SD %4 mg after")
+                 .arg(decimalText(r.normBefore.meanG, 4), decimalText(r.normBefore.sdMg, 1),
+                      decimalText(r.normAfter.meanG, 4), decimalText(r.normAfter.sdMg, 1));
+    lines << tr("Uncertainty: %1 (95 %, worst direction); %2 still windows in %3 distinct orientations")
+                 .arg(uncertaintyText(r))
+                 .arg(r.stillWindows)
+                 .arg(r.distinctOrientations);
     if (r.coefficientsFrom.empty()) lines << tr("Iterations: %1 (%2)").arg(r.iterations).arg(QString::fromStdString(r.stopReason));
     else lines << tr("Coefficients from %1").arg(QString::fromStdString(r.coefficientsFrom));
     lines << tr("Reference temperature: %1")

@@ -20,7 +20,10 @@ QString coefficientRowName(CoefficientRow row);
 QString coefficientCell(const CalibrationResult& result, CoefficientRow row, int axis);
 /// A number with decimals, "–" when not finite.
 QString decimalText(double value, int decimals);
-/// Error before and after, still windows, iterations, reference temperature.
+/// "up to 1.2 mg", "undetermined" or "not known": the calibration uncertainty.
+QString uncertaintyText(const CalibrationResult& result);
+/// Error before and after, ||v|| mean and SD before and after, the uncertainty with the
+/// still windows and their distinct orientations, iterations, reference temperature.
 QStringList summaryLines(const CalibrationResult& result);
 
 }  // namespace accelcal::ui

@@ -374,6 +374,12 @@ Report renderReport(const FileCalibration& c) {
     for (int i = 0; i < lines.size(); ++i) p.drawText(x0, 952 + 20 * i, lines[i]);
     figures["error_before_mg"] = beforeMg;
     figures["error_after_mg"] = afterMg;
+    figures["calibration_uncertainty_mg"] = decimalText(r.calibrationUncertaintyMg, 2);
+    figures["distinct_orientations"] = QString::number(r.distinctOrientations);
+    figures["norm_mean_before_g"] = decimalText(r.normBefore.meanG, 5);
+    figures["norm_mean_after_g"] = decimalText(r.normAfter.meanG, 5);
+    figures["norm_sd_before_mg"] = decimalText(r.normBefore.sdMg, 2);
+    figures["norm_sd_after_mg"] = decimalText(r.normAfter.sdMg, 2);
     figures["reference_temperature_c"] =
         r.coefficients.usesTemperature() ? QString::number(r.coefficients.referenceTemperatureC, 'f', 2) : "none";
 
@@ -386,7 +392,7 @@ Report renderReport(const FileCalibration& c) {
     const QString heading = accepted ? "Accepted: the calibration is applied." : "Refused: identity is applied.";
     p.drawText(verdict.adjusted(14, 8, -14, 0), Qt::AlignLeft | Qt::AlignTop, heading);
     QStringList qc;
-    for (const std::string& s : r.qc) qc << QString::fromStdString(s);
+    for (const Finding& f : r.findings) qc << QString::fromStdString(f.sentence);
     p.setPen(kInk);
     p.setFont(font(14));
     p.drawText(verdict.adjusted(14, 36, -14, -8), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, qc.join(" "));

@@ -74,7 +74,7 @@ ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent),
     comparison_->setHorizontalHeaderLabels({"ggir", "converged", "robust"});
     comparison_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     comparison_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    comparison_->setMinimumHeight(13 * 26 + 30);
+    comparison_->setMinimumHeight(14 * 26 + 30);
     comparison_->hide();
     layout->addWidget(comparison_, 1);
     layout->addStretch();
@@ -105,7 +105,7 @@ void ResultsPanel::update() {
         summary_->setText(summaryLines(*r).join("\n"));
         const bool applied = r->accepted && !(session_->rejected() && !fromFile);
         QStringList qc;
-        for (const std::string& s : r->qc) qc << QString::fromStdString(s).toHtmlEscaped();
+        for (const Finding& f : r->findings) qc << QString::fromStdString(f.sentence).toHtmlEscaped();
         const QString head = applied ? tr("Applied.") : r->accepted ? tr("Rejected by you: identity is applied.") : tr("Not applied.");
         verdict_->setText(QString("<div style='color:%1'><b>%2</b> %3</div>").arg(applied ? "#1a7f37" : "#cf222e", head, qc.join("<br>")));
     } else {
@@ -128,7 +128,8 @@ void ResultsPanel::fillComparison() {
     for (const char* a : kAxes) rows << tr("offset %1 (g)").arg(a);
     for (const char* a : kAxes) rows << tr("scale %1").arg(a);
     for (const char* a : kAxes) rows << tr("slope %1 (g/°C)").arg(a);
-    rows << tr("error before (mg)") << tr("error after (mg)") << tr("iterations") << tr("verdict");
+    rows << tr("error before (mg)") << tr("error after (mg)") << tr("uncertainty (mg)") << tr("iterations")
+         << tr("verdict");
     comparison_->setRowCount(rows.size());
     comparison_->setVerticalHeaderLabels(rows);
     for (int col = 0; col < 3 && col < static_cast<int>(results.size()); ++col) {
@@ -137,7 +138,7 @@ void ResultsPanel::fillComparison() {
         for (int a = 0; a < 3; ++a) cells << (r.fitted ? number(r.coefficients.offsetG[a], 5) : "–");
         for (int a = 0; a < 3; ++a) cells << (r.fitted ? number(r.coefficients.scale[a], 5) : "–");
         for (int a = 0; a < 3; ++a) cells << (r.fitted && r.temperatureUsed ? number(r.coefficients.temperatureCoefficientGPerC[a], 6) : "–");
-        cells << number(r.errorBeforeMg, 2) << number(r.errorAfterMg, 3) << QString::number(r.iterations)
+        cells << number(r.errorBeforeMg, 2) << number(r.errorAfterMg, 3) << uncertaintyText(r) << QString::number(r.iterations)
               << (r.accepted ? tr("accepted") : r.fitted ? tr("refused") : tr("not fitted"));
         for (int row = 0; row < cells.size(); ++row) {
             auto* item = new QTableWidgetItem(cells[row]);

@@ -107,7 +107,9 @@ FileCalibration Session::snapshot() const {
         f.result = *result_;
         if (rejected_) {
             f.result.accepted = false;
-            f.result.qc.insert(f.result.qc.begin(), "Rejected by the user: identity is applied.");
+            f.result.findings.insert(f.result.findings.begin(),
+                                     makeFinding(finding::kRejectedByUser, FindingKind::Verdict,
+                                                 "Rejected by the user: identity is applied."));
         }
     } else {
         // Not calibrated yet: the still windows as they are, and the gates' verdict.
@@ -115,7 +117,7 @@ FileCalibration Session::snapshot() const {
         f.result.stillWindows = points.size();
         f.result.errorBeforeMg = calibrationErrorG(points, Coefficients{}) * 1000;
         f.result.gates = checkGates(points, calibration_.gates);
-        f.result.qc.push_back("Not calibrated yet.");
+        f.result.findings.push_back(makeFinding(finding::kNotFittedYet, FindingKind::Verdict, "Not calibrated yet."));
     }
     return f;
 }
@@ -148,7 +150,7 @@ void Session::clearFileCoefficients() {
 // How coefficients from another recording do on this one's still windows, and
 // whether they pass the QC here.
 void Session::evaluateFile() {
-    fileEvaluation_ = evaluateGivenCoefficients(stillPoints(), file_.coefficients, file_.source,
+    fileEvaluation_ = evaluateGivenCoefficients(stillPoints(), {file_.coefficients, file_.source, file_.calibrationUncertaintyMg},
                                                 recording_ && recording_->info.hasTemperature, calibration_);
 }
 

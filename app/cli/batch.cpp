@@ -172,16 +172,25 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
 std::string summaryCsv(const std::vector<FileOutcome>& outcomes) {
     std::ostringstream csv;
     csv << "file,status,accepted,method,error_before_mg,error_after_mg,still_windows,considered_hours,"
-           "coefficients_from,result,corrected,message\n";
+           "calibration_uncertainty_mg,distinct_orientations,norm_mean_before_g,norm_mean_after_g,"
+           "norm_sd_before_mg,norm_sd_after_mg,findings,coefficients_from,result,corrected,message\n";
     for (const FileOutcome& o : outcomes) {
         const bool has = o.status != FileStatus::Failed && o.status != FileStatus::Cancelled;
         const CoefficientRecord& r = o.record;
+        std::string codes;
+        for (const std::string& c : r.findingCodes) codes += (codes.empty() ? "" : " ") + c;
+        // An undetermined fit's uncertainty is infinite: "inf", not an empty cell.
+        const std::string uncertainty =
+            std::isinf(r.calibrationUncertaintyMg) ? "inf" : number(r.calibrationUncertaintyMg, 2);
         csv << csvField(o.input) << ',' << statusName(o.status) << ',' << (has ? (r.accepted ? "yes" : "no") : "")
             << ',' << (has ? r.method : "") << ',' << (has ? number(r.errorBeforeMg, 3) : "") << ','
             << (has ? number(r.errorAfterMg, 3) : "") << ',' << (has ? std::to_string(r.stillWindows) : "") << ','
-            << (has ? number(r.consideredHours, 2) : "") << ',' << csvField(has ? r.coefficientsFrom : "") << ','
-            << csvField(has ? o.resultPath : "") << ',' << csvField(has ? o.correctedPath : "") << ','
-            << csvField(o.message) << '\n';
+            << (has ? number(r.consideredHours, 2) : "") << ',' << (has ? uncertainty : "") << ','
+            << (has ? std::to_string(r.distinctOrientations) : "") << ',' << (has ? number(r.normBefore.meanG, 5) : "")
+            << ',' << (has ? number(r.normAfter.meanG, 5) : "") << ',' << (has ? number(r.normBefore.sdMg, 2) : "")
+            << ',' << (has ? number(r.normAfter.sdMg, 2) : "") << ',' << csvField(has ? codes : "") << ','
+            << csvField(has ? r.coefficientsFrom : "") << ',' << csvField(has ? o.resultPath : "") << ','
+            << csvField(has ? o.correctedPath : "") << ',' << csvField(o.message) << '\n';
     }
     return csv.str();
 }

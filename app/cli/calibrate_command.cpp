@@ -62,6 +62,12 @@ Fit and acceptance
   --accept-mg MG       accept only when the error after is below this (10)
   --min-still N        still windows needed (10)
   --sphere G           every axis needs still means below -G and above +G (0.3)
+  --max-uncertainty-mg MG
+                       refuse when the calibration uncertainty (95 % bound on
+                       the corrected norm's error, worst direction) is above
+                       this (5)
+  --min-orientations N distinct orientations (postures 15 degrees apart) the
+                       still windows need (8)
 CSV input
   --units U            auto | g | m/s2 (auto: from the median vector magnitude)
   --columns LIST       1-based positions, e.g. time=1,x=2,y=3,z=4,temperature=5;
@@ -129,6 +135,11 @@ PipelineOptions parseOptions(const Arguments& a) {
     if (minStill < 1) throw UsageError("--min-still must be at least 1");
     o.calibration.gates.minStillWindows = static_cast<std::size_t>(minStill);
     o.calibration.gates.sphereCriterionG = a.number("sphere", 0.3);
+    IdentifiabilityOptions& id = o.calibration.identifiability;
+    id.maxUncertaintyMg = a.positiveNumber("max-uncertainty-mg", id.maxUncertaintyMg);
+    const long long minOrientations = a.integer("min-orientations", static_cast<long long>(id.minOrientations));
+    if (minOrientations < 1) throw UsageError("--min-orientations must be at least 1");
+    id.minOrientations = static_cast<std::size_t>(minOrientations);
     const std::string units = a.text("units", "auto");
     if (units == "auto") o.read.units = Units::Auto;
     else if (units == "g") o.read.units = Units::G;
@@ -155,6 +166,7 @@ extern "C" void onInterrupt(int) {
 int runCalibrate(const std::vector<std::string>& args) {
     const Arguments a(args,
                       {"out", "window", "threshold", "guard", "min-sd", "method", "accept-mg", "min-still", "sphere",
+                       "max-uncertainty-mg", "min-orientations",
                        "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list", "summary", "ggir-csv"},
                       {"quiet", "keep-repeated", "no-temperature", "help", "corrected", "gzip", "force-identity",
                        "force", "recursive", "report"});

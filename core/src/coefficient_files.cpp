@@ -54,6 +54,22 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
     if (j.contains("qc") && j["qc"].is_array())
         for (const auto& sentence : j["qc"])
             if (sentence.is_string()) r.qc += (r.qc.empty() ? "" : " ") + sentence.get<std::string>();
+    if (j.contains("findings") && j["findings"].is_array())
+        for (const auto& f : j["findings"])
+            if (f.is_object() && f.contains("code") && f["code"].is_string()) r.findingCodes.push_back(f["code"]);
+    // JSON has no infinity: an undetermined fit's uncertainty is null beside "fitted": true.
+    if (j.contains("calibration_uncertainty_mg"))
+        r.calibrationUncertaintyMg = j["calibration_uncertainty_mg"].is_number()
+                                         ? j["calibration_uncertainty_mg"].get<double>()
+                                         : j.contains("fitted") && j["fitted"] == true
+                                               ? std::numeric_limits<double>::infinity()
+                                               : std::numeric_limits<double>::quiet_NaN();
+    if (j.contains("distinct_orientations") && j["distinct_orientations"].is_number_unsigned())
+        r.distinctOrientations = j["distinct_orientations"].get<std::size_t>();
+    if (j.contains("norm_mean_before_g")) r.normBefore.meanG = jsonNumber(j["norm_mean_before_g"]);
+    if (j.contains("norm_sd_before_mg")) r.normBefore.sdMg = jsonNumber(j["norm_sd_before_mg"]);
+    if (j.contains("norm_mean_after_g")) r.normAfter.meanG = jsonNumber(j["norm_mean_after_g"]);
+    if (j.contains("norm_sd_after_mg")) r.normAfter.sdMg = jsonNumber(j["norm_sd_after_mg"]);
     r.source = path + (j.contains("applied") ? " (applied coefficients)" : "");
     return r;
 }
@@ -221,7 +237,14 @@ CoefficientRecord recordOf(const CalibrationResult& result, const std::string& r
     r.accepted = result.accepted;
     r.method = result.coefficientsFrom.empty() ? methodName(result.method) : "given";
     r.coefficientsFrom = result.coefficientsFrom;
-    for (const std::string& s : result.qc) r.qc += (r.qc.empty() ? "" : " ") + s;
+    for (const Finding& f : result.findings) {
+        r.qc += (r.qc.empty() ? "" : " ") + f.sentence;
+        r.findingCodes.push_back(f.code);
+    }
+    r.calibrationUncertaintyMg = result.calibrationUncertaintyMg;
+    r.distinctOrientations = result.distinctOrientations;
+    r.normBefore = result.normBefore;
+    r.normAfter = result.normAfter;
     return r;
 }
 

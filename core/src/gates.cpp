@@ -52,21 +52,21 @@ GateReport checkGates(const StillPoints& points, const GateOptions& options) {
 
     r.enoughData = points.completeHours >= options.minCompleteHours - 1e-9;
     if (!r.enoughData)
-        r.problems.push_back(
-            format("The recording is too short: it holds %.1f min of complete windows, and at "
-                   "least %.1f min are needed.",
-                   points.completeHours * 60, options.minCompleteHours * 60));
+        r.problems.push_back(makeFinding(finding::kTooShort, FindingKind::Refusal,
+                                         "The recording is too short: it holds %.1f min of complete windows "
+                                         "(a device's fill not counted), and at least %.1f min are needed.",
+                                         points.completeHours * 60, options.minCompleteHours * 60));
 
     r.enoughStill = points.size() >= options.minStillWindows;
     if (!r.enoughStill) {
-        r.problems.push_back(format("Too few still windows: %.0f found, at least %.0f needed.",
-                                    static_cast<double>(points.size()),
-                                    static_cast<double>(options.minStillWindows)));
+        r.problems.push_back(makeFinding(finding::kTooFewStillWindows, FindingKind::Refusal,
+                                         "Too few still windows: %zu found, at least %zu needed.", points.size(),
+                                         options.minStillWindows));
     } else if (points.size() < options.warnStillWindows) {
-        r.warnings.push_back(format("Only %.0f still windows (fewer than %.0f): the coefficients "
-                                    "may be imprecise.",
-                                    static_cast<double>(points.size()),
-                                    static_cast<double>(options.warnStillWindows)));
+        r.warnings.push_back(makeFinding(finding::kFewStillWindows, FindingKind::Warning,
+                                         "Only %zu still windows (fewer than %zu): the coefficients may be "
+                                         "imprecise.",
+                                         points.size(), options.warnStillWindows));
     }
 
     r.populated = points.size() > 0 &&
@@ -76,7 +76,7 @@ GateReport checkGates(const StillPoints& points, const GateOptions& options) {
         std::string s = "The still windows do not cover the sphere: ";
         const auto missing = describeMissingCoverage(r.axes, options.sphereCriterionG);
         for (std::size_t i = 0; i < missing.size(); ++i) s += (i ? "; " : "") + missing[i];
-        r.problems.push_back(s + ".");
+        r.problems.push_back(Finding{std::string(finding::kSphereNotCovered), FindingKind::Refusal, s + "."});
     }
     return r;
 }

@@ -20,8 +20,8 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
     } else {
         const CoefficientRecord given = readCoefficients(
             options.coefficientsFile, std::filesystem::path(out.info.path).filename().string());
-        out.result = evaluateGivenCoefficients(points, given.coefficients, given.source, out.info.hasTemperature,
-                                               options.calibration);
+        out.result = evaluateGivenCoefficients(points, {given.coefficients, given.source, given.calibrationUncertaintyMg},
+                                               out.info.hasTemperature, options.calibration);
     }
     return out;
 }

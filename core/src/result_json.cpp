@@ -57,6 +57,9 @@ ordered_json optionsJson(const PipelineOptions& o) {
             {"accept_error_mg", o.calibration.acceptErrorMg},
             {"min_still_windows", o.calibration.gates.minStillWindows},
             {"sphere_criterion_g", o.calibration.gates.sphereCriterionG},
+            {"max_uncertainty_mg", o.calibration.identifiability.maxUncertaintyMg},
+            {"min_orientations", o.calibration.identifiability.minOrientations},
+            {"orientation_radius_deg", o.calibration.identifiability.orientationRadiusDeg},
             {"coefficients_file", o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile)}};
 }
 
@@ -127,10 +130,23 @@ std::string resultToJson(const FileCalibration& f) {
     j["temperature_used"] = r.temperatureUsed;
     j["error_before_mg"] = number(r.errorBeforeMg);
     j["error_after_mg"] = number(r.errorAfterMg);
+    // The seed write-up's figures: ||v|| of the still means, its mean and SD.
+    j["norm_mean_before_g"] = number(r.normBefore.meanG);
+    j["norm_mean_after_g"] = number(r.normAfter.meanG);
+    j["norm_sd_before_mg"] = number(r.normBefore.sdMg);
+    j["norm_sd_after_mg"] = number(r.normAfter.sdMg);
+    j["distinct_orientations"] = r.distinctOrientations;
+    j["orientation_spread"] = triple(r.orientationSpread);
+    // null when unknown, or when the fit is undetermined (infinite; see "findings").
+    j["calibration_uncertainty_mg"] = number(r.calibrationUncertaintyMg);
     j["iterations"] = r.iterations;
     j["stop_reason"] = r.stopReason;
     j["accepted"] = r.accepted;
-    j["qc"] = r.qc;
+    j["qc"] = r.qc();
+    ordered_json findings = ordered_json::array();
+    for (const Finding& x : r.findings)
+        findings.push_back({{"code", x.code}, {"kind", findingKindName(x.kind)}, {"sentence", x.sentence}});
+    j["findings"] = findings;
     j["applied"] = coefficientsJson(r.applied());
     j["intercept_form"] = interceptJson(r.coefficients);
     j["options"] = optionsJson(o);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "accelcal/stillness.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace accelcal {
@@ -28,20 +29,39 @@ StillSelection selectStill(const FeatureSet& features, const StillnessOptions& o
     const auto& ws = features.windows;
     for (std::size_t i = 0; i < ws.size(); ++i) {
         if (!ws[i].complete) continue;
-        ++s.completeWindows;
-        if (!isStill(ws[i], options)) continue;
+        // A fill is not data: neither still nor counted among the complete windows.
         if (options.dropRepeated && (flat(ws[i]) || (i > 0 && sameWindow(ws[i], ws[i - 1])))) {
             ++s.repeatedDropped;
             continue;
         }
-        s.windows.push_back(static_cast<std::uint32_t>(i));
+        ++s.completeWindows;
+        if (isStill(ws[i], options)) s.windows.push_back(static_cast<std::uint32_t>(i));
     }
     return s;
 }
 
+namespace {
+// The 0.5th and 99.5th percentiles of the complete windows' mean temperatures.
+std::array<double, 2> temperatureSpan(const FeatureSet& features) {
+    std::vector<double> t;
+    t.reserve(features.windows.size());
+    for (const Window& w : features.windows)
+        if (w.complete && std::isfinite(w.meanTemperatureC)) t.push_back(w.meanTemperatureC);
+    if (t.empty()) return {std::nan(""), std::nan("")};
+    const auto at = [&](double q) {
+        const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(t.size() - 1));
+        std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(k), t.end());
+        return t[k];
+    };
+    const double low = at(0.005);
+    return {low, at(0.995)};
+}
+}  // namespace
+
 StillPoints gatherStillPoints(const FeatureSet& features, const StillSelection& selection) {
     StillPoints p;
     p.completeHours = selection.completeHours();
+    if (features.hasTemperature) p.temperatureSpanC = temperatureSpan(features);
     p.meanG.reserve(selection.windows.size());
     for (std::uint32_t i : selection.windows) p.meanG.push_back(features.windows[i].meanG);
     if (features.hasTemperature) {

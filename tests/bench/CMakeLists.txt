@@ -17,3 +17,7 @@ add_executable(accelcal-bench-gui bench_gui.cpp)
 target_link_libraries(accelcal-bench-gui PRIVATE accelcal::ui accelcal_device_writers)
 add_test(NAME bench_gui_smoke COMMAND accelcal-bench-gui --quick --work ${CMAKE_CURRENT_BINARY_DIR}/bench-gui-smoke)
 set_tests_properties(bench_gui_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+add_executable(accelcal-bench-identifiability bench_identifiability.cpp)
+target_link_libraries(accelcal-bench-identifiability PRIVATE accelcal::core accelcal_posture_study)
+add_test(NAME bench_identifiability_smoke COMMAND accelcal-bench-identifiability --quick)

@@ -75,7 +75,11 @@ private slots:
             QCOMPARE(rows[i][1], QString("calibrated"));
             QCOMPARE(rows[i][2], QString("yes"));
             QVERIFY(rows[i][5].toDouble() < 1.0);  // error after, mg
-            QVERIFY(QFileInfo::exists(rows[i][10]));  // the corrected file
+            QVERIFY(QFileInfo::exists(rows[i][rows[0].indexOf("corrected")]));  // the corrected file
+            // The identifiability figures: a day of simulated wear is well determined.
+            QVERIFY(rows[i][rows[0].indexOf("calibration_uncertainty_mg")].toDouble() < 1.0);
+            QVERIFY(rows[i][rows[0].indexOf("distinct_orientations")].toInt() >= 20);
+            QCOMPARE(rows[i][rows[0].indexOf("findings")], QString("calibrated"));
         }
         // GGIR's CSV: the three files with coefficients, none for the failure.
         QFile ggir(out + "/accelcal-ggir-coefficients.csv");

@@ -34,8 +34,19 @@ private slots:
                                 "threshold_mg", "windows", "still_windows", "sphere", "method", "offset_g",
                                 "scale", "temperature_coefficient_g_per_c", "reference_temperature_c",
                                 "standard_error", "error_before_mg", "error_after_mg", "iterations",
-                                "accepted", "qc"})
+                                "accepted", "qc", "findings", "norm_mean_before_g", "norm_mean_after_g",
+                                "norm_sd_before_mg", "norm_sd_after_mg", "calibration_uncertainty_mg",
+                                "distinct_orientations"})
             QVERIFY2(j.contains(key), key);
+        // The verdict first, as a code with its sentence; qc keeps the sentences.
+        QCOMPARE(j["findings"][0]["code"].get<std::string>(), std::string("calibrated"));
+        QCOMPARE(j["findings"][0]["kind"].get<std::string>(), std::string("verdict"));
+        QCOMPARE(j["findings"][0]["sentence"], j["qc"][0]);
+        QVERIFY(j["calibration_uncertainty_mg"].get<double>() < 1);
+        QVERIFY(j["distinct_orientations"].get<int>() >= 20);
+        // The seed write-up's figures: ||v|| off 1 g before, on it after, and less spread.
+        QVERIFY(std::fabs(j["norm_mean_after_g"].get<double>() - 1) < 0.001);
+        QVERIFY(j["norm_sd_after_mg"].get<double>() < j["norm_sd_before_mg"].get<double>());
         QCOMPARE(j["format"].get<std::string>(), std::string("csv"));
         QCOMPARE(j["samples"].get<long>(), 86400L * 20);
         QVERIFY(std::fabs(j["sample_rate_hz"].get<double>() - 20) < 1e-3);
@@ -67,7 +78,7 @@ private slots:
         QCOMPARE(j["method"].get<std::string>(), std::string("converged"));
         QCOMPARE(j["threshold_mg"].get<double>(), 12.0);
         QCOMPARE(j["window_s"].get<double>(), 5.0);
-        QVERIFY(j["standard_error"].is_null());
+        QVERIFY(j["standard_error"]["scale"][0].get<double>() > 0);  // every method: from the jackknife
         QVERIFY(j["accepted"].get<bool>());
     }
 
@@ -106,12 +117,17 @@ private slots:
         QVERIFY(j["error_after_mg"].is_null());
         QCOMPARE(j["applied"]["scale"][0].get<double>(), 1.0);
         QVERIFY(j["qc"].dump().find("too short") != std::string::npos);
+        QCOMPARE(j["findings"][0]["code"].get<std::string>(), std::string("not_calibrated"));
+        QCOMPARE(j["findings"][1]["code"].get<std::string>(), std::string("too_short"));
+        QVERIFY(j["calibration_uncertainty_mg"].is_null());  // no fit, nothing to be uncertain about
     }
 
     void usageErrors() {
         QCOMPARE(cli({"calibrate", recording_}).exitCode, 2);  // no --out: never next to the input unasked
         QCOMPARE(cli({"calibrate", "--method", "magic", recording_, "--out", dir_.path()}).exitCode, 2);
         QCOMPARE(cli({"calibrate", "--threshold", "abc", recording_, "--out", dir_.path()}).exitCode, 2);
+        QCOMPARE(cli({"calibrate", "--max-uncertainty-mg", "-1", recording_, "--out", dir_.path()}).exitCode, 2);
+        QCOMPARE(cli({"calibrate", "--min-orientations", "0", recording_, "--out", dir_.path()}).exitCode, 2);
         QCOMPARE(cli({"frobnicate"}).exitCode, 2);
         const Run r = cli({"calibrate", "--bogus", recording_, "--out", dir_.path()});
         QCOMPARE(r.exitCode, 2);

@@ -24,14 +24,14 @@ StillPoints stillPoints(const FeatureSet& f) {
 }
 
 bool mentions(const CalibrationResult& r, const char* text) {
-    for (const std::string& s : r.qc)
-        if (s.find(text) != std::string::npos) return true;
+    for (const Finding& f : r.findings)
+        if (f.sentence.find(text) != std::string::npos) return true;
     return false;
 }
 
 QString qcText(const CalibrationResult& r) {
     QString s;
-    for (const std::string& q : r.qc) s += QString::fromStdString(q) + " | ";
+    for (const Finding& f : r.findings) s += QString::fromStdString(f.code + ": " + f.sentence) + " | ";
     return s;
 }
 
@@ -111,16 +111,14 @@ private slots:
               methodName(r.method), points.size(), r.errorBeforeMg, r.errorAfterMg, r.iterations,
               distanceMg);
         QVERIFY2(distanceMg < limitMg, qPrintable(QString::number(distanceMg)));
-        if (r.method == FitMethod::Robust) {
-            QVERIFY(r.standardError.has_value());
-            // The estimate lies within 4 standard errors of the truth, in GGIR's form.
-            for (int a = 0; a < 3; ++a) {
-                const double se = r.standardError->scale[a];
-                QVERIFY(se > 0);
-                QVERIFY2(std::fabs(r.coefficients.scale[a] - threeDays_.truth.scale[a]) < 4 * se + 1e-5,
-                         qPrintable(QString("axis %1: %2 vs %3, se %4").arg(a).arg(r.coefficients.scale[a])
-                                        .arg(threeDays_.truth.scale[a]).arg(se)));
-            }
+        QVERIFY(r.standardError.has_value());
+        // The estimate lies within 4 standard errors of the truth, in GGIR's form.
+        for (int a = 0; a < 3; ++a) {
+            const double se = r.standardError->scale[a];
+            QVERIFY(se > 0);
+            QVERIFY2(std::fabs(r.coefficients.scale[a] - threeDays_.truth.scale[a]) < 4 * se + 1e-5,
+                     qPrintable(QString("axis %1: %2 vs %3, se %4").arg(a).arg(r.coefficients.scale[a])
+                                    .arg(threeDays_.truth.scale[a]).arg(se)));
         }
     }
 
@@ -224,7 +222,7 @@ private slots:
         // The QC refuses it, naming the gains.
         const auto problems = acceptanceProblems(collapse, rawErrorMg, trapErrorMg, CalibrationOptions{});
         QVERIFY(!problems.empty());
-        QVERIFY(problems.front().find("gain") != std::string::npos);
+        QCOMPARE(problems.front().code, std::string(finding::kScaleImplausible));
 
         // No method returns it, even with the sphere gate off on one-orientation data, where
         // the fit is least constrained.
@@ -254,7 +252,8 @@ private slots:
         const CalibrationResult r = calibrate(stillPoints(threeDayFeatures_));
         const std::string s = r.briefReport();
         QVERIFY2(s.find("robust") != std::string::npos && s.find("accepted") != std::string::npos, s.c_str());
-        QVERIFY(r.qc.front().rfind("Accepted", 0) == 0);
+        QCOMPARE(r.findings.front().code, std::string(finding::kCalibrated));
+        QVERIFY(r.qc().front().rfind("Accepted", 0) == 0);
     }
 };
 

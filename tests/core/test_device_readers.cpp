@@ -15,6 +15,7 @@
 #include "accelcal/datetime.h"
 #include "accelcal/pipeline.h"
 #include "accelcal/readers.h"
+#include "posture_study.h"
 #include "test_support.h"
 
 using namespace accelcal;
@@ -276,7 +277,7 @@ private slots:
         QCOMPARE(x.still.windows, y.still.windows);
         QCOMPARE(x.result.errorBeforeMg, y.result.errorBeforeMg);
         QCOMPARE(x.result.accepted, y.result.accepted);
-        QCOMPARE(x.result.qc, y.result.qc);
+        QCOMPARE(x.result.findings, y.result.findings);
     }
 
     void gt3xPygt3xMeansAndIdleSleep() {
@@ -315,8 +316,20 @@ private slots:
         qInfo("skdh_gt3x_sample: %zu still windows, %.2f -> %.2f mg (an independent fit: 15.3 -> 4.1)",
               c.result.stillWindows, c.result.errorBeforeMg, c.result.errorAfterMg);
         QVERIFY(c.result.gates.populated);
-        QVERIFY(c.result.accepted);
         QVERIFY(c.result.errorAfterMg < 0.4 * c.result.errorBeforeMg);
+        // The fit reads well on its 34 windows, but they hold 13 orientations of a few
+        // windows each, and the calibration hangs on single postures: refused, and
+        // rightly so. Real refits without one orientation at a time (no linearisation)
+        // move the correction by over 20 mg somewhere on the sphere.
+        QVERIFY(!c.result.accepted);
+        QCOMPARE(c.result.distinctOrientations, std::size_t(13));
+        QVERIFY(hasFinding(c.result.findings, finding::kUncertaintyTooHigh));
+        const double moved = test::leaveOneOrientationOutMg(gatherStillPoints(c.features, c.still), c.result,
+                                                            c.options.calibration);
+        qInfo("  its calibration uncertainty: %.1f mg; one orientation left out moves it by up to %.1f mg",
+              c.result.calibrationUncertaintyMg, moved);
+        QVERIFY(moved > 20);
+        QVERIFY(c.result.calibrationUncertaintyMg > moved);
         ACCELCAL_SHARED_FILE(shaker, "data/gt3x/spades_MOS2A45130451_shaker.gt3x");
         const FileCalibration s = calibrateFile(shaker, PipelineOptions{});
         QVERIFY(!s.result.accepted);

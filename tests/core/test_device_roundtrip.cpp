@@ -58,7 +58,7 @@ class DeviceRoundTripTest : public QObject {
         QVERIFY(worstTime <= timeTolerance);
 
         const FileCalibration f = calibrateFile(path, PipelineOptions{});
-        QVERIFY2(f.result.accepted, f.result.qc.front().c_str());
+        QVERIFY2(f.result.accepted, f.result.briefReport().c_str());
         const double distanceMg = test::calibrationFunctionDistanceG(f.result.coefficients, o.truth) * 1000;
         qInfo("%s: error %.2f -> %.2f mg; calibration function within %.3f mg of the truth", format,
               f.result.errorBeforeMg, f.result.errorAfterMg, distanceMg);

@@ -254,7 +254,7 @@ private slots:
         const StillPoints points = gatherStillPoints(f.features, f.still);
         const CalibrationOptions options;
         // The simulation's truth helps: applied, error down.
-        const CalibrationResult good = evaluateGivenCoefficients(points, o.truth, "truth.json", true, options);
+        const CalibrationResult good = evaluateGivenCoefficients(points, {o.truth, "truth.json", 1.0}, true, options);
         QVERIFY(good.accepted);
         QVERIFY(good.errorAfterMg < 1);
         QCOMPARE(good.coefficientsFrom, std::string("truth.json"));
@@ -262,22 +262,31 @@ private slots:
         // Coefficients of another device that make it worse: not applied.
         Coefficients wrong = o.truth;
         wrong.offsetG = {-0.05, 0.06, -0.04};
-        const CalibrationResult bad = evaluateGivenCoefficients(points, wrong, "other.json", true, options);
+        const CalibrationResult bad = evaluateGivenCoefficients(points, {wrong, "other.json", 1.0}, true, options);
         QVERIFY(!bad.accepted);
-        QVERIFY(bad.qc.size() >= 2 && bad.qc[1].find("worse") != std::string::npos);
+        QCOMPARE(bad.findings.front().code, std::string(finding::kGivenRefused));
+        QVERIFY(hasFinding(bad.findings, finding::kGivenWorse));
         QVERIFY(bad.applied().isIdentity());
         // No still windows to judge them on (a short lab recording): applied, and said so.
-        const CalibrationResult blind = evaluateGivenCoefficients(StillPoints{}, o.truth, "truth.json", true, options);
+        const CalibrationResult blind = evaluateGivenCoefficients(StillPoints{}, {o.truth, "truth.json", 1.0}, true, options);
         QVERIFY(blind.accepted);
-        QVERIFY(blind.qc[0].find("no still windows") != std::string::npos);
+        QVERIFY(hasFinding(blind.findings, finding::kGivenUnchecked));
         // A recording without temperature: the terms are dropped, and said so.
-        const CalibrationResult flat = evaluateGivenCoefficients(StillPoints{}, o.truth, "truth.json", false, options);
+        const CalibrationResult flat = evaluateGivenCoefficients(StillPoints{}, {o.truth, "truth.json", 1.0}, false, options);
         QVERIFY(flat.accepted && !flat.coefficients.usesTemperature());
-        QVERIFY(flat.qc.back().find("no temperature") != std::string::npos);
+        QVERIFY(hasFinding(flat.findings, finding::kTemperatureTermsDropped));
         // Implausible ones never apply.
         Coefficients implausible = o.truth;
         implausible.scale[1] = 0.5;
-        QVERIFY(!evaluateGivenCoefficients(points, implausible, "x", true, options).accepted);
+        QVERIFY(!evaluateGivenCoefficients(points, {implausible, "x", 1.0}, true, options).accepted);
+        // Their own uncertainty decides too: above the limit, not applied; not known
+        // (GGIR's CSV), applied with a warning.
+        const CalibrationResult uncertain = evaluateGivenCoefficients(points, {o.truth, "loose.json", 9.0}, true, options);
+        QVERIFY(!uncertain.accepted);
+        QVERIFY(hasFinding(uncertain.findings, finding::kUncertaintyTooHigh));
+        const CalibrationResult unknown = evaluateGivenCoefficients(points, {o.truth, "ggir.csv", std::nan("")}, true, options);
+        QVERIFY(unknown.accepted);
+        QVERIFY(hasFinding(unknown.findings, finding::kUncertaintyUnknown));
     }
 };
 

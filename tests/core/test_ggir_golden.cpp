@@ -124,8 +124,10 @@ private slots:
         QVERIFY(!r.gates.populated);
         QCOMPARE(r.stillWindows, g.at("npoints").get<std::size_t>());
         QCOMPARE(round5(r.errorBeforeMg / 1000), g.at("cal.error.start").get<double>());
+        QVERIFY(hasFinding(r.findings, finding::kSphereNotCovered));
         bool named = false;
-        for (const std::string& s : r.qc) named = named || s.find("no still data with z below -0.3 g") != std::string::npos;
+        for (const Finding& f : r.findings)
+            named = named || f.sentence.find("no still data with z below -0.3 g") != std::string::npos;
         QVERIFY2(named, "the QC names the missing side of the sphere");
     }
 };

@@ -45,7 +45,8 @@ private slots:
         StillSelection s = selectStill(f, StillnessOptions{});
         QCOMPARE(s.windows, (std::vector<std::uint32_t>{0, 1, 6}));
         QCOMPARE(s.repeatedDropped, std::size_t(3));
-        QCOMPARE(s.completeWindows, std::size_t(7));
+        // As GGIR counts for its minimum of data: the fill is not data.
+        QCOMPARE(s.completeWindows, std::size_t(4));
         StillnessOptions keep;
         keep.dropRepeated = false;
         QCOMPARE(selectStill(f, keep).windows.size(), std::size_t(6));
@@ -101,7 +102,7 @@ private slots:
         shortRecording.completeHours = 0.2;
         r = checkGates(shortRecording, GateOptions{});
         QVERIFY(!r.enoughData);
-        QVERIFY(r.problems.front().find("too short") != std::string::npos);
+        QCOMPARE(r.problems.front().code, std::string(finding::kTooShort));
     }
 };
 

@@ -106,7 +106,7 @@ private slots:
         // The panel shows it: the table, the errors, the verdict in green.
         ResultsPanel* p = window_->results();
         QVERIFY(p->coefficients()->item(1, 0)->text().startsWith(QString::number(gui.coefficients.scale[0], 'f', 5)));
-        QVERIFY(p->coefficients()->item(1, 0)->text().contains("±"));  // robust: standard errors
+        QVERIFY(p->coefficients()->item(1, 0)->text().contains("±"));  // standard errors (jackknife over orientations)
         QVERIFY(p->summary().contains(QString::number(gui.errorAfterMg, 'f', 2) + " mg after"));
         QVERIFY(p->verdict().contains("Applied.") && p->verdict().contains("#1a7f37"));
         for (int a = 0; a < 3; ++a) QCOMPARE(session()->applied().scale[a], gui.coefficients.scale[a]);
@@ -172,8 +172,8 @@ private slots:
         QCOMPARE(session()->comparison().size(), std::size_t(3));
         QVERIFY(window_->results()->comparison()->isVisible());
         QTableWidget* table = window_->results()->comparison();
-        QCOMPARE(table->rowCount(), 13);
-        for (int col = 0; col < 3; ++col) QVERIFY(table->item(12, col) && !table->item(12, col)->text().isEmpty());
+        QCOMPARE(table->rowCount(), 14);
+        for (int col = 0; col < 3; ++col) QVERIFY(table->item(13, col) && !table->item(13, col)->text().isEmpty());
         window_->thresholdBox()->setValue(13);
         window_->methodBox()->setCurrentText("robust");
     }

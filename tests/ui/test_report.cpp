@@ -85,7 +85,7 @@ private slots:
                         .startsWith(QString::number(j["temperature_coefficient_g_per_c"][a].get<double>(), 'f', 6)));
             QVERIFY(f.at(QString("intercept_") + axes[a])
                         .startsWith(QString::number(j["intercept_form"]["intercept_g"][a].get<double>(), 'f', 5)));
-            QVERIFY(f.at(QString("offset_") + axes[a]).contains("±"));  // robust: standard errors
+            QVERIFY(f.at(QString("offset_") + axes[a]).contains("±"));  // standard errors (jackknife over orientations)
         }
         QCOMPARE(f.at("error_before_mg"), QString::number(j["error_before_mg"].get<double>(), 'f', 2));
         QCOMPARE(f.at("error_after_mg"), QString::number(j["error_after_mg"].get<double>(), 'f', 2));

@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "accelcal/coefficients.h"
+#include "accelcal/findings.h"
 #include "accelcal/gates.h"
+#include "accelcal/identifiability.h"
 #include "accelcal/stillness.h"
 
 namespace accelcal {
@@ -40,6 +42,9 @@ struct CalibrationOptions {
     /// off when the SD is below 0.01 °C or the mean above 120 °C).
     bool useTemperature = true;
     GateOptions gates;
+    /// Whether the still windows determine the fit: distinct orientations, their
+    /// spread, the calibration uncertainty (identifiability.h).
+    IdentifiabilityOptions identifiability;
     // Acceptance (QC).
     double acceptErrorMg = 10;       // the error after must be below this
     double maxScaleDeviation = 0.2;  // |scale - 1| below this (omconvert's check)
@@ -54,10 +59,18 @@ struct CalibrationOptions {
     double robustScaleBound = 0.5;       // gains kept within 1 ± this while solving
 };
 
-/// Standard errors of the coefficients (robust method).
+/// Standard errors of the coefficients, from the jackknife over orientation clusters
+/// (identifiability.h), for every method.
 struct CoefficientErrors {
     std::array<double, 3> offsetG{}, scale{}, temperatureCoefficientGPerC{};
 };
+
+/// The vector magnitude ||v|| of the still means: the seed write-up's quality figures.
+struct NormStatistics {
+    double meanG = std::numeric_limits<double>::quiet_NaN();  // mean ||v||, ideally 1 g
+    double sdMg = std::numeric_limits<double>::quiet_NaN();   // its SD, ideally the noise alone
+};
+NormStatistics normStatistics(const StillPoints& points, const Coefficients& coefficients);
 
 struct CalibrationResult {
     FitMethod method = FitMethod::Robust;
@@ -70,12 +83,24 @@ struct CalibrationResult {
     std::size_t stillWindows = 0;
     double errorBeforeMg = 0;  // mean | ||m|| - 1 | over the still means
     double errorAfterMg = std::numeric_limits<double>::quiet_NaN();
+    NormStatistics normBefore, normAfter;  // ||m|| before, ||cal(m)|| with the coefficients
+    /// Still means clustered by orientation (identifiability.h): how many, and the
+    /// eigenvalues of their spread (ascending).
+    std::size_t distinctOrientations = 0;
+    std::array<double, 3> orientationSpread{0, 0, 0};
+    /// 95 % bound on the corrected norm's error, worst direction and temperature, in mg
+    /// (infinite: undetermined; NaN: not known, as for coefficients from GGIR's CSV).
+    double calibrationUncertaintyMg = std::numeric_limits<double>::quiet_NaN();
     int iterations = 0;
     std::string stopReason;    // why the solver stopped
     GateReport gates;
-    std::vector<std::string> qc;  // plain sentences: the verdict, refusals, warnings
+    /// The verdict first, then refusals, warnings and notes: codes with sentences.
+    std::vector<Finding> findings;
     /// Where the coefficients came from when they were given, not fitted ("" for a fit).
     std::string coefficientsFrom;
+
+    /// The findings' sentences, in order (the JSON's "qc").
+    std::vector<std::string> qc() const { return sentencesOf(findings); }
 
     /// A fit ran, or coefficients were given: either way there are coefficients to show.
     bool hasCoefficients() const { return fitted || !coefficientsFrom.empty(); }
@@ -90,19 +115,28 @@ CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions&
 /// Errors closer than this count as equal (GGIR rounds them to 5 decimals of g).
 constexpr double kErrorResolutionMg = 0.01;
 
-/// The acceptance rules (QC) for coefficients with these errors: one plain sentence per
-/// failed rule; empty when acceptable. Also used for coefficients loaded from a file.
-std::vector<std::string> acceptanceProblems(const Coefficients& coefficients, double errorBeforeMg,
-                                            double errorAfterMg, const CalibrationOptions& options);
+/// The acceptance rules (QC) for fitted coefficients with these errors: one refusal per
+/// failed rule; empty when acceptable.
+std::vector<Finding> acceptanceProblems(const Coefficients& coefficients, double errorBeforeMg,
+                                        double errorAfterMg, const CalibrationOptions& options);
 
 /// Coefficients from elsewhere (another recording of the same device, for a short or
-/// failed recording), judged on this recording's still points. Accepted (applied) when
-/// they are plausible and, where there are still points to check them on, they do not
-/// raise the error by more than kGivenCoefficientsToleranceMg. Temperature terms are
-/// dropped, with a note, when the recording has no temperature. source: where they came from.
-CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const Coefficients& given,
-                                            const std::string& source, bool recordingHasTemperature,
-                                            const CalibrationOptions& options);
+/// failed recording).
+struct GivenCoefficients {
+    Coefficients coefficients;
+    std::string source;  // where they came from, for the result
+    /// Their calibration uncertainty on the recording they were fitted on (NaN: not
+    /// known, as for GGIR's CSV).
+    double uncertaintyMg = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Given coefficients judged on this recording's still points. Accepted (applied) when
+/// they are plausible, their uncertainty (when known) is within the limit and, where
+/// there are still points to check them on, they do not raise the error by more than
+/// kGivenCoefficientsToleranceMg. Temperature terms are dropped, with a note, when the
+/// recording has no temperature.
+CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const GivenCoefficients& given,
+                                            bool recordingHasTemperature, const CalibrationOptions& options);
 /// The error given coefficients may add before they are refused: a few windows' noise.
 constexpr double kGivenCoefficientsToleranceMg = 1.0;
 

@@ -28,6 +28,11 @@ struct CoefficientRecord {
     std::string coefficientsFrom;  // for a result that applied given coefficients
     std::string serial;
     std::string qc;         // the QC sentences, in one line
+    std::vector<std::string> findingCodes;  // the findings' codes ("" for GGIR's CSV)
+    /// The identifiability figures (NaN / 0 when the file does not give them).
+    double calibrationUncertaintyMg = std::numeric_limits<double>::quiet_NaN();
+    std::size_t distinctOrientations = 0;
+    NormStatistics normBefore, normAfter;
 };
 
 /// The record of a calibration result: what it applies, and its figures.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/findings.h"
 #include "accelcal/stillness.h"
 
 namespace accelcal {
@@ -34,8 +35,8 @@ struct GateReport {
     bool enoughData = false;
     bool enoughStill = false;
     bool populated = false;
-    std::vector<std::string> problems;  // plain sentences, one per failed gate
-    std::vector<std::string> warnings;  // plain sentences that do not refuse
+    std::vector<Finding> problems;  // refusals, one per failed gate
+    std::vector<Finding> warnings;  // findings that do not refuse
 
     bool passed() const { return enoughData && enoughStill && populated; }
 };

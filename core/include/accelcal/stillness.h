@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "accelcal/features.h"
@@ -24,8 +25,11 @@ struct StillnessOptions {
 /// The still windows and the points the fit works on.
 struct StillSelection {
     std::vector<std::uint32_t> windows;  // indices into FeatureSet::windows
-    std::size_t completeWindows = 0;     // complete windows considered
-    std::size_t repeatedDropped = 0;     // still-looking windows dropped as flat or repeated
+    /// Complete windows considered, as GGIR counts them for its "enough data" rule and
+    /// n.hours.considered: without the flat and repeated ones dropped (a device's fill,
+    /// such as ActiGraph's idle sleep, is not data).
+    std::size_t completeWindows = 0;
+    std::size_t repeatedDropped = 0;     // complete windows dropped as flat or repeated
     double windowS = 10;
 
     double stillHours() const { return windows.size() * windowS / 3600.0; }
@@ -44,6 +48,11 @@ struct StillPoints {
     std::vector<double> temperatureC;  // empty, or one per point
     /// Hours of complete windows the points were chosen from (for the "enough data" gate).
     double completeHours = 0;
+    /// The temperatures the whole recording saw (0.5th and 99.5th percentile of its
+    /// windows' means, so a few absurd values do not count): where the calibration
+    /// will be applied. NaN without temperature.
+    std::array<double, 2> temperatureSpanC{std::numeric_limits<double>::quiet_NaN(),
+                                           std::numeric_limits<double>::quiet_NaN()};
 
     std::size_t size() const { return meanG.size(); }
     bool hasTemperature() const { return !temperatureC.empty(); }

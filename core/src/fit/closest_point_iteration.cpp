@@ -142,6 +142,7 @@ FitOutcome fitClosestPointIteration(const FitInput& in, bool ggirStoppingRule,
         }
         res = resNew;
     }
+    out.weights = std::move(weights);
     return out;
 }
 

@@ -24,7 +24,9 @@ struct FitOutcome {
     Coefficients coefficients;
     int iterations = 0;
     std::string stopReason;
-    std::optional<CoefficientErrors> standardError;
+    /// The weight each point had at the solution (the loss's, or GGIR's min(1/|r|, 100)):
+    /// the calibration uncertainty linearises the same weighted problem.
+    std::vector<double> weights;
 };
 
 /// GGIR's g.calibrate update (docs/method.md 5.1 and 10). With ggirStoppingRule it stops exactly
@@ -34,7 +36,7 @@ FitOutcome fitClosestPointIteration(const FitInput& input, bool ggirStoppingRule
                                     const CalibrationOptions& options);
 
 /// Ceres: minimise sum rho(||cal(m)|| - 1) with a Huber loss and the gains bounded,
-/// from identity; standard errors from the covariance at the solution.
+/// from identity.
 FitOutcome fitRobust(const FitInput& input, const CalibrationOptions& options);
 
 }  // namespace accelcal::fit

@@ -3,7 +3,6 @@
 // mean from the unit sphere, ||cal(m)|| - 1, with a Huber loss so that windows that were
 // not quite still weigh less. Gains are bounded, so the collapse of docs/method.md 8 (gains
 // -> 0, every point on one spot of the sphere) is outside the search space.
-#include <Eigen/Dense>
 #include <ceres/ceres.h>
 
 #include <cmath>
@@ -48,48 +47,19 @@ private:
     double tc_;
 };
 
-// Standard errors from the covariance of an M-estimate at the solution:
-// sigma^2 (J' W J)^-1, with J the Jacobian of the residuals, W the Huber weights
-// (1 inside the loss scale, scale/|r| beyond) and sigma^2 = sum w r^2 / (n - p).
-// (Ceres' Covariance gives the same matrix but takes 20x longer on 60,000 windows.)
-std::optional<CoefficientErrors> standardErrors(const FitInput& in, const Coefficients& c,
-                                                double lossScaleG) {
-    const std::size_t n = in.meansG.size();
-    const int p = in.withTemperature() ? 9 : 6;
-    if (n <= static_cast<std::size_t>(p)) return std::nullopt;
-    Eigen::MatrixXd jtwj = Eigen::MatrixXd::Zero(p, p);
-    double weightedSquares = 0;
-    Eigen::VectorXd row(p);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double tc = in.withTemperature() ? in.centredTemperatureC[i] : 0.0;
-        double v[3], norm2 = 0;
-        for (int a = 0; a < 3; ++a) {
-            v[a] = (in.meansG[i][a] + c.offsetG[a]) * c.scale[a] + tc * c.temperatureCoefficientGPerC[a];
-            norm2 += v[a] * v[a];
-        }
-        const double norm = std::sqrt(norm2);
-        const double r = norm - 1;
-        const double w = std::fabs(r) <= lossScaleG ? 1.0 : lossScaleG / std::fabs(r);
-        for (int a = 0; a < 3; ++a) {
-            const double u = v[a] / norm;
-            row[a] = u * c.scale[a];
-            row[3 + a] = u * (in.meansG[i][a] + c.offsetG[a]);
-            if (p == 9) row[6 + a] = u * tc;
-        }
-        jtwj.selfadjointView<Eigen::Lower>().rankUpdate(row, w);
-        weightedSquares += w * r * r;
-    }
-    const Eigen::MatrixXd information = jtwj.selfadjointView<Eigen::Lower>();
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(information);
-    if (!lu.isInvertible()) return std::nullopt;
-    const Eigen::MatrixXd covariance = lu.inverse() * (weightedSquares / static_cast<double>(n - p));
-    CoefficientErrors se;
+// The Huber loss' weight of a residual: 1 inside the loss scale, scale/|r| beyond.
+double huberWeight(double r, double lossScaleG) {
+    return std::fabs(r) <= lossScaleG ? 1.0 : lossScaleG / std::fabs(r);
+}
+
+double residual(const FitInput& in, const Coefficients& c, std::size_t i, double* v) {
+    const double tc = in.withTemperature() ? in.centredTemperatureC[i] : 0.0;
+    double norm2 = 0;
     for (int a = 0; a < 3; ++a) {
-        se.offsetG[a] = std::sqrt(covariance(a, a));
-        se.scale[a] = std::sqrt(covariance(3 + a, 3 + a));
-        se.temperatureCoefficientGPerC[a] = p == 9 ? std::sqrt(covariance(6 + a, 6 + a)) : 0.0;
+        v[a] = (in.meansG[i][a] + c.offsetG[a]) * c.scale[a] + tc * c.temperatureCoefficientGPerC[a];
+        norm2 += v[a] * v[a];
     }
-    return se;
+    return std::sqrt(norm2) - 1;
 }
 
 }  // namespace
@@ -137,7 +107,9 @@ FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options) {
         return out;
     }
 
-    out.standardError = standardErrors(in, c, options.robustLossScaleG);
+    out.weights.resize(n);
+    double v[3];
+    for (std::size_t i = 0; i < n; ++i) out.weights[i] = huberWeight(residual(in, c, i, v), options.robustLossScaleG);
     return out;
 }
 
