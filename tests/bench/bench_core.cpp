@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmarks of the core: they print figures, they assert nothing about time.
 //
-//   accelcal-bench [--quick] [--work DIR]
+//   accelcal-bench [--quick] [--work DIR] [--only features|csv|fits|end-to-end|batch]
 //
 // features      window features in samples per second (in-memory samples)
 // csv           CSV parsing in MB/s (plain and gzip), read only
@@ -19,6 +19,7 @@
 
 #include "accelcal/calibration.h"
 #include "accelcal/features.h"
+#include "accelcal/identifiability.h"
 #include "accelcal/readers.h"
 #include "accelcal/simulate.h"
 #include "accelcal/stillness.h"
@@ -107,8 +108,18 @@ void benchFits(bool quick) {
         const auto start = Clock::now();
         const CalibrationResult r = calibrate(p, options);
         const double s = seconds(start);
-        std::printf("fit          %-9s on %zu windows: %7.1f ms, %4d iterations, %.2f -> %.3f mg\n",
-                    methodName(m), n, s * 1000, r.iterations, r.errorBeforeMg, r.errorAfterMg);
+        std::printf("fit          %-9s on %zu windows: %7.1f ms, %4d iterations, %.2f -> %.3f mg, uncertainty %.2f mg\n",
+                    methodName(m), n, s * 1000, r.iterations, r.errorBeforeMg, r.errorAfterMg,
+                    r.calibrationUncertaintyMg);
+        if (m != FitMethod::Robust) continue;
+        // What the identifiability check costs within that: clusters and the jackknife.
+        const auto check = Clock::now();
+        const OrientationClusters clusters = clusterOrientations(p.meanG, options.identifiability.orientationRadiusDeg);
+        const CalibrationUncertainty u =
+            calibrationUncertainty(p, std::vector<double>(p.size(), 1.0), r.coefficients, clusters);
+        const double c = seconds(check);
+        std::printf("identifiability on %zu windows: %7.1f ms (%.0f %% of the robust fit), %zu orientations, %.2f mg\n",
+                    n, c * 1000, 100 * c / s, clusters.count(), u.boundMg);
     }
 }
 
@@ -192,22 +203,25 @@ void benchBatch(const std::filesystem::path& work, bool quick) {
 
 int main(int argc, char** argv) {
     bool quick = false;
+    std::string only;  // one section: features, csv, fits, end-to-end, batch
     std::filesystem::path work = "bench-data";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--quick") quick = true;
         else if (a == "--work" && i + 1 < argc) work = argv[++i];
+        else if (a == "--only" && i + 1 < argc) only = argv[++i];
         else {
-            std::fprintf(stderr, "usage: accelcal-bench [--quick] [--work DIR]\n");
+            std::fprintf(stderr, "usage: accelcal-bench [--quick] [--work DIR] [--only SECTION]\n");
             return 2;
         }
     }
     std::filesystem::create_directories(work);
     std::printf("accelcal core benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "", work.c_str());
-    benchFeatures(quick);
-    benchCsv(work, quick);
-    benchFits(quick);
-    benchEndToEnd(work, quick);
-    benchBatch(work, quick);
+    const auto section = [&](const char* name) { return only.empty() || only == name; };
+    if (section("features")) benchFeatures(quick);
+    if (section("csv")) benchCsv(work, quick);
+    if (section("fits")) benchFits(quick);
+    if (section("end-to-end")) benchEndToEnd(work, quick);
+    if (section("batch")) benchBatch(work, quick);
     return 0;
 }

@@ -193,8 +193,8 @@ int main(int argc, char** argv) {
         const int n = std::min(cases, 300);
         std::printf("\nestimators of the 95 %% bound, robust fit, %d cases with a fit:\n", n);
         std::printf("  %-34s %9s %12s\n", "", "covered", "median mg");
-        int fits = 0, coveredNaive = 0, coveredJack = 0, coveredBoot = 0;
-        std::vector<double> naive, jack, boot;
+        int fits = 0, coveredNaive = 0, coveredJack = 0, coveredBoot = 0, covered5 = 0, covered30 = 0;
+        std::vector<double> naive, jack, boot, jack5, jack30;
         for (int k = 0; k < n; ++k) {
             const PostureCase c = randomPostureCase(seed + k);
             const PostureRecording rec = simulatePostures(c);
@@ -208,6 +208,15 @@ int main(int argc, char** argv) {
             const double a = calibrationUncertainty(rec.points, ones, r.coefficients, each).boundMg;
             const double b = r.calibrationUncertaintyMg;
             const double cb = clusterBootstrapMg(rec, r, o, 100);
+            // The same jackknife with narrower and wider clusters than the default 15°.
+            const double j5 = calibrationUncertainty(rec.points, ones, r.coefficients,
+                                                     clusterOrientations(rec.points.meanG, 5)).boundMg;
+            const double j30 = calibrationUncertainty(rec.points, ones, r.coefficients,
+                                                      clusterOrientations(rec.points.meanG, 30)).boundMg;
+            jack5.push_back(j5);
+            jack30.push_back(j30);
+            covered5 += truth <= j5;
+            covered30 += truth <= j30;
             naive.push_back(a);
             jack.push_back(b);
             boot.push_back(cb);
@@ -222,6 +231,8 @@ int main(int argc, char** argv) {
         std::printf("  %-34s %8.1f%% %12.2f\n", "windows independent", percent(coveredNaive, fits), median(naive));
         std::printf("  %-34s %8.1f%% %12.2f\n", "jackknife over orientations", percent(coveredJack, fits), median(jack));
         std::printf("  %-34s %8.1f%% %12.2f\n", "bootstrap over orientations", percent(coveredBoot, fits), median(boot));
+        std::printf("  %-34s %8.1f%% %12.2f\n", "jackknife, clusters of 5 degrees", percent(covered5, fits), median(jack5));
+        std::printf("  %-34s %8.1f%% %12.2f\n", "jackknife, clusters of 30 degrees", percent(covered30, fits), median(jack30));
     }
     return 0;
 }
