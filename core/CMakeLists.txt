@@ -34,6 +34,7 @@ add_library(accelcal_core STATIC
     src/result_json.cpp
     src/coefficient_files.cpp
     src/text/byte_source.cpp
+    src/text/utf8.cpp
     src/readers/csv_dialect.cpp
     src/readers/csv_reader.cpp
     src/readers/detect.cpp

@@ -52,7 +52,7 @@ void MetadataPanel::update() {
     setRow(tr("Clock"), orDash(i.timeZone), tr("Times are shown on the recording's own clock."));
     setRow(tr("Units"), orDash(i.units));
     QStringList notes;
-    for (const std::string& n : i.notes) notes << QString::fromStdString(n);
+    for (const std::string& n : recordingNotes(i, tl)) notes << QString::fromStdString(n);
     setRow(tr("Notes"), notes.isEmpty() ? tr("none") : notes.join("\n"));
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "accelcal/error.h"
 
@@ -40,6 +41,7 @@ void FeatureExtractor::startWindow(double timeS) {
            gridStartS_ + static_cast<double>(windowIndex_) * options_.windowS > timeS)
         --windowIndex_;
     count_ = 0;
+    temperatureCount_ = 0;
     windowTouchedByGap_ = false;
     for (int a = 0; a < 3; ++a) sum_[a] = sumSq_[a] = 0;
     sumMagnitude_ = sumTemperature_ = 0;
@@ -58,10 +60,10 @@ void FeatureExtractor::closeWindow() {
         w.maxG[a] = max_[a];
     }
     w.meanMagnitudeG = sumMagnitude_ / n;
-    if (set_.hasTemperature) w.meanTemperatureC = sumTemperature_ / n;
+    if (set_.hasTemperature && temperatureCount_ > 0) w.meanTemperatureC = sumTemperature_ / temperatureCount_;
     w.samples = count_;
-    const double expected = options_.windowS * set_.timeline.nominalRateHz;
-    w.complete = !windowTouchedByGap_ && n >= options_.minFillFraction * expected;
+    // Whether it holds enough samples is judged at the end, against the measured rate.
+    w.complete = !windowTouchedByGap_;
     set_.windows.push_back(w);
 }
 
@@ -140,9 +142,17 @@ void FeatureExtractor::add(const SampleChunk& chunk) {
             min_[a] = lo;
             max_[a] = hi;
         }
+        std::uint32_t tn = 0;
         if (temp) {
-#pragma omp simd reduction(+ : tt)
-            for (std::size_t k = i; k < j; ++k) tt += temp[k];
+            const float lo = static_cast<float>(options_.lowestTemperatureC);
+            const float hi = static_cast<float>(options_.highestTemperatureC);
+#pragma omp simd reduction(+ : tt, tn)
+            for (std::size_t k = i; k < j; ++k) {
+                const bool plausible = temp[k] >= lo && temp[k] <= hi;  // false for NaN too
+                tt += plausible ? temp[k] : 0.0f;
+                tn += plausible ? 1u : 0u;
+            }
+            tl.implausibleTemperatures += (j - i) - tn;
         }
         sum_[0] += s0;
         sum_[1] += s1;
@@ -152,6 +162,7 @@ void FeatureExtractor::add(const SampleChunk& chunk) {
         sumSq_[2] += q2;
         sumMagnitude_ += m;
         sumTemperature_ += tt;
+        temperatureCount_ += tn;
         count_ += static_cast<std::uint32_t>(j - i);
         measuredSpanS_ += t[j - 1] - t[i];
         measuredSteps_ += j - 1 - i;
@@ -169,13 +180,48 @@ void FeatureExtractor::reserveFor(std::uint64_t samples) {
     set_.windows.reserve(static_cast<std::size_t>(std::min(windows, 1e8)));
 }
 
+// A window is complete when no gap touches it and it holds the samples its length
+// implies at the rate the recording's own times show: an AX3 whose clock runs 2.4 %
+// slow gives 976 samples in 10 s, not the nominal 1,000, and all of them are good.
+void FeatureExtractor::judgeCompleteness() {
+    Timeline& tl = set_.timeline;
+    const double expected = options_.windowS * tl.measuredRateHz;
+    for (Window& w : set_.windows) w.complete = w.complete && w.samples >= options_.minFillFraction * expected;
+    const double off = tl.measuredRateHz / tl.nominalRateHz - 1;
+    if (std::fabs(off) > 0.005) {
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      "The samples come at %.4g Hz, %.1f %% %s the nominal %.4g Hz: windows were judged against "
+                      "the measured rate.",
+                      tl.measuredRateHz, std::fabs(off) * 100, off < 0 ? "below" : "above", tl.nominalRateHz);
+        tl.notes.push_back(buf);
+    }
+}
+
 FeatureSet FeatureExtractor::finish() {
     closeWindow();
     count_ = 0;
     Timeline& tl = set_.timeline;
     tl.measuredRateHz = measuredSpanS_ > 0 ? static_cast<double>(measuredSteps_) / measuredSpanS_
                                            : tl.nominalRateHz;
+    judgeCompleteness();
+    if (tl.implausibleTemperatures) {
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      "%llu temperature readings (%.2g %% of the samples) outside %.0f to %.0f °C were left out of "
+                      "the windows' temperatures.",
+                      static_cast<unsigned long long>(tl.implausibleTemperatures),
+                      100.0 * static_cast<double>(tl.implausibleTemperatures) / static_cast<double>(tl.samples),
+                      options_.lowestTemperatureC, options_.highestTemperatureC);
+        tl.notes.push_back(buf);
+    }
     return std::move(set_);
+}
+
+std::vector<std::string> recordingNotes(const RecordingInfo& info, const Timeline& timeline) {
+    std::vector<std::string> notes = info.notes;
+    notes.insert(notes.end(), timeline.notes.begin(), timeline.notes.end());
+    return notes;
 }
 
 FeatureSet extractFeatures(SampleReader& reader, const FeatureOptions& options,

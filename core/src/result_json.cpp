@@ -8,11 +8,29 @@
 
 #include "accelcal/datetime.h"
 #include "accelcal/version.h"
+#include "text/utf8.h"
 
 namespace accelcal {
 namespace {
 
 using nlohmann::ordered_json;
+
+// Every key and string as valid UTF-8 (text.h: bytes that are not are read as
+// Windows-1252), so a Latin-1 subject code or a CP1252 CSV header never stops the result.
+ordered_json validUtf8(const ordered_json& j) {
+    if (j.is_string()) return text::asUtf8(j.get_ref<const std::string&>());
+    if (j.is_array()) {
+        ordered_json out = ordered_json::array();
+        for (const auto& v : j) out.push_back(validUtf8(v));
+        return out;
+    }
+    if (j.is_object()) {
+        ordered_json out = ordered_json::object();
+        for (auto it = j.begin(); it != j.end(); ++it) out[text::asUtf8(it.key())] = validUtf8(it.value());
+        return out;
+    }
+    return j;
+}
 
 ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
 
@@ -42,7 +60,7 @@ ordered_json interceptJson(const Coefficients& c) {
 ordered_json optionsJson(const PipelineOptions& o) {
     const ReadOptions& r = o.read;
     const CsvColumns& c = r.columns;
-    return {{"units", r.units == Units::Auto ? "auto" : r.units == Units::G ? "g" : "m/s2"},
+    return validUtf8({{"units", r.units == Units::Auto ? "auto" : r.units == Units::G ? "g" : "m/s2"},
             {"columns", {c.time, c.x, c.y, c.z, c.temperature, c.noTime, c.noTemperature}},
             {"delimiter", std::string(r.delimiter ? 1 : 0, r.delimiter)},
             {"rate_hz", r.rateHz},
@@ -60,7 +78,7 @@ ordered_json optionsJson(const PipelineOptions& o) {
             {"max_uncertainty_mg", o.calibration.identifiability.maxUncertaintyMg},
             {"min_orientations", o.calibration.identifiability.minOrientations},
             {"orientation_radius_deg", o.calibration.identifiability.orientationRadiusDeg},
-            {"coefficients_file", o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile)}};
+            {"coefficients_file", o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile)}});
 }
 
 std::string timeText(const RecordingInfo& info, double s) {
@@ -84,6 +102,8 @@ std::string resultToJson(const FileCalibration& f) {
     j["samples"] = tl.samples;
     j["sample_rate_hz"] = number(tl.measuredRateHz);
     j["nominal_rate_hz"] = number(f.info.nominalRateHz);
+    j["header_rate_hz"] = number(f.info.headerRateHz);
+    j["rate_source"] = f.info.rateSource;
     j["start_time"] = timeText(f.info, tl.firstS);
     j["end_time"] = timeText(f.info, tl.lastS);
     j["time_zone"] = f.info.timeZone;
@@ -151,8 +171,8 @@ std::string resultToJson(const FileCalibration& f) {
     j["intercept_form"] = interceptJson(r.coefficients);
     j["options"] = optionsJson(o);
     j["metadata"] = f.info.metadata;
-    j["notes"] = f.info.notes;
-    return j.dump(2) + "\n";
+    j["notes"] = recordingNotes(f.info, f.features.timeline);
+    return validUtf8(j).dump(2) + "\n";
 }
 
 std::string optionsToJson(const PipelineOptions& options) { return optionsJson(options).dump(); }

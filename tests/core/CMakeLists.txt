@@ -16,3 +16,4 @@ accelcal_add_test(test_bad_inputs SOURCES test_bad_inputs.cpp LIBS ${LIBZIP_LIBR
 target_include_directories(test_bad_inputs PRIVATE ${LIBZIP_INCLUDE_DIR})
 accelcal_add_test(test_identifiability SOURCES test_identifiability.cpp LIBS accelcal_posture_study)
 target_compile_definitions(test_identifiability PRIVATE ACCELCAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+accelcal_add_test(test_timestamps SOURCES test_timestamps.cpp LIBS accelcal_device_writers nlohmann_json::nlohmann_json)

@@ -80,7 +80,7 @@ private slots:
         o.days = 0.01;
         const std::string path = dir_.filePath("bad.gt3x").toStdString();
         SimulatedRecording source(o);
-        test::writeGt3x(source, path, 100);
+        test::writeGt3x(source, path, {.badChecksumRecord = 100});
         ReadOptions noFill;
         noFill.fillIdleSleep = false;
         const test::Recording r = test::readAllSamples(path, noFill);

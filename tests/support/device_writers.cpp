@@ -67,8 +67,15 @@ private:
 
 }  // namespace
 
-void writeCwa(SampleReader& source, const std::string& path, bool packed) {
-    const double fs = source.info().nominalRateHz;
+double faultShiftS(const DeviceFileFaults& f, long block) {
+    double shift = 0;
+    if (f.glitchBlock >= 0 && block == f.glitchBlock) shift += f.glitchS;
+    if (f.gapFromBlock >= 0 && block >= f.gapFromBlock) shift += f.gapS;
+    return shift;
+}
+
+void writeCwa(SampleReader& source, const std::string& path, bool packed, const DeviceFileFaults& faults) {
+    const double fs = faults.headerRateHz > 0 ? faults.headerRateHz : source.info().nominalRateHz;
     const int code = rateCode(fs) | 0x40;  // ±8 g
     std::ofstream out(path, std::ios::binary);
     unsigned char header[1024];
@@ -83,9 +90,9 @@ void writeCwa(SampleReader& source, const std::string& path, bool packed) {
     put16(header + 11, 0);
     header[36] = static_cast<unsigned char>(code);
     header[41] = 45;
-    const char annotation[] = "_sc=77&_p=left+wrist";
+    const std::string annotation = faults.headerText.empty() ? "_sc=77&_p=left+wrist" : faults.headerText;
     std::memset(header + 64, ' ', 448);
-    std::memcpy(header + 64, annotation, sizeof annotation - 1);
+    std::memcpy(header + 64, annotation.data(), std::min<std::size_t>(annotation.size(), 448));
     Samples samples(source);
     double t = 0;
     float v[3] = {0, 0, 0}, temperature = 0;
@@ -99,8 +106,9 @@ void writeCwa(SampleReader& source, const std::string& path, bool packed) {
         b[1] = 'X';
         put16(b + 2, 508);
         // The first sample's time: whole seconds, a 15-bit fraction, no offset.
-        double whole = std::floor(t);
-        int frac15 = static_cast<int>(std::lround((t - whole) * 32768));
+        const double blockT = t + faultShiftS(faults, static_cast<long>(sequence));
+        double whole = std::floor(blockT);
+        int frac15 = static_cast<int>(std::lround((blockT - whole) * 32768));
         if (frac15 == 32768) {
             frac15 = 0;
             whole += 1;
@@ -145,8 +153,8 @@ void writeCwa(SampleReader& source, const std::string& path, bool packed) {
     if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-void writeGeneactivBin(SampleReader& source, const std::string& path) {
-    const double fs = source.info().nominalRateHz;
+void writeGeneactivBin(SampleReader& source, const std::string& path, const DeviceFileFaults& faults) {
+    const double fs = faults.headerRateHz > 0 ? faults.headerRateHz : source.info().nominalRateHz;
     std::ofstream out(path, std::ios::binary);
     Samples samples(source);
     double t = 0;
@@ -165,7 +173,9 @@ void writeGeneactivBin(SampleReader& source, const std::string& path) {
            "Accelerometer Units:g\r\n\r\nConfiguration Info\r\nMeasurement Frequency:"
         << rate << " Hz\r\nMeasurement Period:168 Hours\r\nStart Time:" << msTime(t)
         << "\r\nTime Zone:GMT +00:00\r\n\r\nTrial Info\r\nStudy Centre:test\r\n\r\nSubject Info\r\n"
-           "Device Location Code:left wrist\r\n\r\nCalibration Data\r\nx gain:25600\r\nx offset:0\r\ny gain:25600\r\n"
+           "Device Location Code:left wrist\r\n"
+        << (faults.headerText.empty() ? std::string() : "Subject Code:" + faults.headerText + "\r\n")
+        << "\r\nCalibration Data\r\nx gain:25600\r\nx offset:0\r\ny gain:25600\r\n"
            "y offset:0\r\nz gain:25600\r\nz offset:0\r\nVolts:300\r\nLux:800\r\n\r\nMemory Status\r\n"
            "Number of Pages:0\r\n\r\n";
     static const char hex[] = "0123456789ABCDEF";
@@ -173,7 +183,7 @@ void writeGeneactivBin(SampleReader& source, const std::string& path) {
         char temperatureText[16];
         std::snprintf(temperatureText, sizeof temperatureText, "%.1f", temperature);
         out << "Recorded Data\r\nDevice Unique Serial Code:012345\r\nSequence Number:" << page << "\r\nPage Time:"
-            << msTime(t) << "\r\nUnassigned:\r\nTemperature:" << temperatureText
+            << msTime(t + faultShiftS(faults, page)) << "\r\nUnassigned:\r\nTemperature:" << temperatureText
             << "\r\nBattery voltage:4.1\r\nDevice Status:Recording\r\nMeasurement Frequency:" << rate << "\r\n";
         std::string line;
         for (int i = 0; i < 300 && more; ++i) {
@@ -191,9 +201,49 @@ void writeGeneactivBin(SampleReader& source, const std::string& path) {
     if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-void writeGt3x(SampleReader& source, const std::string& path, long badChecksumRecord) {
+namespace {
+// A zip source of some text and then n spaces, made as libzip reads it: a bomb without
+// the memory.
+struct Spaces {
+    std::string text;
+    std::size_t sent = 0, left = 0;
+};
+zip_int64_t spaces(void* state, void* data, zip_uint64_t length, zip_source_cmd_t command) {
+    auto* s = static_cast<Spaces*>(state);
+    switch (command) {
+        case ZIP_SOURCE_OPEN: return 0;
+        case ZIP_SOURCE_READ: {
+            if (s->sent < s->text.size()) {
+                const std::size_t n = std::min<std::size_t>(s->text.size() - s->sent, length);
+                std::memcpy(data, s->text.data() + s->sent, n);
+                s->sent += n;
+                return static_cast<zip_int64_t>(n);
+            }
+            const std::size_t n = std::min<std::size_t>(s->left, length);
+            std::memset(data, ' ', n);
+            s->left -= n;
+            return static_cast<zip_int64_t>(n);
+        }
+        case ZIP_SOURCE_CLOSE: return 0;
+        case ZIP_SOURCE_STAT: {
+            auto* st = static_cast<zip_stat_t*>(data);
+            zip_stat_init(st);
+            return sizeof(*st);
+        }
+        case ZIP_SOURCE_ERROR: return 0;
+        case ZIP_SOURCE_FREE: delete s; return 0;
+        case ZIP_SOURCE_SUPPORTS:
+            return zip_source_make_command_bitmap(ZIP_SOURCE_OPEN, ZIP_SOURCE_READ, ZIP_SOURCE_CLOSE, ZIP_SOURCE_STAT,
+                                                  ZIP_SOURCE_ERROR, ZIP_SOURCE_FREE, -1);
+        default: return -1;
+    }
+}
+}  // namespace
+
+void writeGt3x(SampleReader& source, const std::string& path, const DeviceFileFaults& faults) {
     const double fs = source.info().nominalRateHz;
     const std::size_t perSecond = static_cast<std::size_t>(std::lround(fs));
+    const long badChecksumRecord = faults.badChecksumRecord;
     const std::string log = path + ".log.bin";
     double first = 0, last = 0;
     {
@@ -218,29 +268,39 @@ void writeGt3x(SampleReader& source, const std::string& path, long badChecksumRe
             }
             record[0] = 0x1E;
             record[1] = 0x1A;
-            put32(record.data() + 2, static_cast<std::uint32_t>(second));
+            put32(record.data() + 2, static_cast<std::uint32_t>(second + faultShiftS(faults, records)));
             put16(record.data() + 6, static_cast<unsigned>(6 * n));
             unsigned char x = 0;
             for (std::size_t i = 0; i < 8 + 6 * n; ++i) x ^= record[i];
             record[8 + 6 * n] = static_cast<unsigned char>(~x ^ (records++ == badChecksumRecord ? 0x5A : 0));
             out.write(reinterpret_cast<char*>(record.data()), static_cast<std::streamsize>(9 + 6 * n));
-            last = second;
+            last = second + faultShiftS(faults, records - 1);
         }
     }
     auto ticks = [](double s) { return std::to_string(static_cast<long long>(s * 1e7 + 621355968000000000.0)); };
+    const std::string claimedRate =
+        faults.headerRateHz > 0 ? std::to_string(static_cast<long>(std::lround(faults.headerRateHz))) : std::to_string(perSecond);
     const std::string info = "Serial Number: TAS1E99999999\r\nDevice Type: Link\r\nFirmware: 1.7.2\r\nBattery Voltage: 4.15\r\n"
-                             "Sample Rate: " + std::to_string(perSecond) + "\r\nStart Date: " + ticks(first) +
+                             "Sample Rate: " + claimedRate + "\r\nStart Date: " + ticks(first) +
                              "\r\nStop Date: 0\r\nLast Sample Time: " + ticks(last + 1) +
                              "\r\nTimeZone: 00:00:00\r\nDownload Date: " + ticks(last + 1) +
-                             "\r\nAcceleration Scale: 256.0\r\nAcceleration Min: -8.0\r\nAcceleration Max: 8.0\r\n";
+                             "\r\nAcceleration Scale: 256.0\r\nAcceleration Min: -8.0\r\nAcceleration Max: 8.0\r\n" +
+                             (faults.headerText.empty() ? std::string() : "Subject Name: " + faults.headerText + "\r\n");
     int error = 0;
     zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error);
     if (!z) throw std::runtime_error("cannot create " + path);
     zip_source_t* logSource = zip_source_file(z, log.c_str(), 0, -1);
     const zip_int64_t logIndex = zip_file_add(z, "log.bin", logSource, ZIP_FL_OVERWRITE);
     zip_set_file_compression(z, static_cast<zip_uint64_t>(logIndex), ZIP_CM_STORE, 0);
-    zip_source_t* infoSource = zip_source_buffer(z, info.data(), info.size(), 0);
-    zip_file_add(z, "info.txt", infoSource, ZIP_FL_OVERWRITE);
+    if (faults.infoPaddingBytes == 0) {
+        zip_source_t* infoSource = zip_source_buffer(z, info.data(), info.size(), 0);
+        zip_file_add(z, "info.txt", infoSource, ZIP_FL_OVERWRITE);
+    } else {
+        // info.txt as its keys, then spaces: a few KB deflated, any size inflated.
+        zip_source_t* padded = zip_source_function(z, spaces, new Spaces{info, 0, faults.infoPaddingBytes});
+        const zip_int64_t index = zip_file_add(z, "info.txt", padded, ZIP_FL_OVERWRITE);
+        zip_set_file_compression(z, static_cast<zip_uint64_t>(index), ZIP_CM_DEFLATE, 9);
+    }
     if (zip_close(z) != 0) throw std::runtime_error("cannot write " + path);
     std::remove(log.c_str());
 }

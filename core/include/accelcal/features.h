@@ -21,8 +21,13 @@ struct FeatureOptions {
     double windowS = 10;
     /// A step between samples longer than this many sample periods is a gap.
     double gapPeriods = 2.0;
-    /// A window needs at least this fraction of the samples its length implies.
+    /// A window needs at least this fraction of the samples its length implies at the
+    /// rate the recording's own times show (a device's clock runs a few % off nominal).
     double minFillFraction = 0.98;
+    /// Temperatures outside this range (°C) are no reading (a -999 sentinel, a glitch):
+    /// left out of the windows' mean temperature, and counted in the notes. The
+    /// devices' sensors work from -40 to +85 °C at most.
+    double lowestTemperatureC = -40, highestTemperatureC = 85;
 };
 
 struct Window {
@@ -31,10 +36,10 @@ struct Window {
     Vec3 sdG{};                     // sample SD (n - 1) of x, y, z
     std::array<float, 3> minG{}, maxG{};  // extremes of x, y, z (plots of a whole recording)
     double meanMagnitudeG = 0;      // mean of sqrt(x² + y² + z²) (GGIR's "Euclidean Norm")
-    double meanTemperatureC = std::numeric_limits<double>::quiet_NaN();
+    double meanTemperatureC = std::numeric_limits<double>::quiet_NaN();  // of its plausible readings
     std::uint32_t samples = 0;
-    /// Holds the samples its length implies and no gap touches it; only complete
-    /// windows can be still.
+    /// Holds the samples its length implies (at the measured rate) and no gap touches
+    /// it; only complete windows can be still.
     bool complete = false;
 };
 
@@ -48,10 +53,13 @@ struct Timeline {
     std::uint64_t samples = 0;
     double firstS = std::numeric_limits<double>::quiet_NaN();
     double lastS = std::numeric_limits<double>::quiet_NaN();
-    double nominalRateHz = 0;   // what the windows were judged against
-    double measuredRateHz = 0;  // samples per second outside gaps
+    double nominalRateHz = 0;   // the reader's (gaps are steps longer than 2 of its periods)
+    double measuredRateHz = 0;  // samples per second outside gaps: what the windows were judged against
     std::vector<Gap> gaps;
     double gapTotalS = 0;
+    std::uint64_t implausibleTemperatures = 0;  // samples whose temperature was left out
+    /// What the pass noticed (a clock off nominal, temperatures left out), for the result.
+    std::vector<std::string> notes;
 
     double durationS() const { return samples ? lastS - firstS : 0; }
 };
@@ -77,6 +85,7 @@ public:
 
 private:
     void closeWindow();
+    void judgeCompleteness();
     void startWindow(double timeS);
     double windowEndS() const;
 
@@ -94,9 +103,13 @@ private:
     double shift_[3] = {0, 0, 0};
     double sum_[3] = {0, 0, 0}, sumSq_[3] = {0, 0, 0};
     double sumMagnitude_ = 0, sumTemperature_ = 0;
+    std::uint32_t temperatureCount_ = 0;  // plausible temperature readings in the window
     float min_[3] = {0, 0, 0}, max_[3] = {0, 0, 0};
     std::uint32_t count_ = 0;
 };
+
+/// What the reader and the feature pass noticed, in that order: the result's notes.
+std::vector<std::string> recordingNotes(const RecordingInfo& info, const Timeline& timeline);
 
 /// Reads all of reader through a FeatureExtractor, reporting progress.
 FeatureSet extractFeatures(SampleReader& reader, const FeatureOptions& options,

@@ -27,7 +27,11 @@ struct RecordingInfo {
     std::string format;          // "csv", "cwa", "bin", "gt3x", "actilife-csv", "simulated"
     std::string device;          // "" when the file does not say
     std::string serial;          // "" when the file does not say
-    double nominalRateHz = 0;    // from the header, or estimated from the first timestamps
+    /// The rate the reader works at: the header's, unless the file's own timestamps
+    /// (blocks, pages, records, the time column) show another; rateSource says which.
+    double nominalRateHz = 0;
+    double headerRateHz = std::numeric_limits<double>::quiet_NaN();  // what the header claims (NaN: no header rate)
+    std::string rateSource;      // e.g. "the page times (the header's 8.57 Hz is 90 % off)"
     double firstSampleS = std::numeric_limits<double>::quiet_NaN();  // time of the first sample
     std::string timeZone;        // "UTC", "+01:00", or "local time, zone unknown"
     TimeFormat timeFormat = TimeFormat::UnixSeconds;

@@ -112,6 +112,8 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
         throw Error(path, "line 3", "the start time '" + startTime + "' is not a time of day");
     ReadOptions o = options;
     o.rateHz = rate;
+    info.headerRateHz = rate;
+    info.rateSource = "the ActiLife header's 'at N Hz'";
     o.startS = static_cast<double>(daysFromCivil(d[2], static_cast<unsigned>(month), static_cast<unsigned>(day)) * 86400 +
                                    t[0] * 3600 + t[1] * 60 + (t.size() > 2 ? t[2] : 0));
     // ActiLife writes g; the CSV reader still checks the magnitude (raw counts look alike).

@@ -26,9 +26,20 @@ void BlockSequencer::emit(double nextStartS, bool follows, SampleChunk& out) {
         if (withTemperature_) out.temperatureC.push_back(current_.temperatureC);
     }
     lastEmittedS_ = out.timeS.back();
+    ++emittedBlocks_;
 }
 
-void BlockSequencer::push(DeviceBlock&& block, SampleChunk& out) {
+// Where next should start, going by from's start, its samples and the block counter.
+bool BlockSequencer::outOfLine(const DeviceBlock& from, const DeviceBlock& next) const {
+    const double blocks = from.sequence >= 0 && next.sequence > from.sequence
+                              ? static_cast<double>(next.sequence - from.sequence)
+                              : 1.0;
+    const double expected = from.startS + blocks * static_cast<double>(from.x.size()) * nominalPeriodS_;
+    return !(std::fabs(next.startS - expected) <= kOutOfLineS);
+}
+
+// The block that follows current_: current_ goes out with it as its look-ahead.
+void BlockSequencer::accept(DeviceBlock&& block, SampleChunk& out) {
     if (held_) {
         const bool follows = block.sequence < 0 || current_.sequence < 0 ||
                              block.sequence == current_.sequence + 1;
@@ -45,7 +56,43 @@ void BlockSequencer::push(DeviceBlock&& block, SampleChunk& out) {
     held_ = true;
 }
 
+// The held run is no glitch: the recording jumped there.
+void BlockSequencer::acceptHeldRun(SampleChunk& out) {
+    std::vector<DeviceBlock> run = std::move(suspects_);
+    suspects_.clear();
+    for (DeviceBlock& b : run) accept(std::move(b), out);
+}
+
+void BlockSequencer::push(DeviceBlock&& block, SampleChunk& out) {
+    if (!suspects_.empty()) {
+        if (!outOfLine(current_, block)) {  // back in line: the run was the glitch
+            outOfLine_ += suspects_.size();
+            suspects_.clear();
+        } else if (suspects_.size() < kLongestGlitch && !outOfLine(suspects_.back(), block)) {
+            suspects_.push_back(std::move(block));  // the run goes on
+            return;
+        } else {
+            // Too long for a glitch, or the time jumps again: the recording jumped. But
+            // when the only block before the run was the file's first, that one is the
+            // odd one out.
+            if (emittedBlocks_ == 0) {
+                ++outOfLine_;
+                held_ = false;
+            }
+            acceptHeldRun(out);
+        }
+    }
+    if (held_ && outOfLine(current_, block)) {
+        suspects_.push_back(std::move(block));
+        return;
+    }
+    accept(std::move(block), out);
+}
+
 void BlockSequencer::finish(SampleChunk& out) {
+    // A short run out of line at the very end: nothing can confirm it; dropped.
+    outOfLine_ += suspects_.size();
+    suspects_.clear();
     if (held_) emit(0, false, out);
     held_ = false;
 }

@@ -4,6 +4,13 @@
 // block's samples come from the blocks: they are spread evenly up to the next block's
 // start when that block follows on, and at the nominal rate otherwise (a gap, a skipped
 // block, the last block). This needs one block of look-ahead, which the sequencer holds.
+//
+// A block whose time is out of line with the one before (more than a minute off where
+// its position says it should start: a glitch with a valid checksum, a time 20 years
+// ahead) is held with any that follow it in line, up to 32 blocks. When the next block
+// is back in line with the blocks before, the held run was the glitch and is dropped
+// (a gap); otherwise the recording really jumped and the run goes out. A single bad
+// time never cuts the recording.
 #pragma once
 
 #include <cstdint>
@@ -33,10 +40,19 @@ public:
     void finish(SampleChunk& out);
 
     std::size_t overlappingBlocksSkipped() const { return overlapping_; }
+    std::size_t outOfLineBlocksDropped() const { return outOfLine_; }
     bool holding() const { return held_; }
+
+    /// How far (s) a block may start from where the one before says it should, and the
+    /// longest run of such blocks that can still be a glitch.
+    static constexpr double kOutOfLineS = 60;
+    static constexpr std::size_t kLongestGlitch = 32;
 
 private:
     void emit(double nextStartS, bool follows, SampleChunk& out);
+    void accept(DeviceBlock&& block, SampleChunk& out);
+    void acceptHeldRun(SampleChunk& out);
+    bool outOfLine(const DeviceBlock& from, const DeviceBlock& next) const;
 
     double nominalPeriodS_;
     bool withTemperature_;
@@ -44,7 +60,8 @@ private:
     DeviceBlock current_;
     bool held_ = false;
     double lastEmittedS_ = -1e300;
-    std::size_t overlapping_ = 0;
+    std::size_t overlapping_ = 0, outOfLine_ = 0, emittedBlocks_ = 0;
+    std::vector<DeviceBlock> suspects_;  // a run of blocks out of line with current_
 };
 
 }  // namespace accelcal::readers

@@ -386,6 +386,7 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
             if (sniff.timeS[i] > sniff.timeS[i - 1]) steps.push_back(sniff.timeS[i] - sniff.timeS[i - 1]);
         if (options.rateHz > 0) {
             rateHz_ = options.rateHz;
+            if (info_.rateSource.empty()) info_.rateSource = "--rate (the times are the time column's)";
         } else if (steps.empty()) {
             throw Error(info_.path, "", "the times do not advance, so the sample rate is unknown",
                         "check the time column, or give the rate (--rate HZ)");
@@ -404,9 +405,11 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
             // Written times are rounded: 30.0000015 Hz is 30 Hz, 85.69998 is 85.7.
             const double rounded = std::round(rateHz_ * 1000) / 1000;
             if (std::fabs(rounded - rateHz_) < 1e-5 * rateHz_) rateHz_ = rounded;
+            info_.rateSource = "the time column (its first rows' steps)";
         }
     } else {
         rateHz_ = options.rateHz;
+        if (info_.rateSource.empty()) info_.rateSource = "--rate (the file has no times)";
     }
     info_.nominalRateHz = rateHz_;
     info_.firstSampleS = dialect_.timeColumn >= 0 ? sniff.timeS.front() : startS_;

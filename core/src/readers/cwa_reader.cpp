@@ -138,7 +138,8 @@ void CwaReader::readHeader() {
     if (upper == 0xFFFF) upper = 0;
     info_.serial = std::to_string(upper << 16 | u16(h + 5));
     const unsigned rateCode = h[36];
-    info_.nominalRateHz = rateFromCode(rateCode);
+    info_.nominalRateHz = info_.headerRateHz = rateFromCode(rateCode);
+    info_.rateSource = "the blocks' timestamps (the header's rate is nominal)";
     info_.metadata["range_g"] = std::to_string(16 >> (rateCode >> 6));
     info_.metadata["session_id"] = std::to_string(u32(h + 7));
     info_.metadata["firmware"] = std::to_string(h[41]);
@@ -300,6 +301,10 @@ void CwaReader::finishNotes() {
     if (sequencer_.overlappingBlocksSkipped())
         info_.notes.push_back(std::to_string(sequencer_.overlappingBlocksSkipped()) +
                               " blocks starting before the previous block ended were skipped.");
+    if (sequencer_.outOfLineBlocksDropped())
+        info_.notes.push_back(std::to_string(sequencer_.outOfLineBlocksDropped()) +
+                              " blocks whose time was out of line with the blocks around them (a minute or more "
+                              "off) were dropped, leaving gaps.");
     if (batteryFirstV_ >= 0) {
         char buf[64];
         std::snprintf(buf, sizeof buf, "%.2f V at the start, %.2f V at the end", batteryFirstV_, batteryLastV_);

@@ -80,6 +80,7 @@ public:
 
 private:
     void readHeader();
+    void checkRateAgainstPageTimes();
     /// Reads one page into chunk with its times. False at the end of the file.
     bool readPage(SampleChunk& chunk);
     [[noreturn]] void fail(const std::string& what) const {
@@ -111,6 +112,58 @@ GeneactivReader::GeneactivReader(const std::string& path, const ReadOptions&) : 
     info_.timeFormat = TimeFormat::IsoDateTime;
     info_.timeDecimals = 3;
     readHeader();
+    checkRateAgainstPageTimes();
+}
+
+// The header's rate against the page times. Pages hold 300 samples each and carry the
+// time of their first sample, rounded to 0.5-1 s, so over many pages they show the rate
+// to a percent or two. Beyond 5 % they win (a header 10x off would stretch the times
+// tenfold and make a 9-minute recording look 90 minutes long).
+void GeneactivReader::checkRateAgainstPageTimes() {
+    constexpr int kPages = 40;
+    constexpr double kTolerance = 0.05;
+    text::LineSource scan(info_.path);
+    std::string_view line;
+    std::vector<double> times;  // page times, in order
+    // Pages take about 10 lines; a damaged file without page times is not read to its end.
+    for (int lines = 0; lines < 100 + 12 * kPages && times.size() < kPages && scan.next(line); ++lines) {
+        const auto [key, value] = keyValue(line);
+        double t;
+        if (key == "Page Time" && pageTime(value, t)) times.push_back(t);
+    }
+    info_.headerRateHz = info_.nominalRateHz;
+    info_.rateSource = "the header's Measurement Frequency";
+    // The longest run of pages whose times step forward alike (a gap or a glitch ends a run).
+    if (times.size() < 3) return;
+    std::vector<double> steps;
+    for (std::size_t i = 1; i < times.size(); ++i) steps.push_back(times[i] - times[i - 1]);
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double typical = sorted[sorted.size() / 2];
+    if (!(typical > 0)) return;
+    std::size_t bestFrom = 0, bestPages = 0;
+    for (std::size_t from = 0; from < steps.size();) {
+        std::size_t to = from;
+        while (to < steps.size() && steps[to] > 0.5 * typical && steps[to] < 2 * typical) ++to;
+        if (to - from > bestPages) bestFrom = from, bestPages = to - from;
+        from = to + 1;
+    }
+    if (bestPages < 2) return;
+    const double span = times[bestFrom + bestPages] - times[bestFrom];
+    const double measured = static_cast<double>(bestPages * kSamplesPerPage) / span;
+    const double off = measured / info_.nominalRateHz - 1;
+    char buf[240];
+    if (std::fabs(off) <= kTolerance) {
+        info_.rateSource = "the header's Measurement Frequency, which the page times confirm";
+        return;
+    }
+    std::snprintf(buf, sizeof buf,
+                  "The header's Measurement Frequency, %g Hz, is %.0f %% off what the page times show, %.4g Hz: "
+                  "the page times were used.",
+                  info_.nominalRateHz, std::fabs(off) * 100, measured);
+    info_.notes.push_back(buf);
+    info_.nominalRateHz = measured;
+    info_.rateSource = "the page times (the header's Measurement Frequency disagrees)";
 }
 
 void GeneactivReader::readHeader() {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "accelcal/datetime.h"
@@ -58,12 +59,72 @@ private:
     std::uint64_t size_ = 0, consumed_ = 0;
 };
 
-std::string readWholeEntry(zip_t* archive, zip_int64_t index, const std::string& path) {
+// A metadata entry (info.txt is a few hundred bytes) read up to maxBytes: a damaged or
+// hostile archive can inflate it to gigabytes. cut: whether it held more.
+std::string readMetadataEntry(zip_t* archive, zip_int64_t index, const std::string& path, std::size_t maxBytes,
+                              bool& cut) {
     ZipEntry entry(archive, index, path);
     std::string text;
     unsigned char buf[4096];
-    for (std::size_t n; (n = entry.read(buf, sizeof buf)) > 0;) text.append(reinterpret_cast<char*>(buf), n);
+    cut = false;
+    for (std::size_t n; (n = entry.read(buf, sizeof buf)) > 0;) {
+        if (text.size() + n > maxBytes) {
+            text.append(reinterpret_cast<char*>(buf), maxBytes - text.size());
+            cut = true;
+            break;
+        }
+        text.append(reinterpret_cast<char*>(buf), n);
+    }
     return text;
+}
+constexpr std::size_t kMaxInfoBytes = 1 << 20;
+// activity.bin: a run of all-zero samples longer than this (s) is no data, but a gap.
+constexpr double kMaxZeroRunS = 60;
+
+// Seconds without records longer than this are left as a gap, not filled: ActiLife's
+// fill of idle sleep would be a day of flat samples that say nothing, taking memory.
+constexpr double kMaxFillS = 24 * 3600;
+// A record this far after the one before is held until the next one shows whether the
+// recording jumped there (an idle device left for days) or one glitched record did.
+constexpr double kOutOfLineS = 24 * 3600;
+
+// The samples an ACTIVITY (12-bit, 9 bytes per 2 samples) or ACTIVITY2 (6 bytes) record holds.
+std::size_t activitySamples(std::size_t bytes, bool twelveBit) { return twelveBit ? bytes * 2 / 9 : bytes / 6; }
+
+// log.bin records one second each, so the samples in its ACTIVITY records are its rate:
+// the most common count among the first full ones (0 when there are none). info.txt can
+// be wrong; the records are what the device did.
+std::size_t recordsRate(ZipEntry& entry) {
+    std::vector<unsigned char> data(1 << 18);
+    std::size_t filled = 0;
+    for (std::size_t n; filled < data.size() && (n = entry.read(data.data() + filled, data.size() - filled)) > 0;)
+        filled += n;
+    std::map<std::size_t, int> counts;
+    int records = 0;
+    for (std::size_t i = 0; i + 9 <= filled && records < 64;) {
+        const unsigned char* r = data.data() + i;
+        const std::size_t n = static_cast<std::size_t>(r[6] | r[7] << 8);
+        if (r[0] != 0x1E || i + 9 + n > filled) {
+            ++i;
+            continue;
+        }
+        unsigned char x = 0;
+        for (std::size_t k = 0; k < 8 + n; ++k) x ^= r[k];
+        if (static_cast<unsigned char>(~x) != r[8 + n]) {
+            ++i;
+            continue;
+        }
+        if ((r[1] == kActivity || r[1] == kActivity2) && n > 1) {
+            ++counts[activitySamples(n, r[1] == kActivity)];
+            ++records;
+        }
+        i += 9 + n;
+    }
+    std::size_t best = 0;
+    int seen = 0;
+    for (const auto& [count, times] : counts)
+        if (times > seen) best = count, seen = times;
+    return best;
 }
 
 std::map<std::string, std::string> parseInfo(std::string text) {
@@ -138,7 +199,11 @@ private:
     bool fill();
     bool readLogRecords(SampleChunk& chunk);
     bool readActivityBin(SampleChunk& chunk);
-    void activity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk);
+    /// false: not consumed, the seconds before it are filled first.
+    bool activity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk);
+    void decodeActivity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk);
+    /// Emits the pending fill while the chunk has room; true when some is left.
+    bool emitPendingFill(SampleChunk& chunk);
     void emit(double timeS, Sample s, SampleChunk& chunk);
     void finishNotes();
 
@@ -166,11 +231,22 @@ private:
     std::uint64_t awakeFilledSamples_ = 0;
     std::uint64_t samples_ = 0, filledSamples_ = 0, checksumErrors_ = 0, usbEvents_ = 0, sleepPeriods_ = 0;
     std::uint64_t imuRecords_ = 0, scaleChangedLate_ = 0;
+    double fillFromS_ = 0, fillToS_ = 0;  // seconds still to fill with the last sample
+    std::uint64_t backwardsRecords_ = 0, outOfLineRecords_ = 0, unfilledGaps_ = 0, longRecords_ = 0;
+    double unfilledS_ = 0;
+    // A record far after the one before, held until the next shows which is out of line.
+    struct Held {
+        std::vector<unsigned char> payload;
+        double second = 0;
+        bool twelveBit = false;
+    };
+    std::optional<Held> held_;
     // activity.bin state
     double startS_ = 0;
     std::uint64_t streamIndex_ = 0;
-    std::vector<std::pair<double, Sample>> zeroRun_;  // held back: trailing zeros are padding
-    std::uint64_t paddingDropped_ = 0;
+    std::uint64_t zeroRun_ = 0;  // all-zero samples held back (trailing zeros are padding)
+    std::uint64_t zeroRunStart_ = 0;  // the stream index of the first of them
+    std::uint64_t zerosDropped_ = 0;  // in runs too long to be data
 };
 
 Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
@@ -202,7 +278,10 @@ Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
         throw Error(path, "", "the .gt3x archive has neither log.bin nor activity.bin: no samples");
     logFormat_ = logIndex >= 0;
 
-    const auto keys = parseInfo(readWholeEntry(archive_.get(), infoIndex, path));
+    bool infoCut = false;
+    const auto keys = parseInfo(readMetadataEntry(archive_.get(), infoIndex, path, kMaxInfoBytes, infoCut));
+    if (infoCut)
+        info_.notes.push_back("info.txt holds more than 1 MiB (it has a few hundred bytes): only its first MiB was read.");
     auto get = [&](const char* k) {
         auto it = keys.find(k);
         return it == keys.end() ? std::string() : it->second;
@@ -211,6 +290,22 @@ Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
     info_.device = "ActiGraph " + (get("Device Type").empty() ? std::string("GT3X") : get("Device Type"));
     if (!number(get("Sample Rate"), rateHz_) || !(rateHz_ > 0) || rateHz_ > 1000)
         throw Error(path, "info.txt", "the sample rate '" + get("Sample Rate") + "' is not a rate");
+    info_.headerRateHz = rateHz_;
+    info_.rateSource = "info.txt's Sample Rate";
+    if (logFormat_) {
+        ZipEntry probe(archive_.get(), logIndex, path);
+        const std::size_t perRecord = recordsRate(probe);
+        if (perRecord > 0 && perRecord <= 1000 && std::fabs(static_cast<double>(perRecord) - rateHz_) > 0.5) {
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "info.txt says %g Hz, but the records hold %zu samples a second: %zu Hz used.",
+                          rateHz_, perRecord, perRecord);
+            info_.notes.push_back(buf);
+            rateHz_ = static_cast<double>(perRecord);
+            info_.rateSource = "the records' samples per second (info.txt's Sample Rate disagrees)";
+        } else if (perRecord > 0) {
+            info_.rateSource = "info.txt's Sample Rate, which the records confirm";
+        }
+    }
     info_.nominalRateHz = rateHz_;
     // The scale: info.txt, else by model (docs/formats.md 3.2); a PARAMETERS record wins.
     const std::string prefix = info_.serial.substr(0, 3);
@@ -257,19 +352,61 @@ void Gt3xReader::emit(double timeS, Sample s, SampleChunk& chunk) {
     chunk.z.push_back(s.z);
 }
 
-// One ACTIVITY (12-bit, y x z) or ACTIVITY2 (int16, x y z) record: one second of samples.
-void Gt3xReader::activity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk) {
+bool Gt3xReader::emitPendingFill(SampleChunk& chunk) {
     const std::size_t perSecond = static_cast<std::size_t>(std::lround(rateHz_));
-    // Seconds with no record between two records: ActiLife repeats the last sample (the
-    // device stored nothing while in idle sleep, or lost a record). After a USB event the
-    // last sample is zero, which ActiLife writes as zeros: those stay a gap here.
-    if (fillIdleSleep_ && haveLast_ && second > nextSecond_ && !lastIsUsbZero_) {
-        for (double s = nextSecond_; s < second; s += 1) {
-            for (std::size_t i = 0; i < perSecond; ++i) emit(s + static_cast<double>(i) / rateHz_, last_, chunk);
-            filledSamples_ += perSecond;
-            if (!sleptSinceActivity_) awakeFilledSamples_ += perSecond;
+    while (fillFromS_ < fillToS_ && chunk.size() < 60000) {
+        for (std::size_t i = 0; i < perSecond; ++i) emit(fillFromS_ + static_cast<double>(i) / rateHz_, last_, chunk);
+        filledSamples_ += perSecond;
+        if (!sleptSinceActivity_) awakeFilledSamples_ += perSecond;
+        fillFromS_ += 1;
+    }
+    return fillFromS_ < fillToS_;
+}
+
+// One ACTIVITY (12-bit, y x z) or ACTIVITY2 (int16, x y z) record: one second of samples.
+bool Gt3xReader::activity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk) {
+    // A record held for being far after the one before: this one decides. Back in line
+    // with the records before it, the held one was the glitch; otherwise the recording
+    // really jumped, and the held one goes first.
+    if (held_) {
+        Held h = std::move(*held_);
+        held_.reset();
+        if (second < h.second && second >= nextSecond_) {
+            ++outOfLineRecords_;
+        } else {
+            ++unfilledGaps_;  // a jump of more than a day is never filled (kMaxFillS)
+            unfilledS_ += h.second - nextSecond_;
+            decodeActivity(h.payload.data(), h.payload.size(), h.second, h.twelveBit, chunk);
         }
     }
+    if (haveLast_ && second < nextSecond_) {  // time going backwards: the record is dropped
+        ++backwardsRecords_;
+        return true;
+    }
+    if (haveLast_ && second - nextSecond_ > kOutOfLineS) {
+        held_ = Held{std::vector<unsigned char>(p, p + n), second, twelveBit};
+        return true;
+    }
+    // Seconds with no record between two records: ActiLife repeats the last sample (the
+    // device stored nothing while in idle sleep, or lost a record). After a USB event the
+    // last sample is zero, which ActiLife writes as zeros: those stay a gap here. The fill
+    // is emitted chunk by chunk, so a long one takes no memory.
+    if (fillIdleSleep_ && haveLast_ && second > nextSecond_ && !lastIsUsbZero_) {
+        if (second - nextSecond_ <= kMaxFillS) {
+            fillFromS_ = nextSecond_;
+            fillToS_ = second;
+            nextSecond_ = second;
+            return false;
+        }
+        ++unfilledGaps_;
+        unfilledS_ += second - nextSecond_;
+    }
+    decodeActivity(p, n, second, twelveBit, chunk);
+    return true;
+}
+
+void Gt3xReader::decodeActivity(const unsigned char* p, std::size_t n, double second, bool twelveBit,
+                                SampleChunk& chunk) {
     if (n == 1) {  // a USB connection event: no samples, and a zero "last sample"
         ++usbEvents_;
         lastIsUsbZero_ = true;
@@ -279,8 +416,11 @@ void Gt3xReader::activity(const unsigned char* p, std::size_t n, double second, 
     }
     lastIsUsbZero_ = false;
     sleptSinceActivity_ = false;
-    std::size_t count = twelveBit ? n * 2 / 9 : n / 6;
-    count = std::min(count, perSecond);
+    const std::size_t count = activitySamples(n, twelveBit);
+    // A record holds one second: more samples than the rate are kept, spread over it.
+    const double period = count > static_cast<std::size_t>(std::lround(rateHz_)) ? 1.0 / static_cast<double>(count)
+                                                                                 : 1.0 / rateHz_;
+    if (count > static_cast<std::size_t>(std::lround(rateHz_))) ++longRecords_;
     for (std::size_t k = 0; k < count; ++k) {
         int v[3];
         if (twelveBit) {
@@ -296,7 +436,7 @@ void Gt3xReader::activity(const unsigned char* p, std::size_t n, double second, 
         }
         last_ = {toG(v[0], scale_), toG(v[1], scale_), toG(v[2], scale_)};
         haveLast_ = true;
-        emit(second + static_cast<double>(k) / rateHz_, last_, chunk);
+        emit(second + static_cast<double>(k) * period, last_, chunk);
     }
     samples_ += count;
     if (std::isnan(info_.firstSampleS) && count) info_.firstSampleS = second;
@@ -305,6 +445,7 @@ void Gt3xReader::activity(const unsigned char* p, std::size_t n, double second, 
 
 bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
     while (chunk.size() < 60000) {
+        if (emitPendingFill(chunk)) return true;
         if (filled_ - position_ < 8 + 65536 + 1 && !eof_) fill();
         if (position_ >= filled_) return false;
         const unsigned char* r = buffer_.data() + position_;
@@ -338,8 +479,10 @@ bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
         }
         const unsigned char* payload = r + 8;
         switch (type) {
-            case kActivity: activity(payload, n, second, true, chunk); break;
-            case kActivity2: activity(payload, n, second, false, chunk); break;
+            case kActivity:
+            case kActivity2:
+                if (!activity(payload, n, second, type == kActivity, chunk)) continue;  // fill first
+                break;
             case kEvent:
                 if (n >= 1 && payload[0] == 0x08) {
                     sleptSinceActivity_ = true;
@@ -389,15 +532,25 @@ bool Gt3xReader::readActivityBin(SampleChunk& chunk) {
                 v[c] = raw;
             }
             const Sample s{toG(v[1], scale_), toG(v[0], scale_), toG(v[2], scale_)};
-            const double t = startS_ + static_cast<double>(streamIndex_++) / rateHz_;
+            const std::uint64_t index = streamIndex_++;
             if (v[0] == 0 && v[1] == 0 && v[2] == 0) {
-                zeroRun_.emplace_back(t, s);
+                if (zeroRun_++ == 0) zeroRunStart_ = index;
                 continue;
             }
-            for (const auto& [zt, zs] : zeroRun_) emit(zt, zs, chunk);
-            samples_ += zeroRun_.size() + 1;
-            zeroRun_.clear();
-            emit(t, s, chunk);
+            // Zeros that data followed: a short run was data (emitted); a run of more than
+            // a minute is not (a sensor under gravity never reads 0, 0, 0 for that long)
+            // and stays a gap. The run is a count, never a copy: a compressed archive can
+            // hold billions of zeros.
+            if (zeroRun_ <= kMaxZeroRunS * rateHz_) {
+                for (std::uint64_t z = 0; z < zeroRun_; ++z)
+                    emit(startS_ + static_cast<double>(zeroRunStart_ + z) / rateHz_, Sample{}, chunk);
+                samples_ += zeroRun_;
+            } else {
+                zerosDropped_ += zeroRun_;
+            }
+            zeroRun_ = 0;
+            ++samples_;
+            emit(startS_ + static_cast<double>(index) / rateHz_, s, chunk);
             if (std::isnan(info_.firstSampleS)) info_.firstSampleS = chunk.timeS.front();
         }
         position_ += 9;
@@ -418,8 +571,26 @@ void Gt3xReader::finishNotes() {
     if (usbEvents_) info_.notes.push_back(std::to_string(usbEvents_) + " USB connection events; the seconds after them hold no samples.");
     if (imuRecords_) info_.notes.push_back("IMU records (" + std::to_string(imuRecords_) + ") are present and not used.");
     if (scaleChangedLate_) info_.notes.push_back("The acceleration scale changed after the first samples.");
-    if (!zeroRun_.empty() || paddingDropped_)
-        info_.notes.push_back(std::to_string(zeroRun_.size() + paddingDropped_) + " trailing all-zero samples (padding) were dropped.");
+    if (zeroRun_) info_.notes.push_back(std::to_string(zeroRun_) + " trailing all-zero samples (padding) were dropped.");
+    if (zerosDropped_)
+        info_.notes.push_back(std::to_string(zerosDropped_) +
+                              " all-zero samples in runs of more than a minute (no sensor reads 0, 0, 0 that long) "
+                              "were dropped: gaps.");
+    if (held_) ++outOfLineRecords_;  // the last record, far after the others: nothing can confirm it
+    if (backwardsRecords_)
+        info_.notes.push_back(std::to_string(backwardsRecords_) +
+                              " records whose time went back before the records before them were dropped.");
+    if (outOfLineRecords_)
+        info_.notes.push_back(std::to_string(outOfLineRecords_) +
+                              " records whose time jumped more than a day ahead of their neighbours were dropped.");
+    if (unfilledGaps_) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%llu gaps of more than a day without records (%.1f h) were left as gaps, not filled.",
+                      static_cast<unsigned long long>(unfilledGaps_), unfilledS_ / 3600);
+        info_.notes.push_back(buf);
+    }
+    if (longRecords_)
+        info_.notes.push_back(std::to_string(longRecords_) + " records held more samples than the rate; all were kept.");
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", scale_);
     info_.metadata["scale_lsb_per_g"] = buf;

@@ -277,6 +277,7 @@ SimulatedRecording::SimulatedRecording(const SimulationOptions& options, std::si
     i.device = "accelcal simulator";
     i.serial = "seed " + std::to_string(options.seed);
     i.nominalRateHz = options.rateHz;
+    i.rateSource = "the simulation";
     i.firstSampleS = options.startS;
     i.timeZone = "UTC";
     i.timeFormat = TimeFormat::UnixSeconds;
