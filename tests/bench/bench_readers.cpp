@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmarks of the device readers: they print figures, they assert nothing about time.
 //
-//   accelcal-bench-readers [--quick] [--work DIR]
+//   accelcal-bench-readers [--quick] [--work DIR] [--only decode|faults]
 //
 // For each format, a simulated week at 100 Hz (a day for .bin, whose text is 13 bytes
 // a sample) is written once in DIR; then decoding alone and decoding + window features
 // are timed, in samples per second on one core; then accelcal-cli calibrates the .cwa
-// week end to end (wall time, peak memory).
+// week end to end (wall time, peak memory); and the peak memory of the .gt3x faults
+// that once took gigabytes (a gap between records, an info.txt bomb).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -74,6 +75,66 @@ void bench(const char* format, double days, const std::filesystem::path& work, b
                 best[1].s);
 }
 
+struct ChildRun {
+    double wallS = 0, peakMb = 0;
+    int exit = -1;
+};
+
+// accelcal-cli calibrate on one file, as its own process: wall time, peak memory.
+ChildRun calibrateInChild(const std::filesystem::path& path, const std::filesystem::path& out) {
+    std::vector<std::string> args = {ACCELCAL_CLI, "calibrate", "--quiet", "--force", path.string(), "--out", out.string()};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const auto start = Clock::now();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage usage {};
+    wait4(pid, &status, 0, &usage);
+    return {seconds(start), usage.ru_maxrss / 1024.0, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+// The files the readers once spent memory on: .gt3x gaps between records (the idle-sleep
+// fill was allocated whole) and an info.txt that inflates to 1.5 GB; each against the
+// same recording without the fault, in the same run.
+void faults(const std::filesystem::path& work, bool quick) {
+    SimulationOptions o;
+    o.days = quick ? 0.05 : 1;
+    o.rateHz = 30;
+    const auto write = [&](const char* name, const test::DeviceFileFaults& f) {
+        const std::filesystem::path path = work / name;
+        if (!std::filesystem::exists(path)) {
+            SimulatedRecording source(o);
+            test::writeGt3x(source, path.string(), f);
+        }
+        return path;
+    };
+    const long middle = static_cast<long>(o.days * 86400 / 2);
+    struct Case {
+        const char* name;
+        test::DeviceFileFaults faults;
+    };
+    const Case cases[] = {
+        {"fault-none.gt3x", {}},
+        {"fault-gap-20h.gt3x", {.gapFromBlock = middle, .gapS = 20 * 3600.0}},
+        {"fault-gap-5d.gt3x", {.gapFromBlock = middle, .gapS = 5 * 86400.0}},
+        {"fault-gap-60d.gt3x", {.gapFromBlock = middle, .gapS = 60 * 86400.0}},
+        {"fault-info-bomb.gt3x", {.infoPaddingBytes = (quick ? std::size_t(64) : std::size_t(1536)) << 20}},
+    };
+    double baseline = 0;
+    for (const Case& c : cases) {
+        const std::filesystem::path path = write(c.name, c.faults);
+        const ChildRun r = calibrateInChild(path, work / "fault-results");
+        if (baseline == 0) baseline = r.peakMb;
+        std::printf("faults %-22s %8.1f MB on disk: %.2f s, %4.0f MB peak (%.2fx the clean file), exit %d\n", c.name,
+                    std::filesystem::file_size(path) / 1e6, r.wallS, r.peakMb, r.peakMb / baseline, r.exit);
+    }
+}
+
 void endToEnd(const std::filesystem::path& work, double days) {
     const std::filesystem::path path = work / ("bench-" + std::to_string(static_cast<int>(days * 24)) + "h-100hz.cwa");
     std::vector<std::string> args = {ACCELCAL_CLI, "calibrate", "--quiet", path.string(), "--out", (work / "results").string()};
@@ -97,22 +158,27 @@ void endToEnd(const std::filesystem::path& work, double days) {
 
 int main(int argc, char** argv) {
     bool quick = false;
+    std::string only;  // one section: decode (the three formats and the end-to-end week), faults
     std::filesystem::path work = "bench-data";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--quick") quick = true;
         else if (a == "--work" && i + 1 < argc) work = argv[++i];
+        else if (a == "--only" && i + 1 < argc) only = argv[++i];
         else {
-            std::fprintf(stderr, "usage: accelcal-bench-readers [--quick] [--work DIR]\n");
+            std::fprintf(stderr, "usage: accelcal-bench-readers [--quick] [--work DIR] [--only decode|faults]\n");
             return 2;
         }
     }
     std::filesystem::create_directories(work);
     const double week = quick ? 0.05 : 7;
     std::printf("accelcal reader benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "", work.c_str());
-    bench("cwa", week, work, quick);
-    bench("gt3x", week, work, quick);
-    bench("bin", quick ? 0.05 : 1, work, quick);
-    endToEnd(work, week);
+    if (only.empty() || only == "decode") {
+        bench("cwa", week, work, quick);
+        bench("gt3x", week, work, quick);
+        bench("bin", quick ? 0.05 : 1, work, quick);
+        endToEnd(work, week);
+    }
+    if (only.empty() || only == "faults") faults(work, quick);
     return 0;
 }
