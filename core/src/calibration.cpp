@@ -129,9 +129,9 @@ void addAll(std::vector<Finding>& to, const std::vector<Finding>& from) { to.ins
 
 }  // namespace
 
-NormStatistics normStatistics(const StillPoints& p, const Coefficients& c) {
-    NormStatistics s;
-    if (p.size() == 0) return s;
+namespace {
+// ||cal(m)|| of every still mean.
+std::vector<double> correctedNorms(const StillPoints& p, const Coefficients& c) {
     std::vector<double> norms(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
         const double t = p.hasTemperature() ? p.temperatureC[i] : 0.0;
@@ -142,6 +142,14 @@ NormStatistics normStatistics(const StillPoints& p, const Coefficients& c) {
         }
         norms[i] = std::sqrt(n2);
     }
+    return norms;
+}
+}  // namespace
+
+NormStatistics normStatistics(const StillPoints& p, const Coefficients& c) {
+    NormStatistics s;
+    if (p.size() == 0) return s;
+    const std::vector<double> norms = correctedNorms(p, c);
     s.meanG = std::accumulate(norms.begin(), norms.end(), 0.0) / static_cast<double>(norms.size());
     if (norms.size() > 1) {
         double ss = 0;
@@ -261,15 +269,7 @@ FitMethod parseMethod(const std::string& name) {
 double calibrationErrorG(const StillPoints& p, const Coefficients& c) {
     if (p.size() == 0) return std::numeric_limits<double>::quiet_NaN();
     double sum = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const double t = p.hasTemperature() ? p.temperatureC[i] : 0.0;
-        double n2 = 0;
-        for (int a = 0; a < 3; ++a) {
-            const double v = c.apply(a, p.meanG[i][a], t);
-            n2 += v * v;
-        }
-        sum += std::fabs(std::sqrt(n2) - 1);
-    }
+    for (double n : correctedNorms(p, c)) sum += std::fabs(n - 1);
     return sum / static_cast<double>(p.size());
 }
 

@@ -20,21 +20,10 @@ Vec3 unit(const Vec3& v) {
 
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// Directions spread evenly over the sphere (a Fibonacci lattice): where the
-// calibration's error is looked for. 500 leave no gap wider than about 9°, and the
-// error varies slowly with direction (a quadratic form in it).
+// Where the calibration's error is looked for: the error varies slowly with direction
+// (a quadratic form in it), so 500 directions find its worst.
 const std::vector<Vec3>& sphereDirections() {
-    static const std::vector<Vec3> directions = [] {
-        constexpr int n = 500;
-        std::vector<Vec3> d(n);
-        const double golden = M_PI * (3 - std::sqrt(5.0));
-        for (int i = 0; i < n; ++i) {
-            const double z = 1 - (2 * i + 1) / static_cast<double>(n);
-            const double r = std::sqrt(1 - z * z);
-            d[i] = {r * std::cos(golden * i), r * std::sin(golden * i), z};
-        }
-        return d;
-    }();
+    static const std::vector<Vec3> directions = evenlySpreadDirections(500);
     return directions;
 }
 
@@ -60,6 +49,17 @@ double chiSquared(simulate::Random& random, int dof) {
 }
 
 }  // namespace
+
+std::vector<Vec3> evenlySpreadDirections(int n) {
+    std::vector<Vec3> d(static_cast<std::size_t>(std::max(n, 0)));
+    const double golden = M_PI * (3 - std::sqrt(5.0));
+    for (int i = 0; i < n; ++i) {
+        const double z = 1 - (2 * i + 1) / static_cast<double>(n);
+        const double r = std::sqrt(1 - z * z);
+        d[static_cast<std::size_t>(i)] = {r * std::cos(golden * i), r * std::sin(golden * i), z};
+    }
+    return d;
+}
 
 OrientationClusters clusterOrientations(const std::vector<Vec3>& means, double radiusDeg) {
     OrientationClusters out;

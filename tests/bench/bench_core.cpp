@@ -7,9 +7,6 @@
 // csv           CSV parsing in MB/s (plain and gzip), read only
 // fits          each fit method on 60,000 still windows
 // end-to-end    accelcal-cli calibrate on a simulated 7-day 100 Hz CSV: wall time, peak memory
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -23,6 +20,7 @@
 #include "accelcal/readers.h"
 #include "accelcal/simulate.h"
 #include "accelcal/stillness.h"
+#include "child_run.h"
 
 using namespace accelcal;
 using Clock = std::chrono::steady_clock;
@@ -123,27 +121,8 @@ void benchFits(bool quick) {
     }
 }
 
-struct ChildRun {
-    double wallS = 0;
-    double peakMb = 0;
-    int status = -1;
-};
-
-ChildRun runChild(const std::vector<std::string>& args) {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const auto start = Clock::now();
-    const pid_t pid = fork();
-    if (pid == 0) {
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    int status = 0;
-    struct rusage usage {};
-    wait4(pid, &status, 0, &usage);
-    return {seconds(start), usage.ru_maxrss / 1024.0, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
-}
+using bench::ChildRun;
+using bench::runChild;
 
 void benchEndToEnd(const std::filesystem::path& work, bool quick) {
     const std::string days = quick ? "0.02" : "7";

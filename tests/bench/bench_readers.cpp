@@ -8,9 +8,6 @@
 // are timed, in samples per second on one core; then accelcal-cli calibrates the .cwa
 // week end to end (wall time, peak memory); and the peak memory of the .gt3x faults
 // that once took gigabytes (a gap between records, an info.txt bomb).
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -21,6 +18,7 @@
 #include "accelcal/features.h"
 #include "accelcal/readers.h"
 #include "accelcal/simulate.h"
+#include "child_run.h"
 #include "device_writers.h"
 
 using namespace accelcal;
@@ -49,7 +47,7 @@ Pass decode(const std::string& path, bool features) {
     return p;
 }
 
-void bench(const char* format, double days, const std::filesystem::path& work, bool quick) {
+void benchFormat(const char* format, double days, const std::filesystem::path& work, bool quick) {
     const std::filesystem::path path = work / (std::string("bench-") + std::to_string(static_cast<int>(days * 24)) + "h-100hz." + format);
     if (!std::filesystem::exists(path)) {
         SimulationOptions o;
@@ -75,27 +73,9 @@ void bench(const char* format, double days, const std::filesystem::path& work, b
                 best[1].s);
 }
 
-struct ChildRun {
-    double wallS = 0, peakMb = 0;
-    int exit = -1;
-};
-
-// accelcal-cli calibrate on one file, as its own process: wall time, peak memory.
-ChildRun calibrateInChild(const std::filesystem::path& path, const std::filesystem::path& out) {
-    std::vector<std::string> args = {ACCELCAL_CLI, "calibrate", "--quiet", "--force", path.string(), "--out", out.string()};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const auto start = Clock::now();
-    const pid_t pid = fork();
-    if (pid == 0) {
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    int status = 0;
-    struct rusage usage {};
-    wait4(pid, &status, 0, &usage);
-    return {seconds(start), usage.ru_maxrss / 1024.0, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+// accelcal-cli calibrate on one file, as its own process.
+bench::ChildRun calibrateInChild(const std::filesystem::path& path, const std::filesystem::path& out) {
+    return bench::runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", path.string(), "--out", out.string()});
 }
 
 // The files the readers once spent memory on: .gt3x gaps between records (the idle-sleep
@@ -128,30 +108,18 @@ void faults(const std::filesystem::path& work, bool quick) {
     double baseline = 0;
     for (const Case& c : cases) {
         const std::filesystem::path path = write(c.name, c.faults);
-        const ChildRun r = calibrateInChild(path, work / "fault-results");
+        const bench::ChildRun r = calibrateInChild(path, work / "fault-results");
         if (baseline == 0) baseline = r.peakMb;
         std::printf("faults %-22s %8.1f MB on disk: %.2f s, %4.0f MB peak (%.2fx the clean file), exit %d\n", c.name,
-                    std::filesystem::file_size(path) / 1e6, r.wallS, r.peakMb, r.peakMb / baseline, r.exit);
+                    std::filesystem::file_size(path) / 1e6, r.wallS, r.peakMb, r.peakMb / baseline, r.status);
     }
 }
 
 void endToEnd(const std::filesystem::path& work, double days) {
     const std::filesystem::path path = work / ("bench-" + std::to_string(static_cast<int>(days * 24)) + "h-100hz.cwa");
-    std::vector<std::string> args = {ACCELCAL_CLI, "calibrate", "--quiet", path.string(), "--out", (work / "results").string()};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const auto start = Clock::now();
-    const pid_t pid = fork();
-    if (pid == 0) {
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    int status = 0;
-    struct rusage usage {};
-    wait4(pid, &status, 0, &usage);
-    std::printf("end-to-end calibrate %s: %.2f s wall, %.0f MB peak, exit %d\n", path.filename().c_str(), seconds(start),
-                usage.ru_maxrss / 1024.0, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    const bench::ChildRun r = calibrateInChild(path, work / "results");
+    std::printf("end-to-end calibrate %s: %.2f s wall, %.0f MB peak, exit %d\n", path.filename().c_str(), r.wallS,
+                r.peakMb, r.status);
 }
 
 }  // namespace
@@ -174,9 +142,9 @@ int main(int argc, char** argv) {
     const double week = quick ? 0.05 : 7;
     std::printf("accelcal reader benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "", work.c_str());
     if (only.empty() || only == "decode") {
-        bench("cwa", week, work, quick);
-        bench("gt3x", week, work, quick);
-        bench("bin", quick ? 0.05 : 1, work, quick);
+        benchFormat("cwa", week, work, quick);
+        benchFormat("gt3x", week, work, quick);
+        benchFormat("bin", quick ? 0.05 : 1, work, quick);
         endToEnd(work, week);
     }
     if (only.empty() || only == "faults") faults(work, quick);

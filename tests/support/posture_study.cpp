@@ -101,18 +101,9 @@ Vec3 rawReading(const Coefficients& truth, const Vec3& g, double temperatureC) {
     return raw;
 }
 
+// Finer than the check's own 500: the truth is judged where the bound did not look.
 const std::vector<Vec3>& denseDirections() {
-    static const std::vector<Vec3> d = [] {
-        constexpr int n = 2000;
-        std::vector<Vec3> out(n);
-        const double golden = M_PI * (3 - std::sqrt(5.0));
-        for (int i = 0; i < n; ++i) {
-            const double z = 1 - (2 * i + 1) / static_cast<double>(n);
-            const double r = std::sqrt(1 - z * z);
-            out[i] = {r * std::cos(golden * i), r * std::sin(golden * i), z};
-        }
-        return out;
-    }();
+    static const std::vector<Vec3> d = evenlySpreadDirections(2000);
     return d;
 }
 

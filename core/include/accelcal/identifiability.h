@@ -57,6 +57,10 @@ struct OrientationClusters {
     std::size_t count() const { return direction.size(); }
 };
 
+/// n directions spread evenly over the unit sphere (a Fibonacci lattice): 500 leave no
+/// gap wider than about 9°.
+std::vector<Vec3> evenlySpreadDirections(int n);
+
 /// Leader clustering in the points' order (time order): each point joins the first
 /// cluster whose first point is within radiusDeg, or starts one. Deterministic.
 OrientationClusters clusterOrientations(const std::vector<Vec3>& meansG, double radiusDeg);
