@@ -8,6 +8,7 @@ namespace accelcal::ui {
 CoveragePanel::CoveragePanel(Session* session, QWidget* parent) : QWidget(parent), session_(session) {
     auto* form = new QFormLayout(this);
     still_ = new QLabel("–");
+    still_->setWordWrap(true);
     still_->setToolTip(tr("Complete windows whose three SDs are below the threshold and whose |means| are below the "
                           "guard; flat or repeated windows (fills, a stuck sensor) are left out."));
     hours_ = new QLabel("–");

@@ -91,7 +91,6 @@ void MainWindow::buildLayout() {
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 2);
     setCentralWidget(splitter);
-    alignTimeAxes({timePlot_, sdPlot_});
 
     auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
@@ -102,7 +101,7 @@ void MainWindow::buildLayout() {
     };
     metadata_ = new MetadataPanel(session_);
     histogram_ = new SdHistogram(session_);
-    histogram_->setMinimumSize(280, 200);
+    histogram_->setMinimumSize(220, 180);
     coverage_ = new CoveragePanel(session_);
     sphere_ = new SphereView(session_);
     results_ = new ResultsPanel(session_);
@@ -112,7 +111,14 @@ void MainWindow::buildLayout() {
     resultsScroll->setWidgetResizable(true);
     resultsScroll->setFrameShape(QFrame::NoFrame);
     dock(tr("Calibration"), "results", resultsScroll, Qt::RightDockWidgetArea);
-    QDockWidget* recording = dock(tr("Recording"), "recording", metadata_, Qt::BottomDockWidgetArea);
+    // The recording's details can be long (notes, a file name): they wrap, and scroll.
+    auto* metadataScroll = new QScrollArea;
+    metadataScroll->setWidget(metadata_);
+    metadataScroll->setWidgetResizable(true);
+    metadataScroll->setFrameShape(QFrame::NoFrame);
+    metadataScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    metadataScroll->setMinimumWidth(220);
+    QDockWidget* recording = dock(tr("Recording"), "recording", metadataScroll, Qt::BottomDockWidgetArea);
     QDockWidget* sds = dock(tr("Window SDs"), "histogram", histogram_, Qt::BottomDockWidgetArea);
     QDockWidget* still = dock(tr("Still windows"), "coverage", coverage_, Qt::BottomDockWidgetArea);
     splitDockWidget(recording, sds, Qt::Horizontal);

@@ -7,6 +7,14 @@
 
 namespace accelcal::ui {
 
+namespace {
+// Where a long name without spaces may wrap: after _ . - / (a zero-width space).
+QString breakable(QString s) {
+    for (const QString& c : {QString("_"), QString("."), QString("-"), QString("/")}) s.replace(c, c + QChar(0x200B));
+    return s;
+}
+}  // namespace
+
 MetadataPanel::MetadataPanel(Session* session, QWidget* parent) : QWidget(parent), session_(session) {
     form_ = new QFormLayout(this);
     connect(session_, &Session::recordingChanged, this, &MetadataPanel::update);
@@ -18,6 +26,8 @@ void MetadataPanel::setRow(const QString& row, const QString& value, const QStri
     if (!label) {
         label = new QLabel;
         label->setWordWrap(true);
+        // Wrapped to the panel's width, never widening it (a long file name or note).
+        label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
         label->setTextInteractionFlags(Qt::TextSelectableByMouse);
         form_->addRow(row + ":", label);
         rows_.insert(row, label);
@@ -37,7 +47,7 @@ void MetadataPanel::update() {
     const RecordingInfo& i = r->info;
     const Timeline& tl = session_->features().timeline;
     auto orDash = [](const std::string& s) { return s.empty() ? QString("–") : QString::fromStdString(s); };
-    setRow(tr("File"), QFileInfo(session_->path()).fileName(), session_->path());
+    setRow(tr("File"), breakable(QFileInfo(session_->path()).fileName()), session_->path());
     setRow(tr("Format"), orDash(i.format));
     setRow(tr("Device"), orDash(i.device));
     setRow(tr("Serial"), orDash(i.serial));

@@ -21,7 +21,9 @@ namespace accelcal::ui {
 SphereView::SphereView(Session* session, QWidget* parent) : QWidget(parent), session_(session) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    // Two rows: what is drawn; how it is coloured and looked at. One row needs 600 px.
     auto* bar = new QHBoxLayout;
+    auto* bar2 = new QHBoxLayout;
     const char* layerNames[3] = {"raw", "corrected", "sphere"};
     const char* layerTips[3] = {"Still-window means before calibration (orange)", "The same means calibrated (blue)",
                                 "The unit sphere, its axes and the ±0.3 g circles of the coverage test"};
@@ -41,23 +43,25 @@ SphereView::SphereView(Session* session, QWidget* parent) : QWidget(parent), ses
     colouringBox_->setToolTip(tr("Colour the points by layer, by their window's temperature, by their distance from "
                                  "the sphere (||v|| - 1, mg) or by time"));
     connect(colouringBox_, &QComboBox::currentIndexChanged, this, [this](int i) { setColouring(Colouring(i)); });
-    bar->addWidget(colouringBox_);
     bar->addStretch();
+    bar2->addWidget(colouringBox_);
+    bar2->addStretch();
     for (int axis = 0; axis < 3; ++axis) {
         auto* b = new QToolButton;
         b->setText(QString("+%1").arg(QChar('x' + axis)));
         b->setToolTip(tr("Look along the %1 axis").arg(QChar('x' + axis)));
         connect(b, &QToolButton::clicked, this, [this, axis] { viewAlong(axis); });
-        bar->addWidget(b);
+        bar2->addWidget(b);
     }
     auto* reset = new QToolButton;
     reset->setText(tr("Reset"));
     reset->setToolTip(tr("Reset the camera"));
     connect(reset, &QToolButton::clicked, this, &SphereView::resetCamera);
-    bar->addWidget(reset);
+    bar2->addWidget(reset);
     layout->addLayout(bar);
+    layout->addLayout(bar2);
     view_ = new VtkView;
-    view_->setMinimumSize(320, 300);
+    view_->setMinimumSize(300, 260);
     if (!view_->renderer()) {  // no OpenGL here: say so, and stop
         layout->addWidget(view_, 1);
         hint_ = new QLabel(view_->unavailable());

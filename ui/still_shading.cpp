@@ -10,8 +10,12 @@
 
 namespace accelcal::ui {
 
-StillShading::StillShading(const Session* session, const TimeChartView* view) : session_(session), view_(view) {
-    setZValue(1.5);  // above the plot background (0) and shades (1), below the grid (2) and series (4)
+StillShading::StillShading(const Session* session, const TimeChartView* view, QGraphicsItem* parent)
+    : QGraphicsItem(parent), session_(session), view_(view) {
+    // Among the chart's items: above the plot background (0) and shades (1), below the
+    // grid (2) and the series (4). (Added to the scene instead, it would sort against
+    // the whole chart and cover the traces.)
+    setZValue(1.5);
 }
 
 QRectF StillShading::boundingRect() const { return area_; }

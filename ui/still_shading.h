@@ -12,7 +12,9 @@ class TimeChartView;
 
 class StillShading : public QGraphicsItem {
 public:
-    StillShading(const Session* session, const TimeChartView* view);
+    /// parent: the chart, so that the shading sorts among its items: under the grid
+    /// and the traces, which stay visible inside still stretches.
+    StillShading(const Session* session, const TimeChartView* view, QGraphicsItem* parent);
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override;
     /// Bands [x0, x1) in viewport pixels for the visible range (also for tests).

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "time_chart_view.h"
 
+#include <QApplication>
 #include <QDateTime>
+#include <QFontMetrics>
 #include <QMouseEvent>
 #include <QRubberBand>
 #include <QTimer>
@@ -11,6 +13,7 @@
 #include <cstdlib>
 #include <ctime>
 
+#include "gap_bands.h"
 #include "still_shading.h"
 
 namespace accelcal::ui {
@@ -23,12 +26,12 @@ void useRecordingClock() {
 TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent)
     : QChartView(parent), session_(session), range_(range) {
     chart()->legend()->hide();
-    chart()->setMargins(QMargins(kBaseMargin, 4, kBaseMargin, 4));
     timeAxis_ = new QDateTimeAxis;
     timeAxis_->setTickCount(7);
     chart()->addAxis(timeAxis_, Qt::AlignBottom);
-    shading_ = new StillShading(session, this);
-    chart()->scene()->addItem(shading_);
+    shading_ = new StillShading(session, this, chart());
+    gaps_ = new GapBands(session, this, chart());
+    setMinimumHeight(150);
     setRenderHint(QPainter::Antialiasing, false);
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -38,6 +41,7 @@ TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent
     connect(range_, &ViewRange::changed, this, &TimeChartView::applyRange);
     connect(chart(), &QChart::plotAreaChanged, this, [this](const QRectF& area) {
         shading_->setArea(area);
+        gaps_->setArea(area);
         // The envelope has a column per pixel: only a new width needs new points, and
         // several layout passes in a row need them once.
         if (area.width() != refreshedWidth_ && !refreshPending_) {
@@ -50,10 +54,35 @@ TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent
         }
     });
     connect(session_, &Session::selectionChanged, this, [this] { shading_->update(); });
+    connect(session_, &Session::recordingChanged, this, [this] { gaps_->update(); });
     connect(session_, &Session::selectedWindowChanged, this, [this] { shading_->update(); });
 }
 
 void TimeChartView::setShadingVisible(bool visible) { shading_->setVisible(visible); }
+
+int TimeChartView::leftRoomPx() {
+    // The value axis' title (turned on its side) and labels as wide as "-10.00".
+    const QFontMetrics metrics(QApplication::font());
+    return metrics.height() + metrics.horizontalAdvance("-10.00") + 26;
+}
+
+void TimeChartView::setTopRoomPx(int px) {
+    topRoomPx_ = px;
+    placePlotArea();
+}
+
+void TimeChartView::placePlotArea() {
+    const QSizeF size = chart()->size();
+    const QRectF area(leftRoomPx(), topRoomPx_, std::max(10.0, size.width() - leftRoomPx() - kRightRoomPx),
+                      std::max(10.0, size.height() - topRoomPx_ - kBottomRoomPx));
+    if (chart()->plotArea() != area) chart()->setPlotArea(area);
+    // A legend sits in the room above, placed too: the layout would squeeze it.
+    QLegend* legend = chart()->legend();
+    if (legend->isVisible()) {
+        if (legend->isAttachedToChart()) legend->detachFromChart();
+        legend->setGeometry(QRectF(area.left(), 2, area.width(), topRoomPx_ - 4));
+    }
+}
 
 void TimeChartView::cacheChartItems() {
     const QList<QGraphicsItem*> children = chart()->childItems();
@@ -89,36 +118,13 @@ void TimeChartView::applyRange() {
     refreshedWidth_ = plotArea().width();
     refresh();
     shading_->update();
+    gaps_->update();
 }
 
 void TimeChartView::resizeEvent(QResizeEvent* event) {
     QChartView::resizeEvent(event);
+    placePlotArea();
     refresh();
-}
-
-void alignTimeAxes(const std::vector<TimeChartView*>& views) {
-    // The chart lays out its plot area as margins plus its axes' labels; giving every
-    // chart the margins that make the largest label space fit lines up the time axes.
-    auto align = [views] {
-        qreal left = 0, right = 0;
-        for (TimeChartView* v : views) {
-            const QChart* c = v->chart();
-            left = std::max(left, c->plotArea().left() - c->margins().left());
-            right = std::max(right, c->size().width() - c->plotArea().right() - c->margins().right());
-        }
-        for (TimeChartView* v : views) {
-            QChart* c = v->chart();
-            QMargins m = c->margins();
-            const int wantLeft = static_cast<int>(std::lround(TimeChartView::kBaseMargin + left - (c->plotArea().left() - m.left())));
-            const int wantRight = static_cast<int>(std::lround(TimeChartView::kBaseMargin + right - (c->size().width() - c->plotArea().right() - m.right())));
-            if (m.left() != wantLeft || m.right() != wantRight) {
-                m.setLeft(wantLeft);
-                m.setRight(wantRight);
-                c->setMargins(m);
-            }
-        }
-    };
-    for (TimeChartView* v : views) QObject::connect(v->chart(), &QChart::plotAreaChanged, v, align, Qt::QueuedConnection);
 }
 
 void TimeChartView::wheelEvent(QWheelEvent* event) {

@@ -2,7 +2,11 @@
 // The common part of the time-aligned plots: a chart whose x axis is the shared
 // ViewRange (date-time on the recording's clock), with wheel zoom around the cursor,
 // drag to pan, Shift+drag (or right-drag) to zoom to a stretch, double-click to reset,
-// the still windows shaded; alignTimeAxes lines several of them up.
+// the still windows shaded under the traces and the gaps drawn over them.
+//
+// The plot area is placed, not laid out: the same left and right edges in every time
+// plot whatever its value axis' labels, so the plots line up, and nothing feeds back
+// (a layout that moves margins to fit labels that move with the layout never settles).
 #pragma once
 
 #include <QChartView>
@@ -30,8 +34,12 @@ public:
     qreal xAt(double timeS) const;
     QRectF plotArea() const;
     const StillShading* shading() const { return shading_; }
+    const class GapBands* gapBands() const { return gaps_; }
 
-    static constexpr int kBaseMargin = 6;
+    /// Room outside the plot area, in pixels: the value axis' title and labels on the
+    /// left, the time labels below.
+    static int leftRoomPx();
+    static constexpr int kRightRoomPx = 14, kBottomRoomPx = 30;
 
 signals:
     /// A click (no drag) at this time.
@@ -46,6 +54,9 @@ protected:
     virtual bool releaseContent(QMouseEvent*) { return false; }
     /// Whether to shade the still windows.
     void setShadingVisible(bool visible);
+    /// Room above the plot area (a legend); the plot area follows.
+    void setTopRoomPx(int px);
+    void placePlotArea();
     /// Keeps the chart's own items (series, axes, grid) as pixmaps, so that repainting the
     /// shading when the threshold moves does not redraw thousands of line segments.
     void cacheChartItems();
@@ -65,6 +76,8 @@ private:
 
     QDateTimeAxis* timeAxis_;
     StillShading* shading_;
+    class GapBands* gaps_;
+    int topRoomPx_ = 8;
     QRubberBand* rubberBand_ = nullptr;
     enum class Drag { None, Pan, Zoom, Content } drag_ = Drag::None;
     QPoint pressAt_;
@@ -72,10 +85,6 @@ private:
     qreal refreshedWidth_ = -1;   // plot width the series were last built for
     bool refreshPending_ = false;
 };
-
-/// Keeps the plot areas of these time plots left- and right-aligned whatever their
-/// value axes' label widths.
-void alignTimeAxes(const std::vector<TimeChartView*>& views);
 
 /// Shows sample times (naive seconds on the recording's clock) with their own digits:
 /// the process displays times as UTC, which is what the recordings' clocks are read as.

@@ -34,6 +34,7 @@ TimePlot::TimePlot(Session* session, ViewRange* range, QWidget* parent) : TimeCh
     chart()->legend()->show();
     chart()->legend()->setAlignment(Qt::AlignTop);
     chart()->legend()->setLabelColor(QColor(40, 40, 40));
+    setTopRoomPx(30);  // the legend
     trackerLine_ = new QGraphicsLineItem;
     trackerLine_->setPen(QPen(QColor(0, 0, 0, 120), 1, Qt::DashLine));
     trackerLine_->setZValue(10);
