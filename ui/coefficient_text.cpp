@@ -39,8 +39,10 @@ QString coefficientCell(const CalibrationResult& r, CoefficientRow row, int a) {
             if (fit) se = r.standardError->scale[a];
             break;
         case CoefficientRow::TemperatureSlope:
-            value = c.usesTemperature() ? c.temperatureCoefficientGPerC[a] : 0.0;
-            if (fit && c.usesTemperature()) se = r.standardError->temperatureCoefficientGPerC[a];
+            // Without temperature terms there is no slope: not a fitted zero.
+            if (!c.usesTemperature()) return tr("– (no temperature)");
+            value = c.temperatureCoefficientGPerC[a];
+            if (fit) se = r.standardError->temperatureCoefficientGPerC[a];
             decimals = 6;
             break;
         case CoefficientRow::Intercept: value = toInterceptForm(c).interceptG[a]; break;

@@ -21,6 +21,7 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 
 #include <cmath>
@@ -315,14 +316,49 @@ void MainWindow::exportCorrectedDialog() {
 void MainWindow::exportCorrected(const QString& path) { session_->exportCorrected(path, session_->applied()); }
 
 void MainWindow::exportReportDialog() {
-    if (!session_->hasRecording()) return;
+    if (!session_->hasRecording() || session_->busy()) return;
+    bool refit = false;
+    if (session_->resultStale()) {
+        QMessageBox box(QMessageBox::Question, tr("The calibration is stale"),
+                        tr("The calibration shown was made with other settings than those shown now (the threshold, "
+                           "window, guard or method changed). A report shows one state: calibrate with the settings "
+                           "shown now, then write it?"),
+                        QMessageBox::Cancel, this);
+        QPushButton* calibrate = box.addButton(tr("Calibrate, then export"), QMessageBox::AcceptRole);
+        box.exec();
+        if (box.clickedButton() != calibrate) return;
+        refit = true;
+    }
     const QString base = QFileInfo(session_->path()).fileName();
     const QString path = QFileDialog::getSaveFileName(this, tr("Export the report"),
                                                       QDir(lastFolder_).filePath(base + ".report.png"), tr("PNG (*.png)"));
-    if (!path.isEmpty()) exportReport(path);
+    if (path.isEmpty()) return;
+    if (refit) calibrateThenExportReport(path);
+    else exportReport(path);
+}
+
+void MainWindow::calibrateThenExportReport(const QString& path) {
+    // Once the fit is done (or cancelled: then nothing is written, and the panel says why).
+    auto* once = new QObject(this);
+    connect(session_, &Session::busyChanged, once, [this, once, path](bool busy) {
+        if (busy) return;
+        once->deleteLater();
+        // The session takes the result in just after it says it is no longer busy.
+        QTimer::singleShot(0, this, [this, path] {
+            if (session_->result() && !session_->resultStale()) exportReport(path);
+            else status_->setText(tr("The report was not written: the calibration did not finish."));
+        });
+    });
+    session_->calibrate();
 }
 
 bool MainWindow::exportReport(const QString& path) {
+    if (session_->resultStale()) {
+        showError(path, tr("the report was not written: the calibration shown was made with other settings than those "
+                           "shown now (the threshold, window, guard or method changed). Calibrate again (F5), then "
+                           "export the report."));
+        return false;
+    }
     QGuiApplication::setOverrideCursor(Qt::WaitCursor);
     try {
         writeReportPng(session_->snapshot(), path.toStdString());

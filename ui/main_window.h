@@ -62,8 +62,13 @@ public slots:
     /// Starts writing the corrected recording to path (in the background, with progress).
     void exportCorrected(const QString& path);
     void exportReportDialog();
-    /// Writes the one-page report as PNG; false (and an error shown) when it cannot.
+    /// Writes the one-page report as PNG; false (and an error shown) when it cannot. A
+    /// report shows one state: a calibration made with other settings than those shown
+    /// (stale) is refused, never written beside them.
     bool exportReport(const QString& path);
+    /// Calibrates with the settings shown, then writes the report (the choice offered
+    /// when the calibration is stale).
+    void calibrateThenExportReport(const QString& path);
 
 protected:
     void closeEvent(QCloseEvent* event) override;

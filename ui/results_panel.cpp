@@ -84,6 +84,21 @@ ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent),
 }
 
 QString ResultsPanel::verdict() const { return verdict_->text(); }
+
+// The verdict in bold, then the other findings: one statement of what is applied, never
+// two that contradict ("Rejected by you ... Accepted: ...", "Not applied. Not applied: ...").
+QString ResultsPanel::verdictHtml(const CalibrationResult& r, bool rejected, bool applied) {
+    QStringList rest;
+    for (std::size_t i = 1; i < r.findings.size(); ++i) rest << QString::fromStdString(r.findings[i].sentence).toHtmlEscaped();
+    QString head = r.findings.empty() ? QString() : QString::fromStdString(r.findings.front().sentence).toHtmlEscaped();
+    if (rejected) {
+        // The fit passed every check; the person decided otherwise.
+        const QString fit = head.startsWith("Accepted: ") ? head.mid(10) : head;
+        head = tr("Rejected by you: identity is applied.");
+        rest.prepend(tr("The fit had passed the checks: %1").arg(fit));
+    }
+    return QString("<div style='color:%1'><b>%2</b><br>%3</div>").arg(applied ? "#1a7f37" : "#cf222e", head, rest.join("<br>"));
+}
 QString ResultsPanel::summary() const { return summary_->text(); }
 
 void ResultsPanel::update() {
@@ -103,11 +118,9 @@ void ResultsPanel::update() {
         }
     if (r) {
         summary_->setText(summaryLines(*r).join("\n"));
-        const bool applied = r->accepted && !(session_->rejected() && !fromFile);
-        QStringList qc;
-        for (const Finding& f : r->findings) qc << QString::fromStdString(f.sentence).toHtmlEscaped();
-        const QString head = applied ? tr("Applied.") : r->accepted ? tr("Rejected by you: identity is applied.") : tr("Not applied.");
-        verdict_->setText(QString("<div style='color:%1'><b>%2</b> %3</div>").arg(applied ? "#1a7f37" : "#cf222e", head, qc.join("<br>")));
+        const bool rejected = r->accepted && session_->rejected() && !fromFile;
+        const bool applied = r->accepted && !rejected;
+        verdict_->setText(verdictHtml(*r, rejected, applied));
     } else {
         summary_->clear();
         verdict_->clear();

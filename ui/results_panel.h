@@ -7,6 +7,8 @@
 
 #include <QWidget>
 
+#include "accelcal/calibration.h"
+
 class QLabel;
 class QPushButton;
 class QTableWidget;
@@ -32,6 +34,7 @@ signals:
     void saveRequested();
 
 private:
+    static QString verdictHtml(const CalibrationResult& result, bool rejected, bool applied);
     void update();
     void fillComparison();
     Session* session_;

@@ -2,6 +2,7 @@
 #include "sphere_scene.h"
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCoordinate.h>
@@ -116,6 +117,20 @@ SphereScene::SphereScene(vtkRenderer* renderer, double criterionG) : renderer_(r
     axes_->GetProperty()->SetLineWidth(1.5);
     axes_->PickableOff();
     r->AddActor(axes_);
+    // The axes named at their positive ends, facing the camera whichever way it turns.
+    for (int axis = 0; axis < 3; ++axis) {
+        auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+        label->SetInput(std::string("+").append(1, static_cast<char>('x' + axis)).c_str());
+        double at[3] = {0, 0, 0};
+        at[axis] = 1.38;
+        label->SetPosition(at);
+        label->GetTextProperty()->SetFontSize(15);
+        label->GetTextProperty()->BoldOn();
+        label->GetTextProperty()->SetColor(kAxisColour[axis][0], kAxisColour[axis][1], kAxisColour[axis][2]);
+        label->PickableOff();
+        r->AddActor(label);
+        axisLabels_.push_back(label);
+    }
     for (int layer = 0; layer < 2; ++layer) {
         const double* colour = layer == kRaw ? kRawColour : kCorrectedColour;
         for (auto* set : {&points_[layer], &previews_[layer]}) {
@@ -230,8 +245,15 @@ void SphereScene::setLayerVisible(int layer, bool visible) {
     shown_[layer] = visible;
     sphere_->SetVisibility(shown_[kSphere]);
     axes_->SetVisibility(shown_[kSphere]);
+    for (auto& label : axisLabels_) label->SetVisibility(shown_[kSphere]);
     showPoints();
 }
+
+void SphereScene::setCorrectedLabel(const std::string& label) {
+    layerLegend_->SetInput(("orange: raw   blue: " + label).c_str());
+}
+
+std::string SphereScene::layerLegendText() const { return layerLegend_->GetInput() ? layerLegend_->GetInput() : ""; }
 
 void SphereScene::setMoving(bool moving) {
     moving_ = moving;

@@ -16,6 +16,7 @@ class vtkPolyData;
 class vtkRenderer;
 class vtkScalarBarActor;
 class vtkTextActor;
+class vtkBillboardTextActor3D;
 
 namespace accelcal::ui {
 
@@ -40,6 +41,9 @@ public:
     std::string legendTitle() const;  // "" when colouring by layer
     /// The "orange: raw, blue: corrected" line (off for pictures of one layer).
     void showLayerLegend(bool show);
+    /// What the blue points are ("corrected", "the refused fit, not applied"...).
+    void setCorrectedLabel(const std::string& label);
+    std::string layerLegendText() const;
 
     void setLayerVisible(int layer, bool visible);
     bool layerVisible(int layer) const { return shown_[layer]; }
@@ -65,6 +69,7 @@ private:
     vtkSmartPointer<vtkActor> sphere_, axes_, marker_;
     vtkSmartPointer<vtkScalarBarActor> legend_;
     vtkSmartPointer<vtkTextActor> layerLegend_;
+    std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> axisLabels_;
     bool shown_[3] = {true, true, true};
     bool moving_ = false;
     bool byValues_ = false;

@@ -45,6 +45,11 @@ SphereView::SphereView(Session* session, QWidget* parent) : QWidget(parent), ses
     connect(colouringBox_, &QComboBox::currentIndexChanged, this, [this](int i) { setColouring(Colouring(i)); });
     bar->addStretch();
     bar2->addWidget(colouringBox_);
+    auto* exaggerate = new QCheckBox(tr("residuals ×20"));
+    exaggerate->setToolTip(tr("Draw each point at 1 + 20 × (||v|| − 1) from the centre: the distances from the sphere "
+                              "twenty times larger, so that a few mg of miscalibration show"));
+    connect(exaggerate, &QCheckBox::toggled, this, [this](bool on) { setResidualScale(on ? 20 : 1); });
+    bar2->addWidget(exaggerate);
     bar2->addStretch();
     for (int axis = 0; axis < 3; ++axis) {
         auto* b = new QToolButton;
@@ -103,19 +108,38 @@ void SphereView::rebuild() {
     std::vector<std::array<double, 3>> raw, corrected;
     const auto recording = session_->recording();
     const std::optional<Coefficients> c = session_->shown();
+    // At 1 + k (||v|| - 1) along its direction: the residual k times larger.
+    const auto placed = [this](std::array<double, 3> v) {
+        const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        if (residualScale_ == 1 || !(n > 0)) return v;
+        const double r = std::max(0.0, 1 + residualScale_ * (n - 1));
+        for (double& x : v) x *= r / n;
+        return v;
+    };
     if (recording) {
         const auto& w = session_->features().windows;
         for (std::size_t i : session_->still().windows) {
             const Window& win = w[i];
             windows_.push_back(static_cast<int>(i));
-            raw.push_back(win.meanG);
+            raw.push_back(placed(win.meanG));
             if (c) {
                 std::array<double, 3> v{};
                 for (int a = 0; a < 3; ++a) v[a] = c->apply(a, win.meanG[a], win.meanTemperatureC);
-                corrected.push_back(v);
+                corrected.push_back(placed(v));
             }
         }
     }
+    // What the blue points are: applied, or only shown.
+    std::string blue = "corrected";
+    if (session_->source() == Session::Source::File) {
+        if (!session_->fileEvaluation().accepted) blue = "loaded coefficients, not applied";
+    } else if (session_->result() && session_->rejected()) {
+        blue = "the fit you rejected, not applied";
+    } else if (session_->result() && session_->result()->fitted && !session_->result()->accepted) {
+        blue = "the refused fit, not applied";
+    }
+    if (residualScale_ != 1) blue += "; distances from the sphere ×" + std::to_string(static_cast<int>(residualScale_));
+    scene_->setCorrectedLabel(blue);
     scene_->setPoints(SphereScene::kRaw, raw);
     scene_->setPoints(SphereScene::kCorrected, corrected);
     applyColours();
@@ -164,6 +188,13 @@ void SphereView::applyColours() {
         const double hours = std::max(1.0, session_->features().timeline.durationS() / 3600);
         scene_->colourByValues(values, 0, hours, 0.8, 0.1, tr("time (h from start)").toStdString());
     }
+}
+
+QString SphereView::layerLegend() const { return scene_ ? QString::fromStdString(scene_->layerLegendText()) : QString(); }
+
+void SphereView::setResidualScale(double factor) {
+    residualScale_ = factor;
+    if (scene_) rebuild();
 }
 
 QString SphereView::legendTitle() const { return scene_ ? QString::fromStdString(scene_->legendTitle()) : QString(); }

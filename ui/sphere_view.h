@@ -44,6 +44,12 @@ public:
     QPoint screenPosition(int layer, int i) const;
     /// The legend's title ("" when colouring by layer).
     QString legendTitle() const;
+    /// The line that says what orange and blue are (what the blue points are applied as).
+    QString layerLegend() const;
+    /// Draws each point at 1 + factor * (||v|| - 1) along its direction: a 25 mg
+    /// miscalibration is 3 px at 1x and a visible ring at 20x.
+    void setResidualScale(double factor);
+    double residualScale() const { return residualScale_; }
 
 public slots:
     void rebuild();
@@ -64,6 +70,7 @@ private:
     QComboBox* colouringBox_;
     QLabel* hint_;
     Colouring colouring_ = Colouring::Layer;
+    double residualScale_ = 1;
     std::unique_ptr<SphereScene> scene_;  // none when this machine has no OpenGL
     std::vector<int> windows_;  // point i of each layer is window windows_[i]
     QTimer* rebuildTimer_ = nullptr;

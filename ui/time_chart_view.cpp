@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QDateTime>
 #include <QFontMetrics>
+#include <QGraphicsLayout>
 #include <QMouseEvent>
 #include <QRubberBand>
 #include <QTimer>
@@ -75,7 +76,12 @@ void TimeChartView::placePlotArea() {
     const QSizeF size = chart()->size();
     const QRectF area(leftRoomPx(), topRoomPx_, std::max(10.0, size.width() - leftRoomPx() - kRightRoomPx),
                       std::max(10.0, size.height() - topRoomPx_ - kBottomRoomPx));
-    if (chart()->plotArea() != area) chart()->setPlotArea(area);
+    if (chart()->plotArea() != area) {
+        chart()->setPlotArea(area);
+        // Qt Charts lays the axes out again only when the chart's size changes; a new
+        // plot area at the same size (a wider window, the same height) needs asking.
+        chart()->layout()->invalidate();
+    }
     // A legend sits in the room above, placed too: the layout would squeeze it.
     QLegend* legend = chart()->legend();
     if (legend->isVisible()) {

@@ -70,9 +70,15 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
         if (!e.file().empty()) throw;
         throw Error(path, e.where(), e.problem(), e.hint());
     } catch (const std::bad_alloc&) {
+        // Not the budget's refusal: the system would give no more, whatever the estimate
+        // said (comparing the two figures would read as a contradiction).
         const std::uint64_t held = loaded->store.size();
         loaded.reset();  // give the memory back before saying so
-        refuse(held);
+        throw Error(path, "",
+                    "too large to show: the system gave no more memory after " + std::to_string((held + 500000) / 1000000) +
+                        " million samples",
+                    "accelcal-cli calibrate reads it as a stream in a few tens of MB; or close other programs "
+                    "and open it again");
     }
     loaded->info = reader->info();
     if (loaded->store.size() == 0) throw Error(path, "", "the recording holds no samples");

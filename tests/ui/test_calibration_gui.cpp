@@ -108,7 +108,7 @@ private slots:
         QVERIFY(p->coefficients()->item(1, 0)->text().startsWith(QString::number(gui.coefficients.scale[0], 'f', 5)));
         QVERIFY(p->coefficients()->item(1, 0)->text().contains("±"));  // standard errors (jackknife over orientations)
         QVERIFY(p->summary().contains(QString::number(gui.errorAfterMg, 'f', 2) + " mg after"));
-        QVERIFY(p->verdict().contains("Applied.") && p->verdict().contains("#1a7f37"));
+        QVERIFY(p->verdict().contains("<b>Accepted:") && p->verdict().contains("#1a7f37"));
         for (int a = 0; a < 3; ++a) QCOMPARE(session()->applied().scale[a], gui.coefficients.scale[a]);
     }
 
@@ -233,6 +233,25 @@ private slots:
         sphere->setColouring(SphereView::Colouring::Layer);
     }
 
+    // A 25 mg miscalibration is about 3 px at true scale: the residuals x20 show it.
+    void residualsCanBeExaggerated() {
+        SphereView* sphere = window_->sphere();
+        QCOMPARE(sphere->layerLegend(), QString("orange: raw   blue: corrected"));
+        sphere->setLayerVisible(1, false);
+        const QImage plain = sphere->view()->frame();
+        sphere->setResidualScale(20);
+        const QImage exaggerated = sphere->view()->frame();
+        QVERIFY(sphere->layerLegend().contains("×20"));
+        int moved = 0;
+        for (int y = 0; y < plain.height(); ++y)
+            for (int x = 0; x < plain.width(); ++x) moved += plain.pixel(x, y) != exaggerated.pixel(x, y);
+        qInfo("residuals x20: %d pixels changed", moved);
+        QVERIFY(moved > 200);
+        sphere->setResidualScale(1);
+        sphere->setLayerVisible(1, true);
+        QCOMPARE(sphere->pointCount(0), static_cast<int>(session()->still().windows.size()));
+    }
+
     void draggingRotatesTheCameraAndDrawsFewerPoints() {
         SphereView* sphere = window_->sphere();
         VtkView* view = sphere->view();
@@ -310,14 +329,20 @@ private slots:
         QVERIFY(session()->loadCoefficients(csv));
         QCOMPARE(session()->source(), Session::Source::File);
         QVERIFY(session()->fileEvaluation().accepted);
-        QVERIFY(window_->results()->verdict().contains("Applied."));
+        QVERIFY(window_->results()->verdict().contains("<b>Applied: coefficients from"));
         QVERIFY(std::fabs(session()->fileEvaluation().errorAfterMg - session()->result()->errorAfterMg) < 1e-3);
         session()->clearFileCoefficients();
         QCOMPARE(session()->source(), Session::Source::Fit);
         // Rejecting an accepted fit applies identity.
         window_->results()->rejectButton()->click();
         QVERIFY(session()->applied().isIdentity());
-        QVERIFY(window_->results()->verdict().contains("Rejected by you"));
+        // One statement of what is applied: rejected, and the fit's own verdict as history.
+        const QString rejected = window_->results()->verdict();
+        QVERIFY(rejected.contains("<b>Rejected by you: identity is applied.</b>"));
+        QVERIFY(rejected.contains("The fit had passed the checks"));
+        QVERIFY(!rejected.contains("Accepted:") && rejected.contains("#cf222e"));
+        // And the sphere no longer calls the blue points corrected.
+        QTRY_VERIFY(window_->sphere()->layerLegend().contains("the fit you rejected, not applied"));
         window_->results()->rejectButton()->click();
         QVERIFY(!session()->applied().isIdentity());
     }
@@ -420,6 +445,32 @@ private slots:
         QCOMPARE(image.text("still_windows"), QString::number(shown.still.windows.size()));
         QCOMPARE(image.text("error_after_mg"), QString::number(shown.result.errorAfterMg, 'f', 2));
         QVERIFY(image.text("scale_x").startsWith(QString::number(shown.result.coefficients.scale[0], 'f', 5)));
+    }
+
+    // After a threshold change without a new fit, a report would mix two states (the
+    // header and histogram at 14 mg, the coefficients and verdict of the 13 mg fit): it
+    // is refused, and the choice offered calibrates first.
+    void aStaleReportIsNeverWritten() {
+        window_->thresholdBox()->setValue(14);
+        QVERIFY(session()->resultStale());
+        const QString path = dir_.filePath("stale.report.png");
+        QVERIFY(!window_->exportReport(path));
+        QVERIFY(!QFileInfo::exists(path));
+        QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
+        QVERIFY2(window_->errorBox()->text().contains("not written") && window_->errorBox()->text().contains("Calibrate again"),
+                 qPrintable(window_->errorBox()->text()));
+        window_->errorBox()->close();
+        window_->calibrateThenExportReport(path);
+        QVERIFY(waitIdle());
+        QTRY_VERIFY(QFileInfo::exists(path));
+        QVERIFY(!session()->resultStale());
+        const QImage image(path);
+        QCOMPARE(image.text("threshold_mg"), QString("14"));
+        QCOMPARE(image.text("still_windows"), QString::number(session()->still().windows.size()));
+        QCOMPARE(image.text("error_after_mg"), QString::number(session()->result()->errorAfterMg, 'f', 2));
+        window_->thresholdBox()->setValue(13);
+        QTest::keyClick(window_.get(), Qt::Key_F5);
+        QVERIFY(waitIdle());
     }
 
     void cleanupTestCase() { window_.reset(); }

@@ -191,6 +191,30 @@ private slots:
         }
     }
 
+    // Resized smaller and back (a laptop's screen, then a monitor): the time labels
+    // follow both plots' areas, in the same places (Qt Charts once kept the SD plot's
+    // labels where the narrower window had them).
+    void resizingKeepsTheAxesInStep() {
+        window_->resize(1200, 760);
+        QTest::qWait(300);
+        window_->resize(1366, 768);
+        QTest::qWait(500);
+        // The rightmost dark (label) pixel under each plot area.
+        const auto lastLabelX = [](TimeChartView* plot) {
+            const QImage image = plot->grab().toImage();
+            const QRectF a = plot->plotArea();
+            int last = -1;
+            for (int y = static_cast<int>(a.bottom()) + 4; y < std::min(image.height(), static_cast<int>(a.bottom()) + 24); ++y)
+                for (int x = 0; x < image.width(); ++x)
+                    if (qGray(image.pixel(x, y)) < 110) last = std::max(last, x);
+            return last;
+        };
+        const int time = lastLabelX(window_->timePlot()), sd = lastLabelX(window_->sdPlot());
+        qInfo("the last time label ends at %d px over the acceleration, %d px over the SDs", time, sd);
+        QVERIFY(time > 0 && sd > 0);
+        QVERIFY(std::abs(time - sd) < 25);
+    }
+
     void cleanupTestCase() {
         qInfo("the widest the window needed: %d px", widest_);
         window_.reset();

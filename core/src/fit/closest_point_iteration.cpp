@@ -71,7 +71,7 @@ FitOutcome fitClosestPointIteration(const FitInput& in, bool ggirStoppingRule,
         proj[a].resize(n);
     }
     double res = std::numeric_limits<double>::infinity();
-    out.stopReason = "reached the iteration limit";
+    out.stopReason = "stopped at the iteration limit";
     for (int iter = 1; iter <= options.maxIterations; ++iter) {
         out.iterations = iter;
         // Current calibration of every point, and its closest point on the unit sphere.
@@ -123,7 +123,7 @@ FitOutcome fitClosestPointIteration(const FitInput& in, bool ggirStoppingRule,
         const double resNew = weighted / (static_cast<double>(n) * sumW);
         if (ggirStoppingRule) {
             if (std::fabs(resNew - res) < options.ggirTolerance) {
-                out.stopReason = "GGIR's rule: res changed by less than its tolerance";
+                out.stopReason = "stopped by GGIR's rule";
                 break;
             }
         } else {
@@ -136,7 +136,7 @@ FitOutcome fitClosestPointIteration(const FitInput& in, bool ggirStoppingRule,
                                                      before.temperatureCoefficientGPerC[a]));
             }
             if (step < options.convergedStepG) {
-                out.stopReason = "converged: no coefficient moves any more";
+                out.stopReason = "converged";
                 break;
             }
         }

@@ -101,11 +101,12 @@ FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options) {
     ceres::Solver::Summary summary;
     ceres::Solve(solverOptions, &problem, &summary);
     out.iterations = static_cast<int>(summary.iterations.size()) - 1;
-    out.stopReason = summary.message;
-    if (!summary.IsSolutionUsable()) {
-        out.stopReason = "the solver failed: " + summary.message;
-        return out;
-    }
+    // In plain words (Ceres' own message speaks of step norms and cost changes).
+    out.stopReason = summary.termination_type == ceres::CONVERGENCE ? "converged"
+                     : summary.termination_type == ceres::NO_CONVERGENCE
+                         ? "stopped at the iteration limit"
+                         : "the solver failed";
+    if (!summary.IsSolutionUsable()) return out;
 
     out.weights.resize(n);
     double v[3];
