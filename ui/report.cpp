@@ -347,6 +347,24 @@ Report renderReport(const FileCalibration& c) {
                                          "covered, and no fit can be trusted.")
                                      .arg(gates.sphereCriterionG, 0, 'g', 2));
 
+    // What the reader noticed (fills, gaps, dropped blocks, a clock off nominal): the
+    // report is often all a reviewer sees of a recording.
+    const std::vector<std::string> notes = recordingNotes(c.info, c.features.timeline);
+    QStringList noteText;
+    for (const std::string& n : notes) noteText << QString::fromStdString(n);
+    const QString readNotes = noteText.isEmpty() ? QString("Reading: nothing to note.") : "Reading: " + noteText.join(" ");
+    p.setFont(font(12));
+    p.setPen(kInk);
+    const QRect notesBox(kMargin, 1122, 2 * kSphereSize + 24, kHeight - kMargin - 1122);
+    const QFontMetrics fm = p.fontMetrics();
+    // As many lines as fit; the rest ends in an ellipsis (all of it is in the PNG's text).
+    const int noteLines = std::max(1, notesBox.height() / fm.lineSpacing());
+    QString shown = readNotes;
+    while (fm.boundingRect(notesBox, Qt::TextWordWrap, shown).height() > noteLines * fm.lineSpacing() && shown.size() > 20)
+        shown = shown.left(shown.size() * 9 / 10) + "…";
+    p.drawText(notesBox, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, shown);
+    figures["notes"] = readNotes;
+
     // Right column: histogram, coefficients, figures, verdict.
     const int x0 = kMargin + 2 * kSphereSize + 56, width = kWidth - kMargin - x0;
     drawHistogram(p, QRect(x0, 520, width, 230), c);

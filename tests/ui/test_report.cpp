@@ -91,6 +91,11 @@ private slots:
         QCOMPARE(f.at("error_after_mg"), QString::number(j["error_after_mg"].get<double>(), 'f', 2));
         QCOMPARE(f.at("still_windows"), QString::number(j["still_windows"].get<int>()));
         QCOMPARE(f.at("verdict"), QString("accepted"));
+        // The identifiability figures and the reader's notes are on the page too.
+        QCOMPARE(f.at("calibration_uncertainty_mg"), QString::number(j["calibration_uncertainty_mg"].get<double>(), 'f', 2));
+        QCOMPARE(f.at("distinct_orientations"), QString::number(j["distinct_orientations"].get<int>()));
+        QCOMPARE(f.at("norm_sd_after_mg"), QString::number(j["norm_sd_after_mg"].get<double>(), 'f', 2));
+        QVERIFY(f.at("notes").startsWith("Reading: "));
         QCOMPARE(f.at("file"), QString("accelcal-sample.csv"));
         // The same figures travel in the PNG.
         const QString png = dir_.filePath("report.png");
