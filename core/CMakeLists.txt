@@ -20,6 +20,7 @@ add_library(accelcal_core STATIC
     src/export/sample_csv_writer.cpp
     src/features.cpp
     src/stillness.cpp
+    src/exclusions.cpp
     src/gates.cpp
     src/findings.cpp
     src/identifiability.cpp

@@ -25,7 +25,7 @@ add_library(accelcal_ui STATIC
     view_range.cpp
     time_chart_view.cpp
     still_shading.cpp
-    gap_bands.cpp
+    overlay_bands.cpp
     time_plot.cpp
     sd_plot.cpp
     sd_histogram.cpp

@@ -32,7 +32,12 @@ CoveragePanel::CoveragePanel(Session* session, QWidget* parent) : QWidget(parent
 
 void CoveragePanel::update() {
     const StillSelection& s = session_->still();
-    still_->setText(tr("%1 of %2 complete windows").arg(s.windows.size()).arg(s.completeWindows));
+    still_->setText(s.excludedWindows == 0
+                        ? tr("%1 of %2 complete windows").arg(s.windows.size()).arg(s.completeWindows)
+                        : tr("%1 of %2 complete windows (%3 excluded by hand)")
+                              .arg(s.windows.size())
+                              .arg(s.completeWindows)
+                              .arg(s.excludedWindows));
     hours_->setText(tr("%1 h").arg(s.stillHours(), 0, 'f', 2));
     const auto& coverage = session_->coverage();
     const double c = session_->sphereCriterionG();

@@ -28,6 +28,7 @@
 
 #include "accelcal/version.h"
 #include "accelcal/coefficient_files.h"
+#include "accelcal/exclusions.h"
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
 #include "coverage_panel.h"
@@ -182,6 +183,13 @@ void MainWindow::buildActions() {
     calibration->addAction(tr("&Load coefficients…"), this, &MainWindow::loadCoefficientsDialog)->setShortcut(Qt::CTRL | Qt::Key_L);
     calibration->addAction(tr("&Save coefficients…"), this, &MainWindow::saveCoefficientsDialog)->setShortcut(QKeySequence::Save);
     calibration->addAction(tr("&Forget loaded coefficients"), session_, &Session::clearFileCoefficients);
+    calibration->addSeparator();
+    // Stretches excluded by hand (Ctrl+drag on a time plot), and the list the command
+    // line takes as --exclude.
+    calibration->addAction(tr("Save e&xclusions…"), this, &MainWindow::saveExclusionsDialog)
+        ->setToolTip(tr("Write the excluded stretches as the list accelcal-cli calibrate --exclude reads"));
+    calibration->addAction(tr("Load exclusio&ns…"), this, &MainWindow::loadExclusionsDialog);
+    calibration->addAction(tr("Clear exclusions"), session_, [this] { session_->setExclusions({}); });
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* reset = view->addAction(tr("&Whole recording"), range_, &ViewRange::reset);
@@ -314,6 +322,44 @@ void MainWindow::exportCorrectedDialog() {
 }
 
 void MainWindow::exportCorrected(const QString& path) { session_->exportCorrected(path, session_->applied()); }
+
+void MainWindow::saveExclusionsDialog() {
+    if (!session_->hasRecording()) return;
+    const QString base = QFileInfo(session_->path()).fileName();
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save the excluded stretches"),
+                                                      QDir(lastFolder_).filePath(base + ".exclusions.csv"),
+                                                      tr("Exclusion lists (*.csv *.txt)"));
+    if (!path.isEmpty()) saveExclusions(path);
+}
+
+bool MainWindow::saveExclusions(const QString& path) {
+    try {
+        writeFileAtomically(path.toStdString(), exclusionsText(session_->exclusions()));
+        status_->setText(tr("%1 excluded stretches written to %2").arg(session_->exclusions().size()).arg(path));
+        return true;
+    } catch (const std::exception& e) {
+        showError(path, QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+void MainWindow::loadExclusionsDialog() {
+    if (!session_->hasRecording()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load excluded stretches"), lastFolder_,
+                                                      tr("Exclusion lists (*.csv *.txt);;All files (*)"));
+    if (!path.isEmpty()) loadExclusions(path);
+}
+
+bool MainWindow::loadExclusions(const QString& path) {
+    try {
+        session_->setExclusions(readExclusions(path.toStdString()));
+        status_->setText(tr("%1 excluded stretches from %2").arg(session_->exclusions().size()).arg(path));
+        return true;
+    } catch (const std::exception& e) {
+        showError(path, QString::fromUtf8(e.what()));
+        return false;
+    }
+}
 
 void MainWindow::exportReportDialog() {
     if (!session_->hasRecording() || session_->busy()) return;

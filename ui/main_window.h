@@ -62,6 +62,11 @@ public slots:
     /// Starts writing the corrected recording to path (in the background, with progress).
     void exportCorrected(const QString& path);
     void exportReportDialog();
+    void saveExclusionsDialog();
+    void loadExclusionsDialog();
+    /// The excluded stretches as the list accelcal-cli takes (--exclude); false on error.
+    bool saveExclusions(const QString& path);
+    bool loadExclusions(const QString& path);
     /// Writes the one-page report as PNG; false (and an error shown) when it cannot. A
     /// report shows one state: a calibration made with other settings than those shown
     /// (stale) is refused, never written beside them.

@@ -225,9 +225,11 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             stale_ = rejected_ = false;
             source_ = source_ == Source::File ? Source::File : Source::None;
             selectedWindow_ = -1;
+            stillness_.exclusions.clear();  // they belonged to the recording before
             select();
             if (source_ == Source::File) evaluateFile();
             emit recordingChanged();
+            emit exclusionsChanged();
             emit selectionChanged();
             emit calibrationChanged();
         } else if (!cancelled) {
@@ -275,6 +277,40 @@ void Session::setGuardG(double g) {
     select();
     emit selectionChanged();
     markStale();
+}
+
+void Session::setExclusions(std::vector<Exclusion> exclusions) {
+    std::sort(exclusions.begin(), exclusions.end(), [](const Exclusion& a, const Exclusion& b) { return a.startS < b.startS; });
+    if (exclusions == stillness_.exclusions) return;
+    stillness_.exclusions = std::move(exclusions);
+    select();
+    emit exclusionsChanged();
+    emit selectionChanged();
+    markStale();
+}
+
+void Session::addExclusion(double startS, double endS, const std::string& reason) {
+    if (!(endS > startS)) return;
+    std::vector<Exclusion> merged;
+    Exclusion added{startS, endS, reason};
+    for (const Exclusion& e : stillness_.exclusions) {
+        if (e.endS < added.startS || e.startS > added.endS) {
+            merged.push_back(e);
+            continue;
+        }
+        added.startS = std::min(added.startS, e.startS);
+        added.endS = std::max(added.endS, e.endS);
+        if (added.reason.empty()) added.reason = e.reason;
+    }
+    merged.push_back(added);
+    setExclusions(std::move(merged));
+}
+
+void Session::removeExclusionAt(double t) {
+    std::vector<Exclusion> kept;
+    for (const Exclusion& e : stillness_.exclusions)
+        if (!(t >= e.startS && t < e.endS)) kept.push_back(e);
+    setExclusions(std::move(kept));
 }
 
 void Session::select() {

@@ -38,6 +38,9 @@ public:
 
     // Options.
     const StillnessOptions& stillness() const { return stillness_; }
+    /// Stretches excluded by hand: never still, never data; cleared when another
+    /// recording opens.
+    const std::vector<Exclusion>& exclusions() const { return stillness_.exclusions; }
     const FeatureOptions& featureOptions() const { return featureOptions_; }
     double sphereCriterionG() const { return sphereCriterionG_; }
 
@@ -91,6 +94,11 @@ public slots:
     void cancel();
     void setThresholdMg(double mg);
     void setGuardG(double g);
+    void setExclusions(std::vector<Exclusion> exclusions);
+    /// Adds [startS, endS), merged with any stretch it overlaps.
+    void addExclusion(double startS, double endS, const std::string& reason = {});
+    /// Takes back the excluded stretch at this time, if any.
+    void removeExclusionAt(double timeS);
     void setWindowS(double seconds);
     void setMethod(FitMethod method);
     void calibrate();
@@ -112,7 +120,8 @@ signals:
     void recordingChanged();  // a new recording (and its features)
     void featuresChanged();   // new window features for the same recording
     void selectionChanged();  // the still windows changed (threshold, guard, features)
-    void calibrationChanged();  // a fit, a comparison, file coefficients, accept/reject, staleness
+    void calibrationChanged();
+    void exclusionsChanged();  // a fit, a comparison, file coefficients, accept/reject, staleness
     void selectedWindowChanged(int index);
     void exported(const QString& path, const QString& summary);
 

@@ -14,7 +14,7 @@
 #include <cstdlib>
 #include <ctime>
 
-#include "gap_bands.h"
+#include "overlay_bands.h"
 #include "still_shading.h"
 
 namespace accelcal::ui {
@@ -31,18 +31,21 @@ TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent
     timeAxis_->setTickCount(7);
     chart()->addAxis(timeAxis_, Qt::AlignBottom);
     shading_ = new StillShading(session, this, chart());
-    gaps_ = new GapBands(session, this, chart());
+    gaps_ = new OverlayBands(OverlayBands::Kind::Gap, session, this, chart());
+    exclusions_ = new OverlayBands(OverlayBands::Kind::Exclusion, session, this, chart());
     setMinimumHeight(150);
     setRenderHint(QPainter::Antialiasing, false);
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setMouseTracking(true);
     setToolTip(tr("Wheel: zoom around the cursor. Drag: pan. Shift+drag or right-drag: zoom to a stretch. "
-                  "Double-click: whole recording."));
+                  "Ctrl+drag: exclude a stretch (not worn, on a shaker): its windows are never still; Ctrl+click "
+                  "in it: take it back. Double-click: whole recording."));
     connect(range_, &ViewRange::changed, this, &TimeChartView::applyRange);
     connect(chart(), &QChart::plotAreaChanged, this, [this](const QRectF& area) {
         shading_->setArea(area);
         gaps_->setArea(area);
+        exclusions_->setArea(area);
         // The envelope has a column per pixel: only a new width needs new points, and
         // several layout passes in a row need them once.
         if (area.width() != refreshedWidth_ && !refreshPending_) {
@@ -56,6 +59,7 @@ TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent
     });
     connect(session_, &Session::selectionChanged, this, [this] { shading_->update(); });
     connect(session_, &Session::recordingChanged, this, [this] { gaps_->update(); });
+    connect(session_, &Session::exclusionsChanged, this, [this] { exclusions_->update(); });
     connect(session_, &Session::selectedWindowChanged, this, [this] { shading_->update(); });
 }
 
@@ -125,6 +129,7 @@ void TimeChartView::applyRange() {
     refresh();
     shading_->update();
     gaps_->update();
+    exclusions_->update();
 }
 
 void TimeChartView::resizeEvent(QResizeEvent* event) {
@@ -149,10 +154,11 @@ void TimeChartView::mousePressEvent(QMouseEvent* event) {
     pressAt_ = event->pos();
     pressStartS_ = range_->startS();
     pressEndS_ = range_->endS();
+    const bool exclude = event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier);
     const bool zoom = event->button() == Qt::RightButton ||
                       (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
-    if (zoom) {
-        drag_ = Drag::Zoom;
+    if (exclude || zoom) {
+        drag_ = exclude ? Drag::Exclude : Drag::Zoom;
         if (!rubberBand_) rubberBand_ = new QRubberBand(QRubberBand::Rectangle, viewport());
         rubberBand_->setGeometry(QRect(pressAt_, QSize(1, static_cast<int>(plotArea().height()))));
         rubberBand_->show();
@@ -171,6 +177,7 @@ void TimeChartView::mouseMoveEvent(QMouseEvent* event) {
             range_->show(pressStartS_ + shift, pressEndS_ + shift);
             return;
         }
+        case Drag::Exclude:
         case Drag::Zoom: {
             const QRectF a = plotArea();
             const int x0 = std::min(pressAt_.x(), event->pos().x()), x1 = std::max(pressAt_.x(), event->pos().x());
@@ -194,6 +201,12 @@ void TimeChartView::mouseReleaseEvent(QMouseEvent* event) {
         rubberBand_->hide();
         const int x0 = std::min(pressAt_.x(), event->pos().x()), x1 = std::max(pressAt_.x(), event->pos().x());
         if (x1 - x0 >= 4) range_->show(timeAt(x0), timeAt(x1));
+    } else if (drag == Drag::Exclude) {
+        // Ctrl+drag: exclude the stretch; Ctrl+click in an excluded stretch: take it back.
+        rubberBand_->hide();
+        const int x0 = std::min(pressAt_.x(), event->pos().x()), x1 = std::max(pressAt_.x(), event->pos().x());
+        if (x1 - x0 >= 4) session_->addExclusion(timeAt(x0), timeAt(x1));
+        else session_->removeExclusionAt(timeAt(event->pos().x()));
     }
 }
 

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The common part of the time-aligned plots: a chart whose x axis is the shared
 // ViewRange (date-time on the recording's clock), with wheel zoom around the cursor,
-// drag to pan, Shift+drag (or right-drag) to zoom to a stretch, double-click to reset,
-// the still windows shaded under the traces and the gaps drawn over them.
+// drag to pan, Shift+drag (or right-drag) to zoom to a stretch, Ctrl+drag to exclude a
+// stretch (Ctrl+click takes it back), double-click to reset; the still windows shaded
+// under the traces, gaps and excluded stretches drawn over them.
 //
 // The plot area is placed, not laid out: the same left and right edges in every time
 // plot whatever its value axis' labels, so the plots line up, and nothing feeds back
@@ -34,7 +35,8 @@ public:
     qreal xAt(double timeS) const;
     QRectF plotArea() const;
     const StillShading* shading() const { return shading_; }
-    const class GapBands* gapBands() const { return gaps_; }
+    const class OverlayBands* gapBands() const { return gaps_; }
+    const class OverlayBands* exclusionBands() const { return exclusions_; }
 
     /// Room outside the plot area, in pixels: the value axis' title and labels on the
     /// left, the time labels below.
@@ -76,10 +78,11 @@ private:
 
     QDateTimeAxis* timeAxis_;
     StillShading* shading_;
-    class GapBands* gaps_;
+    class OverlayBands* gaps_;
+    class OverlayBands* exclusions_;
     int topRoomPx_ = 8;
     QRubberBand* rubberBand_ = nullptr;
-    enum class Drag { None, Pan, Zoom, Content } drag_ = Drag::None;
+    enum class Drag { None, Pan, Zoom, Exclude, Content } drag_ = Drag::None;
     QPoint pressAt_;
     double pressStartS_ = 0, pressEndS_ = 0;
     qreal refreshedWidth_ = -1;   // plot width the series were last built for

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "accelcal/error.h"
+#include "accelcal/exclusions.h"
 #include "accelcal/output_file.h"
 #include "accelcal/pipeline.h"
 #include "arguments.h"
@@ -56,6 +57,9 @@ Still windows
   --guard G            ... and |mean| of every axis below this, in g (2)
   --min-sd MG          ... and the SD of every axis at least this, in mg (0: off)
   --keep-repeated      keep windows identical to the one before (dropped by default)
+  --exclude FILE       stretches never taken as still nor as data, one a line:
+                       start,end[,reason] (ISO-8601 or Unix seconds), as the
+                       desktop application saves them
 Fit and acceptance
   --method M           robust | converged | ggir (default robust)
   --no-temperature     fit no temperature terms
@@ -124,6 +128,13 @@ PipelineOptions parseOptions(const Arguments& a) {
     o.stillness.meanGuardG = a.positiveNumber("guard", o.stillness.meanGuardG);
     o.stillness.minSdG = a.number("min-sd", 0) / 1000;
     o.stillness.dropRepeated = !a.has("keep-repeated");
+    if (a.has("exclude")) {
+        try {
+            o.stillness.exclusions = readExclusions(a.text("exclude", ""));
+        } catch (const Error& e) {
+            throw UsageError(std::string("--exclude: ") + e.what());
+        }
+    }
     try {
         o.calibration.method = parseMethod(a.text("method", "robust"));
     } catch (const Error& e) {
@@ -166,7 +177,7 @@ extern "C" void onInterrupt(int) {
 int runCalibrate(const std::vector<std::string>& args) {
     const Arguments a(args,
                       {"out", "window", "threshold", "guard", "min-sd", "method", "accept-mg", "min-still", "sphere",
-                       "max-uncertainty-mg", "min-orientations",
+                       "max-uncertainty-mg", "min-orientations", "exclude",
                        "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list", "summary", "ggir-csv"},
                       {"quiet", "keep-repeated", "no-temperature", "help", "corrected", "gzip", "force-identity",
                        "force", "recursive", "report"});

@@ -57,6 +57,13 @@ ordered_json interceptJson(const Coefficients& c) {
     return j;
 }
 
+ordered_json exclusionsJson(const std::vector<Exclusion>& exclusions) {
+    ordered_json list = ordered_json::array();
+    for (const Exclusion& e : exclusions)
+        list.push_back({{"start", formatIsoDateTime(e.startS, 3)}, {"end", formatIsoDateTime(e.endS, 3)}, {"reason", e.reason}});
+    return list;
+}
+
 ordered_json optionsJson(const PipelineOptions& o) {
     const ReadOptions& r = o.read;
     const CsvColumns& c = r.columns;
@@ -70,6 +77,7 @@ ordered_json optionsJson(const PipelineOptions& o) {
             {"guard_g", o.stillness.meanGuardG},
             {"min_sd_mg", o.stillness.minSdG * 1000},
             {"drop_repeated", o.stillness.dropRepeated},
+            {"exclusions", exclusionsJson(o.stillness.exclusions)},
             {"method", methodName(o.calibration.method)},
             {"use_temperature", o.calibration.useTemperature},
             {"accept_error_mg", o.calibration.acceptErrorMg},
@@ -120,6 +128,7 @@ std::string resultToJson(const FileCalibration& f) {
     j["still_hours"] = f.still.stillHours();
     j["considered_hours"] = f.still.completeHours();
     j["repeated_windows_dropped"] = f.still.repeatedDropped;
+    j["excluded_windows"] = f.still.excludedWindows;
     ordered_json sphere;
     const char* axis[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {

@@ -29,6 +29,11 @@ StillSelection selectStill(const FeatureSet& features, const StillnessOptions& o
     const auto& ws = features.windows;
     for (std::size_t i = 0; i < ws.size(); ++i) {
         if (!ws[i].complete) continue;
+        if (!options.exclusions.empty() &&
+            touchesExclusion(options.exclusions, ws[i].startS, ws[i].startS + features.windowS)) {
+            ++s.excludedWindows;
+            continue;
+        }
         // A fill is not data: neither still nor counted among the complete windows.
         if (options.dropRepeated && (flat(ws[i]) || (i > 0 && sameWindow(ws[i], ws[i - 1])))) {
             ++s.repeatedDropped;

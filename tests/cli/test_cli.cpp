@@ -104,6 +104,26 @@ private slots:
                  QStringList({"accelcal-ggir-coefficients.csv", "accelcal-summary.csv", "day.csv.calibration.json"}));
     }
 
+    // A list of stretches excluded by hand (as the desktop application saves it): their
+    // windows are neither still nor data; a list that cannot be read is a usage error.
+    void excludedStretches() {
+        const QString list = dir_.filePath("exclusions.csv");
+        accelcal::test::writeText(list.toStdString(),
+                                  "start,end,reason\n# the first morning, off the wrist\n"
+                                  "2026-01-05 06:00:00,2026-01-05 10:00:00,not worn\n");
+        const QString out = dir_.filePath("excluded");
+        QCOMPARE(cli({"calibrate", recording_, "--out", out, "--exclude", list, "--quiet"}).exitCode, 0);
+        const auto j = readJson(out + "/day.csv.calibration.json");
+        QCOMPARE(j["excluded_windows"].get<int>(), 4 * 360);
+        QCOMPARE(j["options"]["exclusions"][0]["reason"].get<std::string>(), std::string("not worn"));
+        const auto all = readJson(dir_.filePath("results/day.csv.calibration.json"));
+        QVERIFY(j["complete_windows"].get<int>() <= all["complete_windows"].get<int>() - 4 * 360);
+        accelcal::test::writeText(list.toStdString(), "2026-01-05 10:00:00,2026-01-05 06:00:00\n");
+        const Run bad = cli({"calibrate", recording_, "--out", out, "--exclude", list});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.contains("ends before it starts") && bad.err.contains("line 1"), qPrintable(bad.err));
+    }
+
     void refusedCalibrationIsAResult() {
         // A 20 minute recording: too short, refused, but processed.
         const QString shortFile = dir_.filePath("short.csv");

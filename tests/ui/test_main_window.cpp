@@ -11,12 +11,14 @@
 #include <QPushButton>
 #include <QWheelEvent>
 
+#include "accelcal/exclusions.h"
 #include "accelcal/gates.h"
 #include "accelcal/simulate.h"
 #include "coverage_panel.h"
 #include "device_writers.h"
 #include "main_window.h"
 #include "metadata_panel.h"
+#include "overlay_bands.h"
 #include "sd_histogram.h"
 #include "sd_plot.h"
 #include "session.h"
@@ -192,6 +194,52 @@ private slots:
         // Double-click: the whole recording again.
         QTest::mouseDClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier, centre);
         QCOMPARE(r->spanS(), r->fullEndS() - r->fullStartS());
+    }
+
+    // Ctrl+drag on the time plot excludes a stretch (not worn, on a shaker): its windows
+    // stop being still; Ctrl+click takes it back; the list saved is what the command
+    // line reads with --exclude, and gives the same still windows.
+    void stretchesAreExcludedByHand() {
+        Session* s = window_->session();
+        window_->viewRange()->reset();
+        TimePlot* plot = window_->timePlot();
+        const QRectF a = plot->plotArea();
+        const std::size_t before = s->still().windows.size();
+        const int y = static_cast<int>(a.center().y());
+        const QPoint from(static_cast<int>(a.left() + 0.1 * a.width()), y), to(static_cast<int>(a.left() + 0.4 * a.width()), y);
+        QTest::mousePress(plot->viewport(), Qt::LeftButton, Qt::ControlModifier, from);
+        QTest::mouseMove(plot->viewport(), (from + to) / 2);
+        QTest::mouseMove(plot->viewport(), to);
+        QTest::mouseRelease(plot->viewport(), Qt::LeftButton, Qt::ControlModifier, to);
+        QCOMPARE(s->exclusions().size(), std::size_t(1));
+        const Exclusion e = s->exclusions().front();
+        QVERIFY(std::fabs(e.startS - plot->timeAt(from.x())) < 1 && std::fabs(e.endS - plot->timeAt(to.x())) < 1);
+        QVERIFY(s->still().windows.size() < before);
+        QVERIFY(s->still().excludedWindows > 0);
+        for (std::uint32_t i : s->still().windows) {
+            const Window& w = s->features().windows[i];
+            QVERIFY(w.startS + s->features().windowS <= e.startS || w.startS >= e.endS);
+        }
+        QVERIFY(window_->coverage()->stillText().contains("excluded by hand"));
+        QCOMPARE(plot->exclusionBands()->bands().size(), std::size_t(1));
+        QCOMPARE(window_->sdPlot()->exclusionBands()->bands().size(), std::size_t(1));
+        // Saved, read as the command line reads it: the same windows.
+        const QString list = dir_.filePath("day.exclusions.csv");
+        QVERIFY(window_->saveExclusions(list));
+        StillnessOptions cli = s->stillness();
+        cli.exclusions = readExclusions(list.toStdString());
+        QCOMPARE(cli.exclusions.size(), std::size_t(1));
+        QVERIFY(std::fabs(cli.exclusions.front().startS - e.startS) < 1e-3);
+        QCOMPARE(selectStill(s->features(), cli).windows, s->still().windows);
+        // Ctrl+click inside it: taken back.
+        const QPoint inside = (from + to) / 2;
+        QTest::mouseClick(plot->viewport(), Qt::LeftButton, Qt::ControlModifier, inside);
+        QVERIFY(s->exclusions().empty());
+        QCOMPARE(s->still().windows.size(), before);
+        // And loaded again from the file.
+        QVERIFY(window_->loadExclusions(list));
+        QCOMPARE(s->exclusions().size(), std::size_t(1));
+        s->setExclusions({});
     }
 
     void aBadFileShowsAnErrorAndKeepsTheRecording() {

@@ -12,7 +12,7 @@
 
 #include "accelcal/simulate.h"
 #include "device_writers.h"
-#include "gap_bands.h"
+#include "overlay_bands.h"
 #include "main_window.h"
 #include "sd_plot.h"
 #include "session.h"
@@ -187,7 +187,7 @@ private slots:
                                 static_cast<int>(a.bottom()) - 2, plot == window_->timePlot() ? kTraceColours : kSdColour, 40),
                      0);
             QVERIFY(pixelsLike(image, static_cast<int>(x0) + 2, static_cast<int>(x1) - 2, static_cast<int>(a.top()) + 2,
-                               static_cast<int>(a.bottom()) - 2, {GapBands::colour()}, 10) > 100);
+                               static_cast<int>(a.bottom()) - 2, {OverlayBands::gapColour()}, 10) > 100);
         }
     }
 

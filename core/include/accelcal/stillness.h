@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "accelcal/exclusions.h"
 #include "accelcal/features.h"
 
 namespace accelcal {
@@ -20,6 +21,8 @@ struct StillnessOptions {
     /// and SDs equal to the previous window's: a stuck sensor, non-wear imputation, a
     /// device's fill (ActiGraph idle sleep repeats the last sample).
     bool dropRepeated = true;
+    /// Stretches excluded by hand (exclusions.h): their windows are neither still nor data.
+    std::vector<Exclusion> exclusions;
 };
 
 /// The still windows and the points the fit works on.
@@ -30,6 +33,7 @@ struct StillSelection {
     /// such as ActiGraph's idle sleep, is not data).
     std::size_t completeWindows = 0;
     std::size_t repeatedDropped = 0;     // complete windows dropped as flat or repeated
+    std::size_t excludedWindows = 0;     // complete windows touching a stretch excluded by hand
     double windowS = 10;
 
     double stillHours() const { return windows.size() * windowS / 3600.0; }
