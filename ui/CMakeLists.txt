@@ -26,6 +26,7 @@ add_library(accelcal_ui STATIC
     time_chart_view.cpp
     still_shading.cpp
     overlay_bands.cpp
+    residual_plot.cpp
     time_plot.cpp
     sd_plot.cpp
     sd_histogram.cpp

@@ -35,6 +35,7 @@
 #include "metadata_panel.h"
 #include "sd_histogram.h"
 #include "report.h"
+#include "residual_plot.h"
 #include "results_panel.h"
 #include "sd_plot.h"
 #include "sphere_view.h"
@@ -107,7 +108,12 @@ void MainWindow::buildLayout() {
     coverage_ = new CoveragePanel(session_);
     sphere_ = new SphereView(session_);
     results_ = new ResultsPanel(session_);
-    dock(tr("Still means on the unit sphere"), "sphere", sphere_, Qt::RightDockWidgetArea);
+    QDockWidget* sphereDock = dock(tr("Still means on the unit sphere"), "sphere", sphere_, Qt::RightDockWidgetArea);
+    // The residuals against temperature or time: a tab beside the sphere.
+    residuals_ = new ResidualPlot(session_);
+    QDockWidget* residualDock = dock(tr("Residuals"), "residuals", residuals_, Qt::RightDockWidgetArea);
+    tabifyDockWidget(sphereDock, residualDock);
+    sphereDock->raise();
     auto* resultsScroll = new QScrollArea;
     resultsScroll->setWidget(results_);
     resultsScroll->setWidgetResizable(true);

@@ -42,6 +42,7 @@ public:
     CoveragePanel* coverage() const { return coverage_; }
     MetadataPanel* metadata() const { return metadata_; }
     SphereView* sphere() const { return sphere_; }
+    class ResidualPlot* residuals() const { return residuals_; }
     ResultsPanel* results() const { return results_; }
     QComboBox* methodBox() const { return method_; }
     QDoubleSpinBox* thresholdBox() const { return threshold_; }
@@ -98,6 +99,7 @@ private:
     CoveragePanel* coverage_;
     MetadataPanel* metadata_;
     SphereView* sphere_;
+    class ResidualPlot* residuals_;
     ResultsPanel* results_;
     QComboBox* method_;
     QDoubleSpinBox* threshold_;

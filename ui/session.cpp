@@ -166,6 +166,13 @@ std::optional<Coefficients> Session::shown() const {
     return std::nullopt;
 }
 
+QString Session::shownLabel() const {
+    if (source_ == Source::File) return fileEvaluation_.accepted ? tr("corrected") : tr("loaded coefficients, not applied");
+    if (result_ && rejected_) return tr("the fit you rejected, not applied");
+    if (result_ && result_->fitted && !result_->accepted) return tr("the refused fit, not applied");
+    return tr("corrected");
+}
+
 int Session::windowAt(double t) const {
     const auto& w = features_->windows;
     auto it = std::upper_bound(w.begin(), w.end(), t, [](double v, const Window& x) { return v < x.startS; });

@@ -70,6 +70,9 @@ public:
     const CalibrationResult& fileEvaluation() const { return fileEvaluation_; }
     /// The user rejected an accepted fit (identity is applied then).
     bool rejected() const { return rejected_; }
+    /// What the coefficients shown() are, for a legend: "corrected" when they are
+    /// applied, else "the refused fit, not applied" and the like.
+    QString shownLabel() const;
     /// The coefficients to apply now: an accepted fit the user did not reject, or
     /// coefficients from a file that pass the QC on this recording; identity otherwise.
     Coefficients applied() const;

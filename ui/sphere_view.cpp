@@ -130,14 +130,7 @@ void SphereView::rebuild() {
         }
     }
     // What the blue points are: applied, or only shown.
-    std::string blue = "corrected";
-    if (session_->source() == Session::Source::File) {
-        if (!session_->fileEvaluation().accepted) blue = "loaded coefficients, not applied";
-    } else if (session_->result() && session_->rejected()) {
-        blue = "the fit you rejected, not applied";
-    } else if (session_->result() && session_->result()->fitted && !session_->result()->accepted) {
-        blue = "the refused fit, not applied";
-    }
+    std::string blue = session_->shownLabel().toStdString();
     if (residualScale_ != 1) blue += "; distances from the sphere ×" + std::to_string(static_cast<int>(residualScale_));
     scene_->setCorrectedLabel(blue);
     scene_->setPoints(SphereScene::kRaw, raw);

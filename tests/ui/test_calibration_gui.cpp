@@ -20,6 +20,7 @@
 #include "accelcal/simulate.h"
 #include "device_writers.h"
 #include "main_window.h"
+#include "residual_plot.h"
 #include "results_panel.h"
 #include "session.h"
 #include "sphere_view.h"
@@ -231,6 +232,30 @@ private slots:
         sphere->view()->frame();  // the pending render, before the grab
         window_->grab().save(QDir(QCoreApplication::applicationDirPath()).filePath("calibrated_window.png"));
         sphere->setColouring(SphereView::Colouring::Layer);
+    }
+
+    // The residual view: ||v|| - 1 before and after, against temperature and time; the
+    // fit flattens what the temperature drift and the offsets put there.
+    void theResidualViewShowsBeforeAndAfter() {
+        ResidualPlot* r = window_->residuals();
+        const int still = static_cast<int>(session()->still().windows.size());
+        QVERIFY(r->pointCount(false) > 0 && r->pointCount(false) <= ResidualPlot::kMostPoints);
+        QCOMPARE(r->pointCount(true), r->pointCount(false));
+        if (still > ResidualPlot::kMostPoints) QVERIFY(r->title().startsWith("Every"));
+        // Before: tens of mg; after: within a few mg (the fit's error after is 0.2 mg).
+        const auto spread = [](const QScatterSeries* s) {
+            double sum = 0;
+            for (const QPointF& p : s->points()) sum += std::fabs(p.y());
+            return sum / s->count();
+        };
+        const auto series = r->chartView()->chart()->series();
+        const double before = spread(static_cast<QScatterSeries*>(series[0])), after = spread(static_cast<QScatterSeries*>(series[1]));
+        qInfo("residuals: mean |.| %.2f mg before, %.2f mg after", before, after);
+        QVERIFY(before > 10 && after < 1);
+        QVERIFY(series[1]->name().contains("corrected"));
+        r->setAgainst(ResidualPlot::Against::Time);
+        QCOMPARE(r->pointCount(true), r->pointCount(false));
+        r->setAgainst(ResidualPlot::Against::Temperature);
     }
 
     // A 25 mg miscalibration is about 3 px at true scale: the residuals x20 show it.
