@@ -27,6 +27,7 @@ add_library(accelcal_ui STATIC
     still_shading.cpp
     overlay_bands.cpp
     residual_plot.cpp
+    csv_import_dialog.cpp
     time_plot.cpp
     sd_plot.cpp
     sd_histogram.cpp

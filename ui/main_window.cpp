@@ -32,6 +32,7 @@
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
 #include "coverage_panel.h"
+#include "csv_import_dialog.h"
 #include "metadata_panel.h"
 #include "sd_histogram.h"
 #include "report.h"
@@ -167,6 +168,8 @@ void MainWindow::buildActions() {
     QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::openDialog);
     open->setShortcut(QKeySequence::Open);
     open->setToolTip(tr("Open a recording: .cwa, .bin, .gt3x, ActiLife CSV or plain CSV (Ctrl+O)"));
+    file->addAction(tr("Open CSV &with options…"), this, &MainWindow::openCsvDialog)
+        ->setToolTip(tr("Open a CSV choosing its columns, units, rate and delimiter (remembered for files named alike)"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     file->addSeparator();
     QAction* exportCsv = file->addAction(tr("&Export corrected recording…"), this, &MainWindow::exportCorrectedDialog);
@@ -424,9 +427,36 @@ bool MainWindow::exportReport(const QString& path) {
     }
 }
 
+namespace {
+// A plain CSV (or a text export) by its name: the files the import choices apply to.
+bool textFile(const QString& path) {
+    const QString p = path.toLower();
+    return p.endsWith(".csv") || p.endsWith(".csv.gz") || p.endsWith(".txt") || p.endsWith(".txt.gz");
+}
+}  // namespace
+
 void MainWindow::open(const QString& path) {
     lastFolder_ = QFileInfo(path).absolutePath();
-    session_->open(path);
+    // A CSV of a pattern read before with chosen options is read so again.
+    const std::optional<ReadOptions> remembered = textFile(path) ? CsvImportDialog::remembered(path) : std::nullopt;
+    session_->open(path, remembered.value_or(ReadOptions{}));
+    if (remembered)
+        status_->setText(tr("Reading %1 as other %2 files were read").arg(QFileInfo(path).fileName(),
+                                                                          CsvImportDialog::patternOf(path)));
+}
+
+void MainWindow::openCsvWithOptions(const QString& path, const QString& problem) {
+    CsvImportDialog dialog(path, CsvImportDialog::remembered(path).value_or(ReadOptions{}), problem, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    CsvImportDialog::remember(path, dialog.options());
+    lastFolder_ = QFileInfo(path).absolutePath();
+    session_->open(path, dialog.options());
+}
+
+void MainWindow::openCsvDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a CSV, choosing how to read it"), lastFolder_,
+                                                      tr("CSV (*.csv *.csv.gz *.txt);;All files (*)"));
+    if (!path.isEmpty()) openCsvWithOptions(path, QString());
 }
 
 void MainWindow::recordingChanged() {
@@ -447,6 +477,13 @@ void MainWindow::showError(const QString& path, const QString& message) {
                                 QMessageBox::Ok, this);
     errorBox_->setInformativeText(session_->hasRecording() ? tr("The recording shown before is still open.") : QString());
     errorBox_->setAttribute(Qt::WA_DeleteOnClose);
+    // A CSV the automatic reading got wrong: choose its columns, units, rate, delimiter.
+    if (textFile(path) && !session_->busy()) {
+        QPushButton* choose = errorBox_->addButton(tr("Choose how to read it…"), QMessageBox::ActionRole);
+        connect(choose, &QPushButton::clicked, this, [this, path, message] {
+            QTimer::singleShot(0, this, [this, path, message] { openCsvWithOptions(path, message); });
+        });
+    }
     errorBox_->open();  // window-modal, does not block the event loop
 }
 

@@ -54,6 +54,10 @@ public:
 
 public slots:
     void open(const QString& path);
+    /// Asks how to read a CSV (columns, units, rate, delimiter; remembered for its
+    /// file-name pattern), then reads it. problem: why reading it automatically failed.
+    void openCsvWithOptions(const QString& path, const QString& problem);
+    void openCsvDialog();
     void openDialog();
     void loadCoefficientsDialog();
     void saveCoefficientsDialog();

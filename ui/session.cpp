@@ -12,18 +12,19 @@ Session::Session(QObject* parent) : QObject(parent), features_(std::make_shared<
     connect(&task_, &BackgroundTask::finished, this, &Session::finishTask);
 }
 
-void Session::open(const QString& path) {
+void Session::open(const QString& path, const ReadOptions& read) {
     if (busy()) {
         emit loadFailed(path, tr("another file is still being read"));
         return;
     }
     job_ = Job::Load;
     pendingPath_ = path;
+    pendingReadOptions_ = read;
     const std::string file = path.toStdString();
     const FeatureOptions options = featureOptions_;
     const std::uint64_t budget = memoryBudgetBytes_;
-    task_.start([this, file, options, budget](const Progress& progress) {
-        loaded_ = loadRecording(file, ReadOptions{}, options, progress, budget);
+    task_.start([this, file, read, options, budget](const Progress& progress) {
+        loaded_ = loadRecording(file, read, options, progress, budget);
     });
     emit busyChanged(true, tr("Reading %1").arg(path));
 }
@@ -97,6 +98,7 @@ FileCalibration Session::snapshot() const {
     f.info = recording_->info;
     f.features = *features_;
     f.still = still_;
+    f.options.read = readOptions_;
     f.options.features = featureOptions_;
     f.options.stillness = stillness_;
     f.options.calibration = calibration_;
@@ -227,6 +229,7 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             recording_ = std::move(loaded_);
             features_ = std::shared_ptr<const FeatureSet>(recording_, &recording_->features);
             path_ = pendingPath_;
+            readOptions_ = pendingReadOptions_;
             result_.reset();
             comparison_.clear();
             stale_ = rejected_ = false;

@@ -38,6 +38,7 @@ public:
 
     // Options.
     const StillnessOptions& stillness() const { return stillness_; }
+    const ReadOptions& readOptions() const { return readOptions_; }
     /// Stretches excluded by hand: never still, never data; cleared when another
     /// recording opens.
     const std::vector<Exclusion>& exclusions() const { return stillness_.exclusions; }
@@ -91,7 +92,8 @@ public:
     int windowAt(double timeS) const;
 
 public slots:
-    void open(const QString& path);
+    /// Reads a recording in the background; options: how to read a plain CSV.
+    void open(const QString& path, const ReadOptions& options = {});
     /// The most memory a recording may take (bytes; 0: what the system has free).
     void setMemoryBudget(std::uint64_t bytes) { memoryBudgetBytes_ = bytes; }
     void cancel();
@@ -147,6 +149,7 @@ private:
     std::shared_ptr<const FeatureSet> features_;
     QString path_;
     FeatureOptions featureOptions_;
+    ReadOptions readOptions_, pendingReadOptions_;
     StillnessOptions stillness_;
     double sphereCriterionG_ = 0.3;
     StillSelection still_;

@@ -9,12 +9,15 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QComboBox>
+#include <QTableWidget>
 #include <QWheelEvent>
 
 #include "accelcal/exclusions.h"
 #include "accelcal/gates.h"
 #include "accelcal/simulate.h"
 #include "coverage_panel.h"
+#include "csv_import_dialog.h"
 #include "device_writers.h"
 #include "main_window.h"
 #include "metadata_panel.h"
@@ -240,6 +243,44 @@ private slots:
         QVERIFY(window_->loadExclusions(list));
         QCOMPARE(s->exclusions().size(), std::size_t(1));
         s->setExclusions({});
+    }
+
+    // A CSV the automatic reading cannot read (no time column here): the error offers to
+    // choose how to read it; the choices read it, say the same as command-line options,
+    // and are remembered for files named alike (P01.csv, P02.csv).
+    void aCsvCanBeReadWithChosenOptions() {
+        std::string rows;
+        for (int i = 0; i < 25 * 600; ++i) rows += i % 2 ? "0.012,-0.020,0.998\n" : "0.010,-0.022,1.001\n";
+        const QString first = dir_.filePath("P01.csv"), second = dir_.filePath("P02.csv");
+        test::writeText(first.toStdString(), rows);
+        test::writeText(second.toStdString(), rows);
+        window_->open(first);
+        QVERIFY(waitIdle());
+        QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
+        bool offered = false;
+        for (QAbstractButton* b : window_->errorBox()->buttons()) offered = offered || b->text().startsWith("Choose how to read it");
+        QVERIFY2(offered, qPrintable(window_->errorBox()->text()));
+        const QString problem = window_->errorBox()->text();
+        window_->errorBox()->close();
+        CsvImportDialog dialog(first, {}, problem);
+        QCOMPARE(dialog.preview()->columnCount(), 3);
+        QCOMPARE(dialog.preview()->item(0, 2)->text(), QString("1.001"));
+        dialog.columnBox(0)->setCurrentIndex(dialog.columnBox(0)->findData(-2));  // time: none
+        dialog.rateBox()->setValue(25);
+        QCOMPARE(dialog.commandLine(), QString("--columns time=none --rate 25"));
+        const ReadOptions chosen = dialog.options();
+        QVERIFY(chosen.columns.noTime && chosen.rateHz == 25);
+        CsvImportDialog::remember(first, chosen);
+        QCOMPARE(CsvImportDialog::patternOf(second), QString("P##.csv"));
+        // The second file of the pattern opens with them, without asking.
+        window_->open(second);
+        QVERIFY(waitIdle());
+        QCOMPARE(window_->session()->path(), second);
+        QCOMPARE(window_->session()->recording()->info.nominalRateHz, 25.0);
+        QCOMPARE(window_->session()->recording()->store.size(), std::size_t(25 * 600));
+        QVERIFY(window_->session()->readOptions().columns.noTime);
+        window_->open(recording_);
+        QVERIFY(waitIdle());
     }
 
     void aBadFileShowsAnErrorAndKeepsTheRecording() {

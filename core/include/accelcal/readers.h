@@ -40,6 +40,10 @@ struct ReadOptions {
 /// Throws Error naming the file when the content is not a known format.
 std::string detectFormat(const std::string& path);
 
+/// The first count bytes of a file as the readers see them (decompressed when gzip):
+/// for a preview of a text file.
+std::string firstBytes(const std::string& path, std::size_t count);
+
 /// Opens path read-only with the reader its content calls for. Throws Error when the
 /// file cannot be read or is not a recording accelcal understands.
 std::unique_ptr<SampleReader> openRecording(const std::string& path, const ReadOptions& options = {});

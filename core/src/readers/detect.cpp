@@ -50,6 +50,8 @@ std::string detectFormat(const std::string& path) {
                 "accelcal reads plain CSV (time, x, y, z)");
 }
 
+std::string firstBytes(const std::string& path, std::size_t count) { return text::peekBytes(path, count); }
+
 std::unique_ptr<SampleReader> openRecording(const std::string& path, const ReadOptions& options) {
     const std::string format = detectFormat(path);
     if (format == "csv") return readers::openCsv(path, options);
