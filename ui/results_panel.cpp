@@ -50,6 +50,11 @@ ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent),
     status_ = new QLabel;
     status_->setWordWrap(true);
     layout->addWidget(status_);
+    // The verdict first: what is applied, and why, above the fold.
+    verdict_ = new QLabel;
+    verdict_->setWordWrap(true);
+    verdict_->setTextFormat(Qt::RichText);
+    layout->addWidget(verdict_);
     table_ = new QTableWidget(4, 3);
     table_->setHorizontalHeaderLabels({"x", "y", "z"});
     QStringList rowNames;
@@ -66,17 +71,15 @@ ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent),
     summary_->setWordWrap(true);
     summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(summary_);
-    verdict_ = new QLabel;
-    verdict_->setWordWrap(true);
-    verdict_->setTextFormat(Qt::RichText);
-    layout->addWidget(verdict_);
     comparison_ = new QTableWidget(0, 3);
     comparison_->setHorizontalHeaderLabels({"ggir", "converged", "robust"});
     comparison_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     comparison_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    comparison_->setMinimumHeight(14 * 26 + 30);
+    // As tall as its rows: the panel scrolls, the table inside it does not.
+    comparison_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    comparison_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     comparison_->hide();
-    layout->addWidget(comparison_, 1);
+    layout->addWidget(comparison_);
     layout->addStretch();
     connect(session_, &Session::calibrationChanged, this, &ResultsPanel::update);
     connect(session_, &Session::recordingChanged, this, &ResultsPanel::update);
@@ -145,6 +148,7 @@ void ResultsPanel::fillComparison() {
          << tr("verdict");
     comparison_->setRowCount(rows.size());
     comparison_->setVerticalHeaderLabels(rows);
+    comparison_->setFixedHeight(comparison_->verticalHeader()->length() + comparison_->horizontalHeader()->height() + 4);
     for (int col = 0; col < 3 && col < static_cast<int>(results.size()); ++col) {
         const CalibrationResult& r = results[static_cast<std::size_t>(col)];
         QStringList cells;
