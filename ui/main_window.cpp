@@ -17,6 +17,7 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -504,7 +505,11 @@ void MainWindow::rebuildRecentMenu() {
 
 void MainWindow::restoreSettings() {
     QSettings s;
-    restoreGeometry(s.value("window/geometry").toByteArray());
+    if (!restoreGeometry(s.value("window/geometry").toByteArray())) {
+        // The first start: 1400 x 900, or the screen's room when it has less (a laptop).
+        const QRect room = screen() ? screen()->availableGeometry() : QRect(0, 0, 1400, 900);
+        resize(std::min(1400, room.width()), std::min(900, room.height()));
+    }
     restoreState(s.value("window/state").toByteArray());
     lastFolder_ = s.value("lastFolder").toString();
     recent_ = s.value("recentFiles").toStringList();

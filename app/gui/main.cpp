@@ -46,8 +46,7 @@ int main(int argc, char** argv) {
     parser.addVersionOption();
     parser.addPositionalArgument("file", "a recording to open (.cwa, .bin, .gt3x, ActiLife CSV, CSV)", "[file]");
     parser.process(app);
-    accelcal::ui::MainWindow window;
-    window.resize(1400, 900);
+    accelcal::ui::MainWindow window;  // sized as it was left, or to fit the screen
     window.show();
     if (!parser.positionalArguments().isEmpty()) window.open(parser.positionalArguments().first());
     return app.exec();
