@@ -17,6 +17,9 @@ add_library(accelcal_core STATIC
     src/coefficients.cpp
     src/datetime.cpp
     src/output_file.cpp
+    src/input_identity.cpp
+    src/personal_metadata.cpp
+    src/option_table.cpp
     src/export/sample_csv_writer.cpp
     src/features.cpp
     src/stillness.cpp

@@ -30,6 +30,7 @@
 #include "accelcal/version.h"
 #include "accelcal/coefficient_files.h"
 #include "accelcal/exclusions.h"
+#include "accelcal/option_table.h"
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
 #include "coverage_panel.h"
@@ -84,6 +85,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         }
     });
 }
+
+namespace {
+// A spin box for a number of the option table: its range, decimals, unit and default.
+QDoubleSpinBox* numberBox(std::string_view name, double step) {
+    const NumberOption& o = numberOption(name);
+    auto* box = new QDoubleSpinBox;
+    box->setRange(o.min, o.max);
+    box->setDecimals(o.decimals);
+    box->setSingleStep(step);
+    if (!o.unit.empty()) box->setSuffix(" " + QString::fromUtf8(o.unit.data(), static_cast<int>(o.unit.size())));
+    box->setValue(o.defaultValue());
+    return box;
+}
+
+QString rangeTip(std::string_view name) {
+    return " (" + QString::fromStdString(numberOption(name).rangeText()) + ")";
+}
+}  // namespace
 
 MainWindow::~MainWindow() = default;
 
@@ -229,33 +248,21 @@ void MainWindow::buildActions() {
     bar->addAction(open);
     bar->addSeparator();
     bar->addWidget(new QLabel(tr(" Threshold ")));
-    threshold_ = new QDoubleSpinBox;
-    threshold_->setRange(0.5, 1000);
-    threshold_->setDecimals(1);
-    threshold_->setSingleStep(0.5);
-    threshold_->setSuffix(" mg");
-    threshold_->setValue(13);
+    threshold_ = numberBox("threshold", 0.5);
     threshold_->setToolTip(tr("Stillness threshold: a window is still when the SD of each axis is below this (van Hees: "
-                              "13 mg). Also set by dragging the red line."));
+                              "13 mg). Also set by dragging the red line.") + rangeTip("threshold"));
     connect(threshold_, &QDoubleSpinBox::valueChanged, session_, &Session::setThresholdMg);
     bar->addWidget(threshold_);
     bar->addWidget(new QLabel(tr("  Window ")));
-    window_ = new QDoubleSpinBox;
-    window_->setRange(2, 120);
-    window_->setDecimals(0);
-    window_->setSuffix(" s");
-    window_->setValue(10);
-    window_->setToolTip(tr("Window length: the features are recomputed (in the background) when it changes."));
+    window_ = numberBox("window", 1);
+    window_->setToolTip(tr("Window length: the features are recomputed (in the background) when it changes.") +
+                        rangeTip("window"));
     connect(window_, &QDoubleSpinBox::valueChanged, session_, &Session::setWindowS);
     bar->addWidget(window_);
     bar->addWidget(new QLabel(tr("  Guard ")));
-    guard_ = new QDoubleSpinBox;
-    guard_->setRange(0.5, 16);
-    guard_->setDecimals(1);
-    guard_->setSingleStep(0.5);
-    guard_->setSuffix(" g");
-    guard_->setValue(2);
-    guard_->setToolTip(tr("A still window also needs |mean| below this on every axis, to keep out clipping (GGIR: 2 g)."));
+    guard_ = numberBox("guard", 0.5);
+    guard_->setToolTip(tr("A still window also needs |mean| below this on every axis, to keep out clipping (GGIR: 2 g).") +
+                       rangeTip("guard"));
     connect(guard_, &QDoubleSpinBox::valueChanged, session_, &Session::setGuardG);
     bar->addWidget(guard_);
     bar->addSeparator();
@@ -302,7 +309,9 @@ bool MainWindow::saveCoefficients(const QString& path) {
         const FileCalibration f = session_->snapshot();
         const std::string file = path.toStdString();
         if (path.endsWith(".json", Qt::CaseInsensitive)) {
-            writeFileAtomically(file, resultToJson(f));
+            ResultWriteOptions write;  // personal header fields left out, as in the batch
+            if (session_->recording()) write.input = session_->recording()->identity;
+            writeFileAtomically(file, resultToJson(f, write));
         } else {
             const std::string recording = QFileInfo(session_->path()).fileName().toStdString();
             writeFileAtomically(file, ggirCsvHeader() + ggirCsvRow(recordOf(f.result, recording, f.still.completeHours())));
@@ -514,9 +523,9 @@ void MainWindow::restoreSettings() {
     lastFolder_ = s.value("lastFolder").toString();
     recent_ = s.value("recentFiles").toStringList();
     rebuildRecentMenu();
-    threshold_->setValue(s.value("thresholdMg", 13.0).toDouble());
-    window_->setValue(s.value("windowS", 10.0).toDouble());
-    guard_->setValue(s.value("guardG", 2.0).toDouble());
+    threshold_->setValue(s.value("thresholdMg", numberOption("threshold").defaultValue()).toDouble());
+    window_->setValue(s.value("windowS", numberOption("window").defaultValue()).toDouble());
+    guard_->setValue(s.value("guardG", numberOption("guard").defaultValue()).toDouble());
     magnitude_->setChecked(s.value("showMagnitude", false).toBool());
     method_->setCurrentIndex(std::max(0, method_->findText(s.value("method", "robust").toString())));
 }

@@ -81,7 +81,7 @@ void SdHistogram::mousePressEvent(QMouseEvent* event) {
 void SdHistogram::mouseMoveEvent(QMouseEvent* event) {
     if (dragging_) {
         const double mg = chart()->mapToValue(QPointF(event->pos()), area_).x();
-        session_->setThresholdMg(std::round(std::clamp(mg, kSdAxisMinMg, 1000.0) * 10) / 10);
+        session_->setThresholdMg(std::round(mg * 10) / 10);  // the session keeps it in range
         return;
     }
     if (std::fabs(event->pos().x() - thresholdX()) <= 6) setCursor(Qt::SizeHorCursor);

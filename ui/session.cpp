@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "session.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "accelcal/option_table.h"
+
 #include <QFileInfo>
 
 #include <algorithm>
@@ -11,6 +16,14 @@ Session::Session(QObject* parent) : QObject(parent), features_(std::make_shared<
     connect(&task_, &BackgroundTask::progressed, this, &Session::progressed);
     connect(&task_, &BackgroundTask::finished, this, &Session::finishTask);
 }
+
+namespace {
+// A value set by a drag or a saved setting, kept within the option's range (option_table.h).
+double inRange(std::string_view option, double value) {
+    const NumberOption& o = numberOption(option);
+    return std::isfinite(value) ? std::clamp(value, o.min, o.max) : o.defaultValue();
+}
+}  // namespace
 
 void Session::open(const QString& path, const ReadOptions& read) {
     if (busy()) {
@@ -191,6 +204,7 @@ void Session::selectWindow(int index) {
 }
 
 void Session::setWindowS(double seconds) {
+    seconds = inRange("window", seconds);
     if (seconds == featureOptions_.windowS) return;
     featureOptions_.windowS = seconds;
     if (!recording_) return;
@@ -273,7 +287,7 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
 }
 
 void Session::setThresholdMg(double mg) {
-    const double g = mg / 1000.0;
+    const double g = inRange("threshold", mg) / 1000.0;
     if (g == stillness_.sdThresholdG || !(g > 0)) return;
     stillness_.sdThresholdG = g;
     select();
@@ -282,6 +296,7 @@ void Session::setThresholdMg(double mg) {
 }
 
 void Session::setGuardG(double g) {
+    g = inRange("guard", g);
     if (g == stillness_.meanGuardG || !(g > 0)) return;
     stillness_.meanGuardG = g;
     select();

@@ -6,6 +6,7 @@ add_executable(accelcal-cli
     calibrate_command.cpp
     inputs.cpp
     batch.cpp
+    out_folder.cpp
     simulate_command.cpp
     summarize_command.cpp
 )

@@ -7,31 +7,51 @@
 
 namespace accelcal::cli {
 
-Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& valued,
-                     const std::set<std::string>& flags) {
+Arguments::Arguments(const std::vector<std::string>& args, const ArgumentSpec& spec) {
+    auto take = [&](const std::string& name, const std::string& value) {
+        std::vector<std::string>& values = values_[name];
+        if (!values.empty() && !spec.repeatable.count(name))
+            throw UsageError("--" + name + " given twice ('" + values.front() + "' and '" + value + "'): give it once");
+        values.push_back(value);
+    };
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
+        if (a == "--") {  // the rest are files, whatever they look like
+            positional_.insert(positional_.end(), args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
+            break;
+        }
+        std::string name, value;
+        bool inlineValue = false;
         if (a.size() > 2 && a.rfind("--", 0) == 0) {
-            std::string name = a.substr(2), value;
+            name = a.substr(2);
             const std::size_t eq = name.find('=');
-            const bool inlineValue = eq != std::string::npos;
+            inlineValue = eq != std::string::npos;
             if (inlineValue) {
                 value = name.substr(eq + 1);
                 name = name.substr(0, eq);
             }
-            if (valued.count(name)) {
-                if (!inlineValue) {
-                    if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value");
-                    value = args[++i];
-                }
-                values_[name] = value;
-            } else if (flags.count(name) && !inlineValue) {
-                flags_.insert(name);
-            } else {
-                throw UsageError("unknown option --" + name);
-            }
+        } else if (a.size() >= 2 && a[0] == '-' && a[1] != '-' && a != "-") {
+            const auto it = spec.shorts.find(a[1]);
+            if (it == spec.shorts.end()) throw UsageError("unknown option " + a.substr(0, 2));
+            name = it->second;
+            inlineValue = a.size() > 2;  // -ofolder
+            if (inlineValue) value = a.substr(2);
         } else {
             positional_.push_back(a);
+            continue;
+        }
+        if (spec.valued.count(name)) {
+            if (!inlineValue) {
+                if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value");
+                value = args[++i];
+            }
+            take(name, value);
+        } else if (spec.flags.count(name) && !inlineValue) {
+            flags_.insert(name);
+        } else if (spec.flags.count(name)) {
+            throw UsageError("--" + name + " takes no value");
+        } else {
+            throw UsageError("unknown option --" + name);
         }
     }
 }
@@ -42,10 +62,14 @@ bool Arguments::has(const std::string& name) const {
 
 std::string Arguments::text(const std::string& name, const std::string& fallback) const {
     auto it = values_.find(name);
-    return it == values_.end() ? fallback : it->second;
+    return it == values_.end() ? fallback : it->second.front();
 }
 
-namespace {
+std::vector<std::string> Arguments::all(const std::string& name) const {
+    auto it = values_.find(name);
+    return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
 double parseNumber(const std::string& name, const std::string& text) {
     double v = 0;
     const char* end = text.data() + text.size();
@@ -54,11 +78,10 @@ double parseNumber(const std::string& name, const std::string& text) {
         throw UsageError("--" + name + " needs a number, not '" + text + "'");
     return v;
 }
-}  // namespace
 
 double Arguments::number(const std::string& name, double fallback) const {
     auto it = values_.find(name);
-    return it == values_.end() ? fallback : parseNumber(name, it->second);
+    return it == values_.end() ? fallback : parseNumber(name, it->second.front());
 }
 
 double Arguments::positiveNumber(const std::string& name, double fallback) const {
@@ -77,13 +100,14 @@ std::array<double, 3> Arguments::triple(const std::string& name,
                                         const std::array<double, 3>& fallback) const {
     auto it = values_.find(name);
     if (it == values_.end()) return fallback;
+    const std::string& value = it->second.front();
     std::array<double, 3> out{};
     std::size_t start = 0;
     for (int k = 0; k < 3; ++k) {
-        const std::size_t comma = it->second.find(',', start);
+        const std::size_t comma = value.find(',', start);
         if ((k < 2) == (comma == std::string::npos))
             throw UsageError("--" + name + " needs three numbers separated by commas");
-        out[k] = parseNumber(name, it->second.substr(start, comma - start));
+        out[k] = parseNumber(name, value.substr(start, comma - start));
         start = comma + 1;
     }
     return out;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A small command-line parser: "--name value" options and positional arguments, with
-// errors that say which option was wrong and why.
+// A small command-line parser: "--name value", "--name=value", "-o value" for the short
+// names given, flags, positional arguments, and "--" after which everything is
+// positional (a file named "-x"). An option given twice is an error unless it may be
+// repeated (--list a --list b): the last one silently winning hid mistakes.
 #pragma once
 
 #include <array>
@@ -17,14 +19,21 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+struct ArgumentSpec {
+    std::set<std::string> valued;      // options that take a value
+    std::set<std::string> flags;       // options that do not
+    std::set<std::string> repeatable;  // valued options whose values accumulate
+    std::map<char, std::string> shorts;  // -o for --out, ...
+};
+
 class Arguments {
 public:
-    /// valued: options that take a value; flags: options that do not.
-    Arguments(const std::vector<std::string>& args, const std::set<std::string>& valued,
-              const std::set<std::string>& flags);
+    Arguments(const std::vector<std::string>& args, const ArgumentSpec& spec);
 
     bool has(const std::string& name) const;
     std::string text(const std::string& name, const std::string& fallback) const;
+    /// Every value of a repeatable option, in the order given.
+    std::vector<std::string> all(const std::string& name) const;
     double number(const std::string& name, double fallback) const;
     double positiveNumber(const std::string& name, double fallback) const;
     long long integer(const std::string& name, long long fallback) const;
@@ -33,9 +42,13 @@ public:
     const std::vector<std::string>& positional() const { return positional_; }
 
 private:
-    std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> values_;
     std::set<std::string> flags_;
     std::vector<std::string> positional_;
 };
+
+/// A number as the command line takes it ("13", "0.3", "1e3"); throws UsageError naming
+/// the option otherwise.
+double parseNumber(const std::string& name, const std::string& text);
 
 }  // namespace accelcal::cli

@@ -4,13 +4,16 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include "accelcal/error.h"
+#include "accelcal/input_identity.h"
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
 #include "accelcal/sample_csv_writer.h"
+#include "out_folder.h"
 #include "report.h"
 
 namespace accelcal::cli {
@@ -28,15 +31,22 @@ bool newerOrSame(const std::string& output, const std::string& input) {
     return !ec1 && !ec2 && out >= in;
 }
 
-// A file is done when its result is newer than the input (and than the coefficient file
-// it applied), was made with the same options, and the corrected file it called for is there.
-bool upToDate(const FileOutcome& o, const PipelineOptions& options, const BatchOptions& b) {
-    if (!newerOrSame(o.resultPath, o.input) || !resultMadeWith(o.resultPath, options)) return false;
+bool exists(const std::string& path) {
+    std::error_code ec;
+    return fs::exists(path, ec);
+}
+
+// A file is done when its result is of this very recording (input_identity.h) and these
+// options, newer than the coefficient file it applied, and the corrected file and report
+// it called for are there (they are written before the result, and removed when the
+// result could not be).
+bool upToDate(const FileOutcome& o, const InputIdentity& input, const PipelineOptions& options, const BatchOptions& b) {
+    if (!resultUpToDate(o.resultPath, input, options)) return false;
     if (!options.coefficientsFile.empty() && !newerOrSame(o.resultPath, options.coefficientsFile)) return false;
-    if (b.report && !newerOrSame(o.reportPath, o.input)) return false;
+    if (b.report && !exists(o.reportPath)) return false;
     if (!b.corrected) return true;
     const bool wantsCorrected = b.forceIdentity || readCoefficients(o.resultPath).accepted;
-    return !wantsCorrected || newerOrSame(o.correctedPath, o.input);
+    return !wantsCorrected || exists(o.correctedPath);
 }
 
 FileOutcome processFile(const std::string& input, const PipelineOptions& options, const BatchOptions& b,
@@ -46,7 +56,12 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
     o.resultPath = (fs::path(b.outDir) / resultName(input)).string();
     if (b.corrected) o.correctedPath = (fs::path(b.outDir) / correctedName(input, b.gzip)).string();
     if (b.report) o.reportPath = (fs::path(b.outDir) / reportName(input)).string();
-    if (!b.force && upToDate(o, options, b)) {
+    const InputIdentity identity = identifyInput(input);
+    // Two paths with one name tag (1 in 4 billion): never write over the other's result.
+    if (const auto stored = storedIdentity(o.resultPath); stored && stored->path != identity.path)
+        throw Error(input, "", "its result's name " + o.resultPath + " is taken by the result of " + stored->path,
+                    "run it into another --out folder");
+    if (!b.force && upToDate(o, identity, options, b)) {
         o.status = FileStatus::Skipped;
         o.record = readCoefficients(o.resultPath);
         o.record.recording = fileName(input);
@@ -64,6 +79,8 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
             writeCorrectedCsv(*reader, c.result.applied(), o.correctedPath, progress);
         } else {
             o.correctedPath.clear();
+            std::error_code ec;
+            fs::remove((fs::path(b.outDir) / correctedName(input, b.gzip)), ec);  // an earlier run's, now refused
             note = " No corrected file: the calibration was refused (--force-identity writes one unchanged).";
         }
     }
@@ -72,12 +89,38 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
         ui::writeReportPng(c, o.reportPath);
     }
     // The result last: its presence says the file is done, corrected data and report included.
-    writeFileAtomically(o.resultPath, resultToJson(c));
+    ResultWriteOptions write;
+    write.keepPersonalMetadata = b.keepPersonalMetadata;
+    write.input = identity;
+    try {
+        writeFileAtomically(o.resultPath, resultToJson(c, write));
+    } catch (const Error& e) {
+        // No output may stand without its result: the next run would take it as done.
+        std::error_code ec;
+        std::string removed;
+        for (const std::string& path : {o.correctedPath, o.reportPath})
+            if (!path.empty() && fs::remove(path, ec)) removed += (removed.empty() ? "" : " and ") + path;
+        throw Error(e.file(), e.where(), e.problem(),
+                    (removed.empty() ? "nothing was kept for " + input
+                                     : removed + " were removed with it, so that nothing of " + input + " is kept") +
+                        "; free some space or choose another folder");
+    }
     o.record = recordOf(c.result, fileName(input), c.still.completeHours());
     o.status = c.result.accepted ? FileStatus::Calibrated : FileStatus::Refused;
     o.message = o.record.qc + note;
     o.brief = c.result.briefReport() + note;
     return o;
+}
+
+// File names that more than one recording with coefficients has.
+std::set<std::string> sharedRecordingNames(const std::vector<FileOutcome>& outcomes) {
+    std::map<std::string, int> count;
+    for (const FileOutcome& o : outcomes)
+        if (!o.resultPath.empty() && !o.record.method.empty()) ++count[o.record.recording];
+    std::set<std::string> shared;
+    for (const auto& [name, n] : count)
+        if (n > 1) shared.insert(name);
+    return shared;
 }
 
 std::string errorLine(const std::string& input, const std::exception& e) {
@@ -101,23 +144,27 @@ const char* statusName(FileStatus s) {
         case FileStatus::Skipped: return "skipped";
         case FileStatus::Failed: return "failed";
         case FileStatus::Cancelled: return "cancelled";
+        case FileStatus::NotRecording: return "skipped";
     }
     return "";
 }
 
-std::string resultName(const std::string& input) { return fileName(input) + ".calibration.json"; }
+std::string outputStem(const std::string& input) { return fileName(input) + "." + pathTag(input); }
 
-std::string reportName(const std::string& input) { return fileName(input) + ".report.png"; }
+std::string resultName(const std::string& input) { return outputStem(input) + kResultSuffix; }
+
+std::string reportName(const std::string& input) { return outputStem(input) + ".report.png"; }
 
 std::string correctedName(const std::string& input, bool gzip) {
-    return fileName(input) + (gzip ? ".corrected.csv.gz" : ".corrected.csv");
+    return outputStem(input) + (gzip ? ".corrected.csv.gz" : ".corrected.csv");
 }
 
 std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const PipelineOptions& options,
                                   const BatchOptions& b, ProgressLine& progress, const std::atomic<bool>& cancel) {
     const std::size_t n = inputs.size();
     std::vector<FileOutcome> outcomes(n);
-    // Two inputs with one file name would write one result: the later ones fail.
+    // Two inputs with one output name (a tag collision: one path given twice is run once)
+    // would write one result: the later ones fail.
     std::vector<std::string> clash(n);
     std::map<std::string, std::string> owners;
     for (std::size_t i = 0; i < n; ++i)
@@ -133,7 +180,7 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
             try {
                 if (!clash[i].empty())
                     throw Error(inputs[i], "", "its result would overwrite that of " + clash[i],
-                                "give files with different names, or run them into different folders");
+                                "run them into different folders");
                 const std::string label = std::to_string(i + 1) + "/" + std::to_string(n) + " " + fileName(inputs[i]);
                 o = processFile(inputs[i], options, b, progress.task(slot, label, &cancel));
             } catch (const Cancelled&) {
@@ -169,13 +216,97 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
     return outcomes;
 }
 
+std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::string>& unreadable) {
+    std::vector<std::string> paths;
+    std::error_code ec;
+    const std::string suffix = kResultSuffix;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+            paths.push_back(it->path().string());
+    }
+    std::sort(paths.begin(), paths.end());
+    std::vector<FileOutcome> outcomes;
+    for (const std::string& path : paths) {
+        FileOutcome o;
+        o.resultPath = path;
+        try {
+            o.record = readCoefficients(path);
+        } catch (const Error&) {
+            unreadable.push_back(path);
+            continue;
+        }
+        // The recording's own path when the result knows it (older results: the name).
+        const std::optional<InputIdentity> identity = storedIdentity(path);
+        o.input = identity ? identity->path : o.record.recording;
+        o.status = o.record.accepted ? FileStatus::Calibrated : FileStatus::Refused;
+        o.message = o.record.qc;
+        if (identity)
+            for (bool gzip : {false, true})
+                if (const fs::path corrected = fs::path(dir) / correctedName(o.input, gzip); exists(corrected.string()))
+                    o.correctedPath = corrected.string();
+        outcomes.push_back(std::move(o));
+    }
+    return outcomes;
+}
+
+StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutcome>& thisRun,
+                             const std::string& summaryName, const std::string& ggirName) {
+    const FolderLock lock(dir, FolderLock::Kind::Tables);
+    std::vector<std::string> unreadable;
+    std::vector<FileOutcome> stored = resultsIn(dir, unreadable);
+    std::map<std::string, const FileOutcome*> byResult;
+    for (const FileOutcome& o : stored) byResult[fs::path(o.resultPath).lexically_normal().string()] = &o;
+    std::vector<FileOutcome> rows;
+    std::set<std::string> shown;
+    for (FileOutcome o : thisRun) {
+        const std::string key = fs::path(o.resultPath.empty() ? (fs::path(dir) / resultName(o.input)).string()
+                                                              : o.resultPath)
+                                    .lexically_normal()
+                                    .string();
+        const auto it = byResult.find(key);
+        if (it != byResult.end() && (o.status == FileStatus::Failed || o.status == FileStatus::Cancelled)) {
+            // This run left the earlier result in place: its figures, and this run's word.
+            const std::string why = o.message;
+            const FileStatus status = o.status;
+            const std::string input = o.input;
+            o = *it->second;
+            o.input = input;
+            o.status = status;
+            o.message = why + "; the earlier result stands: " + it->second->resultPath;
+        }
+        if (it != byResult.end()) shown.insert(key);
+        rows.push_back(std::move(o));
+    }
+    for (const FileOutcome& o : stored)
+        if (!shown.count(fs::path(o.resultPath).lexically_normal().string())) rows.push_back(o);
+    writeFileAtomically((fs::path(dir) / summaryName).string(), summaryCsv(rows));
+    writeFileAtomically((fs::path(dir) / ggirName).string(), ggirCsv(rows));
+    const std::set<std::string> shared = sharedRecordingNames(rows);
+    return {rows.size(), std::move(unreadable), {shared.begin(), shared.end()}};
+}
+
+void reportTableWarnings(const StudyTables& tables, const std::string& ggirName) {
+    for (const std::string& path : tables.unreadable)
+        std::fprintf(stderr, "accelcal-cli: warning: %s: is not a readable accelcal result; the summary leaves it out\n",
+                     path.c_str());
+    if (tables.sharedNames.empty()) return;
+    std::string names;
+    for (const std::string& n : tables.sharedNames) names += (names.empty() ? "" : ", ") + n;
+    std::fprintf(stderr,
+                 "accelcal-cli: warning: %s has no row for %s: several recordings have that file name and GGIR "
+                 "picks a row by name alone (GGIR fits them itself; the summary and the JSON results have them)\n",
+                 ggirName.c_str(), names.c_str());
+}
+
 std::string summaryCsv(const std::vector<FileOutcome>& outcomes) {
     std::ostringstream csv;
     csv << "file,status,accepted,method,error_before_mg,error_after_mg,still_windows,considered_hours,"
            "calibration_uncertainty_mg,distinct_orientations,norm_mean_before_g,norm_mean_after_g,"
            "norm_sd_before_mg,norm_sd_after_mg,findings,coefficients_from,result,corrected,message\n";
     for (const FileOutcome& o : outcomes) {
-        const bool has = o.status != FileStatus::Failed && o.status != FileStatus::Cancelled;
+        // Figures from a result: this run's, or an earlier one that stands (writeStudyTables).
+        const bool has = !o.resultPath.empty() && !o.record.method.empty();
         const CoefficientRecord& r = o.record;
         std::string codes;
         for (const std::string& c : r.findingCodes) codes += (codes.empty() ? "" : " ") + c;
@@ -197,8 +328,14 @@ std::string summaryCsv(const std::vector<FileOutcome>& outcomes) {
 
 std::string ggirCsv(const std::vector<FileOutcome>& outcomes) {
     std::string csv = ggirCsvHeader();
+    // A row for every file with coefficients: a failed or interrupted file has them when
+    // an earlier result of it stands (writeStudyTables), and none otherwise. GGIR picks
+    // a row by file name alone: a name two recordings share gets no row (GGIR then fits
+    // them itself) rather than one GGIR could give to the other recording.
+    const std::set<std::string> shared = sharedRecordingNames(outcomes);
     for (const FileOutcome& o : outcomes)
-        if (o.status != FileStatus::Failed && o.status != FileStatus::Cancelled) csv += ggirCsvRow(o.record);
+        if (!o.resultPath.empty() && !o.record.method.empty() && !shared.count(o.record.recording))
+            csv += ggirCsvRow(o.record);
     return csv;
 }
 

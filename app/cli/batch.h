@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Calibrating many recordings: one worker per job takes the next file, so a failed or
-// slow file never stops the others; results are written per file as they finish, and a
-// summary CSV (a row per file, in the order given) and GGIR's coefficient CSV at the end.
+// slow file never stops the others; results are written per file as they finish, and
+// the summary CSV and GGIR's coefficient CSV are rebuilt from every result in the folder
+// at the end (also after Ctrl-C), so a run over part of a study never loses a row.
 #pragma once
 
 #include <atomic>
@@ -21,13 +22,15 @@ struct BatchOptions {
     bool forceIdentity = false;  // write the corrected file even when the calibration is refused
     bool report = false;         // also write <name>.report.png
     bool force = false;          // redo files whose results are up to date
+    bool keepPersonalMetadata = false;  // personal_metadata.h
     int jobs = 1;
     bool quiet = false;
     std::string summaryName = "accelcal-summary.csv";
     std::string ggirName = "accelcal-ggir-coefficients.csv";
 };
 
-enum class FileStatus { Calibrated, Refused, Skipped, Failed, Cancelled };
+// Skipped: up to date; NotRecording: a folder's file that is not a recording (skipped too).
+enum class FileStatus { Calibrated, Refused, Skipped, Failed, Cancelled, NotRecording };
 const char* statusName(FileStatus status);  // "calibrated", "refused", ...
 
 struct FileOutcome {
@@ -39,8 +42,12 @@ struct FileOutcome {
     std::string resultPath, correctedPath, reportPath;
 };
 
-/// Output names for an input: <file name>.calibration.json, <file name>.corrected.csv[.gz],
-/// <file name>.report.png.
+inline constexpr const char* kResultSuffix = ".calibration.json";
+
+/// Output names for an input: <file name>.<tag>.calibration.json, .corrected.csv[.gz],
+/// .report.png, where tag is 8 hex digits of the input's absolute path (pathTag): two
+/// recordings with one file name (siteA/P01.csv, siteB/P01.csv) get their own outputs
+/// in every run, split or concurrent.
 std::string resultName(const std::string& input);
 std::string correctedName(const std::string& input, bool gzip);
 std::string reportName(const std::string& input);
@@ -49,10 +56,31 @@ std::string reportName(const std::string& input);
 std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const PipelineOptions& options,
                                   const BatchOptions& batch, ProgressLine& progress, const std::atomic<bool>& cancel);
 
+/// Every result in dir (*.calibration.json) as an outcome, sorted by name; the paths of
+/// those that cannot be read in unreadable.
+std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::string>& unreadable);
+
+/// The summary and the GGIR CSV of dir, rebuilt from every result in it: a row for each
+/// of this run's outcomes (in the order given; with an earlier result's figures when the
+/// file failed or was interrupted this time and that result stands), then a row for
+/// each other result. Written atomically, under dir's tables lock. Throws Error when a
+/// table cannot be written.
+struct StudyTables {
+    std::size_t rows = 0;
+    std::vector<std::string> unreadable;  // results that could not be read: left out
+    std::vector<std::string> sharedNames;  // file names of several recordings: no GGIR row
+};
+StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutcome>& thisRun,
+                             const std::string& summaryName, const std::string& ggirName);
+
+/// What the tables left out, on stderr: a line per unreadable result, one for the shared names.
+void reportTableWarnings(const StudyTables& tables, const std::string& ggirName);
+
 /// The summary CSV's header and rows (file, status, accepted, method, errors in mg,
 /// still windows, hours, where the coefficients came from, outputs, message).
 std::string summaryCsv(const std::vector<FileOutcome>& outcomes);
-/// GGIR's backup.cal.coef CSV: a row for every file with coefficients.
+/// GGIR's backup.cal.coef CSV: a row for every file with coefficients whose file name
+/// no other recording in outcomes has.
 std::string ggirCsv(const std::vector<FileOutcome>& outcomes);
 
 }  // namespace accelcal::cli

@@ -2,77 +2,92 @@
 #include <QGuiApplication>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
+
+#include <signal.h>
+#include <unistd.h>
 
 #include "accelcal/error.h"
 #include "accelcal/exclusions.h"
+#include "accelcal/input_identity.h"
+#include "accelcal/option_table.h"
 #include "accelcal/output_file.h"
 #include "accelcal/pipeline.h"
 #include "arguments.h"
 #include "batch.h"
 #include "commands.h"
 #include "inputs.h"
+#include "out_folder.h"
 #include "progress_line.h"
 
 namespace accelcal::cli {
 
-const char* const kCalibrateHelp = R"(usage: accelcal-cli calibrate [options] INPUT... --out DIR
+namespace {
 
-Calibrates each recording and writes DIR/<file name>.calibration.json, then a
-summary of the run (DIR/accelcal-summary.csv: a row per file) and the
-coefficients in GGIR's backup.cal.coef form (DIR/accelcal-ggir-coefficients.csv).
-INPUT is a file, a folder (its .csv, .cwa, .bin, .gt3x recordings) or a quoted
-glob pattern. A file that fails is reported on stderr (one line naming it) and
-the others go on. Files whose result is already in DIR, newer than the file and
-made with the same options, are skipped (--force redoes them). Ctrl-C stops
-cleanly: no half-written file is left.
+const char* const kHelpHead = R"(usage: accelcal-cli calibrate [options] INPUT... --out DIR
+
+Calibrates each recording and writes DIR/<file name>.<tag>.calibration.json
+(tag: 8 hex digits of the input's absolute path, so that siteA/P01.csv and
+siteB/P01.csv never share a result), then rebuilds from every result in DIR a
+summary (DIR/accelcal-summary.csv: a row per recording) and the coefficients in
+GGIR's backup.cal.coef form (DIR/accelcal-ggir-coefficients.csv). INPUT is a
+file, a folder (its .csv, .cwa, .bin, .gt3x recordings; CSV files whose first
+lines are not a recording are listed as skipped) or a quoted glob pattern. A
+file that fails is reported on stderr (one line naming it) and the others go
+on. A result in DIR of the same file (path, size, modification time, first and
+last blocks) made with the same options is kept (--force redoes it). Ctrl-C,
+SIGTERM or SIGHUP stop cleanly; a second one at once; no half-written file is
+left, and one a killed run left is removed by the next run in DIR.
 
 Inputs and outputs
-  --out DIR            folder for the results (created when missing)
+  -o, --out DIR        folder for the results (created when missing)
   --list FILE          also the recordings listed in FILE, one path per line
+                       (may be given more than once)
   --recursive          look for recordings in subfolders of a folder too
-  --corrected          also write DIR/<file name>.corrected.csv: the recording
-                       with the calibration applied (time,x,y,z[,temperature])
+  --extensions LIST    the extensions taken from folders and patterns
+                       (default csv,cwa,bin,gt3x; .gz of them too)
+  --corrected          also write DIR/<file name>.<tag>.corrected.csv: the
+                       recording with the calibration applied
+                       (time,x,y,z[,temperature])
   --gzip               ... compressed (.corrected.csv.gz)
   --force-identity     write the corrected file even when the calibration is
                        refused (the values then pass unchanged)
   --coefficients FILE  apply these coefficients instead of fitting: an accelcal
                        JSON result, or a GGIR CSV (the row named after each file,
                        or its only row); the still windows only judge them
-  --report             also write DIR/<file name>.report.png: the one-page report
-                       (drawn without a screen: no X server needed)
-  --force              redo files whose results are up to date
-  --jobs N             calibrate N files at once (default 1; 2 uses both cores)
+  --report             also write DIR/<file name>.<tag>.report.png: the one-page
+                       report (drawn without a screen: no X server needed)
+  -f, --force          redo files whose results are up to date
+  -j, --jobs N         calibrate N files at once (default 1; 2 uses both cores)
   --summary NAME       name of the summary CSV in DIR (accelcal-summary.csv)
   --ggir-csv NAME      name of the GGIR CSV in DIR (accelcal-ggir-coefficients.csv)
-  --quiet              no progress, no result lines
-Still windows
-  --window S           window length in seconds (default 10)
-  --threshold MG       still when the SD of every axis is below this, in mg (13)
-  --guard G            ... and |mean| of every axis below this, in g (2)
-  --min-sd MG          ... and the SD of every axis at least this, in mg (0: off)
-  --keep-repeated      keep windows identical to the one before (dropped by default)
+  --keep-personal-metadata
+                       copy the header's participant fields (subject name,
+                       sex, height, mass, age, handedness, date of birth) into
+                       the results; left out by default
+  -q, --quiet          no progress, no result lines
+  -h, --help           this help
+  --                   the arguments after it are inputs, whatever they look like
+)";
+
+const char* const kHelpStill = R"(  --keep-repeated      keep windows identical to the one before (dropped by default)
   --exclude FILE       stretches never taken as still nor as data, one a line:
                        start,end[,reason] (ISO-8601 or Unix seconds), as the
                        desktop application saves them
-Fit and acceptance
-  --method M           robust | converged | ggir (default robust)
+)";
+
+const char* const kHelpFit = R"(  --method M           robust | converged | ggir (default robust)
   --no-temperature     fit no temperature terms
-  --accept-mg MG       accept only when the error after is below this (10)
-  --min-still N        still windows needed (10)
-  --sphere G           every axis needs still means below -G and above +G (0.3)
-  --max-uncertainty-mg MG
-                       refuse when the calibration uncertainty (95 % bound on
-                       the corrected norm's error, worst direction) is above
-                       this (5)
-  --min-orientations N distinct orientations (postures 15 degrees apart) the
-                       still windows need (8)
-CSV input
+)";
+
+const char* const kHelpTail = R"(CSV input
   --units U            auto | g | m/s2 (auto: from the median vector magnitude)
   --columns LIST       1-based positions, e.g. time=1,x=2,y=3,z=4,temperature=5;
                        time=none for files without times, temperature=none
@@ -81,8 +96,48 @@ CSV input
 
 Exit status: 0 when every file was processed (a refused calibration is a
 result), 1 when some file could not be, 2 when the command line is wrong,
-130 when interrupted.
+130 when interrupted (128 + the signal when stopped at once).
 )";
+
+// "  --name METAVAR       help (default D; from A to B)", wrapped at 79 columns.
+std::string numberOptionHelp(const NumberOption& n) {
+    constexpr std::size_t kIndent = 23, kWidth = 79;
+    std::string lead = "  --" + std::string(n.name) + " " + std::string(n.metavar);
+    std::string text = std::string(n.help) + " (default " + n.format(n.defaultValue()) + "; " + n.rangeText() + ")";
+    std::string out;
+    if (lead.size() + 1 > kIndent) {
+        out = lead + "\n";
+        lead.clear();
+    }
+    std::string line = lead + std::string(kIndent - lead.size(), ' ');
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find(' ', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string word = text.substr(start, end - start);
+        if (line.size() > kIndent && line.size() + 1 + word.size() > kWidth) {
+            out += line + "\n";
+            line = std::string(kIndent, ' ');
+        }
+        line += (line.size() > kIndent ? " " : "") + word;
+        start = end + 1;
+    }
+    return out + line + "\n";
+}
+
+std::string numberOptionsHelp(std::string_view group) {
+    std::string out;
+    for (const NumberOption& n : numberOptions())
+        if (n.group == group) out += numberOptionHelp(n);
+    return out;
+}
+
+}  // namespace
+
+std::string calibrateHelp() {
+    return std::string(kHelpHead) + "Still windows\n" + numberOptionsHelp("Still windows") + kHelpStill +
+           "Fit and acceptance\n" + kHelpFit + numberOptionsHelp("Fit and acceptance") + kHelpTail;
+}
 
 namespace {
 
@@ -123,10 +178,16 @@ CsvColumns parseColumns(const std::string& list) {
 
 PipelineOptions parseOptions(const Arguments& a) {
     PipelineOptions o;
-    o.features.windowS = a.positiveNumber("window", o.features.windowS);
-    o.stillness.sdThresholdG = a.positiveNumber("threshold", 13) / 1000;
-    o.stillness.meanGuardG = a.positiveNumber("guard", o.stillness.meanGuardG);
-    o.stillness.minSdG = a.number("min-sd", 0) / 1000;
+    // The numbers from their table: the range checked here names the option as typed.
+    for (const NumberOption& n : numberOptions()) {
+        const std::string name(n.name);
+        if (!a.has(name)) continue;
+        const double v = a.number(name, 0);
+        if (v < n.min || v > n.max)
+            throw UsageError("--" + name + " " + a.text(name, "") + ": it must be " + n.rangeText());
+        if (n.decimals == 0 && v != std::floor(v)) throw UsageError("--" + name + " needs a whole number");
+        n.set(o, v);
+    }
     o.stillness.dropRepeated = !a.has("keep-repeated");
     if (a.has("exclude")) {
         try {
@@ -141,16 +202,6 @@ PipelineOptions parseOptions(const Arguments& a) {
         throw UsageError("--method: " + e.problem() + " (" + e.hint() + ")");
     }
     o.calibration.useTemperature = !a.has("no-temperature");
-    o.calibration.acceptErrorMg = a.positiveNumber("accept-mg", o.calibration.acceptErrorMg);
-    const long long minStill = a.integer("min-still", 10);
-    if (minStill < 1) throw UsageError("--min-still must be at least 1");
-    o.calibration.gates.minStillWindows = static_cast<std::size_t>(minStill);
-    o.calibration.gates.sphereCriterionG = a.number("sphere", 0.3);
-    IdentifiabilityOptions& id = o.calibration.identifiability;
-    id.maxUncertaintyMg = a.positiveNumber("max-uncertainty-mg", id.maxUncertaintyMg);
-    const long long minOrientations = a.integer("min-orientations", static_cast<long long>(id.minOrientations));
-    if (minOrientations < 1) throw UsageError("--min-orientations must be at least 1");
-    id.minOrientations = static_cast<std::size_t>(minOrientations);
     const std::string units = a.text("units", "auto");
     if (units == "auto") o.read.units = Units::Auto;
     else if (units == "g") o.read.units = Units::G;
@@ -162,27 +213,83 @@ PipelineOptions parseOptions(const Arguments& a) {
     if (d == "tab" || d == "\\t") o.read.delimiter = '\t';
     else if (d == "," || d == ";") o.read.delimiter = d[0];
     else if (!d.empty()) throw UsageError("--delimiter: use , ; or tab");
+    try {
+        validate(o);  // the rules between options (the table's ranges are checked above)
+    } catch (const Error& e) {
+        throw UsageError(e.problem());
+    }
     return o;
 }
 
 std::atomic<bool> interrupted{false};
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
-extern "C" void onInterrupt(int) {
-    interrupted = true;
-    std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C stops at once
+// The first Ctrl-C, SIGTERM (Slurm, timeout) or SIGHUP stops cleanly: the files being
+// written are given up and the tables rebuilt. A second one stops at once, still
+// removing the temporary files (only async-signal-safe calls here).
+extern "C" void onStopSignal(int signal) {
+    if (!interrupted.exchange(true)) return;
+    removePartialFilesNow();
+    ::_exit(128 + signal);
+}
+
+void catchStopSignals(bool on) {
+    struct sigaction action {};
+    action.sa_handler = on ? onStopSignal : SIG_DFL;
+    sigemptyset(&action.sa_mask);
+    for (const int s : kStopSignals) ::sigaction(s, &action, nullptr);
+}
+
+// One path given twice (a folder and a list naming the same file) is run once.
+std::vector<std::string> withoutRepeats(const std::vector<std::string>& inputs) {
+    std::vector<std::string> out;
+    std::set<std::string> seen;
+    for (const std::string& input : inputs)
+        if (seen.insert(canonicalInputPath(input)).second) out.push_back(input);
+    return out;
+}
+
+// Nothing may be written over an input or over another output: checked before anything
+// runs (--summary rec.csv with --out the input folder, an input named like the summary).
+void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchOptions& b,
+                            const std::string& coefficientsFile) {
+    const std::filesystem::path out = b.outDir;
+    std::map<std::string, std::string> written;  // canonical path -> what writes it
+    auto add = [&](const std::string& path, const std::string& what) {
+        const auto [it, fresh] = written.emplace(canonicalInputPath(path), what);
+        if (!fresh) throw UsageError(path + " would be written twice: as " + it->second + " and as " + what);
+    };
+    add((out / b.summaryName).string(), "the summary (--summary)");
+    add((out / b.ggirName).string(), "the GGIR CSV (--ggir-csv)");
+    for (const std::string& input : inputs) {
+        add((out / resultName(input)).string(), "the result of " + input);
+        if (b.corrected) add((out / correctedName(input, b.gzip)).string(), "the corrected file of " + input);
+        if (b.report) add((out / reportName(input)).string(), "the report of " + input);
+    }
+    auto refuseIfWritten = [&](const std::string& path, const std::string& what) {
+        const auto it = written.find(canonicalInputPath(path));
+        if (it != written.end())
+            throw UsageError(it->second + " would be written over " + what + " " + path +
+                             "; choose another name or --out folder");
+    };
+    for (const std::string& input : inputs) refuseIfWritten(input, "the input");
+    if (!coefficientsFile.empty()) refuseIfWritten(coefficientsFile, "the coefficient file (--coefficients)");
 }
 
 }  // namespace
 
 int runCalibrate(const std::vector<std::string>& args) {
-    const Arguments a(args,
-                      {"out", "window", "threshold", "guard", "min-sd", "method", "accept-mg", "min-still", "sphere",
-                       "max-uncertainty-mg", "min-orientations", "exclude",
-                       "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list", "summary", "ggir-csv"},
-                      {"quiet", "keep-repeated", "no-temperature", "help", "corrected", "gzip", "force-identity",
-                       "force", "recursive", "report"});
+    ArgumentSpec spec;
+    spec.valued = {"out", "method", "exclude", "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list",
+                   "summary", "ggir-csv", "extensions"};
+    for (const NumberOption& n : numberOptions()) spec.valued.insert(std::string(n.name));
+    spec.flags = {"quiet", "keep-repeated", "no-temperature", "help", "corrected", "gzip", "force-identity", "force",
+                  "recursive", "report", "keep-personal-metadata"};
+    spec.repeatable = {"list"};
+    spec.shorts = {{'o', "out"}, {'j', "jobs"}, {'q', "quiet"}, {'h', "help"}, {'f', "force"}};
+    const Arguments a(args, spec);
     if (a.has("help")) {
-        std::cout << kCalibrateHelp;
+        std::cout << calibrateHelp();
         return kExitOk;
     }
     PipelineOptions options = parseOptions(a);
@@ -199,6 +306,7 @@ int runCalibrate(const std::vector<std::string>& args) {
     batch.report = a.has("report");
     batch.force = a.has("force");
     batch.quiet = a.has("quiet");
+    batch.keepPersonalMetadata = a.has("keep-personal-metadata");
     const long long jobs = a.integer("jobs", 1);
     if (jobs < 1 || jobs > 256) throw UsageError("--jobs must be from 1 to 256");
     batch.jobs = static_cast<int>(jobs);
@@ -207,14 +315,18 @@ int runCalibrate(const std::vector<std::string>& args) {
     for (const std::string& name : {batch.summaryName, batch.ggirName})
         if (name.empty() || name.find('/') != std::string::npos)
             throw UsageError("--summary and --ggir-csv take a file name (written in --out DIR), not '" + name + "'");
-    std::vector<std::string> lists;
-    if (a.has("list")) lists.push_back(a.text("list", ""));
-    const std::vector<std::string> inputs = expandInputs(a.positional(), lists, {a.has("recursive")});
+    const std::vector<std::string> lists = a.all("list");
+    InputOptions inputOptions;
+    inputOptions.recursive = a.has("recursive");
+    if (a.has("extensions")) inputOptions.extensions = parseExtensions(a.text("extensions", ""));
+    const Inputs found = expandInputs(a.positional(), lists, inputOptions);
+    const std::vector<std::string> inputs = withoutRepeats(found.recordings);
     if (inputs.empty())
         throw UsageError(a.positional().empty() && lists.empty() ? "calibrate needs at least one FILE"
                                                                  : "no recordings found in the inputs given");
     if (!a.has("out")) throw UsageError("calibrate needs --out DIR: results are never written next to the inputs unasked");
     batch.outDir = a.text("out", "");
+    refuseOverlappingPaths(inputs, batch, options.coefficientsFile);
     std::error_code ec;
     std::filesystem::create_directories(batch.outDir, ec);
     if (ec || !std::filesystem::is_directory(batch.outDir)) {
@@ -237,24 +349,50 @@ int runCalibrate(const std::vector<std::string>& args) {
         gui = std::make_unique<QGuiApplication>(argc, argv);
     }
     interrupted = false;
-    std::signal(SIGINT, onInterrupt);
-    ProgressLine progress(!batch.quiet);
-    const std::vector<FileOutcome> outcomes = runBatch(inputs, options, batch, progress, interrupted);
-    std::signal(SIGINT, SIG_DFL);
-    std::map<FileStatus, int> count;
-    for (const FileOutcome& o : outcomes) ++count[o.status];
-    const std::filesystem::path out = batch.outDir;
+    catchStopSignals(true);
+    std::unique_ptr<FolderLock> runLock;
     try {
-        writeFileAtomically((out / batch.summaryName).string(), summaryCsv(outcomes));
-        writeFileAtomically((out / batch.ggirName).string(), ggirCsv(outcomes));
+        runLock = std::make_unique<FolderLock>(batch.outDir, FolderLock::Kind::Run);
     } catch (const Error& e) {
+        catchStopSignals(false);
         std::cerr << "accelcal-cli: error: " << e.what() << "\n";
         return kExitFileFailed;
     }
+    if (!runLock->removedPartials().empty() && !batch.quiet)
+        std::cerr << "accelcal-cli: removed " << runLock->removedPartials().size()
+                  << " unfinished file(s) an interrupted run left in " << batch.outDir << "\n";
+    ProgressLine progress(!batch.quiet);
+    std::vector<FileOutcome> outcomes = runBatch(inputs, options, batch, progress, interrupted);
+    for (const SkippedInput& skipped : found.skipped) {
+        FileOutcome o;
+        o.input = skipped.path;
+        o.status = FileStatus::NotRecording;
+        o.message = skipped.why;
+        if (!batch.quiet) std::cout << o.input << ": skipped, " << o.message << "\n";
+        outcomes.push_back(std::move(o));
+    }
+    std::map<FileStatus, int> count;
+    for (const FileOutcome& o : outcomes) ++count[o.status];
+    const std::filesystem::path out = batch.outDir;
+    int tablesFailed = 0;
+    try {
+        // Rebuilt from every result in the folder, after a Ctrl-C too: no row is lost.
+        const StudyTables tables = writeStudyTables(batch.outDir, outcomes, batch.summaryName, batch.ggirName);
+        reportTableWarnings(tables, batch.ggirName);
+    } catch (const Error& e) {
+        std::cerr << "accelcal-cli: error: " << e.what() << "\n";
+        tablesFailed = 1;
+    }
+    runLock.reset();
+    catchStopSignals(false);
+    if (tablesFailed) return kExitFileFailed;
     if (!batch.quiet && (outcomes.size() > 1 || interrupted))
         std::cout << outcomes.size() << " files: " << count[FileStatus::Calibrated] << " calibrated, "
                   << count[FileStatus::Refused] << " refused, " << count[FileStatus::Skipped] << " up to date, "
                   << count[FileStatus::Failed] << " failed"
+                  << (count[FileStatus::NotRecording]
+                          ? ", " + std::to_string(count[FileStatus::NotRecording]) + " skipped (not recordings)"
+                          : "")
                   << (count[FileStatus::Cancelled] ? ", " + std::to_string(count[FileStatus::Cancelled]) + " interrupted" : "")
                   << "; summary in " << (out / batch.summaryName).string() << "\n";
     if (interrupted) return kExitInterrupted;

@@ -17,7 +17,7 @@ int runCalibrate(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
 int runSummarize(const std::vector<std::string>& args);
 
-extern const char* const kCalibrateHelp;
+std::string calibrateHelp();
 extern const char* const kSimulateHelp;
 extern const char* const kSummarizeHelp;
 

@@ -43,10 +43,12 @@ std::string truthPath(std::string out) {
 }  // namespace
 
 int runSimulate(const std::vector<std::string>& args) {
-    const Arguments a(args,
-                      {"days", "rate", "seed", "noise", "non-wear", "offset", "scale",
-                       "temperature-coefficient", "reference-temperature"},
-                      {"no-temperature", "quiet", "help"});
+    ArgumentSpec spec;
+    spec.valued = {"days", "rate", "seed", "noise", "non-wear", "offset", "scale", "temperature-coefficient",
+                   "reference-temperature"};
+    spec.flags = {"no-temperature", "quiet", "help"};
+    spec.shorts = {{'q', "quiet"}, {'h', "help"}};
+    const Arguments a(args, spec);
     if (a.has("help")) {
         std::cout << kSimulateHelp;
         return kExitOk;

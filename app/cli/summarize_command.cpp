@@ -24,7 +24,11 @@ machines (GNU parallel, a Slurm job array) that all wrote into DIR.
 )";
 
 int runSummarize(const std::vector<std::string>& args) {
-    const Arguments a(args, {"summary", "ggir-csv"}, {"help"});
+    ArgumentSpec spec;
+    spec.valued = {"summary", "ggir-csv"};
+    spec.flags = {"help"};
+    spec.shorts = {{'h', "help"}};
+    const Arguments a(args, spec);
     if (a.has("help")) {
         std::cout << kSummarizeHelp;
         return kExitOk;
@@ -33,45 +37,20 @@ int runSummarize(const std::vector<std::string>& args) {
     const std::filesystem::path dir = a.positional()[0];
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) throw UsageError("summarize: " + dir.string() + " is not a folder");
-    const std::string suffix = ".calibration.json";
-    std::vector<std::string> results;
-    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
-        const std::string name = e.path().filename().string();
-        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-            results.push_back(e.path().string());
-    }
-    std::sort(results.begin(), results.end());
-    std::vector<FileOutcome> outcomes;
-    int unreadable = 0;
-    for (const std::string& path : results) {
-        FileOutcome o;
-        o.resultPath = path;
-        try {
-            o.record = readCoefficients(path);
-        } catch (const Error& e) {
-            std::cerr << "accelcal-cli: error: " << e.what() << "\n";
-            ++unreadable;
-            continue;
-        }
-        o.input = o.record.recording;
-        o.status = o.record.accepted ? FileStatus::Calibrated : FileStatus::Refused;
-        o.message = o.record.qc;
-        for (bool gzip : {false, true})
-            if (std::filesystem::exists(dir / correctedName(o.input, gzip), ec))
-                o.correctedPath = (dir / correctedName(o.input, gzip)).string();
-        outcomes.push_back(std::move(o));
-    }
-    const std::string summary = (dir / a.text("summary", "accelcal-summary.csv")).string();
-    const std::string ggir = (dir / a.text("ggir-csv", "accelcal-ggir-coefficients.csv")).string();
+    const BatchOptions defaults;
+    const std::string summaryName = a.text("summary", defaults.summaryName);
+    const std::string ggirName = a.text("ggir-csv", defaults.ggirName);
+    StudyTables tables;
     try {
-        writeFileAtomically(summary, summaryCsv(outcomes));
-        writeFileAtomically(ggir, ggirCsv(outcomes));
+        tables = writeStudyTables(dir.string(), {}, summaryName, ggirName);
     } catch (const Error& e) {
         std::cerr << "accelcal-cli: error: " << e.what() << "\n";
         return kExitFileFailed;
     }
-    std::cout << outcomes.size() << " results summarised in " << summary << " and " << ggir << "\n";
-    return unreadable ? kExitFileFailed : kExitOk;
+    reportTableWarnings(tables, ggirName);
+    const std::string summary = (dir / summaryName).string(), ggir = (dir / ggirName).string();
+    std::cout << tables.rows << " results summarised in " << summary << " and " << ggir << "\n";
+    return tables.unreadable.empty() ? kExitOk : kExitFileFailed;
 }
 
 }  // namespace accelcal::cli

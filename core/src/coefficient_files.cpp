@@ -118,8 +118,15 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     std::size_t pick = 0;
     if (rows.size() > 1 || !recordingName.empty()) {
         bool found = false;
-        for (std::size_t i = 0; i < rows.size() && !found; ++i)
+        for (std::size_t i = 0; i < rows.size(); ++i)
             if (recordingOf(rows[i]) == recordingName) {
+                // Two recordings with one file name (siteA/P01.csv, siteB/P01.csv): which
+                // row is whose cannot be told from the name.
+                if (found)
+                    throw Error(path, "line " + std::to_string(i + 2),
+                                "two rows are named '" + recordingName + "' (lines " + std::to_string(pick + 2) +
+                                    " and " + std::to_string(i + 2) + "): which is this recording's cannot be told",
+                                "give the accelcal JSON result of the recording instead");
                 pick = i;
                 found = true;
             }

@@ -38,6 +38,7 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
     const bool temperature = reader->info().hasTemperature;
     auto loaded = std::make_shared<LoadedRecording>();
     loaded->store = SampleStore(timeToleranceFor(reader->info()));
+    loaded->identity = identifyInput(path);
     if (const std::uint64_t n = reader->estimatedSamples()) {
         if (bytesToHold(n, temperature) > budgetBytes) tooLargeToShow(path, n, bytesToHold(n, temperature), budgetBytes);
         loaded->store.reserve(static_cast<std::size_t>(n + n / 50 + 4096), temperature);

@@ -4,11 +4,13 @@
 #include <filesystem>
 
 #include "accelcal/coefficient_files.h"
+#include "accelcal/option_table.h"
 
 namespace accelcal {
 
 FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
                                   const PipelineOptions& options) {
+    validate(options);
     FileCalibration out;
     out.info = std::move(info);
     out.features = std::move(features);
@@ -28,6 +30,7 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
 
 FileCalibration calibrateReader(SampleReader& reader, const PipelineOptions& options,
                                 const Progress& progress) {
+    validate(options);  // before the long read, not after it
     FeatureSet features = extractFeatures(reader, options.features, progress);
     progress.update(1, "fitting");
     return calibrateFeatures(reader.info(), std::move(features), options);

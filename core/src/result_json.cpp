@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "accelcal/datetime.h"
+#include "accelcal/option_table.h"
+#include "accelcal/personal_metadata.h"
 #include "accelcal/version.h"
 #include "text/utf8.h"
 
@@ -67,26 +69,23 @@ ordered_json exclusionsJson(const std::vector<Exclusion>& exclusions) {
 ordered_json optionsJson(const PipelineOptions& o) {
     const ReadOptions& r = o.read;
     const CsvColumns& c = r.columns;
-    return validUtf8({{"units", r.units == Units::Auto ? "auto" : r.units == Units::G ? "g" : "m/s2"},
-            {"columns", {c.time, c.x, c.y, c.z, c.temperature, c.noTime, c.noTemperature}},
-            {"delimiter", std::string(r.delimiter ? 1 : 0, r.delimiter)},
-            {"rate_hz", r.rateHz},
-            {"fill_idle_sleep", r.fillIdleSleep},
-            {"window_s", o.features.windowS},
-            {"threshold_mg", o.stillness.sdThresholdG * 1000},
-            {"guard_g", o.stillness.meanGuardG},
-            {"min_sd_mg", o.stillness.minSdG * 1000},
-            {"drop_repeated", o.stillness.dropRepeated},
-            {"exclusions", exclusionsJson(o.stillness.exclusions)},
-            {"method", methodName(o.calibration.method)},
-            {"use_temperature", o.calibration.useTemperature},
-            {"accept_error_mg", o.calibration.acceptErrorMg},
-            {"min_still_windows", o.calibration.gates.minStillWindows},
-            {"sphere_criterion_g", o.calibration.gates.sphereCriterionG},
-            {"max_uncertainty_mg", o.calibration.identifiability.maxUncertaintyMg},
-            {"min_orientations", o.calibration.identifiability.minOrientations},
-            {"orientation_radius_deg", o.calibration.identifiability.orientationRadiusDeg},
-            {"coefficients_file", o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile)}});
+    ordered_json j = {{"units", r.units == Units::Auto ? "auto" : r.units == Units::G ? "g" : "m/s2"},
+                      {"columns", {c.time, c.x, c.y, c.z, c.temperature, c.noTime, c.noTemperature}},
+                      {"delimiter", std::string(r.delimiter ? 1 : 0, r.delimiter)},
+                      {"rate_hz", r.rateHz},
+                      {"fill_idle_sleep", r.fillIdleSleep}};
+    // The numbers, under their keys, from the one table of them.
+    for (const NumberOption& n : numberOptions()) {
+        const double v = n.get(o);
+        j[std::string(n.jsonKey)] = n.decimals == 0 ? ordered_json(static_cast<std::int64_t>(v)) : ordered_json(v);
+    }
+    j["drop_repeated"] = o.stillness.dropRepeated;
+    j["exclusions"] = exclusionsJson(o.stillness.exclusions);
+    j["method"] = methodName(o.calibration.method);
+    j["use_temperature"] = o.calibration.useTemperature;
+    j["orientation_radius_deg"] = o.calibration.identifiability.orientationRadiusDeg;
+    j["coefficients_file"] = o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile);
+    return validUtf8(j);
 }
 
 std::string timeText(const RecordingInfo& info, double s) {
@@ -97,13 +96,14 @@ std::string timeText(const RecordingInfo& info, double s) {
 
 }  // namespace
 
-std::string resultToJson(const FileCalibration& f) {
+std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& write) {
     const CalibrationResult& r = f.result;
     const Timeline& tl = f.features.timeline;
     const PipelineOptions& o = f.options;
     ordered_json j;
     j["accelcal_version"] = ACCELCAL_VERSION;
     j["file"] = f.info.path;
+    j["input"] = write.input ? identityToJson(*write.input) : ordered_json(nullptr);
     j["format"] = f.info.format;
     j["device"] = f.info.device;
     j["serial"] = f.info.serial;
@@ -179,22 +179,39 @@ std::string resultToJson(const FileCalibration& f) {
     j["applied"] = coefficientsJson(r.applied());
     j["intercept_form"] = interceptJson(r.coefficients);
     j["options"] = optionsJson(o);
-    j["metadata"] = f.info.metadata;
+    j["metadata"] = metadataToWrite(f.info.metadata, write.keepPersonalMetadata);
+    j["personal_metadata"] = write.keepPersonalMetadata ? "kept" : "left out";
     j["notes"] = recordingNotes(f.info, f.features.timeline);
     return validUtf8(j).dump(2) + "\n";
 }
 
 std::string optionsToJson(const PipelineOptions& options) { return optionsJson(options).dump(); }
 
-bool resultMadeWith(const std::string& resultPath, const PipelineOptions& options) {
-    std::ifstream in(resultPath, std::ios::binary);
-    if (!in) return false;
+namespace {
+std::optional<ordered_json> readJson(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
     try {
-        const ordered_json stored = ordered_json::parse(in);
-        return stored.contains("options") && stored["options"] == optionsJson(options);
+        return ordered_json::parse(in);
     } catch (const std::exception&) {
-        return false;
+        return std::nullopt;
     }
+}
+}  // namespace
+
+std::optional<InputIdentity> storedIdentity(const std::string& resultPath) {
+    const std::optional<ordered_json> stored = readJson(resultPath);
+    InputIdentity id;
+    if (!stored || !stored->is_object() || !stored->contains("input") || !identityFromJson((*stored)["input"], id))
+        return std::nullopt;
+    return id;
+}
+
+bool resultUpToDate(const std::string& resultPath, const InputIdentity& input, const PipelineOptions& options) {
+    const std::optional<ordered_json> stored = readJson(resultPath);
+    if (!stored || !stored->is_object() || !stored->contains("options") || !stored->contains("input")) return false;
+    InputIdentity id;
+    return identityFromJson((*stored)["input"], id) && id == input && (*stored)["options"] == optionsJson(options);
 }
 
 std::string simulationTruthToJson(const SimulationOptions& o, const SimulationSummary& s) {

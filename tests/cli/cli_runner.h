@@ -2,6 +2,7 @@
 // Runs accelcal-cli as a user would, for the command-line tests.
 #pragma once
 
+#include <QDir>
 #include <QProcess>
 #include <QString>
 #include <QStringList>
@@ -33,6 +34,15 @@ inline CliRun cli(const QStringList& args, const QStringList& without = {},
         return {};
     }
     return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+/// The output of a recording in a results folder: DIR/<file name>.<tag><suffix>, where
+/// tag is the 8 hex digits of the recording's path (batch.h); "" when there is not
+/// exactly one.
+inline QString outputOf(const QString& dir, const QString& fileName, const QString& suffix) {
+    const QStringList found =
+        QDir(dir).entryList({fileName + ".????????" + suffix}, QDir::Files | QDir::Hidden, QDir::Name);
+    return found.size() == 1 ? QDir(dir).filePath(found.front()) : QString();
 }
 
 inline nlohmann::json readJson(const QString& path) {

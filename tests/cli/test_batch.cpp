@@ -13,6 +13,7 @@
 #include "test_support.h"
 
 using accelcal::test::cli;
+using accelcal::test::outputOf;
 using accelcal::test::CliRun;
 using accelcal::test::readJson;
 
@@ -97,7 +98,7 @@ private slots:
 
     void upToDateResultsAreSkipped() {
         const QString out = dir_.filePath("out");
-        const QString result = out + "/p1.csv.calibration.json";
+        const QString result = outputOf(out, "p1.csv", ".calibration.json");
         const QDateTime before = modified(result);
         CliRun r = cli({"calibrate", study_ + "/p1.csv", study_ + "/p2.csv", "--out", out, "--corrected"});
         QCOMPARE(r.exitCode, 0);
@@ -125,15 +126,15 @@ private slots:
         const CliRun r = cli({"calibrate", study_ + "/p3.csv", "--out", out, "--coefficients", coefficients, "--corrected"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains("coefficients from") && r.out.contains("applied"), qPrintable(r.out));
-        const auto j = readJson(out + "/p3.csv.calibration.json");
+        const auto j = readJson(outputOf(out, "p3.csv", ".calibration.json"));
         QCOMPARE(j["method"].get<std::string>(), std::string("given"));
         QVERIFY(j["coefficients_from"].get<std::string>().find("accelcal-ggir-coefficients.csv (row 3, p3.csv)") !=
                 std::string::npos);
-        const auto fitted = readJson(dir_.filePath("out-single/p3.csv.calibration.json"));
+        const auto fitted = readJson(outputOf(dir_.filePath("out-single"), "p3.csv", ".calibration.json"));
         for (int a = 0; a < 3; ++a)
             QVERIFY(std::fabs(j["applied"]["scale"][a].get<double>() - fitted["applied"]["scale"][a].get<double>()) < 1e-12);
         QVERIFY(j["accepted"].get<bool>());
-        QVERIFY(QFileInfo::exists(out + "/p3.csv.corrected.csv"));
+        QVERIFY(QFileInfo::exists(outputOf(out, "p3.csv", ".corrected.csv")));
         // A file the CSV has no row for fails, naming both.
         QFile::copy(study_ + "/p1.csv", dir_.filePath("stranger.csv"));
         const CliRun stranger = cli({"calibrate", dir_.filePath("stranger.csv"), "--out", out, "--coefficients", coefficients});
@@ -148,10 +149,10 @@ private slots:
         CliRun r = cli({"calibrate", shortFile, "--out", out, "--corrected"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains("No corrected file"), qPrintable(r.out));
-        QVERIFY(!QFileInfo::exists(out + "/lab.csv.corrected.csv"));
+        QVERIFY(!QFileInfo::exists(outputOf(out, "lab.csv", ".corrected.csv")));
         r = cli({"calibrate", shortFile, "--out", out, "--gzip", "--force-identity"});
         QCOMPARE(r.exitCode, 0);
-        QVERIFY(QFileInfo(out + "/lab.csv.corrected.csv.gz").size() > 1000);
+        QVERIFY(QFileInfo(outputOf(out, "lab.csv", ".corrected.csv.gz")).size() > 1000);
     }
 
     void listFilesAndSummarize() {
@@ -162,12 +163,16 @@ private slots:
         QCOMPARE(cli({"calibrate", "--list", list, "--out", out, "--summary", "summary-a.csv", "--quiet"}).exitCode, 0);
         QCOMPARE(cli({"calibrate", study_ + "/p3*", "--out", out, "--summary", "summary-b.csv", "--quiet"}).exitCode, 0);
         QCOMPARE(readSummary(out + "/summary-a.csv").size(), 3);
-        QCOMPARE(readSummary(out + "/summary-b.csv").size(), 2);  // the quoted glob matched p3.csv
+        // Each summary is of the whole folder: this run's file first (the quoted glob
+        // matched p3.csv), then the results already there.
+        const auto partB = readSummary(out + "/summary-b.csv");
+        QCOMPARE(partB.size(), 4);
+        QVERIFY(partB[1][0].endsWith("p3.csv"));
         const CliRun r = cli({"summarize", out});
         QCOMPARE(r.exitCode, 0);
         const auto all = readSummary(out + "/accelcal-summary.csv");
         QCOMPARE(all.size(), 4);
-        QCOMPARE(all[3][0], QString("p3.csv"));
+        QVERIFY(all[3][0].endsWith("/study/p3.csv"));  // the recording's own path, from its result
         QCOMPARE(all[3][1], QString("calibrated"));
     }
 
@@ -176,10 +181,10 @@ private slots:
         const CliRun r = cli({"calibrate", study_ + "/p1.csv", "--out", out, "--report"},
                              {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM", "XAUTHORITY"});
         QCOMPARE(r.exitCode, 0);
-        QVERIFY2(r.out.contains("p1.csv.report.png"), qPrintable(r.out + r.err));
-        const QImage png(out + "/p1.csv.report.png");
+        QVERIFY2(r.out.contains(outputOf(out, "p1.csv", ".report.png")), qPrintable(r.out + r.err));
+        const QImage png(outputOf(out, "p1.csv", ".report.png"));
         QCOMPARE(png.size(), QSize(1600, 1200));
-        const auto j = readJson(out + "/p1.csv.calibration.json");
+        const auto j = readJson(outputOf(out, "p1.csv", ".calibration.json"));
         QCOMPARE(png.text("verdict"), QString("accepted"));
         QCOMPARE(png.text("error_after_mg"), QString::number(j["error_after_mg"].get<double>(), 'f', 2));
         QVERIFY(png.text("scale_z").startsWith(QString::number(j["scale"][2].get<double>(), 'f', 5)));

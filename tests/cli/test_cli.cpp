@@ -7,6 +7,7 @@
 #include "test_support.h"
 
 using accelcal::test::cli;
+using accelcal::test::outputOf;
 using accelcal::test::readJson;
 using Run = accelcal::test::CliRun;
 
@@ -29,7 +30,7 @@ private slots:
         const Run r = cli({"calibrate", recording_, "--out", out});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains("accepted"), qPrintable(r.out));
-        const auto j = readJson(out + "/day.csv.calibration.json");
+        const auto j = readJson(outputOf(out, "day.csv", ".calibration.json"));
         for (const char* key : {"file", "format", "samples", "sample_rate_hz", "duration_h", "window_s",
                                 "threshold_mg", "windows", "still_windows", "sphere", "method", "offset_g",
                                 "scale", "temperature_coefficient_g_per_c", "reference_temperature_c",
@@ -74,7 +75,7 @@ private slots:
         const Run r = cli({"calibrate", "--method", "converged", "--threshold", "12", "--window", "5",
                            recording_, "--out", out});
         QCOMPARE(r.exitCode, 0);
-        const auto j = readJson(out + "/day.csv.calibration.json");
+        const auto j = readJson(outputOf(out, "day.csv", ".calibration.json"));
         QCOMPARE(j["method"].get<std::string>(), std::string("converged"));
         QCOMPARE(j["threshold_mg"].get<double>(), 12.0);
         QCOMPARE(j["window_s"].get<double>(), 5.0);
@@ -97,11 +98,12 @@ private slots:
         QCOMPARE(lines.size(), 2);  // one line per failed file, each naming it
         QVERIFY2(lines[0].contains("broken.csv"), qPrintable(r.err));
         QVERIFY2(lines[1].contains("missing.csv") && lines[1].contains("no such file"), qPrintable(r.err));
-        QVERIFY(QFileInfo::exists(out + "/day.csv.calibration.json"));
-        QVERIFY(!QFileInfo::exists(out + "/broken.csv.calibration.json"));
+        QVERIFY(QFileInfo::exists(outputOf(out, "day.csv", ".calibration.json")));
+        QVERIFY(!QFileInfo::exists(outputOf(out, "broken.csv", ".calibration.json")));
         // The result, the run's summary and its GGIR CSV: no partial files.
         QCOMPARE(QDir(out).entryList(QDir::Files),
-                 QStringList({"accelcal-ggir-coefficients.csv", "accelcal-summary.csv", "day.csv.calibration.json"}));
+                 QStringList({"accelcal-ggir-coefficients.csv", "accelcal-summary.csv",
+                              QFileInfo(outputOf(out, "day.csv", ".calibration.json")).fileName()}));
     }
 
     // A list of stretches excluded by hand (as the desktop application saves it): their
@@ -113,10 +115,10 @@ private slots:
                                   "2026-01-05 06:00:00,2026-01-05 10:00:00,not worn\n");
         const QString out = dir_.filePath("excluded");
         QCOMPARE(cli({"calibrate", recording_, "--out", out, "--exclude", list, "--quiet"}).exitCode, 0);
-        const auto j = readJson(out + "/day.csv.calibration.json");
+        const auto j = readJson(outputOf(out, "day.csv", ".calibration.json"));
         QCOMPARE(j["excluded_windows"].get<int>(), 4 * 360);
         QCOMPARE(j["options"]["exclusions"][0]["reason"].get<std::string>(), std::string("not worn"));
-        const auto all = readJson(dir_.filePath("results/day.csv.calibration.json"));
+        const auto all = readJson(outputOf(dir_.filePath("results"), "day.csv", ".calibration.json"));
         QVERIFY(j["complete_windows"].get<int>() <= all["complete_windows"].get<int>() - 4 * 360);
         accelcal::test::writeText(list.toStdString(), "2026-01-05 10:00:00,2026-01-05 06:00:00\n");
         const Run bad = cli({"calibrate", recording_, "--out", out, "--exclude", list});
@@ -132,7 +134,7 @@ private slots:
         const Run r = cli({"calibrate", shortFile, "--out", out});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains("not calibrated"), qPrintable(r.out));
-        const auto j = readJson(out + "/short.csv.calibration.json");
+        const auto j = readJson(outputOf(out, "short.csv", ".calibration.json"));
         QVERIFY(!j["accepted"].get<bool>());
         QVERIFY(j["error_after_mg"].is_null());
         QCOMPARE(j["applied"]["scale"][0].get<double>(), 1.0);

@@ -59,7 +59,7 @@ private slots:
         getrusage(RUSAGE_CHILDREN, &usage);  // the largest child's peak: accelcal-cli's
         qInfo("calibrated in %.1f s (%.0f M samples/s) within a 1 GB address-space limit; peak resident %.0f MB",
               calibratedS, samples / calibratedS / 1e6, usage.ru_maxrss / 1024.0);
-        const auto result = test::readJson(dir_.filePath("out/month.cwa.calibration.json"));
+        const auto result = test::readJson(test::outputOf(dir_.filePath("out"), "month.cwa", ".calibration.json"));
         QVERIFY2(result["accepted"].get<bool>(), qPrintable(QString::fromStdString(result.dump())));
         QFile::remove(path);
     }

@@ -15,6 +15,7 @@
 #include "test_support.h"
 
 using accelcal::test::cli;
+using accelcal::test::outputOf;
 using accelcal::test::sha256;
 
 namespace {
@@ -40,15 +41,18 @@ class OutputFaultsTest : public QObject {
 
     QString out(const QString& name) { return dir_.filePath(name); }
 
-    // A run that fails while writing: its error names the file and the reason; nothing
-    // half-written is left in the folder; the input is unchanged.
-    void expectCleanFailure(const accelcal::test::CliRun& run, const QString& folder, const QString& file,
+    // A run that fails while writing the input's output with this suffix: its error names
+    // the file and the reason; nothing half-written, and no output without its result, is
+    // left in the folder; the input is unchanged.
+    void expectCleanFailure(const accelcal::test::CliRun& run, const QString& folder, const QString& suffix,
                             const QString& reason) {
         QCOMPARE(run.exitCode, 1);
-        QVERIFY2(run.err.contains(file) && run.err.contains(reason), qPrintable(run.err));
+        QVERIFY2(run.err.contains(folder + "/input.csv.") && run.err.contains(suffix + ":") && run.err.contains(reason),
+                 qPrintable(run.err));
         for (const QString& name : filesIn(folder)) {
             QVERIFY2(!name.contains(".partial-"), qPrintable(name));
-            QVERIFY2(!file.endsWith(name), qPrintable("the file that failed exists: " + name));
+            QVERIFY2(!name.endsWith(suffix), qPrintable("the file that failed exists: " + name));
+            QVERIFY2(!name.endsWith(".calibration.json"), qPrintable("a result of a failed run: " + name));
         }
         QCOMPARE(sha256(input_), inputSum_);
     }
@@ -69,18 +73,18 @@ private slots:
         // 1 MB: the JSON result fits, the corrected recording does not.
         const auto run = cli({"calibrate", input_, "--out", folder, "--corrected", "--quiet"}, {},
                              fileSizeLimit(1 << 20));
-        expectCleanFailure(run, folder, folder + "/input.csv.corrected.csv", "File too large");
+        expectCleanFailure(run, folder, ".corrected.csv", "File too large");
         // The same run with room to write succeeds: the limit was the only problem.
         const auto again = cli({"calibrate", input_, "--out", folder, "--corrected", "--quiet", "--force"});
         QVERIFY2(again.exitCode == 0, qPrintable(again.err));
-        QVERIFY(QFileInfo(folder + "/input.csv.corrected.csv").size() > (1 << 20));
+        QVERIFY(QFileInfo(outputOf(folder, "input.csv", ".corrected.csv")).size() > (1 << 20));
     }
 
     void gzipExportHitsAFileSizeLimit() {
         const QString folder = out("limit-gzip");
         const auto run = cli({"calibrate", input_, "--out", folder, "--corrected", "--gzip", "--quiet"}, {},
                              fileSizeLimit(256 << 10));
-        expectCleanFailure(run, folder, folder + "/input.csv.corrected.csv.gz", "File too large");
+        expectCleanFailure(run, folder, ".corrected.csv.gz", "File too large");
     }
 
     void reportHitsAFileSizeLimit() {
@@ -88,7 +92,7 @@ private slots:
         // 64 KB: the JSON result and the summaries fit, the PNG report (~250 KB) does not.
         const auto run = cli({"calibrate", input_, "--out", folder, "--report", "--quiet"}, {},
                              fileSizeLimit(64 << 10));
-        expectCleanFailure(run, folder, folder + "/input.csv.report.png", "File too large");
+        expectCleanFailure(run, folder, ".report.png", "File too large");
     }
 
     // A real full disk: a 2 MB tmpfs (needs the right to mount, as root in CI has).
@@ -98,7 +102,7 @@ private slots:
         if (::mount("tmpfs", folder.toLocal8Bit().constData(), "tmpfs", 0, "size=2m") != 0)
             QSKIP("cannot mount a tmpfs here (needs root); the file-size limit tests cover the same paths");
         const auto run = cli({"calibrate", input_, "--out", folder, "--corrected", "--quiet"});
-        expectCleanFailure(run, folder, folder + "/input.csv.corrected.csv", "No space left on device");
+        expectCleanFailure(run, folder, ".corrected.csv", "No space left on device");
         // Fill what is left, then the report cannot be written either.
         {
             QFile filler(folder + "/filler");
@@ -110,7 +114,7 @@ private slots:
         QCOMPARE(report.exitCode, 1);
         QVERIFY2(report.err.contains("No space left on device"), qPrintable(report.err));
         for (const QString& name : filesIn(folder)) QVERIFY2(!name.contains(".partial-"), qPrintable(name));
-        QVERIFY(!QFileInfo::exists(folder + "/input.csv.report.png"));
+        QVERIFY(!QFileInfo::exists(outputOf(folder, "input.csv", ".report.png")));
         QCOMPARE(sha256(input_), inputSum_);
         QVERIFY(::umount(folder.toLocal8Bit().constData()) == 0);
     }

@@ -300,7 +300,8 @@ private slots:
             const FileCalibration f = calibrateFile(file(name), PipelineOptions{});
             std::string json;
             try {
-                json = resultToJson(f);
+                // Kept: the names in these headers are subject fields (personal_metadata.h).
+                json = resultToJson(f, {.keepPersonalMetadata = true});
             } catch (const std::exception& e) {
                 QFAIL(qPrintable(QString("%1: %2").arg(name, e.what())));
             }

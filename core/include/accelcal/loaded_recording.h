@@ -5,8 +5,10 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "accelcal/input_identity.h"
 #include "accelcal/features.h"
 #include "accelcal/overview.h"
 #include "accelcal/progress.h"
@@ -17,6 +19,7 @@ namespace accelcal {
 
 struct LoadedRecording {
     RecordingInfo info;
+    std::optional<InputIdentity> identity;  // the file as it was when read (a saved result names it)
     SampleStore store;
     MinMaxPyramid overview;
     FeatureSet features;

@@ -32,10 +32,24 @@ private:
     void writeRaw(const char* data, std::size_t size);
     std::string path_, tempPath_;
     int fd_ = -1;
+    int partialSlot_ = -1;  // in the table removePartialFilesNow() empties
     bool committed_ = false;
     struct Deflater;
     std::unique_ptr<Deflater> deflater_;
 };
+
+/// Removes every temporary file of an OutputFile still being written, at once. Only
+/// async-signal-safe calls: for a second Ctrl-C or SIGTERM that cannot wait for the
+/// writers to unwind.
+void removePartialFilesNow() noexcept;
+
+/// The permissions a new file gets: 0666 less the process's umask (a temporary file is
+/// created 0600 and opened up to this when it is committed).
+unsigned newFileMode();
+
+/// "NAME.partial-XXXXXX": the temporary name of an OutputFile for NAME (for cleaning up
+/// after a run that was killed).
+bool isPartialFileName(const std::string& fileName);
 
 /// Writes text to path through an OutputFile.
 void writeFileAtomically(const std::string& path, std::string_view text);

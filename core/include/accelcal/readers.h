@@ -40,6 +40,12 @@ struct ReadOptions {
 /// Throws Error naming the file when the content is not a known format.
 std::string detectFormat(const std::string& path);
 
+/// For the files of a folder: false, with the reason, when a text file's first lines are
+/// plainly not a recording (a participant sheet: no column named x, y or z, and fewer
+/// than three numbers on the first line). True for every other file, broken recordings
+/// included, so that their run fails with its own message.
+bool looksLikeRecordingFile(const std::string& path, std::string& whyNot);
+
 /// The first count bytes of a file as the readers see them (decompressed when gzip):
 /// for a preview of a text file.
 std::string firstBytes(const std::string& path, std::size_t count);

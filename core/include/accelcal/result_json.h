@@ -3,8 +3,10 @@
 // listed in resultToJson's comment never change meaning; new keys may be added.
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "accelcal/input_identity.h"
 #include "accelcal/pipeline.h"
 #include "accelcal/simulate.h"
 
@@ -17,14 +19,23 @@ namespace accelcal {
 /// keys, or null), error_before_mg, error_after_mg, iterations, accepted, qc
 /// (sentences); and more: accelcal_version, device, serial, start_time, time_zone,
 /// gaps, applied (the coefficients to apply), intercept_form, options, coefficients_from
-/// (null for a fit; method is then "given"), considered_hours.
-std::string resultToJson(const FileCalibration& calibration);
+/// (null for a fit; method is then "given"), considered_hours, input (the recording's
+/// identity, or null), metadata (without personal fields unless kept).
+struct ResultWriteOptions {
+    bool keepPersonalMetadata = false;  // personal_metadata.h: left out by default
+    std::optional<InputIdentity> input;  // the recording as it was read
+};
+std::string resultToJson(const FileCalibration& calibration, const ResultWriteOptions& write = {});
 
 /// The options a result was made with, as the "options" object of its JSON.
 std::string optionsToJson(const PipelineOptions& options);
-/// True when resultPath is an accelcal result made with these options (so a batch can
-/// skip its recording); false when it is missing, unreadable or made otherwise.
-bool resultMadeWith(const std::string& resultPath, const PipelineOptions& options);
+/// True when resultPath is an accelcal result of this very recording (the same stored
+/// identity: path, size, modification time, first and last blocks) made with these
+/// options, so a batch can skip it; false when it is missing, unreadable, older than
+/// identities, or of another recording or options.
+bool resultUpToDate(const std::string& resultPath, const InputIdentity& input, const PipelineOptions& options);
+/// The identity stored in a result; nullopt when it has none or cannot be read.
+std::optional<InputIdentity> storedIdentity(const std::string& resultPath);
 
 /// The truth of a simulated recording: options, miscalibration in both forms, summary.
 std::string simulationTruthToJson(const SimulationOptions& options,

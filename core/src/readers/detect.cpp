@@ -2,12 +2,14 @@
 // Format detection by content: the first bytes say what a file is, whatever its name.
 // A new device format is one reader file plus one line here.
 #include <algorithm>
+#include <charconv>
 #include <string_view>
 
 #include "../text/byte_source.h"
 #include "accelcal/error.h"
 #include "accelcal/readers.h"
 #include "actilife_csv.h"
+#include "csv_dialect.h"
 #include "csv_reader.h"
 #include "cwa_reader.h"
 #include "geneactiv_reader.h"
@@ -48,6 +50,32 @@ std::string detectFormat(const std::string& path) {
     if (looksLikeText(h.substr(0, std::min<std::size_t>(h.size(), 2048)))) return "csv";
     throw Error(path, "", "not a recording accelcal knows",
                 "accelcal reads plain CSV (time, x, y, z)");
+}
+
+bool looksLikeRecordingFile(const std::string& path, std::string& whyNot) {
+    try {
+        if (detectFormat(path) != "csv") return true;
+    } catch (const Error&) {
+        return true;  // not ours to judge here: its run says what is wrong
+    }
+    const std::string head = text::peekBytes(path, 4096);
+    std::string_view first(head);
+    while (!first.empty() && (first.front() == '\n' || first.front() == '\r')) first.remove_prefix(1);
+    first = first.substr(0, first.find_first_of("\r\n"));
+    for (const char delimiter : {',', ';', '\t'}) {
+        const std::vector<std::string_view> fields = readers::splitFields(first, delimiter);
+        if (fields.size() < 3) continue;
+        int axes = 0, numbers = 0;
+        for (const std::string_view f : fields) {
+            const readers::ColumnMeaning m = readers::classifyColumnName(f);
+            axes += m == readers::ColumnMeaning::X || m == readers::ColumnMeaning::Y || m == readers::ColumnMeaning::Z;
+            double v;
+            numbers += std::from_chars(f.data(), f.data() + f.size(), v).ec == std::errc();
+        }
+        if (axes > 0 || numbers >= 3) return true;
+    }
+    whyNot = "its first line names no x, y or z column and holds fewer than three numbers: not a recording";
+    return false;
 }
 
 std::string firstBytes(const std::string& path, std::size_t count) { return text::peekBytes(path, count); }
