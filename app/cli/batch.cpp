@@ -281,8 +281,9 @@ StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutco
     for (const FileOutcome& o : stored)
         if (!shown.count(fs::path(o.resultPath).lexically_normal().string())) rows.push_back(o);
     writeFileAtomically((fs::path(dir) / summaryName).string(), summaryCsv(rows));
-    writeFileAtomically((fs::path(dir) / ggirName).string(), ggirCsv(rows));
-    const std::set<std::string> shared = sharedRecordingNames(rows);
+    // GGIR's CSV: every result, in the results' order whatever this run was.
+    writeFileAtomically((fs::path(dir) / ggirName).string(), ggirCsv(stored));
+    const std::set<std::string> shared = sharedRecordingNames(stored);
     return {rows.size(), std::move(unreadable), {shared.begin(), shared.end()}};
 }
 

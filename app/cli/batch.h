@@ -60,11 +60,12 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
 /// those that cannot be read in unreadable.
 std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::string>& unreadable);
 
-/// The summary and the GGIR CSV of dir, rebuilt from every result in it: a row for each
-/// of this run's outcomes (in the order given; with an earlier result's figures when the
-/// file failed or was interrupted this time and that result stands), then a row for
-/// each other result. Written atomically, under dir's tables lock. Throws Error when a
-/// table cannot be written.
+/// The summary and the GGIR CSV of dir, rebuilt from every result in it. The summary: a
+/// row for each of this run's outcomes (in the order given; with an earlier result's
+/// figures when the file failed or was interrupted this time and that result stands),
+/// then a row for each other result. The GGIR CSV: every result, in file-name order.
+/// Written atomically, under dir's tables lock. Throws Error when a table cannot be
+/// written.
 struct StudyTables {
     std::size_t rows = 0;
     std::vector<std::string> unreadable;  // results that could not be read: left out

@@ -10,3 +10,8 @@ accelcal_add_test(test_limits SOURCES test_limits.cpp LIBS nlohmann_json::nlohma
 target_compile_definitions(test_limits PRIVATE ACCELCAL_CLI="$<TARGET_FILE:accelcal-cli>")
 add_dependencies(test_limits accelcal-cli)
 set_tests_properties(test_limits PROPERTIES TIMEOUT 600)
+
+accelcal_add_test(test_study_folder SOURCES test_study_folder.cpp LIBS nlohmann_json::nlohmann_json accelcal_device_writers)
+target_compile_definitions(test_study_folder PRIVATE ACCELCAL_CLI="$<TARGET_FILE:accelcal-cli>")
+add_dependencies(test_study_folder accelcal-cli)
+set_tests_properties(test_study_folder PROPERTIES TIMEOUT 600)
