@@ -9,6 +9,7 @@ void SampleChunk::clear() {
     y.clear();
     z.clear();
     temperatureC.clear();
+    clockRuns.clear();
 }
 
 void SampleChunk::reserve(std::size_t n, bool withTemperature) {

@@ -88,10 +88,14 @@ ordered_json optionsJson(const PipelineOptions& o) {
     return validUtf8(j);
 }
 
-std::string timeText(const RecordingInfo& info, double s) {
+// A time as the file's clock shows it: with its UTC offset when the file gives one
+// (the first sample's for the start, the last's for the end), as local text otherwise.
+std::string timeText(const RecordingInfo& info, double s, bool atEnd) {
     if (!std::isfinite(s)) return "";
     if (info.timeFormat == TimeFormat::ElapsedSeconds) return std::to_string(s) + " s";
-    return formatIsoDateTime(s, 3);
+    const std::optional<int> offset = atEnd ? info.lastUtcOffsetS : info.firstUtcOffsetS;
+    if (offset) return formatIsoDateTime(s + *offset, 3) + formatUtcOffset(*offset);
+    return formatIsoDateTime(s - (atEnd ? info.clockFoldShiftS : 0), 3);
 }
 
 }  // namespace
@@ -112,8 +116,8 @@ std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& wri
     j["nominal_rate_hz"] = number(f.info.nominalRateHz);
     j["header_rate_hz"] = number(f.info.headerRateHz);
     j["rate_source"] = f.info.rateSource;
-    j["start_time"] = timeText(f.info, tl.firstS);
-    j["end_time"] = timeText(f.info, tl.lastS);
+    j["start_time"] = timeText(f.info, tl.firstS, false);
+    j["end_time"] = timeText(f.info, tl.lastS, true);
     j["time_zone"] = f.info.timeZone;
     j["duration_h"] = number(tl.durationS() / 3600);
     j["units"] = f.info.units;

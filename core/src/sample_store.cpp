@@ -72,6 +72,9 @@ std::size_t TimeAxis::lowerBound(double t) const {
 }
 
 void SampleStore::append(const SampleChunk& c) {
+    for (const SampleChunk::ClockRun& run : c.clockRuns)  // kept where they change, by sample index
+        if (clockRuns_.empty() || clockRuns_.back().writeOffsetS != run.writeOffsetS)
+            clockRuns_.push_back({x_.size() + run.first, run.writeOffsetS});
     time_.append(c.timeS.data(), c.size());
     x_.insert(x_.end(), c.x.begin(), c.x.end());
     y_.insert(y_.end(), c.y.begin(), c.y.end());
@@ -133,6 +136,12 @@ public:
         c.z.assign(store_.z().begin() + static_cast<std::ptrdiff_t>(next_), store_.z().begin() + static_cast<std::ptrdiff_t>(next_ + n));
         if (store_.hasTemperature())
             for (std::size_t i = next_; i < next_ + n; ++i) c.temperatureC.push_back(store_.temperatureC(i));
+        // The clock runs of these samples, as the file's reader gave them.
+        const auto& runs = store_.clockRuns();
+        auto it = std::upper_bound(runs.begin(), runs.end(), next_,
+                                   [](std::size_t i, const SampleChunk::ClockRun& r) { return i < r.first; });
+        if (it != runs.begin()) c.clockRuns.push_back({0, std::prev(it)->writeOffsetS});
+        for (; it != runs.end() && it->first < next_ + n; ++it) c.clockRuns.push_back({it->first - next_, it->writeOffsetS});
         next_ += n;
         return true;
     }

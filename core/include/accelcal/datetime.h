@@ -17,13 +17,18 @@ struct ParsedDateTime {
     double seconds = 0;            // seconds since 1970-01-01 00:00:00 of the written clock
     std::optional<int> zoneOffsetS;  // set when the text carries Z or ±hh:mm
     int decimals = 0;              // digits after the seconds' decimal point
+    std::string_view zoneName;     // "Europe/London" of a "[Europe/London]" suffix (into the text)
 };
 
-/// Parses "YYYY-MM-DD[T ]hh:mm[:ss[.fff…]][Z|±hh[:]mm]". Returns nullopt when text is
-/// not such a date-time. With a zone, seconds are UTC (the offset removed).
+/// Parses "YYYY-MM-DD[T ]hh:mm[:ss[.fff…]][Z|±hh[:]mm][ ][[Zone/Name]]" (the bracketed
+/// zone name after an offset, as RFC 9557 and biobank's CSV write it). Returns nullopt
+/// when text is not such a date-time. With a zone, seconds are UTC (the offset removed).
 std::optional<ParsedDateTime> parseIsoDateTime(std::string_view text);
 
 /// "2026-01-05 07:30:00.250" (decimals digits after the seconds; 0 for none).
 std::string formatIsoDateTime(double seconds, int decimals = 0);
+
+/// "+01:00", "-05:30"; "Z" for 0 when zeroAsZ.
+std::string formatUtcOffset(int offsetS, bool zeroAsZ = false);
 
 }  // namespace accelcal

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,14 @@ struct RecordingInfo {
     double headerRateHz = std::numeric_limits<double>::quiet_NaN();  // what the header claims (NaN: no header rate)
     std::string rateSource;      // e.g. "the page times (the header's 8.57 Hz is 90 % off)"
     double firstSampleS = std::numeric_limits<double>::quiet_NaN();  // time of the first sample
-    std::string timeZone;        // "UTC", "+01:00", or "local time, zone unknown"
+    std::string timeZone;        // "UTC", "+01:00", "+01:00 to +00:00 (Europe/London)", or "local time, zone unknown"
+    /// Text times with a UTC offset: the offsets of the first and the last sample (they
+    /// differ across a clock change); nullopt for every other clock.
+    std::optional<int> firstUtcOffsetS, lastUtcOffsetS;
+    bool zeroOffsetAsZ = true;   // the file writes UTC as "Z" (else "+00:00", as a zone in winter)
+    /// Local text times without a zone whose clock went back (an autumn clock change):
+    /// the seconds added to the times after it so that they go on (3600 per change).
+    int clockFoldShiftS = 0;
     TimeFormat timeFormat = TimeFormat::UnixSeconds;
     int timeDecimals = 0;        // decimals of the seconds in the input's times
     char isoSeparator = ' ';     // 'T' or ' ' between date and time (IsoDateTime)
@@ -50,6 +58,15 @@ struct SampleChunk {
     std::vector<double> timeS;
     std::vector<float> x, y, z;
     std::vector<float> temperatureC;  // empty when the recording has no temperature
+    /// How to write the times back as the file had them, where that changes: from sample
+    /// `first` of this chunk on, the text time is time + writeOffsetS (a zoned CSV: the
+    /// sample's UTC offset; a local-time CSV after its clock went back: minus the shift).
+    /// Empty: one offset for the recording (RecordingInfo::firstUtcOffsetS, or none).
+    struct ClockRun {
+        std::size_t first;
+        int writeOffsetS;
+    };
+    std::vector<ClockRun> clockRuns;
 
     std::size_t size() const { return timeS.size(); }
     bool empty() const { return timeS.empty(); }

@@ -49,6 +49,9 @@ class SampleStore {
 public:
     explicit SampleStore(double timeToleranceS = 1e-6) : time_(timeToleranceS) {}
     void append(const SampleChunk& chunk);
+    /// How the times are written back where that changes (SampleChunk::clockRuns), with
+    /// first as an index into the store.
+    const std::vector<SampleChunk::ClockRun>& clockRuns() const { return clockRuns_; }
     /// Room for about n samples (with temperature or not), so appending never copies;
     /// room left unused is never touched, so it takes no memory.
     void reserve(std::size_t n, bool withTemperature);
@@ -68,6 +71,7 @@ public:
 private:
     TimeAxis time_;
     std::vector<float> x_, y_, z_;
+    std::vector<SampleChunk::ClockRun> clockRuns_;  // first: the store's sample index
     std::vector<std::int16_t> temperatureCentiC_;
 };
 

@@ -16,27 +16,15 @@
 
 namespace accelcal {
 
-namespace {
-
-// "+01:00" -> 3600; "UTC" -> 0; anything else (local or unknown) -> none.
-std::optional<int> zoneOffsetS(const std::string& zone) {
-    if (zone == "UTC") return 0;
-    int h = 0, m = 0;
-    char sign = 0;
-    if (zone.size() == 6 && std::sscanf(zone.c_str(), "%c%2d:%2d", &sign, &h, &m) == 3 && (sign == '+' || sign == '-'))
-        return (sign == '-' ? -1 : 1) * (h * 3600 + m * 60);
-    return std::nullopt;
-}
-
-}  // namespace
-
 // Writes times as the input did. Calendar text is rebuilt only when the whole second
 // changes (once per second of data, not per sample).
 struct SampleCsvWriter::TimeFormatter {
     enum class Form { Seconds, Milliseconds, Iso } form = Form::Seconds;
     int decimals = 0;
     char separator = ' ';
-    double offsetS = 0;  // added to the stored UTC time to write the file's local time
+    double offsetS = 0;  // added to the stored time to write the file's text time
+    bool zoned = false;  // the text times carry their UTC offset
+    bool zeroAsZ = true;
     std::string suffix;  // "Z", "+01:00" or nothing
     double cachedSecond = std::nan("");
     std::string cachedText;
@@ -55,12 +43,19 @@ struct SampleCsvWriter::TimeFormatter {
                 decimals = std::max(decimals, 3);
                 break;
         }
-        if (form == Form::Iso && info.timeFormat == TimeFormat::IsoDateTime) {
-            if (const auto offset = zoneOffsetS(info.timeZone)) {
-                offsetS = *offset;
-                suffix = *offset == 0 ? "Z" : info.timeZone;
-            }
+        if (form == Form::Iso && info.timeFormat == TimeFormat::IsoDateTime && info.firstUtcOffsetS) {
+            zoned = true;
+            zeroAsZ = info.zeroOffsetAsZ;
+            setOffset(*info.firstUtcOffsetS);
         }
+    }
+
+    // A chunk's clock run: its sample's offset (zoned), or the shift after a clock change.
+    void setOffset(int writeOffsetS) {
+        if (writeOffsetS == offsetS && (!zoned || !suffix.empty())) return;
+        offsetS = writeOffsetS;
+        cachedSecond = std::nan("");
+        if (zoned) suffix = formatUtcOffset(writeOffsetS, zeroAsZ);
     }
 
     void append(std::string& out, double t) {
@@ -114,7 +109,10 @@ void SampleCsvWriter::write(const SampleChunk& chunk, const Coefficients& c) {
     const bool writeTemperature = temperature_ && !chunk.temperatureC.empty();
     const float* axes[3] = {chunk.x.data(), chunk.y.data(), chunk.z.data()};
     text_.reserve(text_.size() + chunk.size() * 64);
+    std::size_t run = 0;
     for (std::size_t i = 0; i < chunk.size(); ++i) {
+        for (; run < chunk.clockRuns.size() && chunk.clockRuns[run].first <= i; ++run)
+            time_->setOffset(chunk.clockRuns[run].writeOffsetS);
         time_->append(text_, chunk.timeS[i]);
         const double dT = useTemperature ? chunk.temperatureC[i] - reference : 0;
         for (int a = 0; a < 3; ++a) {

@@ -225,17 +225,11 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
         d.timeFormat = TimeFormat::IsoDateTime;
         d.timeDecimals = iso->decimals;
         d.isoSeparator = t.size() > 10 && t[10] == 'T' ? 'T' : ' ';
-        if (!iso->zoneOffsetS) {
-            d.timeZone = "local time, zone unknown";
-        } else if (*iso->zoneOffsetS == 0) {
-            d.timeZone = "UTC";
-        } else {
-            const int off = std::abs(*iso->zoneOffsetS);
-            char buf[16];
-            std::snprintf(buf, sizeof buf, "%c%02d:%02d", *iso->zoneOffsetS < 0 ? '-' : '+',
-                          off / 3600, off / 60 % 60);
-            d.timeZone = buf;
-        }
+        d.utcOffsetS = iso->zoneOffsetS;
+        if (!iso->zoneOffsetS) d.timeZone = "local time, zone unknown";
+        else d.timeZone = *iso->zoneOffsetS == 0 ? "UTC" : formatUtcOffset(*iso->zoneOffsetS);
+        d.zoneName = iso->zoneName;
+        d.zeroOffsetAsZ = iso->zoneOffsetS == 0 && t.find('Z', 10) != std::string_view::npos;
     } else if (isNumber(t, d.decimalPoint)) {
         double v = 0;
         fast_float::parse_options options(fast_float::chars_format::general, d.decimalPoint);

@@ -4,6 +4,7 @@
 // how times are written.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,9 @@ struct CsvDialect {
     char isoSeparator = ' ';
     int valueDecimals = 0;           // most decimals of an x, y or z value in the first lines
     std::string timeZone;            // from the first time: "UTC", "+01:00", or unknown
+    std::optional<int> utcOffsetS;   // the first time's offset; nullopt: local time or numbers
+    std::string zoneName;            // "Europe/London" when the times name it
+    bool zeroOffsetAsZ = true;       // UTC written "Z" (not "+00:00")
 };
 
 /// What a header name says about its column.

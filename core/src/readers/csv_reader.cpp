@@ -36,12 +36,27 @@ enum class Role : unsigned char { Skip, Time, X, Y, Z, Temperature };
 
 // Where parsing stands in a range of complete lines: the range, the line number (for
 // errors) and the last time seen (times must not go backwards).
+// The clock as read so far, carried from block to block.
+struct Clock {
+    double lastTimeS = -std::numeric_limits<double>::infinity();
+    int foldShiftS = 0;          // added to local text times after the clock went back
+    int folds = 0;
+    double firstFoldS = std::numeric_limits<double>::quiet_NaN();  // the local time it went back to
+    std::optional<int> utcOffsetS;  // of the last zoned time read
+    std::optional<int> firstUtcOffsetS;
+};
+
 struct Cursor {
     const char* p;
     const char* end;
     std::uint64_t line;
-    double lastTimeS = -std::numeric_limits<double>::infinity();
+    Clock clock = {};
+    std::optional<int> rowUtcOffsetS;  // the offset of the row being parsed
 };
+
+// A local clock going back by an hour, give or take what samples and drift add: an
+// autumn clock change, not data out of order.
+constexpr double kClockChangeS = 3600, kClockChangeToleranceS = 60;
 
 class CsvReader final : public SampleReader {
 public:
@@ -84,8 +99,10 @@ private:
     std::size_t sniffRows_ = 0;
     double sniffBytesPerRow_ = 0;
     mutable std::uint64_t zeroRowsDropped_ = 0;
-    double lastTimeS_ = -std::numeric_limits<double>::infinity();
+    Clock clock_;
+    bool localTextTimes_ = false;
     RecordingInfo info_;
+    void noteClock();
 };
 
 CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const CsvSetup& setup)
@@ -130,8 +147,17 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const 
     info_.timeDecimals = dialect_.timeDecimals;
     info_.isoSeparator = dialect_.isoSeparator;
     info_.valueDecimals = dialect_.valueDecimals;
-    if (info_.timeZone.empty())
+    if (info_.timeZone.empty()) {
         info_.timeZone = dialect_.timeColumn >= 0 ? dialect_.timeZone : "no times in the file";
+        if (!dialect_.zoneName.empty()) info_.timeZone += " (" + dialect_.zoneName + ")";
+    }
+    if (dialect_.timeFormat == TimeFormat::IsoDateTime) {
+        info_.firstUtcOffsetS = dialect_.utcOffsetS;
+        info_.lastUtcOffsetS = dialect_.utcOffsetS;
+        info_.zeroOffsetAsZ = dialect_.zeroOffsetAsZ;
+        // Text times without an offset are a local clock: it may go back at a clock change.
+        localTextTimes_ = !dialect_.utcOffsetS.has_value();
+    }
     info_.metadata["delimiter"] = dialect_.delimiter == '\t' ? "tab" : std::string(1, dialect_.delimiter);
     info_.metadata["decimal_mark"] = std::string(1, dialect_.decimalPoint);
     info_.metadata["header"] = dialect_.hasHeader ? "yes" : "no";
@@ -235,6 +261,13 @@ double CsvReader::parseTimeField(Cursor& c, int column) const {
     while (!field.empty() && (field.back() == ' ' || field.back() == '"')) field.remove_suffix(1);
     const auto t = parseIsoDateTime(field);
     if (!t) fail(c, "the time '" + std::string(field) + "' is not an ISO-8601 date-time");
+    // Every time with an offset, or none: a mix cannot be put on one clock.
+    if (t->zoneOffsetS.has_value() != dialect_.utcOffsetS.has_value())
+        fail(c, "the time '" + std::string(field) + "' " +
+                    (t->zoneOffsetS ? "has a UTC offset and the first times have none"
+                                    : "has no UTC offset and the first times have one"),
+             "write every time with its offset, or none with one");
+    c.rowUtcOffsetS = t->zoneOffsetS;
     c.p = q;
     return t->seconds;
 }
@@ -278,18 +311,38 @@ std::size_t CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxR
         // Skip the columns nobody asked for, and the line end.
         const char* nl = static_cast<const char*>(std::memchr(c.p, '\n', static_cast<std::size_t>(c.end - c.p)));
         c.p = nl ? nl + 1 : c.end;
+        Clock& clock = c.clock;
         if (generatedTime) {
             time = startS_ + (firstRow + static_cast<double>(rows)) / rateHz_;
-        } else if (time < c.lastTimeS) {
-            fail(c, "time goes backwards: " + std::to_string(time) + " after " + std::to_string(c.lastTimeS),
-                 "sort the file by time");
+        } else {
+            if (localTextTimes_) {
+                const double back = clock.lastTimeS - (time + clock.foldShiftS);
+                if (std::fabs(back - kClockChangeS) <= kClockChangeToleranceS) {
+                    clock.foldShiftS += static_cast<int>(kClockChangeS);
+                    if (clock.folds++ == 0) clock.firstFoldS = time;
+                }
+                time += clock.foldShiftS;
+            }
+            if (time < clock.lastTimeS)
+                fail(c, "time goes backwards: " + std::to_string(time) + " after " + std::to_string(clock.lastTimeS),
+                     "sort the file by time");
         }
-        c.lastTimeS = time;
+        clock.lastTimeS = time;
+        if (c.rowUtcOffsetS) {
+            if (!clock.firstUtcOffsetS) clock.firstUtcOffsetS = c.rowUtcOffsetS;
+            clock.utcOffsetS = c.rowUtcOffsetS;
+        }
         ++c.line;
         ++rows;
         if (dropZeroRows_ && value[0] == 0 && value[1] == 0 && value[2] == 0) {
             ++zeroRowsDropped_;
             continue;
+        }
+        // Where the way to write the time back changes (the UTC offset, or the fold).
+        if (c.rowUtcOffsetS || clock.foldShiftS != 0) {
+            const int writeOffsetS = c.rowUtcOffsetS ? *c.rowUtcOffsetS : -clock.foldShiftS;
+            if (chunk.clockRuns.empty() || chunk.clockRuns.back().writeOffsetS != writeOffsetS)
+                chunk.clockRuns.push_back({chunk.timeS.size(), writeOffsetS});
         }
         chunk.timeS.push_back(time);
         chunk.x.push_back(static_cast<float>(value[0]) * unitScale_);
@@ -303,10 +356,10 @@ std::size_t CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxR
 // Parses the complete lines in the buffer. (Parsing the two halves of a block on two
 // threads was measured: no faster on this machine's two vCPUs, so one thread it is.)
 void CsvReader::parseBlock(SampleChunk& chunk) {
-    Cursor c{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_, lastTimeS_};
+    Cursor c{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_, clock_};
     samples_ += parseRows(c, chunk, std::numeric_limits<std::size_t>::max());
     line_ = c.line;
-    lastTimeS_ = c.lastTimeS;
+    clock_ = c.clock;
     begin_ = parseEnd_;
 }
 
@@ -317,6 +370,8 @@ bool CsvReader::read(SampleChunk& chunk) {
     for (;;) {
         if (begin_ < parseEnd_) {
             parseBlock(chunk);
+            info_.lastUtcOffsetS = clock_.utcOffsetS;
+            info_.clockFoldShiftS = clock_.foldShiftS;
             if (!chunk.empty()) return true;
         }
         if (!fill() && begin_ >= parseEnd_) {
@@ -325,6 +380,7 @@ bool CsvReader::read(SampleChunk& chunk) {
                 if (readUnterminatedLine(chunk)) return true;
             }
             if (source_.cutShort()) info_.notes.push_back(text::ByteSource::kCutShortNote);
+            noteClock();
             if (zeroRowsDropped_)
                 info_.notes.push_back(std::to_string(zeroRowsDropped_) +
                                       " rows of exact zeros (the device's fill for gaps) were dropped.");
@@ -336,23 +392,44 @@ bool CsvReader::read(SampleChunk& chunk) {
 
 bool CsvReader::readUnterminatedLine(SampleChunk& chunk) {
     parseEnd_ = end_;
-    Cursor c{buffer_.data() + begin_, buffer_.data() + end_, line_, lastTimeS_};
+    Cursor c{buffer_.data() + begin_, buffer_.data() + end_, line_, clock_};
     const std::size_t before = chunk.size();
+    const std::size_t runsBefore = chunk.clockRuns.size();
     try {
         samples_ += parseRows(c, chunk, std::numeric_limits<std::size_t>::max());
-        lastTimeS_ = c.lastTimeS;
+        clock_ = c.clock;
     } catch (const Error&) {
         chunk.timeS.resize(before);
         chunk.x.resize(before);
         chunk.y.resize(before);
         chunk.z.resize(before);
         if (info_.hasTemperature) chunk.temperatureC.resize(before);
+        chunk.clockRuns.resize(runsBefore);
         info_.notes.push_back("The last line (line " + std::to_string(line_) +
                               ") is cut short, without a line end: it was ignored.");
     }
     line_ = c.line;
     begin_ = end_;
     return chunk.size() > before;
+}
+
+// What the clock did, once the file is read: its offsets, the hours it went back.
+void CsvReader::noteClock() {
+    info_.lastUtcOffsetS = clock_.utcOffsetS;
+    info_.clockFoldShiftS = clock_.foldShiftS;
+    const std::string name = dialect_.zoneName.empty() ? "" : " (" + dialect_.zoneName + ")";
+    if (info_.firstUtcOffsetS && info_.lastUtcOffsetS && *info_.firstUtcOffsetS != *info_.lastUtcOffsetS) {
+        info_.timeZone = formatUtcOffset(*info_.firstUtcOffsetS) + " to " + formatUtcOffset(*info_.lastUtcOffsetS) + name;
+        info_.notes.push_back("The UTC offset changes within the file (" + formatUtcOffset(*info_.firstUtcOffsetS) +
+                              " to " + formatUtcOffset(*info_.lastUtcOffsetS) +
+                              "): each time was read with its own offset, and is written back with it.");
+    }
+    if (clock_.folds > 0)
+        info_.notes.push_back("The local clock went back an hour " + std::to_string(clock_.folds) +
+                              (clock_.folds == 1 ? " time" : " times") + " (first to " +
+                              formatIsoDateTime(clock_.firstFoldS, 0) +
+                              "; a clock change): the repeated hour was read after the first, so the times go on; "
+                              "the corrected file writes them as the input did.");
 }
 
 double median(std::vector<double> v) {
