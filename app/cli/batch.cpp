@@ -41,7 +41,9 @@ bool exists(const std::string& path) {
 // it called for are there (they are written before the result, and removed when the
 // result could not be).
 bool upToDate(const FileOutcome& o, const InputIdentity& input, const PipelineOptions& options, const BatchOptions& b) {
-    if (!resultUpToDate(o.resultPath, input, options)) return false;
+    ResultWriteOptions write;
+    write.keepPersonalMetadata = b.keepPersonalMetadata;
+    if (!resultUpToDate(o.resultPath, input, options, write)) return false;
     if (!options.coefficientsFile.empty() && !newerOrSame(o.resultPath, options.coefficientsFile)) return false;
     if (b.report && !exists(o.reportPath)) return false;
     if (!b.corrected) return true;

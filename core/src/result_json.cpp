@@ -90,6 +90,8 @@ ordered_json optionsJson(const PipelineOptions& o) {
 
 // A time as the file's clock shows it: with its UTC offset when the file gives one
 // (the first sample's for the start, the last's for the end), as local text otherwise.
+std::string personalMetadataText(bool kept) { return kept ? "kept" : "left out"; }
+
 std::string timeText(const RecordingInfo& info, double s, bool atEnd) {
     if (!std::isfinite(s)) return "";
     if (info.timeFormat == TimeFormat::ElapsedSeconds) return std::to_string(s) + " s";
@@ -184,7 +186,7 @@ std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& wri
     j["intercept_form"] = interceptJson(r.coefficients);
     j["options"] = optionsJson(o);
     j["metadata"] = metadataToWrite(f.info.metadata, write.keepPersonalMetadata);
-    j["personal_metadata"] = write.keepPersonalMetadata ? "kept" : "left out";
+    j["personal_metadata"] = personalMetadataText(write.keepPersonalMetadata);
     j["notes"] = recordingNotes(f.info, f.features.timeline);
     return validUtf8(j).dump(2) + "\n";
 }
@@ -211,11 +213,13 @@ std::optional<InputIdentity> storedIdentity(const std::string& resultPath) {
     return id;
 }
 
-bool resultUpToDate(const std::string& resultPath, const InputIdentity& input, const PipelineOptions& options) {
+bool resultUpToDate(const std::string& resultPath, const InputIdentity& input, const PipelineOptions& options,
+                    const ResultWriteOptions& write) {
     const std::optional<ordered_json> stored = readJson(resultPath);
     if (!stored || !stored->is_object() || !stored->contains("options") || !stored->contains("input")) return false;
     InputIdentity id;
-    return identityFromJson((*stored)["input"], id) && id == input && (*stored)["options"] == optionsJson(options);
+    return identityFromJson((*stored)["input"], id) && id == input && (*stored)["options"] == optionsJson(options) &&
+           stored->value("personal_metadata", "") == personalMetadataText(write.keepPersonalMetadata);
 }
 
 std::string simulationTruthToJson(const SimulationOptions& o, const SimulationSummary& s) {

@@ -321,7 +321,8 @@ private slots:
         for (const char* key : {"Subject Name", "Sex", "Height", "Mass", "Age"}) QVERIFY2(!j["metadata"].contains(key), key);
         QVERIFY(j["metadata"].contains("Device Type"));  // the rest of the header stays
         QCOMPARE(j["personal_metadata"].get<std::string>(), std::string("left out"));
-        QCOMPARE(cli({"calibrate", input, "-o", out, "-q", "--force", "--keep-personal-metadata"}).exitCode, 0);
+        // Up to date in every other way: asking for the personal fields redoes it.
+        QCOMPARE(cli({"calibrate", input, "-o", out, "-q", "--keep-personal-metadata"}).exitCode, 0);
         QCOMPARE(readJson(outputOf(out, "P07.gt3x", ".calibration.json"))["metadata"]["Subject Name"].get<std::string>(),
                  std::string("Jane Doe"));
     }

@@ -96,5 +96,6 @@ cd "$work"
 /usr/bin/accelcal-cli simulate --days 1 --rate 10 --quiet day.csv
 env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM /usr/bin/accelcal-cli calibrate day.csv --out out --report --quiet ||
     fail "installed accelcal-cli calibrate --report"
-[ "$(stat -c %s out/day.csv.report.png)" -gt 100000 ] || fail "no report"
+report=(out/day.csv.*.report.png)  # <file name>.<tag of its path>.report.png
+[ "$(stat -c %s "${report[0]}")" -gt 100000 ] || fail "no report"
 echo "installed, ran accelcal-cli and accelcal from /usr/bin, drew a report headless: ok"

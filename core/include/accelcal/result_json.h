@@ -31,9 +31,10 @@ std::string resultToJson(const FileCalibration& calibration, const ResultWriteOp
 std::string optionsToJson(const PipelineOptions& options);
 /// True when resultPath is an accelcal result of this very recording (the same stored
 /// identity: path, size, modification time, first and last blocks) made with these
-/// options, so a batch can skip it; false when it is missing, unreadable, older than
-/// identities, or of another recording or options.
-bool resultUpToDate(const std::string& resultPath, const InputIdentity& input, const PipelineOptions& options);
+/// options and the same choice of personal metadata, so a batch can skip it; false when
+/// it is missing, unreadable, older than identities, or of another recording or options.
+bool resultUpToDate(const std::string& resultPath, const InputIdentity& input, const PipelineOptions& options,
+                    const ResultWriteOptions& write);
 /// The identity stored in a result; nullopt when it has none or cannot be read.
 std::optional<InputIdentity> storedIdentity(const std::string& resultPath);
 
