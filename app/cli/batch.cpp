@@ -100,11 +100,13 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
         // No output may stand without its result: the next run would take it as done.
         std::error_code ec;
         std::string removed;
+        int count = 0;
         for (const std::string& path : {o.correctedPath, o.reportPath})
-            if (!path.empty() && fs::remove(path, ec)) removed += (removed.empty() ? "" : " and ") + path;
+            if (!path.empty() && fs::remove(path, ec)) removed += (count++ ? " and " : "") + path;
         throw Error(e.file(), e.where(), e.problem(),
-                    (removed.empty() ? "nothing was kept for " + input
-                                     : removed + " were removed with it, so that nothing of " + input + " is kept") +
+                    (count == 0 ? "nothing was kept for " + input
+                                : removed + (count == 1 ? " was" : " were") + " removed with it, so that nothing of " +
+                                      input + " is kept") +
                         "; free some space or choose another folder");
     }
     o.record = recordOf(c.result, fileName(input), c.still.completeHours());

@@ -312,9 +312,13 @@ int runCalibrate(const std::vector<std::string>& args) {
     batch.jobs = static_cast<int>(jobs);
     batch.summaryName = a.text("summary", batch.summaryName);
     batch.ggirName = a.text("ggir-csv", batch.ggirName);
-    for (const std::string& name : {batch.summaryName, batch.ggirName})
+    for (const std::string& name : {batch.summaryName, batch.ggirName}) {
         if (name.empty() || name.find('/') != std::string::npos)
             throw UsageError("--summary and --ggir-csv take a file name (written in --out DIR), not '" + name + "'");
+        if (name.size() >= std::string(kResultSuffix).size() &&
+            name.compare(name.size() - std::string(kResultSuffix).size(), std::string::npos, kResultSuffix) == 0)
+            throw UsageError("'" + name + "' is named like a result (" + kResultSuffix + "): choose another name");
+    }
     const std::vector<std::string> lists = a.all("list");
     InputOptions inputOptions;
     inputOptions.recursive = a.has("recursive");

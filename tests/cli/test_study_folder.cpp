@@ -401,7 +401,7 @@ private slots:
         QVERIFY(QDir().mkpath(result));
         const CliRun r = cli({"calibrate", siteA_, "-o", out, "-q", "--corrected"});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains(result) && r.err.contains("removed with it"), qPrintable(r.err));
+        QVERIFY2(r.err.contains(result) && r.err.contains("was removed with it"), qPrintable(r.err));
         QVERIFY(!QFileInfo::exists(corrected));
         QVERIFY(partialsIn(out).isEmpty());
     }
