@@ -314,7 +314,9 @@ bool MainWindow::saveCoefficients(const QString& path) {
             writeFileAtomically(file, resultToJson(f, write));
         } else {
             const std::string recording = QFileInfo(session_->path()).fileName().toStdString();
-            writeFileAtomically(file, ggirCsvHeader() + ggirCsvRow(recordOf(f.result, recording, f.still.completeHours())));
+            CoefficientRecord record = recordOf(f.result, recording, f.still.completeHours());
+            record.serial = f.info.serial;
+            writeFileAtomically(file, ggirCsvHeader() + ggirCsvRow(record));
         }
         status_->setText(tr("Coefficients written to %1").arg(path));
         return true;

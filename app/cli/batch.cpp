@@ -110,6 +110,7 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
                         "; free some space or choose another folder");
     }
     o.record = recordOf(c.result, fileName(input), c.still.completeHours());
+    o.record.serial = c.info.serial;
     o.status = c.result.accepted ? FileStatus::Calibrated : FileStatus::Refused;
     o.message = o.record.qc + note;
     o.brief = c.result.briefReport() + note;

@@ -216,7 +216,7 @@ CoefficientRecord readCoefficients(const std::string& path, const std::string& r
 std::string ggirCsvHeader() {
     return "filename,scale.x,scale.y,scale.z,offset.x,offset.y,offset.z,temperature.offset.x,temperature.offset.y,"
            "temperature.offset.z,meantempcal,cal.error.start,cal.error.end,n.10sec.windows,n.hours.considered,"
-           "use.temperature,QCmessage\n";
+           "use.temperature,QCmessage,device.serial.number\n";
 }
 
 namespace {
@@ -263,9 +263,13 @@ std::string ggirCsvRow(const CoefficientRecord& r) {
     for (double v : c.scale) row << ',' << formatG(v);
     for (double v : c.offsetG) row << ',' << formatG(v);
     for (double v : c.temperatureCoefficientGPerC) row << ',' << formatG(t ? v : 0.0);
-    row << ',' << formatG(t ? c.referenceTemperatureC : std::nan("")) << ',' << formatG(r.errorBeforeMg / 1000) << ','
+    // Always a number: GGIR adds (T - meantempcal) / (1 / temperature.offset) whenever the
+    // data have a temperature column, and an NA there makes every sample NA. With zero
+    // offsets the term is (T - c) / Inf = 0 for any finite c: 0 then.
+    const double meantempcal = t ? c.referenceTemperatureC : 0.0;
+    row << ',' << formatG(meantempcal) << ',' << formatG(r.errorBeforeMg / 1000) << ','
         << formatG(r.errorAfterMg / 1000) << ',' << r.stillWindows << ',' << formatG(r.consideredHours) << ','
-        << (t ? "TRUE" : "FALSE") << ',' << quoted(r.qc) << '\n';
+        << (t ? "TRUE" : "FALSE") << ',' << quoted(r.qc) << ',' << quoted(r.serial) << '\n';
     return row.str();
 }
 

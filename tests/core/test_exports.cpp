@@ -5,8 +5,10 @@
 // coefficients are judged as documented.
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "accelcal/coefficient_files.h"
 #include "accelcal/error.h"
@@ -216,6 +218,78 @@ private slots:
             QFAIL("no error");
         } catch (const Error& e) {
             QVERIFY2(std::string(e.what()).find("third.gt3x") != std::string::npos, e.what());
+        }
+    }
+
+    // GGIR's own rules (GGIR 3.3-7, g.part1's retrieval, g.getmeta's rescaling; PEERS.md),
+    // evaluated as R evaluates them on what we write: a row is taken by its filename; the
+    // data become (raw + offset) * scale, then, with a temperature column and a
+    // meantempcal of length one (an NA has length one too), + (T - meantempcal) /
+    // (1 / temperature.offset). Every row we write must give finite values equal to ours.
+    void ggirAppliesEveryRowWeWriteAsWeMeanIt() {
+        SimulatedRecording withT(smallSimulation(2));
+        const FileCalibration fitted = calibrateReader(withT, {});
+        QVERIFY(fitted.result.accepted && fitted.result.coefficients.usesTemperature());
+        // A fit without temperature terms (--no-temperature, or a recording without a
+        // temperature column): zero slopes and no reference temperature.
+        CalibrationResult flat = fitted.result;
+        flat.coefficients.temperatureCoefficientGPerC = {0, 0, 0};
+        flat.coefficients.referenceTemperatureC = std::nan("");
+        QVERIFY(!flat.applied().usesTemperature());
+        CalibrationResult refused = fitted.result;
+        refused.accepted = false;  // applies identity
+        std::vector<CoefficientRecord> records = {recordOf(fitted.result, "with temperature.cwa", 24),
+                                                  recordOf(flat, "without.bin", 24),
+                                                  recordOf(refused, "refused \"quoted\" name.cwa", 24)};
+        records[0].serial = "AX3-42";
+        std::string csv = ggirCsvHeader();
+        for (const CoefficientRecord& r : records) csv += ggirCsvRow(r);
+        writeText(path("ggir-rules.csv"), csv);
+        std::ifstream in(path("ggir-rules.csv"));
+        std::string line;
+        std::getline(in, line);
+        const std::vector<std::string> header = splitCsvLine(line);
+        auto column = [&](const std::string& name) {
+            const auto it = std::find(header.begin(), header.end(), name);
+            return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+        };
+        QVERIFY(column("device.serial.number") >= 0);
+        auto rNumber = [](const std::string& field) { return field == "NA" ? std::nan("") : std::stod(field); };
+        for (const CoefficientRecord& r : records) {
+            QVERIFY(std::getline(in, line));
+            const std::vector<std::string> row = splitCsvLine(line);
+            QCOMPARE(row[static_cast<std::size_t>(column("filename"))], r.recording);  // GGIR's exact match
+            QCOMPARE(row[static_cast<std::size_t>(column("device.serial.number"))], r.serial);
+            const char* axis[3] = {"x", "y", "z"};
+            for (double temperatureC : {18.0, 31.5}) {
+                for (const double raw : {-1.0, 0.2, 0.9}) {
+                    for (int a = 0; a < 3; ++a) {
+                        const auto get = [&](const std::string& name) {
+                            return rNumber(row[static_cast<std::size_t>(column(name))]);
+                        };
+                        const double offset = get(std::string("offset.") + axis[a]);
+                        const double scale = get(std::string("scale.") + axis[a]);
+                        const double tOffset = get(std::string("temperature.offset.") + axis[a]);
+                        const double meantempcal = get("meantempcal");
+                        const double ggir = (raw + offset) * scale + (temperatureC - meantempcal) / (1.0 / tOffset);
+                        const double ours = r.coefficients.apply(a, raw, temperatureC);
+                        QVERIFY2(std::isfinite(ggir), qPrintable(QString::fromStdString(r.recording)));
+                        QVERIFY2(std::fabs(ggir - ours) < 1e-12,
+                                 qPrintable(QString("%1 axis %2: GGIR %3, ours %4")
+                                                .arg(QString::fromStdString(r.recording))
+                                                .arg(a)
+                                                .arg(ggir, 0, 'g', 15)
+                                                .arg(ours, 0, 'g', 15)));
+                    }
+                }
+            }
+        }
+        // And read back by us, the rows mean the same.
+        for (const CoefficientRecord& r : records) {
+            const CoefficientRecord back = readCoefficients(path("ggir-rules.csv"), r.recording);
+            for (int a = 0; a < 3; ++a)
+                QVERIFY(std::fabs(back.coefficients.apply(a, 0.5, 25) - r.coefficients.apply(a, 0.5, 25)) < 1e-12);
+            QCOMPARE(back.serial, r.serial);
         }
     }
 
