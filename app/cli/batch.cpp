@@ -242,11 +242,10 @@ std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::stri
             continue;
         }
         // The recording's own path when the result knows it (older results: the name).
-        const std::optional<InputIdentity> identity = storedIdentity(path);
-        o.input = identity ? identity->path : o.record.recording;
+        o.input = o.record.inputPath.empty() ? o.record.recording : o.record.inputPath;
         o.status = o.record.accepted ? FileStatus::Calibrated : FileStatus::Refused;
         o.message = o.record.qc;
-        if (identity)
+        if (!o.record.inputPath.empty())
             for (bool gzip : {false, true})
                 if (const fs::path corrected = fs::path(dir) / correctedName(o.input, gzip); exists(corrected.string()))
                     o.correctedPath = corrected.string();

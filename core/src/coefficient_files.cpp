@@ -51,6 +51,8 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
     r.method = text("method");
     r.coefficientsFrom = text("coefficients_from");
     r.serial = text("serial");
+    if (j.contains("input") && j["input"].is_object() && j["input"].contains("path") && j["input"]["path"].is_string())
+        r.inputPath = j["input"]["path"].get<std::string>();
     if (j.contains("qc") && j["qc"].is_array())
         for (const auto& sentence : j["qc"])
             if (sentence.is_string()) r.qc += (r.qc.empty() ? "" : " ") + sentence.get<std::string>();

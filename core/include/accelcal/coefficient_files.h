@@ -18,6 +18,7 @@ namespace accelcal {
 struct CoefficientRecord {
     std::string source;     // the file read, and the row or key used
     std::string recording;  // the recording they were fitted on ("" when the file does not say)
+    std::string inputPath;  // an accelcal result's recording, its absolute path ("" when it has none)
     Coefficients coefficients;  // the ones to apply (identity for a refused calibration)
     double errorBeforeMg = std::numeric_limits<double>::quiet_NaN();
     double errorAfterMg = std::numeric_limits<double>::quiet_NaN();

@@ -36,7 +36,8 @@ struct RecordingInfo {
     double firstSampleS = std::numeric_limits<double>::quiet_NaN();  // time of the first sample
     std::string timeZone;        // "UTC", "+01:00", "+01:00 to +00:00 (Europe/London)", or "local time, zone unknown"
     /// Text times with a UTC offset: the offsets of the first and the last sample (they
-    /// differ across a clock change); nullopt for every other clock.
+    /// differ across a clock change; the last one, like the shift below, is known once
+    /// the file is read); nullopt for every other clock.
     std::optional<int> firstUtcOffsetS, lastUtcOffsetS;
     bool zeroOffsetAsZ = true;   // the file writes UTC as "Z" (else "+00:00", as a zone in winter)
     /// Local text times without a zone whose clock went back (an autumn clock change):

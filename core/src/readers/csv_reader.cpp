@@ -370,8 +370,6 @@ bool CsvReader::read(SampleChunk& chunk) {
     for (;;) {
         if (begin_ < parseEnd_) {
             parseBlock(chunk);
-            info_.lastUtcOffsetS = clock_.utcOffsetS;
-            info_.clockFoldShiftS = clock_.foldShiftS;
             if (!chunk.empty()) return true;
         }
         if (!fill() && begin_ >= parseEnd_) {
