@@ -317,6 +317,13 @@ bool MainWindow::saveCoefficients(const QString& path) {
             CoefficientRecord record = recordOf(f.result, recording, f.still.completeHours());
             record.serial = f.info.serial;
             writeFileAtomically(file, ggirCsvHeader() + ggirCsvRow(record));
+            // The row is written (accelcal reads a file's only row whatever its name), but
+            // GGIR matches rows by file name and would not find this one.
+            if (const std::string why = ggirUnmatchableName(recording); !why.empty())
+                QMessageBox::warning(this, tr("GGIR will not match this row"),
+                                     tr("%1 was written, but GGIR will not apply it to %2: %3. Rename the "
+                                        "recording to give GGIR its coefficients.")
+                                         .arg(path, QString::fromStdString(recording), QString::fromStdString(why)));
         }
         status_->setText(tr("Coefficients written to %1").arg(path));
         return true;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "accelcal/coefficient_choice.h"
 #include "accelcal/option_table.h"
 
 #include <QFileInfo>
@@ -165,7 +166,12 @@ void Session::clearFileCoefficients() {
 // How coefficients from another recording do on this one's still windows, and
 // whether they pass the QC here.
 void Session::evaluateFile() {
-    fileEvaluation_ = evaluateGivenCoefficients(stillPoints(), {file_.coefficients, file_.source, file_.calibrationUncertaintyMg},
+    // As the command line judges them: of another device serial they are refused.
+    CoefficientTarget target;
+    if (recording_)
+        target = {recording_->info.path, recording_->info.serial, recording_->features.timeline.firstS,
+                  recording_->features.timeline.lastS};
+    fileEvaluation_ = evaluateGivenCoefficients(stillPoints(), givenFromRecord(file_, target, false),
                                                 recording_ && recording_->info.hasTemperature, calibration_);
 }
 

@@ -222,17 +222,8 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
 }
 
 std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::string>& unreadable) {
-    std::vector<std::string> paths;
-    std::error_code ec;
-    const std::string suffix = kResultSuffix;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-        const std::string name = it->path().filename().string();
-        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-            paths.push_back(it->path().string());
-    }
-    std::sort(paths.begin(), paths.end());
     std::vector<FileOutcome> outcomes;
-    for (const std::string& path : paths) {
+    for (const std::string& path : resultFilesIn(dir)) {
         FileOutcome o;
         o.resultPath = path;
         try {
@@ -255,7 +246,7 @@ std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::stri
 }
 
 StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutcome>& thisRun,
-                             const std::string& summaryName, const std::string& ggirName) {
+                             const TableOptions& options) {
     const FolderLock lock(dir, FolderLock::Kind::Tables);
     std::vector<std::string> unreadable;
     std::vector<FileOutcome> stored = resultsIn(dir, unreadable);
@@ -284,24 +275,33 @@ StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutco
     }
     for (const FileOutcome& o : stored)
         if (!shown.count(fs::path(o.resultPath).lexically_normal().string())) rows.push_back(o);
-    writeFileAtomically((fs::path(dir) / summaryName).string(), summaryCsv(rows));
+    writeFileAtomically((fs::path(dir) / options.summaryName).string(), summaryCsv(rows));
     // GGIR's CSV: every result, in the results' order whatever this run was.
-    writeFileAtomically((fs::path(dir) / ggirName).string(), ggirCsv(stored));
+    writeFileAtomically((fs::path(dir) / options.ggirName).string(), ggirCsv(stored, options.ggirAcceptedOnly));
     const std::set<std::string> shared = sharedRecordingNames(stored);
-    return {rows.size(), std::move(unreadable), {shared.begin(), shared.end()}};
+    StudyTables tables{rows.size(), std::move(unreadable), {shared.begin(), shared.end()}, {}};
+    std::set<std::string> seen;
+    for (const FileOutcome& o : stored)
+        if (const std::string why = ggirUnmatchableName(o.record.recording); !why.empty() && seen.insert(o.record.recording).second)
+            tables.unmatchableNames.emplace_back(o.record.recording, why);
+    return tables;
 }
 
-void reportTableWarnings(const StudyTables& tables, const std::string& ggirName) {
+void reportTableWarnings(const StudyTables& tables, const TableOptions& options) {
     for (const std::string& path : tables.unreadable)
         std::fprintf(stderr, "accelcal-cli: warning: %s: is not a readable accelcal result; the summary leaves it out\n",
                      path.c_str());
+    for (const auto& [name, why] : tables.unmatchableNames)
+        std::fprintf(stderr, "accelcal-cli: warning: %s has no row for %s: %s (GGIR fits it itself; rename the file "
+                     "to give GGIR its coefficients)\n",
+                     options.ggirName.c_str(), name.c_str(), why.c_str());
     if (tables.sharedNames.empty()) return;
     std::string names;
     for (const std::string& n : tables.sharedNames) names += (names.empty() ? "" : ", ") + n;
     std::fprintf(stderr,
                  "accelcal-cli: warning: %s has no row for %s: several recordings have that file name and GGIR "
                  "picks a row by name alone (GGIR fits them itself; the summary and the JSON results have them)\n",
-                 ggirName.c_str(), names.c_str());
+                 options.ggirName.c_str(), names.c_str());
 }
 
 std::string summaryCsv(const std::vector<FileOutcome>& outcomes) {
@@ -331,15 +331,17 @@ std::string summaryCsv(const std::vector<FileOutcome>& outcomes) {
     return csv.str();
 }
 
-std::string ggirCsv(const std::vector<FileOutcome>& outcomes) {
+std::string ggirCsv(const std::vector<FileOutcome>& outcomes, bool acceptedOnly) {
     std::string csv = ggirCsvHeader();
     // A row for every file with coefficients: a failed or interrupted file has them when
     // an earlier result of it stands (writeStudyTables), and none otherwise. GGIR picks
     // a row by file name alone: a name two recordings share gets no row (GGIR then fits
-    // them itself) rather than one GGIR could give to the other recording.
+    // them itself) rather than one GGIR could give to the other recording; nor does a
+    // name GGIR would read otherwise.
     const std::set<std::string> shared = sharedRecordingNames(outcomes);
     for (const FileOutcome& o : outcomes)
-        if (!o.resultPath.empty() && !o.record.method.empty() && !shared.count(o.record.recording))
+        if (!o.resultPath.empty() && !o.record.method.empty() && !shared.count(o.record.recording) &&
+            ggirUnmatchableName(o.record.recording).empty() && (o.record.accepted || !acceptedOnly))
             csv += ggirCsvRow(o.record);
     return csv;
 }

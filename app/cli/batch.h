@@ -10,10 +10,20 @@
 #include <vector>
 
 #include "accelcal/coefficient_files.h"
+#include "accelcal/result_json.h"
 #include "accelcal/pipeline.h"
 #include "progress_line.h"
 
 namespace accelcal::cli {
+
+/// The study tables rebuilt in the output folder, and what the GGIR CSV holds.
+struct TableOptions {
+    std::string summaryName = "accelcal-summary.csv";
+    std::string ggirName = "accelcal-ggir-coefficients.csv";
+    /// Rows for accepted calibrations only: GGIR then fits the refused files itself
+    /// (an identity row would make it skip its own calibration).
+    bool ggirAcceptedOnly = false;
+};
 
 struct BatchOptions {
     std::string outDir;
@@ -25,8 +35,7 @@ struct BatchOptions {
     bool keepPersonalMetadata = false;  // personal_metadata.h
     int jobs = 1;
     bool quiet = false;
-    std::string summaryName = "accelcal-summary.csv";
-    std::string ggirName = "accelcal-ggir-coefficients.csv";
+    TableOptions tables;
 };
 
 // Skipped: up to date; NotRecording: a folder's file that is not a recording (skipped too).
@@ -41,8 +50,6 @@ struct FileOutcome {
     std::string brief;         // the result in a few words, for the terminal
     std::string resultPath, correctedPath, reportPath;
 };
-
-inline constexpr const char* kResultSuffix = ".calibration.json";
 
 /// Output names for an input: <file name>.<tag>.calibration.json, .corrected.csv[.gz],
 /// .report.png, where tag is 8 hex digits of the input's absolute path (pathTag): two
@@ -70,18 +77,22 @@ struct StudyTables {
     std::size_t rows = 0;
     std::vector<std::string> unreadable;  // results that could not be read: left out
     std::vector<std::string> sharedNames;  // file names of several recordings: no GGIR row
+    /// File names GGIR could not match (ggirUnmatchableName), with why: no GGIR row.
+    std::vector<std::pair<std::string, std::string>> unmatchableNames;
 };
 StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutcome>& thisRun,
-                             const std::string& summaryName, const std::string& ggirName);
+                             const TableOptions& options);
 
-/// What the tables left out, on stderr: a line per unreadable result, one for the shared names.
-void reportTableWarnings(const StudyTables& tables, const std::string& ggirName);
+/// What the tables left out, on stderr: a line per unreadable result, one for the
+/// shared names, one per name GGIR could not match.
+void reportTableWarnings(const StudyTables& tables, const TableOptions& options);
 
 /// The summary CSV's header and rows (file, status, accepted, method, errors in mg,
 /// still windows, hours, where the coefficients came from, outputs, message).
 std::string summaryCsv(const std::vector<FileOutcome>& outcomes);
-/// GGIR's backup.cal.coef CSV: a row for every file with coefficients whose file name
-/// no other recording in outcomes has.
-std::string ggirCsv(const std::vector<FileOutcome>& outcomes);
+/// GGIR's backup.cal.coef CSV: a row for every file with coefficients (accepted ones
+/// only when acceptedOnly) whose file name no other recording in outcomes has and GGIR
+/// can match.
+std::string ggirCsv(const std::vector<FileOutcome>& outcomes, bool acceptedOnly);
 
 }  // namespace accelcal::cli

@@ -61,13 +61,21 @@ Inputs and outputs
                        refused (the values then pass unchanged)
   --coefficients FILE  apply these coefficients instead of fitting: an accelcal
                        JSON result, or a GGIR CSV (the row named after each file,
-                       or its only row); the still windows only judge them
+                       or its only row); the still windows only judge them.
+                       Coefficients of another device serial are refused
+  --coefficients DIR   ... from a folder of accelcal results: for each file, the
+                       accepted result of its device serial nearest in time
+  --any-device         apply given coefficients of another serial too
   --report             also write DIR/<file name>.<tag>.report.png: the one-page
                        report (drawn without a screen: no X server needed)
   -f, --force          redo files whose results are up to date
   -j, --jobs N         calibrate N files at once (default 1; 2 uses both cores)
   --summary NAME       name of the summary CSV in DIR (accelcal-summary.csv)
   --ggir-csv NAME      name of the GGIR CSV in DIR (accelcal-ggir-coefficients.csv)
+  --ggir-csv-accepted-only
+                       give the GGIR CSV rows for accepted calibrations only
+                       (GGIR then fits the refused files itself instead of
+                       applying their identity rows)
   --keep-personal-metadata
                        copy the header's participant fields (subject name,
                        sex, height, mass, age, handedness, date of birth) into
@@ -259,8 +267,8 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
         const auto [it, fresh] = written.emplace(canonicalInputPath(path), what);
         if (!fresh) throw UsageError(path + " would be written twice: as " + it->second + " and as " + what);
     };
-    add((out / b.summaryName).string(), "the summary (--summary)");
-    add((out / b.ggirName).string(), "the GGIR CSV (--ggir-csv)");
+    add((out / b.tables.summaryName).string(), "the summary (--summary)");
+    add((out / b.tables.ggirName).string(), "the GGIR CSV (--ggir-csv)");
     for (const std::string& input : inputs) {
         add((out / resultName(input)).string(), "the result of " + input);
         if (b.corrected) add((out / correctedName(input, b.gzip)).string(), "the corrected file of " + input);
@@ -274,6 +282,14 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
     };
     for (const std::string& input : inputs) refuseIfWritten(input, "the input");
     if (!coefficientsFile.empty()) refuseIfWritten(coefficientsFile, "the coefficient file (--coefficients)");
+    // Results written into the folder the coefficients are chosen from would change the
+    // choice as the run goes.
+    std::error_code ec;
+    if (!coefficientsFile.empty() && std::filesystem::is_directory(coefficientsFile, ec) &&
+        canonicalInputPath(coefficientsFile) == canonicalInputPath(b.outDir))
+        throw UsageError("--coefficients " + coefficientsFile +
+                         " is the --out folder: the run would choose among the results it writes; write into another "
+                         "folder");
 }
 
 }  // namespace
@@ -284,7 +300,7 @@ int runCalibrate(const std::vector<std::string>& args) {
                    "summary", "ggir-csv", "extensions"};
     for (const NumberOption& n : numberOptions()) spec.valued.insert(std::string(n.name));
     spec.flags = {"quiet", "keep-repeated", "no-temperature", "help", "corrected", "gzip", "force-identity", "force",
-                  "recursive", "report", "keep-personal-metadata"};
+                  "recursive", "report", "keep-personal-metadata", "any-device", "ggir-csv-accepted-only"};
     spec.repeatable = {"list"};
     spec.shorts = {{'o', "out"}, {'j', "jobs"}, {'q', "quiet"}, {'h', "help"}, {'f', "force"}};
     const Arguments a(args, spec);
@@ -296,9 +312,13 @@ int runCalibrate(const std::vector<std::string>& args) {
     if (a.has("coefficients")) {
         options.coefficientsFile = a.text("coefficients", "");
         std::error_code ec;
-        if (!std::filesystem::is_regular_file(options.coefficientsFile, ec))
-            throw UsageError("--coefficients: " + options.coefficientsFile + " is not a file");
+        if (!std::filesystem::is_regular_file(options.coefficientsFile, ec) &&
+            !std::filesystem::is_directory(options.coefficientsFile, ec))
+            throw UsageError("--coefficients: " + options.coefficientsFile + " is neither a file nor a folder");
     }
+    options.anyDevice = a.has("any-device");
+    if (options.anyDevice && options.coefficientsFile.empty())
+        throw UsageError("--any-device goes with --coefficients");
     BatchOptions batch;
     batch.corrected = a.has("corrected") || a.has("gzip");
     batch.gzip = a.has("gzip");
@@ -307,12 +327,13 @@ int runCalibrate(const std::vector<std::string>& args) {
     batch.force = a.has("force");
     batch.quiet = a.has("quiet");
     batch.keepPersonalMetadata = a.has("keep-personal-metadata");
+    batch.tables.ggirAcceptedOnly = a.has("ggir-csv-accepted-only");
     const long long jobs = a.integer("jobs", 1);
     if (jobs < 1 || jobs > 256) throw UsageError("--jobs must be from 1 to 256");
     batch.jobs = static_cast<int>(jobs);
-    batch.summaryName = a.text("summary", batch.summaryName);
-    batch.ggirName = a.text("ggir-csv", batch.ggirName);
-    for (const std::string& name : {batch.summaryName, batch.ggirName}) {
+    batch.tables.summaryName = a.text("summary", batch.tables.summaryName);
+    batch.tables.ggirName = a.text("ggir-csv", batch.tables.ggirName);
+    for (const std::string& name : {batch.tables.summaryName, batch.tables.ggirName}) {
         if (name.empty() || name.find('/') != std::string::npos)
             throw UsageError("--summary and --ggir-csv take a file name (written in --out DIR), not '" + name + "'");
         if (name.size() >= std::string(kResultSuffix).size() &&
@@ -381,8 +402,8 @@ int runCalibrate(const std::vector<std::string>& args) {
     int tablesFailed = 0;
     try {
         // Rebuilt from every result in the folder, after a Ctrl-C too: no row is lost.
-        const StudyTables tables = writeStudyTables(batch.outDir, outcomes, batch.summaryName, batch.ggirName);
-        reportTableWarnings(tables, batch.ggirName);
+        const StudyTables tables = writeStudyTables(batch.outDir, outcomes, batch.tables);
+        reportTableWarnings(tables, batch.tables);
     } catch (const Error& e) {
         std::cerr << "accelcal-cli: error: " << e.what() << "\n";
         tablesFailed = 1;
@@ -398,7 +419,7 @@ int runCalibrate(const std::vector<std::string>& args) {
                           ? ", " + std::to_string(count[FileStatus::NotRecording]) + " skipped (not recordings)"
                           : "")
                   << (count[FileStatus::Cancelled] ? ", " + std::to_string(count[FileStatus::Cancelled]) + " interrupted" : "")
-                  << "; summary in " << (out / batch.summaryName).string() << "\n";
+                  << "; summary in " << (out / batch.tables.summaryName).string() << "\n";
     if (interrupted) return kExitInterrupted;
     return count[FileStatus::Failed] ? kExitFileFailed : kExitOk;
 }

@@ -21,12 +21,14 @@ machines (GNU parallel, a Slurm job array) that all wrote into DIR.
 
   --summary NAME       name of the summary CSV (accelcal-summary.csv)
   --ggir-csv NAME      name of the GGIR CSV (accelcal-ggir-coefficients.csv)
+  --ggir-csv-accepted-only
+                       give the GGIR CSV rows for accepted calibrations only
 )";
 
 int runSummarize(const std::vector<std::string>& args) {
     ArgumentSpec spec;
     spec.valued = {"summary", "ggir-csv"};
-    spec.flags = {"help"};
+    spec.flags = {"help", "ggir-csv-accepted-only"};
     spec.shorts = {{'h', "help"}};
     const Arguments a(args, spec);
     if (a.has("help")) {
@@ -37,18 +39,19 @@ int runSummarize(const std::vector<std::string>& args) {
     const std::filesystem::path dir = a.positional()[0];
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) throw UsageError("summarize: " + dir.string() + " is not a folder");
-    const BatchOptions defaults;
-    const std::string summaryName = a.text("summary", defaults.summaryName);
-    const std::string ggirName = a.text("ggir-csv", defaults.ggirName);
+    TableOptions options;
+    options.summaryName = a.text("summary", options.summaryName);
+    options.ggirName = a.text("ggir-csv", options.ggirName);
+    options.ggirAcceptedOnly = a.has("ggir-csv-accepted-only");
     StudyTables tables;
     try {
-        tables = writeStudyTables(dir.string(), {}, summaryName, ggirName);
+        tables = writeStudyTables(dir.string(), {}, options);
     } catch (const Error& e) {
         std::cerr << "accelcal-cli: error: " << e.what() << "\n";
         return kExitFileFailed;
     }
-    reportTableWarnings(tables, ggirName);
-    const std::string summary = (dir / summaryName).string(), ggir = (dir / ggirName).string();
+    reportTableWarnings(tables, options);
+    const std::string summary = (dir / options.summaryName).string(), ggir = (dir / options.ggirName).string();
     std::cout << tables.rows << " results summarised in " << summary << " and " << ggir << "\n";
     return tables.unreadable.empty() ? kExitOk : kExitFileFailed;
 }

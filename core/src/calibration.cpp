@@ -209,6 +209,7 @@ CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const Giv
         why.push_back(makeFinding(finding::kNotFinite, FindingKind::Refusal, "They are not finite numbers."));
     else
         why = implausibleCoefficients(r.coefficients, options);
+    for (const Finding& f : given.findings) (f.kind == FindingKind::Refusal ? why : notes).push_back(f);
     // Their uncertainty comes from the recording they were fitted on; this one's still
     // windows only check that they do not make it worse.
     if (std::isnan(given.uncertaintyMg))

@@ -3,13 +3,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "accelcal/datetime.h"
 #include "accelcal/error.h"
+#include "accelcal/findings.h"
 
 namespace accelcal {
 namespace {
@@ -53,6 +57,8 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
     r.serial = text("serial");
     if (j.contains("input") && j["input"].is_object() && j["input"].contains("path") && j["input"]["path"].is_string())
         r.inputPath = j["input"]["path"].get<std::string>();
+    for (auto [key, seconds] : {std::pair{"start_time", &r.startS}, std::pair{"end_time", &r.endS}})
+        if (const std::optional<ParsedDateTime> t = parseIsoDateTime(text(key))) *seconds = t->seconds;
     if (j.contains("qc") && j["qc"].is_array())
         for (const auto& sentence : j["qc"])
             if (sentence.is_string()) r.qc += (r.qc.empty() ? "" : " ") + sentence.get<std::string>();
@@ -76,18 +82,36 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
     return r;
 }
 
-double csvNumber(const std::string& s) {
+// A number as R writes it; with a separator other than ',' the decimal mark may be a
+// comma (GGIR's dec_reports = ","), which cannot be a separator there.
+double csvNumber(std::string s, char separator) {
     if (s.empty() || s == "NA" || s == "NaN") return std::nan("");
+    if (separator != ',') std::replace(s.begin(), s.end(), ',', '.');
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
     return end && *end == '\0' ? v : std::nan("");
+}
+
+// The separator of a header line, as fread finds it: ',' unless the line, outside
+// quotes, has none and has ';' or tabs (GGIR's sep_reports).
+char separatorOf(const std::string& header) {
+    std::size_t counts[3] = {0, 0, 0};
+    const char candidates[3] = {',', ';', '\t'};
+    bool inQuotes = false;
+    for (char c : header) {
+        if (c == '"') inQuotes = !inQuotes;
+        for (int k = 0; k < 3 && !inQuotes; ++k) counts[k] += c == candidates[k];
+    }
+    if (counts[0] > 0) return ',';
+    return counts[1] >= counts[2] && counts[1] > 0 ? ';' : counts[2] > 0 ? '\t' : ',';
 }
 
 CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const std::string& recordingName) {
     std::string line;
     if (!std::getline(in, line)) throw Error(path, "", "the file is empty");
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::vector<std::string> header = splitCsvLine(line);
+    const char separator = separatorOf(line);
+    const std::vector<std::string> header = splitCsvLine(line, separator);
     auto column = [&](std::initializer_list<const char*> names) {
         for (const char* n : names)
             for (std::size_t i = 0; i < header.size(); ++i)
@@ -98,7 +122,11 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     const int scale[3] = {column({"scale.x"}), column({"scale.y"}), column({"scale.z"})};
     const int offset[3] = {column({"offset.x"}), column({"offset.y"}), column({"offset.z"})};
     const int temp[3] = {column({"temperature.offset.x"}), column({"temperature.offset.y"}), column({"temperature.offset.z"})};
-    const int meanTemp = column({"meantempcal", "mean.temp"});
+    // GGIR applies a row's temperature terms around its meantempcal, and none when the
+    // file has no such column. Its own data_quality_report.csv has none: its mean.temp
+    // is the whole recording's mean temperature, not the fit's reference.
+    const int meanTemp = column({"meantempcal"});
+    const bool hasMeanTempMeanOfRecording = column({"mean.temp"}) >= 0;
     const int before = column({"cal.error.start"}), after = column({"cal.error.end"});
     const int qc = column({"QCmessage"}), serial = column({"device.serial.number"});
     for (int a = 0; a < 3; ++a)
@@ -107,7 +135,7 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     std::vector<std::vector<std::string>> rows;
     while (std::getline(in, line)) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (!line.empty()) rows.push_back(splitCsvLine(line));
+        if (!line.empty()) rows.push_back(splitCsvLine(line, separator));
     }
     if (rows.empty()) throw Error(path, "", "the file has a header but no coefficients");
     // GGIR names rows after its meta files: "meta_<recording>.RData".
@@ -140,29 +168,37 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     auto field = [&](int c) { return c >= 0 && c < static_cast<int>(row.size()) ? row[c] : std::string(); };
     CoefficientRecord r;
     r.recording = recordingOf(row);
+    auto number = [&](int c) { return csvNumber(field(c), separator); };
+    bool hasTemperatureTerms = false;
     for (int a = 0; a < 3; ++a) {
-        r.coefficients.scale[a] = csvNumber(field(scale[a]));
-        r.coefficients.offsetG[a] = csvNumber(field(offset[a]));
-        const double t = csvNumber(field(temp[a]));
+        r.coefficients.scale[a] = number(scale[a]);
+        r.coefficients.offsetG[a] = number(offset[a]);
+        const double t = number(temp[a]);
         r.coefficients.temperatureCoefficientGPerC[a] = std::isnan(t) ? 0 : t;
+        hasTemperatureTerms = hasTemperatureTerms || r.coefficients.temperatureCoefficientGPerC[a] != 0;
         if (!std::isfinite(r.coefficients.scale[a]) || !std::isfinite(r.coefficients.offsetG[a]))
             throw Error(path, "line " + std::to_string(pick + 2), "the row's scale or offset is not a number");
     }
-    r.coefficients.referenceTemperatureC = csvNumber(field(meanTemp));
-    if (r.coefficients.usesTemperature() || (std::isnan(r.coefficients.referenceTemperatureC) &&
-                                             (r.coefficients.temperatureCoefficientGPerC[0] != 0 ||
-                                              r.coefficients.temperatureCoefficientGPerC[1] != 0 ||
-                                              r.coefficients.temperatureCoefficientGPerC[2] != 0))) {
-        if (std::isnan(r.coefficients.referenceTemperatureC))
-            throw Error(path, "line " + std::to_string(pick + 2),
-                        "the row has temperature offsets but no mean temperature (meantempcal or mean.temp)",
-                        "without it the temperature terms cannot be applied");
+    if (meanTemp < 0 && hasTemperatureTerms) {
+        r.coefficients.temperatureCoefficientGPerC = {0, 0, 0};
+        r.notes.push_back(makeFinding(
+            finding::kTemperatureTermsDropped, FindingKind::Note, "%s",
+            hasMeanTempMeanOfRecording
+                ? "Their temperature terms were left out, as GGIR leaves them out: the file gives mean.temp (the "
+                  "recording's mean temperature), not the fit's reference temperature (meantempcal)."
+                : "Their temperature terms were left out, as GGIR leaves them out: the file has no meantempcal "
+                  "column to centre them on."));
     }
-    r.errorBeforeMg = csvNumber(field(before)) * 1000;
-    r.errorAfterMg = csvNumber(field(after)) * 1000;
-    const double windows = csvNumber(field(column({"n.10sec.windows"})));
+    r.coefficients.referenceTemperatureC = number(meanTemp);
+    if (hasTemperatureTerms && meanTemp >= 0 && std::isnan(r.coefficients.referenceTemperatureC))
+        throw Error(path, "line " + std::to_string(pick + 2),
+                    "the row has temperature offsets but its meantempcal is not a number",
+                    "GGIR would make every sample NA with it; without it the temperature terms cannot be applied");
+    r.errorBeforeMg = number(before) * 1000;
+    r.errorAfterMg = number(after) * 1000;
+    const double windows = number(column({"n.10sec.windows"}));
     if (windows >= 0) r.stillWindows = static_cast<std::size_t>(windows);
-    r.consideredHours = csvNumber(field(column({"n.hours.considered"})));
+    r.consideredHours = number(column({"n.hours.considered"}));
     r.qc = field(qc);
     r.serial = field(serial);
     r.source = path + " (row " + std::to_string(pick + 1) + (r.recording.empty() ? "" : ", " + r.recording) + ")";
@@ -178,10 +214,11 @@ std::string formatG(double v) {
 
 }  // namespace
 
-std::vector<std::string> splitCsvLine(const std::string& line) {
+std::vector<std::string> splitCsvLine(const std::string& line, char separator) {
     std::vector<std::string> fields;
     std::string field;
     bool inQuotes = false;
+    bool atFieldStart = true;
     for (std::size_t i = 0; i < line.size(); ++i) {
         const char c = line[i];
         if (inQuotes) {
@@ -193,14 +230,17 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
             } else {
                 field += c;
             }
-        } else if (c == '"') {
-            inQuotes = true;
-        } else if (c == ',') {
+        } else if (c == '"' && atFieldStart) {
+            inQuotes = true;  // a quote opens a field only at its start; elsewhere it is text
+        } else if (c == separator) {
             fields.push_back(field);
             field.clear();
+            atFieldStart = true;
+            continue;
         } else {
             field += c;
         }
+        atFieldStart = false;
     }
     fields.push_back(field);
     return fields;
@@ -234,6 +274,10 @@ std::string csvField(const std::string& text) {
     return text.find_first_of(",\"\n\r") == std::string::npos ? text : quoted(text);
 }
 
+bool fittedOnOwnData(const CoefficientRecord& r) {
+    return r.coefficientsFrom.empty() && r.method != "given" && !r.method.empty();
+}
+
 CoefficientRecord recordOf(const CalibrationResult& result, const std::string& recording, double consideredHours) {
     CoefficientRecord r;
     r.source = recording;
@@ -257,11 +301,26 @@ CoefficientRecord recordOf(const CalibrationResult& result, const std::string& r
     return r;
 }
 
+std::string ggirUnmatchableName(const std::string& name) {
+    // GGIR cuts a name at "meta_" (its own meta_NAME.RData rows), wherever it appears.
+    if (name.find("meta_") != std::string::npos) return "GGIR cuts a file name at 'meta_'";
+    if (name.find('"') == std::string::npos) return "";
+    // fread keeps the doubled quotes of a quoted field, so a name with a quote must be
+    // written bare: without a separator, line break or space at its ends (fread strips
+    // those of a bare field), and not starting with a quote.
+    if (name.front() == '"' || name.find_first_of(",\r\n") != std::string::npos || std::isspace(static_cast<unsigned char>(name.front())) ||
+        std::isspace(static_cast<unsigned char>(name.back())))
+        return "GGIR's reader (fread) cannot read back a file name with a double quote and a comma, a line break "
+               "or a space at its ends";
+    return "";
+}
+
 std::string ggirCsvRow(const CoefficientRecord& r) {
     const Coefficients& c = r.coefficients;
     const bool t = c.usesTemperature();
     std::ostringstream row;
-    row << quoted(r.recording);
+    // Quoted, as R writes names; one with a quote in it bare, as fread reads it back.
+    row << (r.recording.find('"') == std::string::npos ? quoted(r.recording) : r.recording);
     for (double v : c.scale) row << ',' << formatG(v);
     for (double v : c.offsetG) row << ',' << formatG(v);
     for (double v : c.temperatureCoefficientGPerC) row << ',' << formatG(t ? v : 0.0);

@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "accelcal/pipeline.h"
 
-#include <filesystem>
-
-#include "accelcal/coefficient_files.h"
+#include "accelcal/coefficient_choice.h"
 #include "accelcal/option_table.h"
 
 namespace accelcal {
@@ -20,9 +18,9 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
     if (options.coefficientsFile.empty()) {
         out.result = calibrate(points, options.calibration);
     } else {
-        const CoefficientRecord given = readCoefficients(
-            options.coefficientsFile, std::filesystem::path(out.info.path).filename().string());
-        out.result = evaluateGivenCoefficients(points, {given.coefficients, given.source, given.calibrationUncertaintyMg},
+        const CoefficientTarget target{out.info.path, out.info.serial, out.features.timeline.firstS,
+                                       out.features.timeline.lastS};
+        out.result = evaluateGivenCoefficients(points, givenCoefficientsFor(options.coefficientsFile, target, options.anyDevice),
                                                out.info.hasTemperature, options.calibration);
     }
     return out;

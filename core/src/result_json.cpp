@@ -3,7 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "accelcal/datetime.h"
@@ -85,6 +87,7 @@ ordered_json optionsJson(const PipelineOptions& o) {
     j["use_temperature"] = o.calibration.useTemperature;
     j["orientation_radius_deg"] = o.calibration.identifiability.orientationRadiusDeg;
     j["coefficients_file"] = o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile);
+    j["any_device"] = o.anyDevice;
     return validUtf8(j);
 }
 
@@ -101,6 +104,19 @@ std::string timeText(const RecordingInfo& info, double s, bool atEnd) {
 }
 
 }  // namespace
+
+std::vector<std::string> resultFilesIn(const std::string& folder) {
+    std::vector<std::string> paths;
+    std::error_code ec;
+    const std::string suffix = kResultSuffix;
+    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+            paths.push_back(it->path().string());
+    }
+    std::sort(paths.begin(), paths.end());
+    return paths;
+}
 
 std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& write) {
     const CalibrationResult& r = f.result;

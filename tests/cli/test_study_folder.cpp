@@ -235,6 +235,51 @@ private slots:
         QVERIFY(QFile::remove(study_ + "/p4.csv"));
     }
 
+    // GGIR reads the CSV with fread and matches a row by its exact file name: a name with
+    // a quote is written bare (fread keeps a quoted field's doubled quotes), a name GGIR
+    // cuts ('meta_') gets no row and a warning, and --ggir-csv-accepted-only leaves the
+    // refused files' identity rows out so that GGIR fits them itself.
+    void ggirRowsAreOnesGgirMatches() {
+        const QString in = path("ggir-names"), out = path("ggir-names-out");
+        QDir().mkpath(in);
+        for (const QString& name : {QString("meta_p.csv"), QString("q\"uote.csv"), QString("strict.csv")})
+            QVERIFY(QFile::copy(study_ + "/p1.csv", in + "/" + name));
+        CliRun r = cli({"calibrate", in + "/meta_p.csv", in + "/q\"uote.csv", "-o", out, "-q"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.err.contains("no row for meta_p.csv") && r.err.contains("meta_"), qPrintable(r.err));
+        r = cli({"calibrate", in + "/strict.csv", "-o", out, "-q", "--accept-mg", "0.1"});  // refused
+        QCOMPARE(r.exitCode, 0);
+        QStringList rows = dataLines(out + "/accelcal-ggir-coefficients.csv");
+        QCOMPARE(rows.size(), 2);
+        QVERIFY2(rows[0].startsWith("q\"uote.csv,"), qPrintable(rows[0]));  // bare, as fread reads it back
+        QVERIFY2(rows[1].startsWith("\"strict.csv\",1,1,1,0,0,0,"), qPrintable(rows[1]));  // identity
+        r = cli({"summarize", out, "--ggir-csv-accepted-only"});
+        QCOMPARE(r.exitCode, 0);
+        rows = dataLines(out + "/accelcal-ggir-coefficients.csv");
+        QCOMPARE(rows.size(), 1);
+        QVERIFY(rows[0].startsWith("q\"uote.csv,"));
+        QCOMPARE(cli({"calibrate", in + "/strict.csv", "-o", out, "-q", "--accept-mg", "0.1", "--ggir-csv-accepted-only"})
+                     .exitCode,
+                 0);
+        QCOMPARE(dataLines(out + "/accelcal-ggir-coefficients.csv"), rows);
+    }
+
+    // --coefficients DIR chooses by device serial; the rules around it are checked first.
+    void coefficientsFromAFolderOfResults() {
+        const QString out = path("by-serial");
+        QCOMPARE(cli({"calibrate", study_ + "/p1.csv", "-o", out, "-q"}).exitCode, 0);
+        CliRun r = cli({"calibrate", study_ + "/p2.csv", "-o", out, "--coefficients", out});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("is the --out folder"), qPrintable(r.err));
+        r = cli({"calibrate", study_ + "/p2.csv", "-o", path("by-serial-2"), "--any-device"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("--any-device goes with --coefficients"), qPrintable(r.err));
+        // A CSV does not say its device serial: nothing in the folder can be chosen for it.
+        r = cli({"calibrate", study_ + "/p2.csv", "-o", path("by-serial-2"), "--coefficients", out});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("does not say its device serial"), qPrintable(r.err));
+    }
+
     // One signal stops cleanly (130); a second one at once (128 + it), removing the
     // temporary files itself. Two different signals sent together both arrive (one of a
     // kind may merge with its twin, which then reads as one), so the pair proves the

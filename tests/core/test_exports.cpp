@@ -40,6 +40,32 @@ Coefficients someCoefficients() {
     return c;
 }
 
+// A CSV line as GGIR's reader, data.table::fread, splits it (its documented behaviour,
+// data.table issue 4779, open): a field that starts with a quote runs to the quote
+// before a separator or the line's end, doubled quotes in it kept as they are; a bare
+// field runs to the next separator, quotes in it are text, spaces at its ends stripped.
+std::vector<std::string> freadFields(const std::string& line) {
+    std::vector<std::string> fields;
+    std::size_t i = 0;
+    while (i <= line.size()) {
+        std::string field;
+        if (i < line.size() && line[i] == '"') {
+            std::size_t end = i + 1;
+            while (end < line.size() && !(line[end] == '"' && (end + 1 == line.size() || line[end + 1] == ','))) ++end;
+            field = line.substr(i + 1, end - i - 1);
+            i = end + 2;
+        } else {
+            const std::size_t end = std::min(line.find(',', i), line.size());
+            field = line.substr(i, end - i);
+            const auto first = field.find_first_not_of(' '), last = field.find_last_not_of(' ');
+            field = first == std::string::npos ? "" : field.substr(first, last - first + 1);
+            i = end + 1;
+        }
+        fields.push_back(field);
+    }
+    return fields;
+}
+
 std::vector<std::string> filesIn(const QString& dir) {
     std::vector<std::string> names;
     for (const auto& e : std::filesystem::directory_iterator(dir.toStdString())) names.push_back(e.path().filename().string());
@@ -257,7 +283,7 @@ private slots:
         auto rNumber = [](const std::string& field) { return field == "NA" ? std::nan("") : std::stod(field); };
         for (const CoefficientRecord& r : records) {
             QVERIFY(std::getline(in, line));
-            const std::vector<std::string> row = splitCsvLine(line);
+            const std::vector<std::string> row = freadFields(line);
             QCOMPARE(row[static_cast<std::size_t>(column("filename"))], r.recording);  // GGIR's exact match
             QCOMPARE(row[static_cast<std::size_t>(column("device.serial.number"))], r.serial);
             const char* axis[3] = {"x", "y", "z"};
@@ -293,6 +319,38 @@ private slots:
         }
     }
 
+    // Every name we give a row is read back by fread as the name itself; the names GGIR
+    // cannot match are known, and the study table leaves them out with a warning.
+    void ggirReadsEveryNameWeGiveARow() {
+        for (const std::string name : {"plain.cwa", "with, comma.bin", "a \"quoted\" name.cwa", " spaced .csv",
+                                       "it's.bin", "semi;colon.cwa"}) {
+            QVERIFY2(ggirUnmatchableName(name).empty(), name.c_str());
+            const std::string row = ggirCsvRow(recordOf(CalibrationResult{}, name, 1));
+            QCOMPARE(freadFields(row.substr(0, row.size() - 1)).front(), name);
+            QCOMPARE(splitCsvLine(row.substr(0, row.size() - 1)).front(), name);  // and by us
+        }
+        for (const std::string name : {"meta_P01.cwa", "P01meta_.cwa", "\"start.cwa", "x\",y.cwa", "end\" ", "a\"\nb"})
+            QVERIFY2(!ggirUnmatchableName(name).empty(), name.c_str());
+    }
+
+    // GGIR's sep_reports = ";" and dec_reports = "," write the report so; fread reads it.
+    void readsSemicolonReportsWithDecimalCommas() {
+        writeText(path("report-semicolon.csv"),
+                  "\"filename\";\"scale.x\";\"scale.y\";\"scale.z\";\"offset.x\";\"offset.y\";\"offset.z\";"
+                  "\"temperature.offset.x\";\"temperature.offset.y\";\"temperature.offset.z\";\"meantempcal\";"
+                  "\"cal.error.start\";\"cal.error.end\";\"QCmessage\"\n"
+                  "\"wrist.bin\";1,01204;0,99123;0,98765;0,01234;-0,02345;0,00345;0,000123;-0,00045;0,00067;"
+                  "24,5;0,02123;0,00234;\"recalibration done, no problems detected\"\n");
+        const CoefficientRecord r = readCoefficients(path("report-semicolon.csv"), "wrist.bin");
+        QCOMPARE(r.coefficients.scale[0], 1.01204);
+        QCOMPARE(r.coefficients.offsetG[1], -0.02345);
+        QCOMPARE(r.coefficients.temperatureCoefficientGPerC[2], 0.00067);
+        QCOMPARE(r.coefficients.referenceTemperatureC, 24.5);
+        QVERIFY(std::fabs(r.errorAfterMg - 2.34) < 1e-9);
+        QCOMPARE(r.qc, std::string("recalibration done, no problems detected"));
+        QVERIFY(r.notes.empty());
+    }
+
     void readsGgirsOwnQualityReport() {
         // The layout of GGIR's QC/data_quality_report.csv: more columns than backup.cal.coef
         // needs, mean.temp for the reference temperature, NA for a file that failed.
@@ -307,8 +365,11 @@ private slots:
         const CoefficientRecord r = readCoefficients(path("data_quality_report.csv"), "wrist.bin");
         QCOMPARE(r.coefficients.scale[0], 1.01204);
         QCOMPARE(r.coefficients.offsetG[1], -0.02345);
-        QCOMPARE(r.coefficients.temperatureCoefficientGPerC[2], 0.00067);
-        QCOMPARE(r.coefficients.referenceTemperatureC, 23.456);
+        // mean.temp is the whole recording's mean temperature, not the fit's reference:
+        // GGIR applies no temperature term from this file, and neither do we.
+        QVERIFY(!r.coefficients.usesTemperature());
+        for (int a = 0; a < 3; ++a) QCOMPARE(r.coefficients.temperatureCoefficientGPerC[a], 0.0);
+        QVERIFY(hasFinding(r.notes, finding::kTemperatureTermsDropped));
         QVERIFY(std::fabs(r.errorAfterMg - 2.34) < 1e-9);
         QCOMPARE(r.stillWindows, std::size_t(1234));
         QCOMPARE(r.serial, std::string("012345"));

@@ -128,6 +128,9 @@ struct GivenCoefficients {
     /// Their calibration uncertainty on the recording they were fitted on (NaN: not
     /// known, as for GGIR's CSV).
     double uncertaintyMg = std::numeric_limits<double>::quiet_NaN();
+    /// What choosing or reading them found (another device's, temperature terms left
+    /// out...): refusals among them keep them from being applied.
+    std::vector<Finding> findings;
 };
 
 /// Given coefficients judged on this recording's still points. Accepted (applied) when

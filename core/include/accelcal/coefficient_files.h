@@ -28,8 +28,14 @@ struct CoefficientRecord {
     std::string method;     // "robust", ..., "given"; "" when the file does not say
     std::string coefficientsFrom;  // for a result that applied given coefficients
     std::string serial;
+    /// The recording's first and last sample (UTC when its clock had a zone; NaN when
+    /// the file does not say: GGIR's CSV, elapsed-time recordings).
+    double startS = std::numeric_limits<double>::quiet_NaN();
+    double endS = std::numeric_limits<double>::quiet_NaN();
     std::string qc;         // the QC sentences, in one line
     std::vector<std::string> findingCodes;  // the findings' codes ("" for GGIR's CSV)
+    /// What reading them changed, to pass on to the result (temperature terms left out).
+    std::vector<Finding> notes;
     /// The identifiability figures (NaN / 0 when the file does not give them).
     double calibrationUncertaintyMg = std::numeric_limits<double>::quiet_NaN();
     std::size_t distinctOrientations = 0;
@@ -37,11 +43,17 @@ struct CoefficientRecord {
 };
 
 /// The record of a calibration result: what it applies, and its figures.
+/// Fitted on the recording's own still windows (not given from elsewhere).
+bool fittedOnOwnData(const CoefficientRecord& record);
+
 CoefficientRecord recordOf(const CalibrationResult& result, const std::string& recording, double consideredHours);
 
-/// Reads accelcal's JSON (the coefficients it applied) or a GGIR CSV. From a CSV with
+/// Reads accelcal's JSON (the coefficients it applied) or a GGIR CSV (',' or, as GGIR's
+/// sep_reports/dec_reports may write it, ';' with decimal commas). From a CSV with
 /// several rows, the row whose filename is recordingName (GGIR's "meta_…RData" names
-/// included); the only row when there is one. Throws Error naming the file.
+/// included); the only row when there is one. Temperature terms are applied as GGIR
+/// applies them: around meantempcal, and not at all without that column (notes say so).
+/// Throws Error naming the file.
 CoefficientRecord readCoefficients(const std::string& path, const std::string& recordingName = {});
 
 /// GGIR's backup.cal.coef columns, in order.
@@ -50,8 +62,13 @@ std::string ggirCsvHeader();
 /// considered, whether temperature was used, the QC in one sentence.
 std::string ggirCsvRow(const CoefficientRecord& record);
 
-/// Fields of one CSV line (commas, double quotes as R writes them).
-std::vector<std::string> splitCsvLine(const std::string& line);
+/// Why GGIR, which reads the CSV with data.table::fread and matches a row by its exact
+/// filename, could not give a row of this file name to its recording ("" when it can).
+std::string ggirUnmatchableName(const std::string& name);
+
+/// Fields of one CSV line (double quotes as R writes them: a quote opens a field only
+/// at its start, and "" in a quoted field is one quote).
+std::vector<std::string> splitCsvLine(const std::string& line, char separator = ',');
 /// A CSV field, in double quotes when it needs them.
 std::string csvField(const std::string& text);
 

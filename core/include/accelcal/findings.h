@@ -64,6 +64,11 @@ inline constexpr std::string_view kTemperatureConstant = "temperature_constant";
 inline constexpr std::string_view kTemperatureImplausible = "temperature_implausible";
 inline constexpr std::string_view kTemperatureMissing = "temperature_missing";
 inline constexpr std::string_view kTemperatureTermsDropped = "temperature_terms_dropped";
+// The device given coefficients are of.
+inline constexpr std::string_view kOtherDevice = "other_device";                  // a refusal
+inline constexpr std::string_view kOtherDeviceAllowed = "other_device_allowed";   // --any-device: a warning
+inline constexpr std::string_view kDeviceNotChecked = "device_not_checked";       // a serial unknown: a warning
+inline constexpr std::string_view kFromSameDevice = "from_same_device";           // chosen by serial: a note
 }  // namespace finding
 
 /// Every code there is, in the order of the table in docs/method.md.
@@ -76,7 +81,8 @@ inline constexpr std::string_view kAllFindingCodes[] = {
     finding::kErrorIncreased, finding::kErrorTooHigh, finding::kScaleImplausible, finding::kOffsetImplausible,
     finding::kTemperatureSlopeImplausible, finding::kGivenWorse, finding::kGivenUnchecked,
     finding::kTemperatureOff, finding::kTemperatureConstant, finding::kTemperatureImplausible,
-    finding::kTemperatureMissing, finding::kTemperatureTermsDropped,
+    finding::kTemperatureMissing, finding::kTemperatureTermsDropped, finding::kOtherDevice,
+    finding::kOtherDeviceAllowed, finding::kDeviceNotChecked, finding::kFromSameDevice,
 };
 
 /// A finding whose sentence is formatted like printf.

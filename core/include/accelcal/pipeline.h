@@ -20,8 +20,11 @@ struct PipelineOptions {
     StillnessOptions stillness;
     CalibrationOptions calibration;
     /// When set: apply this file's coefficients (accelcal JSON, or a GGIR CSV's row for
-    /// the recording) instead of fitting; the still windows only judge them.
+    /// the recording), or those of a folder's result of the same device nearest in time
+    /// (coefficient_choice.h), instead of fitting; the still windows only judge them.
     std::string coefficientsFile;
+    /// Apply given coefficients of another device serial too (they are refused otherwise).
+    bool anyDevice = false;
 };
 
 struct FileCalibration {

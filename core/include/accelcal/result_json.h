@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "accelcal/input_identity.h"
 #include "accelcal/pipeline.h"
@@ -26,6 +27,11 @@ struct ResultWriteOptions {
     std::optional<InputIdentity> input;  // the recording as it was read
 };
 std::string resultToJson(const FileCalibration& calibration, const ResultWriteOptions& write = {});
+
+/// A result's file name ends so: <file name>.<tag>.calibration.json (the CLI's outputs).
+inline constexpr const char* kResultSuffix = ".calibration.json";
+/// The result files in folder (not its subfolders), sorted by name.
+std::vector<std::string> resultFilesIn(const std::string& folder);
 
 /// The options a result was made with, as the "options" object of its JSON.
 std::string optionsToJson(const PipelineOptions& options);
