@@ -86,6 +86,9 @@ Inputs and outputs
 )";
 
 const char* const kHelpStill = R"(  --keep-repeated      keep windows identical to the one before (dropped by default)
+  --ggir-windows       choose windows as GGIR does, to reproduce it (with
+                       --method ggir): whole hours of samples only, never the
+                       first window
   --exclude FILE       stretches never taken as still nor as data, one a line:
                        start,end[,reason] (ISO-8601 or Unix seconds), as the
                        desktop application saves them
@@ -197,6 +200,7 @@ PipelineOptions parseOptions(const Arguments& a) {
         n.set(o, v);
     }
     o.stillness.dropRepeated = !a.has("keep-repeated");
+    o.stillness.ggirWindows = a.has("ggir-windows");
     if (a.has("exclude")) {
         try {
             o.stillness.exclusions = readExclusions(a.text("exclude", ""));
@@ -299,7 +303,7 @@ int runCalibrate(const std::vector<std::string>& args) {
     spec.valued = {"out", "method", "exclude", "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list",
                    "summary", "ggir-csv", "extensions"};
     for (const NumberOption& n : numberOptions()) spec.valued.insert(std::string(n.name));
-    spec.flags = {"quiet", "keep-repeated", "no-temperature", "help", "corrected", "gzip", "force-identity", "force",
+    spec.flags = {"quiet", "keep-repeated", "ggir-windows", "no-temperature", "help", "corrected", "gzip", "force-identity", "force",
                   "recursive", "report", "keep-personal-metadata", "any-device", "ggir-csv-accepted-only"};
     spec.repeatable = {"list"};
     spec.shorts = {{'o', "out"}, {'j', "jobs"}, {'q', "quiet"}, {'h', "help"}, {'f', "force"}};

@@ -82,6 +82,7 @@ ordered_json optionsJson(const PipelineOptions& o) {
         j[std::string(n.jsonKey)] = n.decimals == 0 ? ordered_json(static_cast<std::int64_t>(v)) : ordered_json(v);
     }
     j["drop_repeated"] = o.stillness.dropRepeated;
+    j["ggir_windows"] = o.stillness.ggirWindows;
     j["exclusions"] = exclusionsJson(o.stillness.exclusions);
     j["method"] = methodName(o.calibration.method);
     j["use_temperature"] = o.calibration.useTemperature;
@@ -151,6 +152,7 @@ std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& wri
     j["considered_hours"] = f.still.completeHours();
     j["repeated_windows_dropped"] = f.still.repeatedDropped;
     j["excluded_windows"] = f.still.excludedWindows;
+    j["unread_windows"] = f.still.unreadWindows;
     ordered_json sphere;
     const char* axis[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace accelcal {
 
@@ -21,14 +22,31 @@ bool sameWindow(const Window& a, const Window& b) {
     return a.meanG == b.meanG && a.sdG == b.sdG;
 }
 bool flat(const Window& w) { return w.sdG[0] == 0 && w.sdG[1] == 0 && w.sdG[2] == 0; }
+
+// The end of the whole hours of samples GGIR reads: it reads samples in hours of
+// 3600 * rate (counting samples, as the windows of a file without gaps are counted).
+double ggirReadEndS(const FeatureSet& features) {
+    const Timeline& tl = features.timeline;
+    if (!(tl.nominalRateHz > 0)) return tl.firstS;
+    const double hours = std::floor(static_cast<double>(tl.samples) / (tl.nominalRateHz * 3600));
+    return tl.firstS + hours * 3600;
+}
+
 }  // namespace
 
 StillSelection selectStill(const FeatureSet& features, const StillnessOptions& options) {
     StillSelection s;
     s.windowS = features.windowS;
     const auto& ws = features.windows;
+    const double readEndS = options.ggirWindows ? ggirReadEndS(features) : std::numeric_limits<double>::infinity();
+    bool firstCounted = false;
     for (std::size_t i = 0; i < ws.size(); ++i) {
         if (!ws[i].complete) continue;
+        // Half a millisecond of slack for the clock's rounding at the hour's end.
+        if (ws[i].startS + features.windowS > readEndS + 5e-4) {
+            ++s.unreadWindows;
+            continue;
+        }
         if (!options.exclusions.empty() &&
             touchesExclusion(options.exclusions, ws[i].startS, ws[i].startS + features.windowS)) {
             ++s.excludedWindows;
@@ -40,7 +58,9 @@ StillSelection selectStill(const FeatureSet& features, const StillnessOptions& o
             continue;
         }
         ++s.completeWindows;
-        if (isStill(ws[i], options)) s.windows.push_back(static_cast<std::uint32_t>(i));
+        const bool droppedFirst = options.ggirWindows && !firstCounted;
+        firstCounted = true;
+        if (!droppedFirst && isStill(ws[i], options)) s.windows.push_back(static_cast<std::uint32_t>(i));
     }
     return s;
 }

@@ -10,6 +10,9 @@
 #include <fstream>
 
 #include "accelcal/calibration.h"
+#include "accelcal/features.h"
+#include "accelcal/simulate.h"
+#include "accelcal/stillness.h"
 #include "test_support.h"
 
 using namespace accelcal;
@@ -46,6 +49,58 @@ CalibrationResult fitCase(const std::string& csv, FitMethod method, double hours
     return calibrate(points, options);
 }
 
+// Samples held in memory, served as a recording.
+struct MemoryRecording : SampleReader {
+    explicit MemoryRecording(double rateHz) { info_.nominalRateHz = rateHz; info_.format = "memory"; }
+    void add(double t, std::array<float, 3> v) {
+        timeS.push_back(t);
+        xyz.push_back(v);
+    }
+    const RecordingInfo& info() const override { return info_; }
+    double fractionRead() const override { return timeS.empty() ? 1 : double(next_) / double(timeS.size()); }
+    bool read(SampleChunk& c) override {
+        c.clear();
+        for (std::size_t k = 0; k < 65536 && next_ < timeS.size(); ++k, ++next_) {
+            c.timeS.push_back(timeS[next_]);
+            c.x.push_back(xyz[next_][0]);
+            c.y.push_back(xyz[next_][1]);
+            c.z.push_back(xyz[next_][2]);
+        }
+        return !c.empty();
+    }
+    std::vector<double> timeS;
+    std::vector<std::array<float, 3>> xyz;
+
+private:
+    RecordingInfo info_;
+    std::size_t next_ = 0;
+};
+
+// GGIR's g.calibrate reading, written from its documented rules, on raw samples: it
+// uses floor(N / (3600 sf)) * 3600 sf samples (whole hours; a last part-hour is never
+// read), cuts them into windows of 10 sf samples, drops the first window, and keeps
+// those with every SD below 13 mg and every |mean| below 2 g. The means, in order.
+std::vector<Vec3> ggirStillMeans(const std::vector<std::array<float, 3>>& samples, double sf) {
+    const std::size_t perHour = static_cast<std::size_t>(3600 * sf), perWindow = static_cast<std::size_t>(10 * sf);
+    const std::size_t used = samples.size() / perHour * perHour;
+    std::vector<Vec3> means;
+    for (std::size_t w = 1; w < used / perWindow; ++w) {  // from 1: the first window is dropped
+        Vec3 mean{}, sd{};
+        for (int a = 0; a < 3; ++a) {
+            double sum = 0, sumSq = 0;
+            for (std::size_t i = w * perWindow; i < (w + 1) * perWindow; ++i) sum += samples[i][a];
+            mean[a] = sum / static_cast<double>(perWindow);
+            for (std::size_t i = w * perWindow; i < (w + 1) * perWindow; ++i)
+                sumSq += (samples[i][a] - mean[a]) * (samples[i][a] - mean[a]);
+            sd[a] = std::sqrt(sumSq / static_cast<double>(perWindow - 1));
+        }
+        bool still = true;
+        for (int a = 0; a < 3; ++a) still = still && sd[a] < 0.013 && std::fabs(mean[a]) < 2;
+        if (still) means.push_back(mean);
+    }
+    return means;
+}
+
 }  // namespace
 
 class GgirGoldenTest : public QObject {
@@ -67,6 +122,40 @@ private slots:
         QCOMPARE(round5(r.errorBeforeMg / 1000), g.at("cal.error.start").get<double>());
         QCOMPARE(round5(r.errorAfterMg / 1000), g.at("cal.error.end").get<double>());
         QVERIFY(r.accepted);
+    }
+
+    // --ggir-windows chooses the windows GGIR's reading chooses, on a recording whose
+    // last 24 minutes are a part-hour and whose first window is still.
+    void ggirWindowsAreTheOnesGgirReads() {
+        SimulationOptions o;
+        o.days = 26.4 / 24;
+        o.rateHz = 25;
+        o.seed = 2;
+        // A still minute (flat on a table), then the simulated wearer: the first window
+        // is still, so GGIR's drop of it shows.
+        MemoryRecording samples(o.rateHz);
+        for (int i = 0; i < 60 * 25; ++i)
+            samples.add(o.startS - 60 + i / o.rateHz, {0.012f + 0.003f * float(i % 7 - 3) / 3, -0.02f, -1.01f});
+        SimulatedRecording simulated(o);
+        for (SampleChunk chunk; simulated.read(chunk);)
+            for (std::size_t i = 0; i < chunk.size(); ++i) samples.add(chunk.timeS[i], {chunk.x[i], chunk.y[i], chunk.z[i]});
+        const std::vector<Vec3> ggir = ggirStillMeans(samples.xyz, o.rateHz);
+        const FeatureSet features = extractFeatures(samples, {});
+        StillnessOptions ours;
+        const StillSelection all = selectStill(features, ours);
+        QVERIFY(!all.windows.empty() && all.windows.front() == 0);
+        QVERIFY(features.windows[all.windows.back()].startS > features.timeline.firstS + 26 * 3600);  // the part-hour
+        ours.ggirWindows = true;
+        const StillSelection likeGgir = selectStill(features, ours);
+        QCOMPARE(likeGgir.windows.size(), ggir.size());
+        QVERIFY(likeGgir.windows.front() != 0);
+        QCOMPARE(likeGgir.unreadWindows, std::size_t(25 * 6));  // 26 h 25 min recorded, 26 h read
+        double worst = 0;
+        for (std::size_t k = 0; k < ggir.size(); ++k)
+            for (int a = 0; a < 3; ++a)
+                worst = std::max(worst, std::fabs(features.windows[likeGgir.windows[k]].meanG[a] - ggir[k][a]));
+        qInfo("%zu still windows as GGIR reads them; largest difference of a mean %.3g g", ggir.size(), worst);
+        QVERIFY(worst < 1e-9);
     }
 
     void convergedMatchesGgirRunToConvergenceAndTruth() {

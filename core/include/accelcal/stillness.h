@@ -23,6 +23,10 @@ struct StillnessOptions {
     bool dropRepeated = true;
     /// Stretches excluded by hand (exclusions.h): their windows are neither still nor data.
     std::vector<Exclusion> exclusions;
+    /// GGIR's own choice of windows (g.calibrate), to reproduce it: only whole hours of
+    /// samples from the first are read (a last part-hour never is), and the first
+    /// complete window is never still (GGIR drops it after counting it).
+    bool ggirWindows = false;
 };
 
 /// The still windows and the points the fit works on.
@@ -34,6 +38,7 @@ struct StillSelection {
     std::size_t completeWindows = 0;
     std::size_t repeatedDropped = 0;     // complete windows dropped as flat or repeated
     std::size_t excludedWindows = 0;     // complete windows touching a stretch excluded by hand
+    std::size_t unreadWindows = 0;       // complete windows after GGIR's last whole hour (ggirWindows)
     double windowS = 10;
 
     double stillHours() const { return windows.size() * windowS / 3600.0; }
