@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "accelcal/coefficient_forms.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
 #include "accelcal/findings.h"
@@ -28,6 +29,40 @@ std::array<double, 3> jsonTriple(const nlohmann::json& j, const char* key, const
     return {jsonNumber(j[key][0]), jsonNumber(j[key][1]), jsonNumber(j[key][2])};
 }
 
+// actipy's info dictionary saved as JSON (its calibration keys, CalibOK, the errors).
+CoefficientRecord fromActipy(const std::string& path, const nlohmann::json& j, const Coefficients& c) {
+    if (j.contains("CalibOK") && j["CalibOK"].is_number() && j["CalibOK"].get<double>() == 0)
+        throw Error(path, "", "actipy says its calibration failed (CalibOK 0): it did not apply these coefficients",
+                    "give the coefficients of a recording actipy calibrated");
+    CoefficientRecord r;
+    r.coefficients = c;
+    if (j.contains("CalibErrorBefore(mg)")) r.errorBeforeMg = jsonNumber(j["CalibErrorBefore(mg)"]);
+    if (j.contains("CalibErrorAfter(mg)")) r.errorAfterMg = jsonNumber(j["CalibErrorAfter(mg)"]);
+    if (j.contains("CalibNumSamples") && j["CalibNumSamples"].is_number_unsigned())
+        r.stillWindows = j["CalibNumSamples"].get<std::size_t>();
+    r.source = path + " (actipy's calibration keys)";
+    return r;
+}
+
+// A line of another tool's options: biobank's --calOffset/--calSlope/--calTemp, or
+// omconvert's -calibration numbers.
+std::optional<CoefficientRecord> fromToolOptions(const std::string& path, const std::string& text) {
+    CoefficientRecord r;
+    if (text.find("--cal") != std::string::npos) {
+        const std::optional<Coefficients> c = fromBiobankArguments(text);
+        if (!c) throw Error(path, "", "biobank's --calOffset, --calSlope, --calTemp need three numbers each");
+        r.coefficients = *c;
+        r.source = path + " (biobank's options)";
+        return r;
+    }
+    if (const std::optional<Coefficients> c = fromOmconvertCalibration(text)) {
+        r.coefficients = *c;
+        r.source = path + " (omconvert's -calibration)";
+        return r;
+    }
+    return std::nullopt;
+}
+
 CoefficientRecord fromJson(const std::string& path, std::istream& in) {
     nlohmann::json j;
     try {
@@ -36,6 +71,7 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
         throw Error(path, "", std::string("not valid JSON: ") + e.what());
     }
     CoefficientRecord r;
+    if (const std::optional<Coefficients> actipy = fromActipyInfo(j)) return fromActipy(path, j, *actipy);
     // A result file: the coefficients it applied; a bare coefficient object works too.
     const nlohmann::json& c = j.contains("applied") ? j["applied"] : j;
     r.coefficients.offsetG = jsonTriple(c, "offset_g", path);
@@ -252,6 +288,11 @@ CoefficientRecord readCoefficients(const std::string& path, const std::string& r
     const int first = in.peek();
     in.clear();
     if (first == '{') return fromJson(path, in);
+    std::string firstLine;
+    std::getline(in, firstLine);
+    if (const std::optional<CoefficientRecord> r = fromToolOptions(path, firstLine)) return *r;
+    in.clear();
+    in.seekg(0);
     return fromGgirCsv(path, in, recordingName);
 }
 

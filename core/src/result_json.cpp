@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "accelcal/coefficient_forms.h"
 #include "accelcal/datetime.h"
 #include "accelcal/option_table.h"
 #include "accelcal/personal_metadata.h"
@@ -58,6 +59,16 @@ ordered_json interceptJson(const Coefficients& c) {
     j["intercept_g"] = triple(f.interceptG);
     j["slope"] = triple(f.slope);
     j["slope_t_g_per_c"] = triple(f.slopeTGPerC);
+    return j;
+}
+
+// What is applied, in the other tools' forms (coefficient_forms.h); omconvert's only
+// for .cwa recordings, the only ones it reads, in its temperature scale.
+ordered_json otherFormsJson(const Coefficients& applied, const std::string& format) {
+    ordered_json j;
+    j["omconvert_calibration"] = format == "cwa" ? ordered_json(toOmconvertCalibration(applied)) : ordered_json(nullptr);
+    j["biobank_options"] = toBiobankArguments(applied);
+    j["actipy_info"] = toActipyInfo(applied);
     return j;
 }
 
@@ -202,6 +213,7 @@ std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& wri
     j["findings"] = findings;
     j["applied"] = coefficientsJson(r.applied());
     j["intercept_form"] = interceptJson(r.coefficients);
+    j["applied_in_other_forms"] = otherFormsJson(r.applied(), f.info.format);
     j["options"] = optionsJson(o);
     j["metadata"] = metadataToWrite(f.info.metadata, write.keepPersonalMetadata);
     j["personal_metadata"] = personalMetadataText(write.keepPersonalMetadata);

@@ -13,6 +13,7 @@ accelcal_add_test(test_device_roundtrip SOURCES test_device_roundtrip.cpp LIBS a
 accelcal_add_test(test_sample_store SOURCES test_sample_store.cpp LIBS accelcal_device_writers)
 accelcal_add_test(test_exports SOURCES test_exports.cpp)
 accelcal_add_test(test_coefficient_choice SOURCES test_coefficient_choice.cpp LIBS accelcal_device_writers)
+accelcal_add_test(test_coefficient_forms SOURCES test_coefficient_forms.cpp LIBS nlohmann_json::nlohmann_json)
 accelcal_add_test(test_bad_inputs SOURCES test_bad_inputs.cpp LIBS ${LIBZIP_LIBRARY})
 target_include_directories(test_bad_inputs PRIVATE ${LIBZIP_INCLUDE_DIR})
 accelcal_add_test(test_identifiability SOURCES test_identifiability.cpp LIBS accelcal_posture_study)
