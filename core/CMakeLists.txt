@@ -39,6 +39,7 @@ add_library(accelcal_core STATIC
     src/coefficient_files.cpp
     src/coefficient_choice.cpp
     src/coefficient_forms.cpp
+    src/still_point_tables.cpp
     src/text/byte_source.cpp
     src/text/utf8.cpp
     src/readers/csv_dialect.cpp

@@ -291,7 +291,8 @@ void MainWindow::openDialog() {
 
 void MainWindow::loadCoefficientsDialog() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Load calibration coefficients"), lastFolder_,
-                                                      tr("Coefficients (*.json *.csv);;All files (*)"));
+                                                      tr("Coefficients: accelcal or actipy JSON, GGIR CSV, omconvert or "
+                                                         "biobank options (*.json *.csv *.txt);;All files (*)"));
     if (!path.isEmpty() && session_->loadCoefficients(path)) status_->setText(tr("Coefficients loaded from %1").arg(path));
 }
 

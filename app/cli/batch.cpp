@@ -13,6 +13,7 @@
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
 #include "accelcal/sample_csv_writer.h"
+#include "accelcal/still_point_tables.h"
 #include "out_folder.h"
 #include "report.h"
 
@@ -45,7 +46,10 @@ bool upToDate(const FileOutcome& o, const InputIdentity& input, const PipelineOp
     write.keepPersonalMetadata = b.keepPersonalMetadata;
     if (!resultUpToDate(o.resultPath, input, options, write)) return false;
     if (!options.coefficientsFile.empty() && !newerOrSame(o.resultPath, options.coefficientsFile)) return false;
+    for (const std::string& table : options.poolTables)
+        if (!newerOrSame(o.resultPath, table)) return false;
     if (b.report && !exists(o.reportPath)) return false;
+    if (b.stillPoints && !exists(o.stillPointsPath)) return false;
     if (!b.corrected) return true;
     const bool wantsCorrected = b.forceIdentity || readCoefficients(o.resultPath).accepted;
     return !wantsCorrected || exists(o.correctedPath);
@@ -58,6 +62,7 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
     o.resultPath = (fs::path(b.outDir) / resultName(input)).string();
     if (b.corrected) o.correctedPath = (fs::path(b.outDir) / correctedName(input, b.gzip)).string();
     if (b.report) o.reportPath = (fs::path(b.outDir) / reportName(input)).string();
+    if (b.stillPoints) o.stillPointsPath = (fs::path(b.outDir) / stillPointsName(input)).string();
     const InputIdentity identity = identifyInput(input);
     // Two paths with one name tag (1 in 4 billion): never write over the other's result.
     if (const auto stored = storedIdentity(o.resultPath); stored && stored->path != identity.path)
@@ -90,6 +95,7 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
         progress.update(1, "drawing the report");
         ui::writeReportPng(c, o.reportPath);
     }
+    if (b.stillPoints) writeFileAtomically(o.stillPointsPath, stillPointTableCsv(c));
     // The result last: its presence says the file is done, corrected data and report included.
     ResultWriteOptions write;
     write.keepPersonalMetadata = b.keepPersonalMetadata;
@@ -101,7 +107,7 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
         std::error_code ec;
         std::string removed;
         int count = 0;
-        for (const std::string& path : {o.correctedPath, o.reportPath})
+        for (const std::string& path : {o.correctedPath, o.reportPath, o.stillPointsPath})
             if (!path.empty() && fs::remove(path, ec)) removed += (count++ ? " and " : "") + path;
         throw Error(e.file(), e.where(), e.problem(),
                     (count == 0 ? "nothing was kept for " + input
@@ -159,6 +165,7 @@ std::string outputStem(const std::string& input) { return fileName(input) + "." 
 std::string resultName(const std::string& input) { return outputStem(input) + kResultSuffix; }
 
 std::string reportName(const std::string& input) { return outputStem(input) + ".report.png"; }
+std::string stillPointsName(const std::string& input) { return outputStem(input) + ".still-points.csv"; }
 
 std::string correctedName(const std::string& input, bool gzip) {
     return outputStem(input) + (gzip ? ".corrected.csv.gz" : ".corrected.csv");
@@ -201,7 +208,8 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
                 progress.print(stderr, "accelcal-cli: error: " + o.message);
             } else if (!b.quiet && o.status != FileStatus::Cancelled) {
                 const std::string outputs = o.resultPath + (o.correctedPath.empty() ? "" : ", " + o.correctedPath) +
-                                            (o.reportPath.empty() ? "" : ", " + o.reportPath);
+                                            (o.reportPath.empty() ? "" : ", " + o.reportPath) +
+                                            (o.stillPointsPath.empty() ? "" : ", " + o.stillPointsPath);
                 progress.print(stdout, o.input + ": " + o.brief + " -> " + outputs);
             }
         }

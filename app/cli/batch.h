@@ -31,6 +31,7 @@ struct BatchOptions {
     bool gzip = false;           // ... compressed
     bool forceIdentity = false;  // write the corrected file even when the calibration is refused
     bool report = false;         // also write <name>.report.png
+    bool stillPoints = false;    // also write <name>.still-points.csv (still_point_tables.h)
     bool force = false;          // redo files whose results are up to date
     bool keepPersonalMetadata = false;  // personal_metadata.h
     int jobs = 1;
@@ -48,7 +49,7 @@ struct FileOutcome {
     CoefficientRecord record;  // set unless failed or cancelled
     std::string message;       // the error, or the QC in a line
     std::string brief;         // the result in a few words, for the terminal
-    std::string resultPath, correctedPath, reportPath;
+    std::string resultPath, correctedPath, reportPath, stillPointsPath;
 };
 
 /// Output names for an input: <file name>.<tag>.calibration.json, .corrected.csv[.gz],
@@ -58,6 +59,7 @@ struct FileOutcome {
 std::string resultName(const std::string& input);
 std::string correctedName(const std::string& input, bool gzip);
 std::string reportName(const std::string& input);
+std::string stillPointsName(const std::string& input);
 
 /// Runs every input; cancel (Ctrl-C) stops the work in progress, leaving no partial file.
 std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const PipelineOptions& options,

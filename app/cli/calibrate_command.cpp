@@ -66,6 +66,13 @@ Inputs and outputs
   --coefficients DIR   ... from a folder of accelcal results: for each file, the
                        accepted result of its device serial nearest in time
   --any-device         apply given coefficients of another serial too
+  --still-points       also write DIR/<file name>.<tag>.still-points.csv: every
+                       still window (time, means, SDs, temperature, used or not)
+                       for others to pool or re-fit
+  --pool TABLE         fit this recording's still windows together with those of
+                       another recording's still-points table of the same device
+                       (may be given more than once): a device calibrated from
+                       several short recordings
   --report             also write DIR/<file name>.<tag>.report.png: the one-page
                        report (drawn without a screen: no X server needed)
   -f, --force          redo files whose results are up to date
@@ -264,7 +271,8 @@ std::vector<std::string> withoutRepeats(const std::vector<std::string>& inputs) 
 // Nothing may be written over an input or over another output: checked before anything
 // runs (--summary rec.csv with --out the input folder, an input named like the summary).
 void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchOptions& b,
-                            const std::string& coefficientsFile) {
+                            const PipelineOptions& options) {
+    const std::string& coefficientsFile = options.coefficientsFile;
     const std::filesystem::path out = b.outDir;
     std::map<std::string, std::string> written;  // canonical path -> what writes it
     auto add = [&](const std::string& path, const std::string& what) {
@@ -277,6 +285,7 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
         add((out / resultName(input)).string(), "the result of " + input);
         if (b.corrected) add((out / correctedName(input, b.gzip)).string(), "the corrected file of " + input);
         if (b.report) add((out / reportName(input)).string(), "the report of " + input);
+        if (b.stillPoints) add((out / stillPointsName(input)).string(), "the still-point table of " + input);
     }
     auto refuseIfWritten = [&](const std::string& path, const std::string& what) {
         const auto it = written.find(canonicalInputPath(path));
@@ -286,6 +295,7 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
     };
     for (const std::string& input : inputs) refuseIfWritten(input, "the input");
     if (!coefficientsFile.empty()) refuseIfWritten(coefficientsFile, "the coefficient file (--coefficients)");
+    for (const std::string& table : options.poolTables) refuseIfWritten(table, "the still-point table (--pool)");
     // Results written into the folder the coefficients are chosen from would change the
     // choice as the run goes.
     std::error_code ec;
@@ -300,12 +310,12 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
 
 int runCalibrate(const std::vector<std::string>& args) {
     ArgumentSpec spec;
-    spec.valued = {"out", "method", "exclude", "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list",
+    spec.valued = {"out", "method", "exclude", "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list", "pool",
                    "summary", "ggir-csv", "extensions"};
     for (const NumberOption& n : numberOptions()) spec.valued.insert(std::string(n.name));
     spec.flags = {"quiet", "keep-repeated", "ggir-windows", "no-temperature", "help", "corrected", "gzip", "force-identity", "force",
-                  "recursive", "report", "keep-personal-metadata", "any-device", "ggir-csv-accepted-only"};
-    spec.repeatable = {"list"};
+                  "recursive", "report", "keep-personal-metadata", "any-device", "ggir-csv-accepted-only", "still-points"};
+    spec.repeatable = {"list", "pool"};
     spec.shorts = {{'o', "out"}, {'j', "jobs"}, {'q', "quiet"}, {'h', "help"}, {'f', "force"}};
     const Arguments a(args, spec);
     if (a.has("help")) {
@@ -320,14 +330,23 @@ int runCalibrate(const std::vector<std::string>& args) {
             !std::filesystem::is_directory(options.coefficientsFile, ec))
             throw UsageError("--coefficients: " + options.coefficientsFile + " is neither a file nor a folder");
     }
+    for (const std::string& table : a.all("pool")) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(table, ec)) throw UsageError("--pool: " + table + " is not a file");
+        options.poolTables.push_back(table);
+    }
+    if (!options.poolTables.empty() && !options.coefficientsFile.empty())
+        throw UsageError("--pool and --coefficients exclude each other: fit on pooled still windows, or apply given "
+                         "coefficients");
     options.anyDevice = a.has("any-device");
-    if (options.anyDevice && options.coefficientsFile.empty())
-        throw UsageError("--any-device goes with --coefficients");
+    if (options.anyDevice && options.coefficientsFile.empty() && options.poolTables.empty())
+        throw UsageError("--any-device goes with --coefficients or --pool");
     BatchOptions batch;
     batch.corrected = a.has("corrected") || a.has("gzip");
     batch.gzip = a.has("gzip");
     batch.forceIdentity = a.has("force-identity");
     batch.report = a.has("report");
+    batch.stillPoints = a.has("still-points");
     batch.force = a.has("force");
     batch.quiet = a.has("quiet");
     batch.keepPersonalMetadata = a.has("keep-personal-metadata");
@@ -355,7 +374,7 @@ int runCalibrate(const std::vector<std::string>& args) {
                                                                  : "no recordings found in the inputs given");
     if (!a.has("out")) throw UsageError("calibrate needs --out DIR: results are never written next to the inputs unasked");
     batch.outDir = a.text("out", "");
-    refuseOverlappingPaths(inputs, batch, options.coefficientsFile);
+    refuseOverlappingPaths(inputs, batch, options);
     std::error_code ec;
     std::filesystem::create_directories(batch.outDir, ec);
     if (ec || !std::filesystem::is_directory(batch.outDir)) {

@@ -98,6 +98,9 @@ void validate(const PipelineOptions& options) {
                         ") must be below the threshold (" +
                         numberOption("threshold").format(options.stillness.sdThresholdG * 1000) +
                         "): no window could be still");
+    if (!options.coefficientsFile.empty() && !options.poolTables.empty())
+        throw Error("", "options", "given coefficients and pooled still windows exclude each other: apply the one or "
+                                   "fit on the other");
 }
 
 }  // namespace accelcal

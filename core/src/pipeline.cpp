@@ -3,6 +3,7 @@
 
 #include "accelcal/coefficient_choice.h"
 #include "accelcal/option_table.h"
+#include "accelcal/still_point_tables.h"
 
 namespace accelcal {
 
@@ -15,8 +16,15 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
     out.options = options;
     out.still = selectStill(out.features, options.stillness);
     const StillPoints points = gatherStillPoints(out.features, out.still);
-    if (options.coefficientsFile.empty()) {
+    if (options.coefficientsFile.empty() && options.poolTables.empty()) {
         out.result = calibrate(points, options.calibration);
+    } else if (options.coefficientsFile.empty()) {
+        std::vector<StillPointTable> tables;
+        for (const std::string& path : options.poolTables) tables.push_back(readStillPointTable(path));
+        std::vector<Finding> notes;
+        const StillPoints pooled = poolStillPoints(points, out.info.serial, tables, options.anyDevice, notes);
+        out.result = calibrate(pooled, options.calibration);
+        out.result.findings.insert(out.result.findings.end(), notes.begin(), notes.end());
     } else {
         const CoefficientTarget target{out.info.path, out.info.serial, out.features.timeline.firstS,
                                        out.features.timeline.lastS};

@@ -99,6 +99,7 @@ ordered_json optionsJson(const PipelineOptions& o) {
     j["use_temperature"] = o.calibration.useTemperature;
     j["orientation_radius_deg"] = o.calibration.identifiability.orientationRadiusDeg;
     j["coefficients_file"] = o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile);
+    j["pool"] = o.poolTables;
     j["any_device"] = o.anyDevice;
     return validUtf8(j);
 }

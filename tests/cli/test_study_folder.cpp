@@ -278,6 +278,25 @@ private slots:
         r = cli({"calibrate", study_ + "/p2.csv", "-o", path("by-serial-2"), "--coefficients", out});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("does not say its device serial"), qPrintable(r.err));
+        // --still-points writes each recording's table; --pool fits another's with it.
+        const QString tables = path("tables");
+        QCOMPARE(cli({"calibrate", study_ + "/p1.csv", "-o", tables, "-q", "--still-points"}).exitCode, 0);
+        const QString table = outputOf(tables, "p1.csv", ".still-points.csv");
+        QVERIFY(!table.isEmpty());
+        QVERIFY(dataLines(table).size() > 100);
+        r = cli({"calibrate", study_ + "/p2.csv", "-o", tables, "-q", "--pool", table});
+        QCOMPARE(r.exitCode, 0);
+        const auto pooled = readJson(outputOf(tables, "p2.csv", ".calibration.json"));
+        QCOMPARE(pooled["options"]["pool"][0].get<std::string>(), table.toStdString());
+        bool saysPooled = false;
+        for (const auto& f : pooled["findings"]) saysPooled = saysPooled || f["code"] == "pooled";
+        QVERIFY(saysPooled);
+        r = cli({"calibrate", study_ + "/p2.csv", "-o", tables, "--pool", table, "--coefficients", table});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("exclude each other"), qPrintable(r.err));
+        r = cli({"calibrate", study_ + "/p1.csv", "-o", tables, "--still-points", "--pool", table});
+        QCOMPARE(r.exitCode, 2);  // its own table would be written over the one it pools
+        QVERIFY2(r.err.contains("would be written over the still-point table"), qPrintable(r.err));
     }
 
     // One signal stops cleanly (130); a second one at once (128 + it), removing the

@@ -7,6 +7,8 @@
 #include <QtTest>
 
 #include <filesystem>
+#include <functional>
+#include <sstream>
 
 #include "accelcal/coefficient_choice.h"
 #include "accelcal/error.h"
@@ -15,6 +17,7 @@
 #include "accelcal/pipeline.h"
 #include "accelcal/result_json.h"
 #include "accelcal/simulate.h"
+#include "accelcal/still_point_tables.h"
 #include "device_writers.h"
 #include "test_support.h"
 
@@ -48,6 +51,17 @@ std::string calibrateInto(const std::string& recording, const std::string& folde
     const std::string path = folder + "/" + std::filesystem::path(recording).filename().string() + kResultSuffix;
     writeFileAtomically(path, resultToJson(f, write));
     return path;
+}
+
+// The rows of a still-point table whose mean x passes keep (the header kept).
+std::string rowsWhere(const std::string& table, const std::function<bool(double)>& keep) {
+    std::istringstream in(table);
+    std::string line, out;
+    std::getline(in, line);
+    out = line + "\n";
+    while (std::getline(in, line))
+        if (keep(std::stod(splitCsvLine(line)[5]))) out += line + "\n";
+    return out;
 }
 
 }  // namespace
@@ -144,6 +158,64 @@ private slots:
         QVERIFY(same.result.accepted);
         QVERIFY(!hasFinding(same.result.findings, finding::kOtherDevice));
         QVERIFY(!hasFinding(same.result.findings, finding::kDeviceNotChecked));
+    }
+
+    // Two recordings of one device, each without one side of the sphere (one never
+    // pointed x down, the other never x up): alone neither can be calibrated; their
+    // still windows pooled recover the device's truth.
+    void pooledRecordingsRecoverTheTruth() {
+        const SimulationOptions o = device(0, 2, 1);
+        SimulatedRecording source(o);
+        const FileCalibration whole = calibrateReader(source, {});
+        const std::string table = stillPointTableCsv(whole);
+        test::writeText(path("no-x-down.csv"), rowsWhere(table, [](double x) { return x > -0.3; }));
+        test::writeText(path("no-x-up.csv"), rowsWhere(table, [](double x) { return x < 0.3; }));
+        const StillPointTable a = readStillPointTable(path("no-x-down.csv"));
+        const StillPointTable b = readStillPointTable(path("no-x-up.csv"));
+        QVERIFY(a.points.hasTemperature() && a.points.size() > 100 && b.points.size() > 100);
+        for (const StillPointTable* alone : {&a, &b}) {
+            const CalibrationResult r = calibrate(alone->points, {});
+            QVERIFY(!r.accepted);
+            QVERIFY(hasFinding(r.findings, finding::kSphereNotCovered));
+        }
+        std::vector<Finding> notes;
+        const StillPoints pooled = poolStillPoints(a.points, "", {b}, false, notes);
+        QCOMPARE(pooled.size(), a.points.size() + b.points.size());
+        QVERIFY(hasFinding(notes, finding::kPooled) && hasFinding(notes, finding::kDeviceNotChecked));
+        const CalibrationResult r = calibrate(pooled, {});
+        QVERIFY2(r.accepted, r.briefReport().c_str());
+        double worstMg = 0;
+        for (double t : {18.0, 25.0, 32.0})
+            for (double raw : {-1.0, 0.0, 1.0})
+                for (int axis = 0; axis < 3; ++axis)
+                    worstMg = std::max(worstMg, 1000 * std::fabs(r.coefficients.apply(axis, raw, t) - o.truth.apply(axis, raw, t)));
+        qInfo("pooled fit on %zu + %zu still windows: within %.2f mg of the truth (-1, 0, 1 g; 18-32 °C)",
+              a.points.size(), b.points.size(), worstMg);
+        QVERIFY(worstMg < 3);
+    }
+
+    // Through the pipeline: a 2-hour lab recording, too short alone, fitted with the
+    // still windows of the same device's week; another device's table is refused.
+    void aShortRecordingPoolsTheSameDevicesTable() {
+        const FileCalibration late = calibrateFile(late_, {});
+        test::writeText(path("late.still-points.csv"), stillPointTableCsv(late));
+        QVERIFY(!calibrateFile(shortLab_, {}).result.accepted);
+        PipelineOptions options;
+        options.poolTables = {path("late.still-points.csv")};
+        const FileCalibration pooled = calibrateFile(shortLab_, options);
+        QVERIFY2(pooled.result.accepted, pooled.result.briefReport().c_str());
+        QVERIFY(hasFinding(pooled.result.findings, finding::kPooled));
+        QVERIFY(!hasFinding(pooled.result.findings, finding::kDeviceNotChecked));
+        QVERIFY(pooled.result.stillWindows > late.result.stillWindows);
+        const FileCalibration other = calibrateFile(otherDevice_, {});
+        test::writeText(path("other.still-points.csv"), stillPointTableCsv(other));
+        options.poolTables = {path("other.still-points.csv")};
+        QVERIFY_THROWS_EXCEPTION(Error, calibrateFile(shortLab_, options));
+        options.anyDevice = true;
+        QVERIFY(hasFinding(calibrateFile(shortLab_, options).result.findings, finding::kOtherDeviceAllowed));
+        test::writeText(path("not-a-table.csv"), "time,x,y,z\n0,0,0,1\n");
+        options.poolTables = {path("not-a-table.csv")};
+        QVERIFY_THROWS_EXCEPTION(Error, calibrateFile(shortLab_, options));
     }
 
     void anUnknownSerialIsSaid() {

@@ -8,6 +8,9 @@
 #include <sys/resource.h>
 
 #include <csignal>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -356,6 +359,18 @@ private slots:
         QVERIFY(session()->fileEvaluation().accepted);
         QVERIFY(window_->results()->verdict().contains("<b>Applied: coefficients from"));
         QVERIFY(std::fabs(session()->fileEvaluation().errorAfterMg - session()->result()->errorAfterMg) < 1e-3);
+        // The same coefficients said to be of another device: refused, as the command line refuses them.
+        std::ifstream saved(json.toStdString());
+        nlohmann::json other = nlohmann::json::parse(saved);
+        QVERIFY(!other["serial"].get<std::string>().empty());
+        other["serial"] = "another-" + other["serial"].get<std::string>();
+        const QString otherPath = dir_.filePath("other-device.json");
+        test::writeText(otherPath.toStdString(), other.dump());
+        QVERIFY(session()->loadCoefficients(otherPath));
+        QVERIFY(!session()->fileEvaluation().accepted);
+        QVERIFY(hasFinding(session()->fileEvaluation().findings, finding::kOtherDevice));
+        QVERIFY(session()->applied().isIdentity());
+        QVERIFY2(window_->results()->verdict().contains("another device"), qPrintable(window_->results()->verdict()));
         session()->clearFileCoefficients();
         QCOMPARE(session()->source(), Session::Source::Fit);
         // Rejecting an accepted fit applies identity.

@@ -69,6 +69,7 @@ inline constexpr std::string_view kOtherDevice = "other_device";                
 inline constexpr std::string_view kOtherDeviceAllowed = "other_device_allowed";   // --any-device: a warning
 inline constexpr std::string_view kDeviceNotChecked = "device_not_checked";       // a serial unknown: a warning
 inline constexpr std::string_view kFromSameDevice = "from_same_device";           // chosen by serial: a note
+inline constexpr std::string_view kPooled = "pooled";                              // other recordings' still windows: a note
 }  // namespace finding
 
 /// Every code there is, in the order of the table in docs/method.md.
@@ -82,7 +83,7 @@ inline constexpr std::string_view kAllFindingCodes[] = {
     finding::kTemperatureSlopeImplausible, finding::kGivenWorse, finding::kGivenUnchecked,
     finding::kTemperatureOff, finding::kTemperatureConstant, finding::kTemperatureImplausible,
     finding::kTemperatureMissing, finding::kTemperatureTermsDropped, finding::kOtherDevice,
-    finding::kOtherDeviceAllowed, finding::kDeviceNotChecked, finding::kFromSameDevice,
+    finding::kOtherDeviceAllowed, finding::kDeviceNotChecked, finding::kFromSameDevice, finding::kPooled,
 };
 
 /// A finding whose sentence is formatted like printf.

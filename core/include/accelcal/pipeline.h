@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "accelcal/calibration.h"
 #include "accelcal/features.h"
@@ -23,7 +24,12 @@ struct PipelineOptions {
     /// the recording), or those of a folder's result of the same device nearest in time
     /// (coefficient_choice.h), instead of fitting; the still windows only judge them.
     std::string coefficientsFile;
-    /// Apply given coefficients of another device serial too (they are refused otherwise).
+    /// Still-point tables of other recordings of this device (still_point_tables.h): the
+    /// fit takes their used windows together with this recording's (not with
+    /// coefficientsFile).
+    std::vector<std::string> poolTables;
+    /// Apply given coefficients, or pool still windows, of another device serial too
+    /// (refused otherwise).
     bool anyDevice = false;
 };
 
