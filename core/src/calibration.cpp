@@ -183,6 +183,8 @@ CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const Giv
     CalibrationResult r;
     r.method = options.method;
     r.coefficientsFrom = given.source;
+    r.coefficientsRecording = given.recording;
+    r.coefficientsSerial = given.serial;
     r.coefficients = given.coefficients;
     r.stillWindows = points.size();
     r.temperatureAvailable = recordingHasTemperature;

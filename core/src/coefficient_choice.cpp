@@ -33,7 +33,8 @@ std::string fromText(const CoefficientRecord& r) {
 }  // namespace
 
 GivenCoefficients givenFromRecord(const CoefficientRecord& record, const CoefficientTarget& target, bool anyDevice) {
-    GivenCoefficients given{record.coefficients, record.source, record.calibrationUncertaintyMg, record.notes};
+    GivenCoefficients given{record.coefficients, record.source, record.calibrationUncertaintyMg, record.notes,
+                            record.recording, record.serial};
     if (record.serial.empty() || target.serial.empty()) {
         given.findings.push_back(makeFinding(
             finding::kDeviceNotChecked, FindingKind::Warning,

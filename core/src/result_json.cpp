@@ -179,6 +179,9 @@ std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& wri
     j["sphere"] = sphere;
     j["method"] = r.coefficientsFrom.empty() ? methodName(r.method) : "given";
     j["coefficients_from"] = r.coefficientsFrom.empty() ? ordered_json(nullptr) : ordered_json(r.coefficientsFrom);
+    const auto textOrNull = [](const std::string& s) { return s.empty() ? ordered_json(nullptr) : ordered_json(s); };
+    j["coefficients_recording"] = textOrNull(r.coefficientsRecording);
+    j["coefficients_serial"] = textOrNull(r.coefficientsSerial);
     j["fitted"] = r.fitted;
     const ordered_json coefficients = coefficientsJson(r.coefficients);
     for (auto it = coefficients.begin(); it != coefficients.end(); ++it) j[it.key()] = it.value();

@@ -6,6 +6,8 @@
 // serial 012345, ActiGraph .gt3x serial TAS1E99999999).
 #include <QtTest>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <functional>
 #include <sstream>
@@ -116,6 +118,10 @@ private slots:
         const FileCalibration f = calibrateFile(shortLab_, options);
         QVERIFY2(f.result.coefficientsFrom.find("late.bin") != std::string::npos, f.result.coefficientsFrom.c_str());
         QVERIFY(hasFinding(f.result.findings, finding::kFromSameDevice));
+        QCOMPARE(f.result.coefficientsRecording, std::string("late.bin"));
+        QCOMPARE(f.result.coefficientsSerial, std::string("012345"));
+        const auto j = nlohmann::json::parse(resultToJson(f));
+        QCOMPARE(j["coefficients_recording"].get<std::string>(), std::string("late.bin"));
         QVERIFY(!hasFinding(f.result.findings, finding::kDeviceNotChecked));
         const FileCalibration late = calibrateFile(late_, {});
         for (int a = 0; a < 3; ++a) QCOMPARE(f.result.coefficients.scale[a], late.result.coefficients.scale[a]);

@@ -98,6 +98,9 @@ struct CalibrationResult {
     std::vector<Finding> findings;
     /// Where the coefficients came from when they were given, not fitted ("" for a fit).
     std::string coefficientsFrom;
+    /// The recording given coefficients were fitted on, and its device serial ("" when
+    /// the file does not say).
+    std::string coefficientsRecording, coefficientsSerial;
 
     /// The findings' sentences, in order (the JSON's "qc").
     std::vector<std::string> qc() const { return sentencesOf(findings); }
@@ -131,6 +134,7 @@ struct GivenCoefficients {
     /// What choosing or reading them found (another device's, temperature terms left
     /// out...): refusals among them keep them from being applied.
     std::vector<Finding> findings;
+    std::string recording, serial;  // the recording they were fitted on, its serial ("": not known)
 };
 
 /// Given coefficients judged on this recording's still points. Accepted (applied) when
