@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "accelcal/coefficient_forms.h"
 #include "accelcal/error.h"
 #include "accelcal/input_identity.h"
 #include "accelcal/output_file.h"
@@ -286,6 +287,7 @@ StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutco
     writeFileAtomically((fs::path(dir) / options.summaryName).string(), summaryCsv(rows));
     // GGIR's CSV: every result, in the results' order whatever this run was.
     writeFileAtomically((fs::path(dir) / options.ggirName).string(), ggirCsv(stored, options.ggirAcceptedOnly));
+    writeFileAtomically((fs::path(dir) / options.biobankName).string(), biobankFilesCsv(stored));
     const std::set<std::string> shared = sharedRecordingNames(stored);
     StudyTables tables{rows.size(), std::move(unreadable), {shared.begin(), shared.end()}, {}};
     std::set<std::string> seen;
@@ -337,6 +339,14 @@ std::string summaryCsv(const std::vector<FileOutcome>& outcomes) {
             << csvField(has ? o.correctedPath : "") << ',' << csvField(o.message) << '\n';
     }
     return csv.str();
+}
+
+std::string biobankFilesCsv(const std::vector<FileOutcome>& outcomes) {
+    std::string csv = biobankFilesCsvHeader();
+    for (const FileOutcome& o : outcomes)
+        if (!o.resultPath.empty() && o.record.accepted && !o.record.inputPath.empty())
+            csv += biobankFilesCsvRow(o.record.inputPath, o.record.coefficients);
+    return csv;
 }
 
 std::string ggirCsv(const std::vector<FileOutcome>& outcomes, bool acceptedOnly) {

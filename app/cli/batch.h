@@ -20,6 +20,8 @@ namespace accelcal::cli {
 struct TableOptions {
     std::string summaryName = "accelcal-summary.csv";
     std::string ggirName = "accelcal-ggir-coefficients.csv";
+    /// biobank's files.csv for its accWriteCmds: the accepted calibrations by path.
+    std::string biobankName = "accelcal-biobank-files.csv";
     /// Rows for accepted calibrations only: GGIR then fits the refused files itself
     /// (an identity row would make it skip its own calibration).
     bool ggirAcceptedOnly = false;
@@ -96,5 +98,8 @@ std::string summaryCsv(const std::vector<FileOutcome>& outcomes);
 /// only when acceptedOnly) whose file name no other recording in outcomes has and GGIR
 /// can match.
 std::string ggirCsv(const std::vector<FileOutcome>& outcomes, bool acceptedOnly);
+/// biobank's files.csv: a row for every accepted calibration whose recording's path the
+/// result knows (biobank fits the others itself).
+std::string biobankFilesCsv(const std::vector<FileOutcome>& outcomes);
 
 }  // namespace accelcal::cli

@@ -37,7 +37,8 @@ Calibrates each recording and writes DIR/<file name>.<tag>.calibration.json
 (tag: 8 hex digits of the input's absolute path, so that siteA/P01.csv and
 siteB/P01.csv never share a result), then rebuilds from every result in DIR a
 summary (DIR/accelcal-summary.csv: a row per recording) and the coefficients in
-GGIR's backup.cal.coef form (DIR/accelcal-ggir-coefficients.csv). INPUT is a
+GGIR's backup.cal.coef form (DIR/accelcal-ggir-coefficients.csv) and in
+biobank's files.csv form (DIR/accelcal-biobank-files.csv). INPUT is a
 file, a folder (its .csv, .cwa, .bin, .gt3x recordings; CSV files whose first
 lines are not a recording are listed as skipped) or a quoted glob pattern. A
 file that fails is reported on stderr (one line naming it) and the others go
@@ -281,6 +282,7 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
     };
     add((out / b.tables.summaryName).string(), "the summary (--summary)");
     add((out / b.tables.ggirName).string(), "the GGIR CSV (--ggir-csv)");
+    add((out / b.tables.biobankName).string(), "biobank's files.csv");
     for (const std::string& input : inputs) {
         add((out / resultName(input)).string(), "the result of " + input);
         if (b.corrected) add((out / correctedName(input, b.gzip)).string(), "the corrected file of " + input);

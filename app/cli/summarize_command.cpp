@@ -15,9 +15,10 @@ namespace accelcal::cli {
 
 const char* const kSummarizeHelp = R"(usage: accelcal-cli summarize DIR [options]
 
-Writes DIR/accelcal-summary.csv and DIR/accelcal-ggir-coefficients.csv from
-every *.calibration.json in DIR. Run it once after a study was split between
-machines (GNU parallel, a Slurm job array) that all wrote into DIR.
+Writes DIR/accelcal-summary.csv, DIR/accelcal-ggir-coefficients.csv and
+DIR/accelcal-biobank-files.csv from every *.calibration.json in DIR. Run it
+once after a study was split between machines (GNU parallel, a Slurm job
+array) that all wrote into DIR.
 
   --summary NAME       name of the summary CSV (accelcal-summary.csv)
   --ggir-csv NAME      name of the GGIR CSV (accelcal-ggir-coefficients.csv)

@@ -142,6 +142,59 @@ char separatorOf(const std::string& header) {
     return counts[1] >= counts[2] && counts[1] > 0 ? ';' : counts[2] > 0 ? '\t' : ',';
 }
 
+// The row named recordingName (the only row when there is one and no name is asked).
+std::size_t rowFor(const std::string& path, const std::vector<std::string>& names, const std::string& recordingName) {
+    std::size_t pick = 0;
+    if (names.size() == 1 && recordingName.empty()) return 0;
+    bool found = false;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == recordingName) {
+            // Two recordings with one file name (siteA/P01.csv, siteB/P01.csv): which
+            // row is whose cannot be told from the name.
+            if (found)
+                throw Error(path, "line " + std::to_string(i + 2),
+                            "two rows are named '" + recordingName + "' (lines " + std::to_string(pick + 2) + " and " +
+                                std::to_string(i + 2) + "): which is this recording's cannot be told",
+                            "give the accelcal JSON result of the recording instead");
+            pick = i;
+            found = true;
+        }
+    if (!found && names.size() > 1)
+        throw Error(path, "", "no row for '" + recordingName + "' among its " + std::to_string(names.size()) + " rows",
+                    "name the recording the coefficients belong to");
+    return pick;
+}
+
+// biobank's files.csv (accWriteCmds): fileName and its options' values, three numbers
+// a cell separated by spaces; an older meanTemp column centres the temperature on it.
+CoefficientRecord fromBiobankFiles(const std::string& path, const std::vector<std::string>& header,
+                                   const std::vector<std::vector<std::string>>& rows, const std::string& recordingName) {
+    std::vector<std::string> names;
+    const auto at = [&](const char* name) {
+        const auto it = std::find(header.begin(), header.end(), name);
+        return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+    };
+    const int file = at("fileName"), meanTemp = at("meanTemp");
+    for (const auto& row : rows)
+        names.push_back(file < static_cast<int>(row.size()) ? std::filesystem::path(row[file]).filename().string() : "");
+    const std::size_t pick = rowFor(path, names, recordingName);
+    const std::vector<std::string>& row = rows[pick];
+    std::string options;
+    for (const char* option : {"calOffset", "calSlope", "calTemp"})
+        if (const int c = at(option); c >= 0 && c < static_cast<int>(row.size()) && !row[c].empty())
+            options += std::string(" --") + option + " " + row[c];
+    std::optional<Coefficients> c = fromBiobankArguments(options);
+    if (!c) throw Error(path, "line " + std::to_string(pick + 2), "calOffset, calSlope, calTemp need three numbers each");
+    const double centre = meanTemp >= 0 && meanTemp < static_cast<int>(row.size()) ? csvNumber(row[meanTemp], ',') : std::nan("");
+    // cal = I + S v + K (T - M) is the line of offset I / S around Tref M (read as Tref 0).
+    if (std::isfinite(centre) && c->usesTemperature()) c->referenceTemperatureC = centre;
+    CoefficientRecord r;
+    r.coefficients = *c;
+    r.recording = names[pick];
+    r.source = path + " (biobank's files.csv, row " + std::to_string(pick + 1) + ", " + r.recording + ")";
+    return r;
+}
+
 CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const std::string& recordingName) {
     std::string line;
     if (!std::getline(in, line)) throw Error(path, "", "the file is empty");
@@ -165,15 +218,16 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     const bool hasMeanTempMeanOfRecording = column({"mean.temp"}) >= 0;
     const int before = column({"cal.error.start"}), after = column({"cal.error.end"});
     const int qc = column({"QCmessage"}), serial = column({"device.serial.number"});
-    for (int a = 0; a < 3; ++a)
-        if (scale[a] < 0 || offset[a] < 0)
-            throw Error(path, "line 1", "no scale.x..z and offset.x..z columns: not a GGIR coefficient file");
     std::vector<std::vector<std::string>> rows;
     while (std::getline(in, line)) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (!line.empty()) rows.push_back(splitCsvLine(line, separator));
     }
     if (rows.empty()) throw Error(path, "", "the file has a header but no coefficients");
+    if (column({"fileName"}) >= 0 && column({"calOffset"}) >= 0) return fromBiobankFiles(path, header, rows, recordingName);
+    for (int a = 0; a < 3; ++a)
+        if (scale[a] < 0 || offset[a] < 0)
+            throw Error(path, "line 1", "no scale.x..z and offset.x..z columns: not a GGIR coefficient file");
     // GGIR names rows after its meta files: "meta_<recording>.RData".
     auto recordingOf = [&](const std::vector<std::string>& row) {
         std::string n = file >= 0 && file < static_cast<int>(row.size()) ? row[file] : "";
@@ -181,25 +235,9 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
         if (n.size() > 6 && n.compare(n.size() - 6, 6, ".RData") == 0) n.resize(n.size() - 6);
         return n;
     };
-    std::size_t pick = 0;
-    if (rows.size() > 1 || !recordingName.empty()) {
-        bool found = false;
-        for (std::size_t i = 0; i < rows.size(); ++i)
-            if (recordingOf(rows[i]) == recordingName) {
-                // Two recordings with one file name (siteA/P01.csv, siteB/P01.csv): which
-                // row is whose cannot be told from the name.
-                if (found)
-                    throw Error(path, "line " + std::to_string(i + 2),
-                                "two rows are named '" + recordingName + "' (lines " + std::to_string(pick + 2) +
-                                    " and " + std::to_string(i + 2) + "): which is this recording's cannot be told",
-                                "give the accelcal JSON result of the recording instead");
-                pick = i;
-                found = true;
-            }
-        if (!found && rows.size() > 1)
-            throw Error(path, "", "no row for '" + recordingName + "' among its " + std::to_string(rows.size()) + " rows",
-                        "name the recording the coefficients belong to");
-    }
+    std::vector<std::string> names;
+    for (const auto& row : rows) names.push_back(recordingOf(row));
+    const std::size_t pick = rowFor(path, names, recordingName);
     const std::vector<std::string>& row = rows[pick];
     auto field = [&](int c) { return c >= 0 && c < static_cast<int>(row.size()) ? row[c] : std::string(); };
     CoefficientRecord r;

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <vector>
 
+#include "accelcal/coefficient_files.h"
+
 namespace accelcal {
 namespace {
 
@@ -121,6 +123,16 @@ std::optional<Coefficients> fromBiobankArguments(const std::string& text) {
     }
     if (!any) return std::nullopt;
     return fromInterceptForm(f);
+}
+
+std::string biobankFilesCsvHeader() { return "fileName,calOffset,calSlope,calTemp\n"; }
+
+std::string biobankFilesCsvRow(const std::string& fileName, const Coefficients& c) {
+    const InterceptForm f = toInterceptForm(c);
+    std::string row = csvField(fileName);  // pandas reads R's quoting
+    for (const auto* v : {&f.interceptG, &f.slope, &f.slopeTGPerC})
+        row += "," + number((*v)[0]) + " " + number((*v)[1]) + " " + number((*v)[2]);
+    return row + "\n";
 }
 
 nlohmann::ordered_json toActipyInfo(const Coefficients& c) {

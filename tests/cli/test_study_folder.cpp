@@ -262,6 +262,10 @@ private slots:
                      .exitCode,
                  0);
         QCOMPARE(dataLines(out + "/accelcal-ggir-coefficients.csv"), rows);
+        // biobank's files.csv: the accepted ones by path, whatever their names.
+        const QStringList biobank = dataLines(out + "/accelcal-biobank-files.csv");
+        QCOMPARE(biobank.size(), 2);
+        QVERIFY2(biobank[0].startsWith(canonical(in + "/meta_p.csv") + ","), qPrintable(biobank[0]));
     }
 
     // --coefficients DIR chooses by device serial; the rules around it are checked first.

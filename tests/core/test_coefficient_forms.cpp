@@ -132,6 +132,27 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(Error, readCoefficients(path("actipy-failed.json")));
     }
 
+    // biobank's files.csv, as its accWriteCmds reads it (three space-separated numbers a
+    // cell), both ways; an older meanTemp column centres the temperature on it.
+    void biobankFilesCsvBothWays() {
+        test::writeText(path("files.csv"), biobankFilesCsvHeader() + biobankFilesCsvRow("/data/other.cwa", Coefficients{}) +
+                                               biobankFilesCsvRow("/data/wrist, left.cwa", example()));
+        const CoefficientRecord r = readCoefficients(path("files.csv"), "wrist, left.cwa");
+        for (int a = 0; a < 3; ++a)
+            QVERIFY(std::fabs(r.coefficients.apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) < 1e-9);
+        QCOMPARE(r.recording, std::string("wrist, left.cwa"));
+        QVERIFY(readCoefficients(path("files.csv"), "other.cwa").coefficients.isIdentity());
+        // Old biobank: intercept + slope · v + slopeT · (T − meanTemp), here with the
+        // example's centred intercept offset · scale and meanTemp 24.5.
+        test::writeText(path("files-old.csv"),
+                        "fileName,calOffset,calSlope,calTemp,meanTemp\n"
+                        "wrist.cwa,0.01218 -0.0248 0.031124,1.015 0.992 1.004,0.0004 -0.0002 0.0011,24.5\n");
+        const CoefficientRecord old = readCoefficients(path("files-old.csv"), "wrist.cwa");
+        for (int a = 0; a < 3; ++a)
+            QVERIFY(std::fabs(old.coefficients.apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) < 1e-9);
+        QCOMPARE(old.coefficients.referenceTemperatureC, 24.5);
+    }
+
     // The JSON result gives what is applied in each form; omconvert's for .cwa only.
     void theResultGivesEachForm() {
         FileCalibration f;

@@ -33,6 +33,12 @@ std::string toBiobankArguments(const Coefficients& c);
 /// text has no --calOffset/--calSlope/--calTemp or a value is not a number.
 std::optional<Coefficients> fromBiobankArguments(const std::string& text);
 
+/// biobank's files.csv, which its accWriteCmds turns into a command per file: the
+/// header "fileName,calOffset,calSlope,calTemp" (no meanTemp: current biobank fits
+/// again when given one) and a row, three space-separated numbers a cell.
+std::string biobankFilesCsvHeader();
+std::string biobankFilesCsvRow(const std::string& fileName, const Coefficients& c);
+
 /// actipy's calibration info keys (CalibxIntercept ... CalibzSlopeT).
 nlohmann::ordered_json toActipyInfo(const Coefficients& c);
 /// Those keys of a JSON object; nullopt when it has no CalibxIntercept.
