@@ -3,10 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <filesystem>
+#include <optional>
 
-#include "accelcal/datetime.h"
 #include "accelcal/error.h"
 #include "accelcal/input_identity.h"
 #include "accelcal/result_json.h"
@@ -46,7 +45,7 @@ GivenCoefficients givenFromRecord(const CoefficientRecord& record, const Coeffic
             allowed ? finding::kOtherDeviceAllowed : finding::kOtherDevice,
             allowed ? FindingKind::Warning : FindingKind::Refusal,
             "They are of another device: serial %s, this recording's is %s%s.", named(record.serial).c_str(),
-            named(target.serial).c_str(), allowed ? " (applied anyway: --any-device)" : " (--any-device applies them anyway)"));
+            named(target.serial).c_str(), allowed ? " (applied anyway: --any-device)" : " (accelcal-cli's --any-device applies them anyway)"));
     }
     return given;
 }
@@ -69,8 +68,8 @@ CoefficientRecord nearestOfSameDevice(const std::string& folder, const Coefficie
         }
         if (r.serial != target.serial) continue;
         ++sameSerial;
-        // Only coefficients fitted on a recording's own data and accepted there; not the
-        // target's own earlier result, which would judge it by itself.
+        // Only coefficients fitted on a recording's own data and accepted there, and of
+        // another recording: the target's own earlier result is no rescue for it.
         if (!r.accepted || !fittedOnOwnData(r) || (!targetPath.empty() && r.inputPath == targetPath)) continue;
         const double gap = gapS(r, target);
         if (!best || gap < bestGapS) {  // the folder's name order breaks ties

@@ -219,6 +219,7 @@ private slots:
         QStringList left = QDir(out).entryList(QDir::Files);
         left.removeAll("accelcal-summary.csv");
         left.removeAll("accelcal-ggir-coefficients.csv");
+        left.removeAll("accelcal-biobank-files.csv");
         QVERIFY2(left.isEmpty(), qPrintable(left.join(", ")));  // no result, no partial corrected file
         QCOMPARE(readSummary(out + "/accelcal-summary.csv")[1][1], QString("cancelled"));
     }

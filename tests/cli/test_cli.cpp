@@ -100,9 +100,9 @@ private slots:
         QVERIFY2(lines[1].contains("missing.csv") && lines[1].contains("no such file"), qPrintable(r.err));
         QVERIFY(QFileInfo::exists(outputOf(out, "day.csv", ".calibration.json")));
         QVERIFY(!QFileInfo::exists(outputOf(out, "broken.csv", ".calibration.json")));
-        // The result, the run's summary and its GGIR CSV: no partial files.
+        // The result, the run's summary, its GGIR CSV and biobank files.csv: no partial files.
         QCOMPARE(QDir(out).entryList(QDir::Files),
-                 QStringList({"accelcal-ggir-coefficients.csv", "accelcal-summary.csv",
+                 QStringList({"accelcal-biobank-files.csv", "accelcal-ggir-coefficients.csv", "accelcal-summary.csv",
                               QFileInfo(outputOf(out, "day.csv", ".calibration.json")).fileName()}));
     }
 
