@@ -17,6 +17,7 @@
 #include "accelcal/input_identity.h"
 #include "accelcal/output_file.h"
 #include "accelcal/pipeline.h"
+#include "accelcal/readers.h"
 #include "accelcal/result_json.h"
 #include "accelcal/simulate.h"
 #include "accelcal/still_point_tables.h"
@@ -222,6 +223,26 @@ private slots:
         test::writeText(path("not-a-table.csv"), "time,x,y,z\n0,0,0,1\n");
         options.poolTables = {path("not-a-table.csv")};
         QVERIFY_THROWS_EXCEPTION(Error, calibrateFile(shortLab_, options));
+    }
+
+    // Real recordings: an AX3 (.cwa) given ActiGraph coefficients (a .gt3x's result) is
+    // refused; given coefficients of its own serial, it is not refused for the device.
+    void aRealAx3RefusesAnActigraphsCoefficients() {
+        ACCELCAL_SHARED_FILE(ax3, "data/cwa/ax3_testfile.cwa");
+        const std::string serial = openRecording(ax3, {})->info().serial;
+        QVERIFY(!serial.empty());
+        PipelineOptions options;
+        options.coefficientsFile = results_ + "/other.gt3x" + kResultSuffix;
+        const FileCalibration refused = calibrateFile(ax3, options);
+        QVERIFY(hasFinding(refused.result.findings, finding::kOtherDevice));
+        QVERIFY(refused.result.applied().isIdentity());
+        auto own = nlohmann::json::parse(resultToJson(calibrateFile(late_, {})));
+        own["serial"] = serial;
+        test::writeText(path("own-serial.json"), own.dump());
+        options.coefficientsFile = path("own-serial.json");
+        const FileCalibration same = calibrateFile(ax3, options);
+        QVERIFY(!hasFinding(same.result.findings, finding::kOtherDevice));
+        QVERIFY(!hasFinding(same.result.findings, finding::kDeviceNotChecked));
     }
 
     void anUnknownSerialIsSaid() {
