@@ -10,11 +10,14 @@ namespace accelcal::ui {
 
 BackgroundTask::BackgroundTask(QObject* parent) : QObject(parent) {}
 
-BackgroundTask::~BackgroundTask() {
+BackgroundTask::~BackgroundTask() { stop(); }
+
+void BackgroundTask::stop() {
     cancel();
     if (thread_) {
         thread_->wait();
         delete thread_;
+        thread_ = nullptr;
     }
 }
 

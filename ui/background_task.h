@@ -23,11 +23,14 @@ public:
     using Work = std::function<void(const Progress& progress)>;
 
     explicit BackgroundTask(QObject* parent = nullptr);
-    ~BackgroundTask() override;  // cancels and waits
+    ~BackgroundTask() override;  // stop()
 
     /// Starts work; false (and nothing started) when a task is still running.
     bool start(Work work);
     void cancel();
+    /// Cancels and waits until the work has returned (its owner's destructor calls it
+    /// before the members the work writes are destroyed).
+    void stop();
     bool running() const;
 
 signals:

@@ -26,6 +26,8 @@ double inRange(std::string_view option, double value) {
 }
 }  // namespace
 
+Session::~Session() { task_.stop(); }
+
 void Session::open(const QString& path, const ReadOptions& read) {
     if (busy()) {
         emit loadFailed(path, tr("another file is still being read"));
@@ -67,8 +69,7 @@ void Session::calibrate() {
     const CalibrationOptions options = calibration_;
     task_.start([this, points, options](const Progress& progress) {
         progress.update(0, "fitting");
-        pendingResult_ = accelcal::calibrate(points, options);
-        progress.checkCancel();
+        pendingResult_ = accelcal::calibrate(points, options, progress);
     });
     emit busyChanged(true, tr("Fitting (%1) on %2 still windows").arg(methodName(calibration_.method)).arg(points.size()));
 }
@@ -85,8 +86,7 @@ void Session::compareMethods() {
             progress.update(done++ / 3.0, methodName(m));
             CalibrationOptions o = options;
             o.method = m;
-            results.push_back(accelcal::calibrate(points, o));
-            progress.checkCancel();
+            results.push_back(accelcal::calibrate(points, o, progress));
         }
         pendingComparison_ = std::move(results);
     });
@@ -230,6 +230,7 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
     const Job job = job_;
     job_ = Job::None;
     emit busyChanged(false, QString());
+    if (cancelled) emit taskCancelled();
     if (job == Job::Fit || job == Job::Compare) {
         if (ok && job == Job::Fit) {
             result_ = std::move(pendingResult_);

@@ -29,6 +29,9 @@ class Session : public QObject {
     Q_OBJECT
 public:
     explicit Session(QObject* parent = nullptr);
+    /// Cancels the background work and waits for it: it writes into this Session's
+    /// members, which must outlive it.
+    ~Session() override;
 
     // What is loaded (null before the first file).
     std::shared_ptr<const LoadedRecording> recording() const { return recording_; }
@@ -129,6 +132,7 @@ signals:
     void exclusionsChanged();  // a fit, a comparison, file coefficients, accept/reject, staleness
     void selectedWindowChanged(int index);
     void exported(const QString& path, const QString& summary);
+    void taskCancelled();  // the background work stopped on cancel(), its result dropped
 
 private:
     void select();

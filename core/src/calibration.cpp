@@ -276,7 +276,7 @@ double calibrationErrorG(const StillPoints& p, const Coefficients& c) {
     return sum / static_cast<double>(p.size());
 }
 
-CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions& options) {
+CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions& options, const Progress& progress) {
     CalibrationResult r;
     r.method = options.method;
     r.stillWindows = points.size();
@@ -306,11 +306,11 @@ CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions&
     }
     fit::FitOutcome outcome;
     switch (options.method) {
-        case FitMethod::Ggir: outcome = fit::fitClosestPointIteration(input, true, options); break;
+        case FitMethod::Ggir: outcome = fit::fitClosestPointIteration(input, true, options, progress); break;
         case FitMethod::Converged:
-            outcome = fit::fitClosestPointIteration(input, false, options);
+            outcome = fit::fitClosestPointIteration(input, false, options, progress);
             break;
-        case FitMethod::Robust: outcome = fit::fitRobust(input, options); break;
+        case FitMethod::Robust: outcome = fit::fitRobust(input, options, progress); break;
     }
     r.fitted = true;
     r.coefficients = outcome.coefficients;

@@ -8,7 +8,7 @@
 namespace accelcal {
 
 FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
-                                  const PipelineOptions& options) {
+                                  const PipelineOptions& options, const Progress& progress) {
     validate(options);
     FileCalibration out;
     out.info = std::move(info);
@@ -17,13 +17,13 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
     out.still = selectStill(out.features, options.stillness);
     const StillPoints points = gatherStillPoints(out.features, out.still);
     if (options.coefficientsFile.empty() && options.poolTables.empty()) {
-        out.result = calibrate(points, options.calibration);
+        out.result = calibrate(points, options.calibration, progress);
     } else if (options.coefficientsFile.empty()) {
         std::vector<StillPointTable> tables;
         for (const std::string& path : options.poolTables) tables.push_back(readStillPointTable(path));
         std::vector<Finding> notes;
         const StillPoints pooled = poolStillPoints(points, out.info.serial, tables, options.anyDevice, notes);
-        out.result = calibrate(pooled, options.calibration);
+        out.result = calibrate(pooled, options.calibration, progress);
         out.result.findings.insert(out.result.findings.end(), notes.begin(), notes.end());
     } else {
         const CoefficientTarget target{out.info.path, out.info.serial, out.features.timeline.firstS,
@@ -39,7 +39,7 @@ FileCalibration calibrateReader(SampleReader& reader, const PipelineOptions& opt
     validate(options);  // before the long read, not after it
     FeatureSet features = extractFeatures(reader, options.features, progress);
     progress.update(1, "fitting");
-    return calibrateFeatures(reader.info(), std::move(features), options);
+    return calibrateFeatures(reader.info(), std::move(features), options, progress);
 }
 
 FileCalibration calibrateFile(const std::string& path, const PipelineOptions& options,

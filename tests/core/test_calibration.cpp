@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "accelcal/calibration.h"
+#include "accelcal/error.h"
 #include "accelcal/features.h"
 #include "accelcal/pipeline.h"
 #include "accelcal/simulate.h"
@@ -86,6 +87,22 @@ private slots:
         threeDays_.rateHz = 25;
         threeDays_.seed = 11;
         threeDayFeatures_ = simulatedFeatures(threeDays_);
+    }
+
+    // Every method stops at its next iteration when cancelled, with no result.
+    void aFitStopsWhenCancelled() {
+        const StillPoints points = gatherStillPoints(threeDayFeatures_, selectStill(threeDayFeatures_, {}));
+        std::atomic<bool> cancel{true};
+        Progress progress;
+        progress.cancel = &cancel;
+        for (FitMethod m : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust}) {
+            CalibrationOptions o;
+            o.method = m;
+            QVERIFY_THROWS_EXCEPTION(Cancelled, calibrate(points, o, progress));
+            cancel = false;
+            QVERIFY(calibrate(points, o, progress).fitted);
+            cancel = true;
+        }
     }
 
     void recoversTheTruth_data() {

@@ -185,9 +185,11 @@ private slots:
     void aFitCanBeCancelled() {
         const auto before = session()->comparison();
         window_->thresholdBox()->setValue(1000);
+        QSignalSpy cancelled(session(), &Session::taskCancelled);
         session()->compareMethods();
         session()->cancel();
         QVERIFY(waitIdle());
+        QCOMPARE(cancelled.size(), 1);  // it stopped on cancel, not by finishing
         QCOMPARE(session()->comparison().size(), before.size());
         for (std::size_t i = 0; i < before.size(); ++i)
             QCOMPARE(session()->comparison()[i].errorAfterMg, before[i].errorAfterMg);

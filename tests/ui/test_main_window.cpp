@@ -13,7 +13,13 @@
 #include <QTableWidget>
 #include <QWheelEvent>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "accelcal/error.h"
 #include "accelcal/exclusions.h"
+#include "background_task.h"
 #include "accelcal/gates.h"
 #include "accelcal/simulate.h"
 #include "coverage_panel.h"
@@ -333,6 +339,42 @@ private slots:
         QCOMPARE(window_->session()->path(), other_);
         window_->open(recording_);
         QVERIFY(waitIdle());
+    }
+
+    // What a Session's destructor relies on: stop() cancels the work and returns only
+    // once the work has returned, so nothing runs on into the members destroyed next.
+    void stoppingATaskWaitsForItsWork() {
+        BackgroundTask task;
+        std::atomic<bool> returned{false};
+        QVERIFY(task.start([&returned](const Progress& progress) {
+            struct Mark {
+                std::atomic<bool>& flag;
+                ~Mark() { flag = true; }
+            } mark{returned};
+            for (;;) {
+                progress.checkCancel();
+                std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            }
+        }));
+        QTest::qWait(20);
+        QVERIFY(task.running());
+        task.stop();
+        QVERIFY(returned);
+        QVERIFY(!task.running());
+    }
+
+    // A session closed while it reads (the window closed during a load), at once and in
+    // the middle of the read: its destructor stops the work first (a smoke test of the
+    // path, run under the sanitizers too; the race it closes is too narrow to provoke).
+    void aSessionClosedWhileReadingStopsItsWork() {
+        for (int round = 0; round < 3; ++round) {
+            auto session = std::make_unique<Session>();
+            session->open(other_);
+            QVERIFY(session->busy());
+            QTest::qWait(round * 20);  // closed at once, and in the middle of the read
+            session.reset();
+        }
+        QTest::qWait(100);  // a late queued signal would reach a dead session now
     }
 
     void windowLengthIsRecomputedInTheBackground() {

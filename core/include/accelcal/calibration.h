@@ -18,6 +18,7 @@
 
 #include "accelcal/coefficients.h"
 #include "accelcal/findings.h"
+#include "accelcal/progress.h"
 #include "accelcal/gates.h"
 #include "accelcal/identifiability.h"
 #include "accelcal/stillness.h"
@@ -113,7 +114,9 @@ struct CalibrationResult {
     std::string briefReport() const;
 };
 
-CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions& options = {});
+/// Throws Cancelled when progress.cancel is set (checked at every iteration of the fit).
+CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions& options = {},
+                            const Progress& progress = {});
 
 /// Errors closer than this count as equal (GGIR rounds them to 5 decimals of g).
 constexpr double kErrorResolutionMg = 0.01;

@@ -44,7 +44,7 @@ struct FileCalibration {
 /// Fits on features already extracted (re-run when the threshold or method changes), or
 /// judges the given coefficients. Throws Error when the coefficient file cannot be used.
 FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
-                                  const PipelineOptions& options);
+                                  const PipelineOptions& options, const Progress& progress = {});
 
 FileCalibration calibrateReader(SampleReader& reader, const PipelineOptions& options,
                                 const Progress& progress = {});

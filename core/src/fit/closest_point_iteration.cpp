@@ -57,7 +57,7 @@ LineFit weightedFit(const std::vector<double>& y, const std::vector<double>& x,
 }  // namespace
 
 FitOutcome fitClosestPointIteration(const FitInput& in, bool ggirStoppingRule,
-                                    const CalibrationOptions& options) {
+                                    const CalibrationOptions& options, const Progress& progress) {
     const std::size_t n = in.meansG.size();
     const bool withT = in.withTemperature();
     FitOutcome out;
@@ -73,6 +73,7 @@ FitOutcome fitClosestPointIteration(const FitInput& in, bool ggirStoppingRule,
     double res = std::numeric_limits<double>::infinity();
     out.stopReason = "stopped at the iteration limit";
     for (int iter = 1; iter <= options.maxIterations; ++iter) {
+        progress.checkCancel();
         out.iterations = iter;
         // Current calibration of every point, and its closest point on the unit sphere.
         bool degenerate = false;

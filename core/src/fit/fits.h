@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "accelcal/calibration.h"
+#include "accelcal/progress.h"
 
 namespace accelcal::fit {
 
@@ -32,11 +33,12 @@ struct FitOutcome {
 /// GGIR's g.calibrate update (docs/method.md 5.1 and 10). With ggirStoppingRule it stops exactly
 /// where GGIR does (|change of res| < tol); otherwise when no coefficient moves more
 /// than options.convergedStepG.
+/// Both fits check progress.cancel at every iteration and throw Cancelled.
 FitOutcome fitClosestPointIteration(const FitInput& input, bool ggirStoppingRule,
-                                    const CalibrationOptions& options);
+                                    const CalibrationOptions& options, const Progress& progress);
 
 /// Ceres: minimise sum rho(||cal(m)|| - 1) with a Huber loss and the gains bounded,
 /// from identity.
-FitOutcome fitRobust(const FitInput& input, const CalibrationOptions& options);
+FitOutcome fitRobust(const FitInput& input, const CalibrationOptions& options, const Progress& progress);
 
 }  // namespace accelcal::fit

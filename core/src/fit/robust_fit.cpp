@@ -48,6 +48,18 @@ private:
 };
 
 // The Huber loss' weight of a residual: 1 inside the loss scale, scale/|r| beyond.
+// Asks Ceres to stop after the iteration in which cancellation was asked for.
+class CancelCallback : public ceres::IterationCallback {
+public:
+    explicit CancelCallback(const Progress& progress) : progress_(progress) {}
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+        return progress_.cancel && progress_.cancel->load() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+    }
+
+private:
+    const Progress& progress_;
+};
+
 double huberWeight(double r, double lossScaleG) {
     return std::fabs(r) <= lossScaleG ? 1.0 : lossScaleG / std::fabs(r);
 }
@@ -64,7 +76,7 @@ double residual(const FitInput& in, const Coefficients& c, std::size_t i, double
 
 }  // namespace
 
-FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options) {
+FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options, const Progress& progress) {
     const std::size_t n = in.meansG.size();
     const bool withT = in.withTemperature();
     FitOutcome out;
@@ -98,8 +110,11 @@ FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options) {
     solverOptions.gradient_tolerance = 1e-16;
     solverOptions.num_threads = 1;
     solverOptions.logging_type = ceres::SILENT;
+    CancelCallback cancel(progress);
+    solverOptions.callbacks.push_back(&cancel);
     ceres::Solver::Summary summary;
     ceres::Solve(solverOptions, &problem, &summary);
+    progress.checkCancel();  // Ceres stopped on the callback: no result
     out.iterations = static_cast<int>(summary.iterations.size()) - 1;
     // In plain words (Ceres' own message speaks of step norms and cost changes).
     out.stopReason = summary.termination_type == ceres::CONVERGENCE ? "converged"
