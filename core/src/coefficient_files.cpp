@@ -15,6 +15,7 @@
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
 #include "accelcal/findings.h"
+#include "text/number_format.h"
 
 namespace accelcal {
 namespace {
@@ -123,9 +124,7 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
 double csvNumber(std::string s, char separator) {
     if (s.empty() || s == "NA" || s == "NaN") return std::nan("");
     if (separator != ',') std::replace(s.begin(), s.end(), ',', '.');
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    return end && *end == '\0' ? v : std::nan("");
+    return text::parseWholeNumber(s).value_or(std::nan(""));
 }
 
 // The separator of a header line, as fread finds it: ',' unless the line, outside
@@ -140,6 +139,14 @@ char separatorOf(const std::string& header) {
     }
     if (counts[0] > 0) return ',';
     return counts[1] >= counts[2] && counts[1] > 0 ? ';' : counts[2] > 0 ? '\t' : ',';
+}
+
+// The position of the first of these column names in a header; -1 when none is there.
+int columnOf(const std::vector<std::string>& header, std::initializer_list<const char*> names) {
+    for (const char* n : names)
+        for (std::size_t i = 0; i < header.size(); ++i)
+            if (header[i] == n) return static_cast<int>(i);
+    return -1;
 }
 
 // The row named recordingName (the only row when there is one and no name is asked).
@@ -170,18 +177,14 @@ std::size_t rowFor(const std::string& path, const std::vector<std::string>& name
 CoefficientRecord fromBiobankFiles(const std::string& path, const std::vector<std::string>& header,
                                    const std::vector<std::vector<std::string>>& rows, const std::string& recordingName) {
     std::vector<std::string> names;
-    const auto at = [&](const char* name) {
-        const auto it = std::find(header.begin(), header.end(), name);
-        return it == header.end() ? -1 : static_cast<int>(it - header.begin());
-    };
-    const int file = at("fileName"), meanTemp = at("meanTemp");
+    const int file = columnOf(header, {"fileName"}), meanTemp = columnOf(header, {"meanTemp"});
     for (const auto& row : rows)
         names.push_back(file < static_cast<int>(row.size()) ? std::filesystem::path(row[file]).filename().string() : "");
     const std::size_t pick = rowFor(path, names, recordingName);
     const std::vector<std::string>& row = rows[pick];
     std::string options;
     for (const char* option : {"calOffset", "calSlope", "calTemp"})
-        if (const int c = at(option); c >= 0 && c < static_cast<int>(row.size()) && !row[c].empty())
+        if (const int c = columnOf(header, {option}); c >= 0 && c < static_cast<int>(row.size()) && !row[c].empty())
             options += std::string(" --") + option + " " + row[c];
     std::optional<Coefficients> c = fromBiobankArguments(options);
     if (!c) throw Error(path, "line " + std::to_string(pick + 2), "calOffset, calSlope, calTemp need three numbers each");
@@ -201,12 +204,7 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const char separator = separatorOf(line);
     const std::vector<std::string> header = splitCsvLine(line, separator);
-    auto column = [&](std::initializer_list<const char*> names) {
-        for (const char* n : names)
-            for (std::size_t i = 0; i < header.size(); ++i)
-                if (header[i] == n) return static_cast<int>(i);
-        return -1;
-    };
+    auto column = [&](std::initializer_list<const char*> names) { return columnOf(header, names); };
     const int file = column({"filename"});
     const int scale[3] = {column({"scale.x"}), column({"scale.y"}), column({"scale.z"})};
     const int offset[3] = {column({"offset.x"}), column({"offset.y"}), column({"offset.z"})};
@@ -279,12 +277,7 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     return r;
 }
 
-std::string formatG(double v) {
-    if (!std::isfinite(v)) return "NA";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.15g", v);  // read back to the last bit that matters
-    return buf;
-}
+std::string formatG(double v) { return std::isfinite(v) ? text::formatRoundTrip(v) : "NA"; }
 
 }  // namespace
 

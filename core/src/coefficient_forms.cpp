@@ -4,29 +4,21 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <sstream>
 #include <vector>
 
 #include "accelcal/coefficient_files.h"
+#include "text/number_format.h"
 
 namespace accelcal {
 namespace {
 
-std::string number(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.15g", v);
-    return buf;
-}
+using text::formatRoundTrip;
 
-// Whole text as a number, or nullopt.
+// A finite number, the whole text; nullopt otherwise.
 std::optional<double> parseNumber(const std::string& s) {
-    if (s.empty()) return std::nullopt;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (!end || *end != '\0' || !std::isfinite(v)) return std::nullopt;
-    return v;
+    const std::optional<double> v = text::parseWholeNumber(s);
+    return v && std::isfinite(*v) ? v : std::nullopt;
 }
 
 bool anyNonZero(const std::array<double, 3>& v) { return v[0] != 0 || v[1] != 0 || v[2] != 0; }
@@ -48,10 +40,10 @@ Coefficients fromInterceptForm(const InterceptForm& f) {
 std::string toOmconvertCalibration(const Coefficients& c) {
     const bool t = c.usesTemperature();
     std::string out;
-    for (double v : c.scale) out += number(v) + ",";
-    for (double v : c.offsetG) out += number(v) + ",";
-    for (double v : c.temperatureCoefficientGPerC) out += number(t ? v / kOmconvertTemperatureGain : 0.0) + ",";
-    return out + number(t ? kOmconvertTemperatureGain * c.referenceTemperatureC + kOmconvertTemperatureShiftC : 0.0);
+    for (double v : c.scale) out += formatRoundTrip(v) + ",";
+    for (double v : c.offsetG) out += formatRoundTrip(v) + ",";
+    for (double v : c.temperatureCoefficientGPerC) out += formatRoundTrip(t ? v / kOmconvertTemperatureGain : 0.0) + ",";
+    return out + formatRoundTrip(t ? kOmconvertTemperatureGain * c.referenceTemperatureC + kOmconvertTemperatureShiftC : 0.0);
 }
 
 std::optional<Coefficients> fromOmconvertCalibration(const std::string& text) {
@@ -92,7 +84,7 @@ std::string toBiobankArguments(const Coefficients& c) {
     std::string out;
     auto triple = [&](const char* option, const std::array<double, 3>& v) {
         out += std::string(out.empty() ? "" : " ") + option;
-        for (double x : v) out += " " + number(x);
+        for (double x : v) out += " " + formatRoundTrip(x);
     };
     triple("--calOffset", f.interceptG);
     triple("--calSlope", f.slope);
@@ -131,7 +123,7 @@ std::string biobankFilesCsvRow(const std::string& fileName, const Coefficients& 
     const InterceptForm f = toInterceptForm(c);
     std::string row = csvField(fileName);  // pandas reads R's quoting
     for (const auto* v : {&f.interceptG, &f.slope, &f.slopeTGPerC})
-        row += "," + number((*v)[0]) + " " + number((*v)[1]) + " " + number((*v)[2]);
+        row += "," + formatRoundTrip((*v)[0]) + " " + formatRoundTrip((*v)[1]) + " " + formatRoundTrip((*v)[2]);
     return row + "\n";
 }
 

@@ -11,6 +11,7 @@
 #include "accelcal/coefficient_files.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
+#include "text/number_format.h"
 
 namespace accelcal {
 namespace {
@@ -27,11 +28,9 @@ std::string number(double v, const char* format = "%.10g") {
 }
 
 double parsed(const std::string& s, const std::string& path, std::size_t line) {
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || !end || *end != '\0' || !std::isfinite(v))
-        throw Error(path, "line " + std::to_string(line), "'" + s + "' is not a number");
-    return v;
+    const std::optional<double> v = text::parseWholeNumber(s);
+    if (!v || !std::isfinite(*v)) throw Error(path, "line " + std::to_string(line), "'" + s + "' is not a number");
+    return *v;
 }
 
 }  // namespace
@@ -97,7 +96,6 @@ StillPoints poolStillPoints(const StillPoints& own, const std::string& ownSerial
                             const std::vector<StillPointTable>& tables, bool anyDevice,
                             std::vector<Finding>& findings) {
     StillPoints pooled = own;
-    bool temperature = own.hasTemperature() || own.size() == 0;
     std::size_t added = 0;
     std::set<std::string> unchecked;
     for (const StillPointTable& t : tables) {
@@ -113,14 +111,15 @@ StillPoints poolStillPoints(const StillPoints& own, const std::string& ownSerial
                                            "anyway (--any-device).",
                                            t.recording.c_str(), t.serial.c_str()));
         }
-        temperature = temperature && t.points.hasTemperature();
         pooled.meanG.insert(pooled.meanG.end(), t.points.meanG.begin(), t.points.meanG.end());
         if (t.points.hasTemperature())
             pooled.temperatureC.insert(pooled.temperatureC.end(), t.points.temperatureC.begin(), t.points.temperatureC.end());
         pooled.completeHours += t.recordingHours;
         added += t.points.size();
     }
-    if (!temperature || pooled.temperatureC.size() != pooled.meanG.size()) {
+    // A temperature for every point, or none: a recording or a table without them
+    // leaves the counts unequal.
+    if (pooled.temperatureC.size() != pooled.meanG.size()) {
         if (!pooled.temperatureC.empty())
             findings.push_back(makeFinding(finding::kTemperatureMissing, FindingKind::Note,
                                            "Temperature terms were not fitted: not every pooled recording has "

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fast fixed-point number formatting for the large CSV files accelcal writes
-// (std::to_chars with a precision is several times slower on GCC 12).
+// (std::to_chars with a precision is several times slower on GCC 12), and the short
+// numbers of coefficient files: written to read back exactly, read as whole fields.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <string>
 
 namespace accelcal::text {
@@ -33,6 +37,23 @@ inline void appendFixed(std::string& out, double value, int decimals) {
     } while (v);
     if (value < 0 && scaled != 0) *--p = '-';
     out.append(p, static_cast<std::size_t>(end - p));
+}
+
+/// 15 significant digits: reads back to the last bit that matters ("inf", "nan" as printf has them).
+inline std::string formatRoundTrip(double value) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.15g", value);
+    return buf;
+}
+
+/// The whole text as a number (infinities included); nullopt when it is empty or
+/// anything follows the number.
+inline std::optional<double> parseWholeNumber(const std::string& text) {
+    if (text.empty()) return std::nullopt;
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (!end || *end != '\0') return std::nullopt;
+    return v;
 }
 
 }  // namespace accelcal::text
