@@ -1,5 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The engine: Qt-free, so the command line runs on any cluster node.
+# The engine: Qt-free, so the command line runs on any cluster node. A shared library
+# (libaccelcal.so.MAJOR.MINOR) that other programs link through find_package(accelcal)
+# (docs/library.md); its solver, readers' and compression libraries stay private, so a
+# program that uses it needs only the library and nlohmann_json's headers.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -11,7 +16,7 @@ find_library(LIBZIP_LIBRARY zip REQUIRED)
 
 configure_file(include/accelcal/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/accelcal/version.h)
 
-add_library(accelcal_core STATIC
+add_library(accelcal_core SHARED
     src/error.cpp
     src/recording.cpp
     src/coefficients.cpp
@@ -41,6 +46,7 @@ add_library(accelcal_core STATIC
     src/coefficient_forms.cpp
     src/still_point_tables.cpp
     src/text/byte_source.cpp
+    src/text/csv_fields.cpp
     src/text/utf8.cpp
     src/readers/csv_dialect.cpp
     src/readers/csv_reader.cpp
@@ -55,8 +61,14 @@ add_library(accelcal_core STATIC
     src/simulate/simulated_csv.cpp
 )
 add_library(accelcal::core ALIAS accelcal_core)
+# Before 1.0 every minor version may change the C++ ABI: it is in the soname.
+set_target_properties(accelcal_core PROPERTIES
+    OUTPUT_NAME accelcal EXPORT_NAME core
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(accelcal_core
-    PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+           $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE src ${LIBZIP_INCLUDE_DIR})
 target_link_libraries(accelcal_core
     PUBLIC nlohmann_json::nlohmann_json
@@ -67,3 +79,26 @@ if(ACCELCAL_FUZZ)
 endif()
 # Lets the feature pass vectorise its sums without -ffast-math.
 set_source_files_properties(src/features.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
+
+# The project's own programs and tests may also use the helpers in src/ (text/csv_fields.h
+# ...), which are not installed.
+add_library(accelcal_core_internal INTERFACE)
+add_library(accelcal::core_internal ALIAS accelcal_core_internal)
+target_include_directories(accelcal_core_internal INTERFACE src)
+target_link_libraries(accelcal_core_internal INTERFACE accelcal_core)
+
+# Installed: the library (package libaccelcal), and for programs built against it
+# (package accelcal-dev) the public headers, the soname link and the CMake package.
+set(ACCELCAL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/accelcal)
+install(TARGETS accelcal_core EXPORT accelcal-targets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT library NAMELINK_COMPONENT development)
+install(DIRECTORY include/accelcal ${CMAKE_CURRENT_BINARY_DIR}/include/accelcal
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development FILES_MATCHING PATTERN "*.h")
+install(EXPORT accelcal-targets NAMESPACE accelcal:: DESTINATION ${ACCELCAL_CMAKE_DIR} COMPONENT development)
+configure_package_config_file(accelcal-config.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/accelcal-config.cmake
+                              INSTALL_DESTINATION ${ACCELCAL_CMAKE_DIR})
+# Same minor version only: the ABI changes between them before 1.0.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/accelcal-config-version.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/accelcal-config.cmake ${CMAKE_CURRENT_BINARY_DIR}/accelcal-config-version.cmake
+        DESTINATION ${ACCELCAL_CMAKE_DIR} COMPONENT development)

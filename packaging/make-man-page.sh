@@ -22,7 +22,7 @@ roff_text() { sed 's/\\/\\e/g; s/^\([.'"'"']\)/\\\&\1/'; }
     echo "[SEE ALSO]"
     echo ".BR accelcal (1),"
     echo ".BR accelcal-cli (1);"
-    echo "/usr/share/doc/accelcal/README.md, and the method, the file formats and the coefficient forms in /usr/share/doc/accelcal/docs/."
+    echo "/usr/share/doc/accelcal-cli/README.md, and the method, the file formats, the coefficient forms and the library in /usr/share/doc/accelcal-cli/docs/."
     echo "[COPYRIGHT]"
     echo "Copyright 2026 The accelcal developers. License GPL-3.0-or-later: the GNU General Public License, version 3 or later <https://www.gnu.org/licenses/gpl.html>."
     echo "This is free software: you are free to change and redistribute it. There is NO WARRANTY, to the extent permitted by law."

@@ -25,7 +25,7 @@ foreach(size ${ACCELCAL_ICON_SIZES})
         DEPENDS accelcal-make-icon
         COMMENT "Drawing the ${size} px icon")
     list(APPEND ACCELCAL_ICONS ${icon})
-    install(FILES ${icon} DESTINATION share/icons/hicolor/${size}x${size}/apps)
+    install(FILES ${icon} DESTINATION share/icons/hicolor/${size}x${size}/apps COMPONENT desktop)
 endforeach()
 add_custom_target(icons ALL DEPENDS ${ACCELCAL_ICONS})
 set(ACCELCAL_WINDOW_ICON ${CMAKE_CURRENT_BINARY_DIR}/icons/256/accelcal.png CACHE INTERNAL "")

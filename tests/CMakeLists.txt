@@ -7,7 +7,7 @@ find_package(nlohmann_json 3 REQUIRED)
 function(accelcal_add_test name)
     cmake_parse_arguments(T "" "" "SOURCES;LIBS;ENV" ${ARGN})
     add_executable(${name} ${T_SOURCES})
-    target_link_libraries(${name} PRIVATE accelcal::core accelcal_test_support Qt6::Test ${T_LIBS})
+    target_link_libraries(${name} PRIVATE accelcal::core_internal accelcal_test_support Qt6::Test ${T_LIBS})
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ACCELCAL_SHARED_DIR=${ACCELCAL_SHARED_DIR};${T_ENV}")
@@ -46,3 +46,8 @@ set_tests_properties(package_list_complete PROPERTIES SKIP_RETURN_CODE 77)
 accelcal_add_test(test_file_types SOURCES packaging/test_file_types.cpp)
 set_target_properties(test_file_types PROPERTIES AUTOMOC ON)
 target_compile_definitions(test_file_types PRIVATE ACCELCAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# libaccelcal installed and used by a program of its own through find_package(accelcal).
+add_test(NAME library_example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_library_example.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:accelcal-cli>)

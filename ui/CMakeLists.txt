@@ -40,5 +40,5 @@ add_library(accelcal_ui STATIC
 )
 add_library(accelcal::ui ALIAS accelcal_ui)
 target_include_directories(accelcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(accelcal_ui PUBLIC accelcal::report Qt6::Widgets Qt6::Charts)
+target_link_libraries(accelcal_ui PUBLIC accelcal::report Qt6::Widgets Qt6::Charts PRIVATE accelcal::core_internal)
 vtk_module_autoinit(TARGETS accelcal_ui MODULES ${VTK_LIBRARIES})

@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 
 #include "accelcal/coefficient_files.h"
+#include "text/csv_fields.h"
 
 namespace accelcal::ui {
 namespace {

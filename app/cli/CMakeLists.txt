@@ -9,6 +9,10 @@ add_executable(accelcal-cli
     out_folder.cpp
     simulate_command.cpp
     summarize_command.cpp
+    report_loader.cpp
 )
-target_link_libraries(accelcal-cli PRIVATE accelcal::core accelcal::report)
-install(TARGETS accelcal-cli RUNTIME DESTINATION bin)
+# No Qt, VTK or EGL (a test checks with ldd): --report loads the report plugin.
+target_link_libraries(accelcal-cli PRIVATE accelcal::core_internal accelcal_report_plugin_contract ${CMAKE_DL_LIBS})
+# Built with it, so that --report works in the build tree too.
+add_dependencies(accelcal-cli accelcal_report_plugin)
+install(TARGETS accelcal-cli RUNTIME DESTINATION bin COMPONENT cli)

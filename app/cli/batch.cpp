@@ -15,8 +15,8 @@
 #include "accelcal/result_json.h"
 #include "accelcal/sample_csv_writer.h"
 #include "accelcal/still_point_tables.h"
+#include "text/csv_fields.h"
 #include "out_folder.h"
-#include "report.h"
 
 namespace accelcal::cli {
 
@@ -94,7 +94,7 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
     }
     if (b.report) {
         progress.update(1, "drawing the report");
-        ui::writeReportPng(c, o.reportPath);
+        b.report->write(c, o.reportPath);
     }
     if (b.stillPoints) writeFileAtomically(o.stillPointsPath, stillPointTableCsv(c));
     // The result last: its presence says the file is done, corrected data and report included.

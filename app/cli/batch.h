@@ -13,6 +13,7 @@
 #include "accelcal/result_json.h"
 #include "accelcal/pipeline.h"
 #include "progress_line.h"
+#include "report_loader.h"
 
 namespace accelcal::cli {
 
@@ -32,7 +33,7 @@ struct BatchOptions {
     bool corrected = false;      // also write <name>.corrected.csv[.gz]
     bool gzip = false;           // ... compressed
     bool forceIdentity = false;  // write the corrected file even when the calibration is refused
-    bool report = false;         // also write <name>.report.png
+    const ReportWriter* report = nullptr;  // also write <name>.report.png with it
     bool stillPoints = false;    // also write <name>.still-points.csv (still_point_tables.h)
     bool force = false;          // redo files whose results are up to date
     bool keepPersonalMetadata = false;  // personal_metadata.h

@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <QGuiApplication>
-
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -26,6 +24,7 @@
 #include "inputs.h"
 #include "out_folder.h"
 #include "progress_line.h"
+#include "report_loader.h"
 
 namespace accelcal::cli {
 
@@ -75,7 +74,8 @@ Inputs and outputs
                        (may be given more than once): a device calibrated from
                        several short recordings
   --report             also write DIR/<file name>.<tag>.report.png: the one-page
-                       report (drawn without a screen: no X server needed)
+                       report (drawn without a screen: no X server needed; by
+                       the report plugin, which the package accelcal installs)
   -f, --force          redo files whose results are up to date
   -j, --jobs N         calibrate N files at once (default 1; 2 uses both cores)
   --summary NAME       name of the summary CSV in DIR (accelcal-summary.csv)
@@ -347,7 +347,17 @@ int runCalibrate(const std::vector<std::string>& args) {
     batch.corrected = a.has("corrected") || a.has("gzip");
     batch.gzip = a.has("gzip");
     batch.forceIdentity = a.has("force-identity");
-    batch.report = a.has("report");
+    // Loaded only when asked, before any work: the command line itself has no Qt or VTK.
+    std::unique_ptr<ReportWriter> reportWriter;
+    if (a.has("report")) {
+        try {
+            reportWriter = std::make_unique<ReportWriter>();
+        } catch (const Error& e) {
+            std::cerr << "accelcal-cli: error: " << e.what() << "\n";
+            return kExitFileFailed;
+        }
+        batch.report = reportWriter.get();
+    }
     batch.stillPoints = a.has("still-points");
     batch.force = a.has("force");
     batch.quiet = a.has("quiet");
@@ -383,20 +393,6 @@ int runCalibrate(const std::vector<std::string>& args) {
         std::cerr << "accelcal-cli: " << batch.outDir << ": cannot create the output folder"
                   << (ec ? ": " + ec.message() : "") << "\n";
         return kExitFileFailed;
-    }
-    // The report is drawn with Qt: an application on the offscreen platform, no screen.
-    std::unique_ptr<QGuiApplication> gui;
-    if (batch.report) {
-        static int argc = 1;
-        static char name[] = "accelcal-cli";
-        static char* argv[] = {name, nullptr};
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-        // Qt's notes about the desktop (no XDG_RUNTIME_DIR on a cluster node...) are not
-        // the user's business here; its errors still are.
-        qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& message) {
-            if (type == QtCriticalMsg || type == QtFatalMsg) std::fprintf(stderr, "accelcal-cli: Qt: %s\n", qPrintable(message));
-        });
-        gui = std::make_unique<QGuiApplication>(argc, argv);
     }
     interrupted = false;
     catchStopSignals(true);

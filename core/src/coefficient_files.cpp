@@ -15,6 +15,7 @@
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
 #include "accelcal/findings.h"
+#include "text/csv_fields.h"
 #include "text/number_format.h"
 
 namespace accelcal {
@@ -281,38 +282,6 @@ std::string formatG(double v) { return std::isfinite(v) ? text::formatRoundTrip(
 
 }  // namespace
 
-std::vector<std::string> splitCsvLine(const std::string& line, char separator) {
-    std::vector<std::string> fields;
-    std::string field;
-    bool inQuotes = false;
-    bool atFieldStart = true;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (inQuotes) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-                field += '"';
-                ++i;
-            } else if (c == '"') {
-                inQuotes = false;
-            } else {
-                field += c;
-            }
-        } else if (c == '"' && atFieldStart) {
-            inQuotes = true;  // a quote opens a field only at its start; elsewhere it is text
-        } else if (c == separator) {
-            fields.push_back(field);
-            field.clear();
-            atFieldStart = true;
-            continue;
-        } else {
-            field += c;
-        }
-        atFieldStart = false;
-    }
-    fields.push_back(field);
-    return fields;
-}
-
 CoefficientRecord readCoefficients(const std::string& path, const std::string& recordingName) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path, "", std::filesystem::is_directory(path) ? "this is a folder, not a coefficient file" : "cannot open the file");
@@ -331,19 +300,6 @@ std::string ggirCsvHeader() {
     return "filename,scale.x,scale.y,scale.z,offset.x,offset.y,offset.z,temperature.offset.x,temperature.offset.y,"
            "temperature.offset.z,meantempcal,cal.error.start,cal.error.end,n.10sec.windows,n.hours.considered,"
            "use.temperature,QCmessage,device.serial.number\n";
-}
-
-namespace {
-// In double quotes, as R writes its strings.
-std::string quoted(const std::string& text) {
-    std::string out = "\"";
-    for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return out + "\"";
-}
-}  // namespace
-
-std::string csvField(const std::string& text) {
-    return text.find_first_of(",\"\n\r") == std::string::npos ? text : quoted(text);
 }
 
 bool fittedOnOwnData(const CoefficientRecord& r) {
@@ -392,7 +348,7 @@ std::string ggirCsvRow(const CoefficientRecord& r) {
     const bool t = c.usesTemperature();
     std::ostringstream row;
     // Quoted, as R writes names; one with a quote in it bare, as fread reads it back.
-    row << (r.recording.find('"') == std::string::npos ? quoted(r.recording) : r.recording);
+    row << (r.recording.find('"') == std::string::npos ? quotedCsvField(r.recording) : r.recording);
     for (double v : c.scale) row << ',' << formatG(v);
     for (double v : c.offsetG) row << ',' << formatG(v);
     for (double v : c.temperatureCoefficientGPerC) row << ',' << formatG(t ? v : 0.0);
@@ -402,7 +358,7 @@ std::string ggirCsvRow(const CoefficientRecord& r) {
     const double meantempcal = t ? c.referenceTemperatureC : 0.0;
     row << ',' << formatG(meantempcal) << ',' << formatG(r.errorBeforeMg / 1000) << ','
         << formatG(r.errorAfterMg / 1000) << ',' << r.stillWindows << ',' << formatG(r.consideredHours) << ','
-        << (t ? "TRUE" : "FALSE") << ',' << quoted(r.qc) << ',' << quoted(r.serial) << '\n';
+        << (t ? "TRUE" : "FALSE") << ',' << quotedCsvField(r.qc) << ',' << quotedCsvField(r.serial) << '\n';
     return row.str();
 }
 

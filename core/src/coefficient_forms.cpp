@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "accelcal/coefficient_files.h"
+#include "text/csv_fields.h"
 #include "text/number_format.h"
 
 namespace accelcal {

@@ -9,6 +9,7 @@
 #include "accelcal/coefficient_files.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
+#include "text/csv_fields.h"
 
 namespace accelcal {
 namespace {

@@ -11,6 +11,7 @@
 #include "accelcal/coefficient_files.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
+#include "text/csv_fields.h"
 #include "text/number_format.h"
 
 namespace accelcal {

@@ -15,3 +15,8 @@ accelcal_add_test(test_study_folder SOURCES test_study_folder.cpp LIBS nlohmann_
 target_compile_definitions(test_study_folder PRIVATE ACCELCAL_CLI="$<TARGET_FILE:accelcal-cli>")
 add_dependencies(test_study_folder accelcal-cli)
 set_tests_properties(test_study_folder PROPERTIES TIMEOUT 600)
+
+# The command line links no desktop stack; --report goes through the plugin.
+add_test(NAME cli_without_desktop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_without_desktop.sh $<TARGET_FILE:accelcal-cli>
+                 $<TARGET_FILE:accelcal_report_plugin> $<TARGET_FILE:accelcal_core>)

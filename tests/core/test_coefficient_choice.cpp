@@ -21,6 +21,7 @@
 #include "accelcal/result_json.h"
 #include "accelcal/simulate.h"
 #include "accelcal/still_point_tables.h"
+#include "text/csv_fields.h"
 #include "device_writers.h"
 #include "test_support.h"
 

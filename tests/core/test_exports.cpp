@@ -15,6 +15,7 @@
 #include "accelcal/pipeline.h"
 #include "accelcal/sample_csv_writer.h"
 #include "accelcal/simulate.h"
+#include "text/csv_fields.h"
 #include "test_support.h"
 
 using namespace accelcal;

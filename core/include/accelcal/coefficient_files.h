@@ -66,10 +66,4 @@ std::string ggirCsvRow(const CoefficientRecord& record);
 /// filename, could not give a row of this file name to its recording ("" when it can).
 std::string ggirUnmatchableName(const std::string& name);
 
-/// Fields of one CSV line (double quotes as R writes them: a quote opens a field only
-/// at its start, and "" in a quoted field is one quote).
-std::vector<std::string> splitCsvLine(const std::string& line, char separator = ',');
-/// A CSV field, in double quotes when it needs them.
-std::string csvField(const std::string& text);
-
 }  // namespace accelcal
