@@ -50,7 +50,7 @@ add_library(accelcal_core SHARED
     src/text/utf8.cpp
     src/readers/csv_dialect.cpp
     src/readers/csv_reader.cpp
-    src/readers/detect.cpp
+    src/readers/formats.cpp
     src/readers/block_sequencer.cpp
     src/readers/cwa_reader.cpp
     src/readers/geneactiv_reader.cpp

@@ -30,6 +30,7 @@
 #include "accelcal/version.h"
 #include "accelcal/coefficient_files.h"
 #include "accelcal/exclusions.h"
+#include "accelcal/formats.h"
 #include "accelcal/option_table.h"
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
@@ -51,7 +52,19 @@ namespace accelcal::ui {
 
 namespace {
 constexpr int kRecentFiles = 10;
+
+// "*.gt3x *.cwa *.cwa.gz ...": every format's endings (formats.h), for the open dialog.
+QString recordingGlobs() {
+    QStringList globs;
+    for (const RecordingFormat& format : recordingFormats()) {
+        std::vector<std::string> endings = format.extensions;
+        endings.insert(endings.end(), format.dialogOnlyExtensions.begin(), format.dialogOnlyExtensions.end());
+        for (const std::string& ending : endings)
+            if (!globs.contains("*." + QString::fromStdString(ending))) globs << "*." + QString::fromStdString(ending);
+    }
+    return globs.join(' ');
 }
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setWindowTitle("accelcal");
@@ -187,7 +200,7 @@ void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::openDialog);
     open->setShortcut(QKeySequence::Open);
-    open->setToolTip(tr("Open a recording: .cwa, .bin, .gt3x, ActiLife CSV or plain CSV (Ctrl+O)"));
+    open->setToolTip(tr("Open a recording: %1 (Ctrl+O)").arg(QString::fromStdString(formatDescriptions())));
     file->addAction(tr("Open CSV &with options…"), this, &MainWindow::openCsvDialog)
         ->setToolTip(tr("Open a CSV choosing its columns, units, rate and delimiter (remembered for files named alike)"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
@@ -285,7 +298,7 @@ void MainWindow::buildActions() {
 void MainWindow::openDialog() {
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Open a recording"), lastFolder_,
-        tr("Recordings (*.cwa *.cwa.gz *.bin *.gt3x *.csv *.csv.gz *.txt);;All files (*)"));
+        tr("Recordings (%1);;All files (*)").arg(recordingGlobs()));
     if (!path.isEmpty()) open(path);
 }
 

@@ -14,6 +14,7 @@
 
 #include "accelcal/error.h"
 #include "accelcal/exclusions.h"
+#include "accelcal/formats.h"
 #include "accelcal/input_identity.h"
 #include "accelcal/option_table.h"
 #include "accelcal/output_file.h"
@@ -38,8 +39,8 @@ siteB/P01.csv never share a result), then rebuilds from every result in DIR a
 summary (DIR/accelcal-summary.csv: a row per recording) and the coefficients in
 GGIR's backup.cal.coef form (DIR/accelcal-ggir-coefficients.csv) and in
 biobank's files.csv form (DIR/accelcal-biobank-files.csv). INPUT is a
-file, a folder (its .csv, .cwa, .bin, .gt3x recordings; CSV files whose first
-lines are not a recording are listed as skipped) or a quoted glob pattern. A
+file, a folder (its recordings, by --extensions; CSV files whose first lines
+are not a recording are listed as skipped) or a quoted glob pattern. A
 file that fails is reported on stderr (one line naming it) and the others go
 on. A result in DIR of the same file (path, size, modification time, first and
 last blocks) made with the same options is kept (--force redoes it). Ctrl-C,
@@ -52,8 +53,9 @@ Inputs and outputs
                        (may be given more than once)
   --recursive          look for recordings in subfolders of a folder too
   --extensions LIST    the extensions taken from folders and patterns
-                       (default csv,cwa,bin,gt3x; .gz of them too)
-  --corrected          also write DIR/<file name>.<tag>.corrected.csv: the
+)";
+// Then the default extensions, from the formats' table (formats.h).
+const char* const kHelpOutputs = R"(  --corrected          also write DIR/<file name>.<tag>.corrected.csv: the
                        recording with the calibration applied
                        (time,x,y,z[,temperature])
   --gzip               ... compressed (.corrected.csv.gz)
@@ -154,7 +156,10 @@ std::string numberOptionsHelp(std::string_view group) {
 }  // namespace
 
 std::string calibrateHelp() {
-    return std::string(kHelpHead) + "Still windows\n" + numberOptionsHelp("Still windows") + kHelpStill +
+    std::string extensions;
+    for (const std::string& e : recordingExtensions()) extensions += (extensions.empty() ? "" : ",") + e;
+    return std::string(kHelpHead) + "                       (default " + extensions + ")\n" + kHelpOutputs +
+           "Still windows\n" + numberOptionsHelp("Still windows") + kHelpStill +
            "Fit and acceptance\n" + kHelpFit + numberOptionsHelp("Fit and acceptance") + kHelpTail;
 }
 

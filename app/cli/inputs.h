@@ -10,12 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/formats.h"
+
 namespace accelcal::cli {
 
 struct InputOptions {
     bool recursive = false;  // folders: descend into subfolders
     /// Extensions taken from folders and patterns (any case; ".gz" of any of them too).
-    std::vector<std::string> extensions = {"csv", "cwa", "bin", "gt3x"};
+    std::vector<std::string> extensions = recordingExtensions();
 };
 
 struct SkippedInput {

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "accelcal/formats.h"
 #include "accelcal/version.h"
 #include "main_window.h"
 #include "time_chart_view.h"
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
                                      "threshold by eye, calibrate, export.");
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument("file", "a recording to open (.cwa, .bin, .gt3x, ActiLife CSV, CSV)", "[file]");
+    parser.addPositionalArgument("file", QString::fromStdString("a recording to open (" + accelcal::formatDescriptions() + ")"),
+                                 "[file]");
     parser.process(app);
     accelcal::ui::MainWindow window;  // sized as it was left, or to fit the screen
     window.show();

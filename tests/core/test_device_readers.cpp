@@ -14,6 +14,7 @@
 
 #include "accelcal/datetime.h"
 #include "accelcal/pipeline.h"
+#include "accelcal/formats.h"
 #include "accelcal/readers.h"
 #include "posture_study.h"
 #include "test_support.h"
@@ -67,7 +68,7 @@ private slots:
     // ---- Axivity .cwa --------------------------------------------------------------
     void ax3() {
         ACCELCAL_SHARED_FILE(path, "data/cwa/ax3_testfile.cwa");
-        QCOMPARE(detectFormat(path), std::string("cwa"));
+        QCOMPARE(detectFormat(path).name, std::string("cwa"));
         const test::Recording r = test::readAllSamples(path);
         const SampleChunk& s = r.samples;
         QCOMPARE(r.info.device, std::string("Axivity AX3"));
@@ -143,7 +144,7 @@ private slots:
         QCOMPARE(test::readAllSamples(gz).samples.size(), std::size_t(17400));
         // Content, not the name, says what a file is.
         const std::string renamed = copyTruncated(path, "looks-like.csv", 1 << 20);
-        QCOMPARE(detectFormat(renamed), std::string("cwa"));
+        QCOMPARE(detectFormat(renamed).name, std::string("cwa"));
         // Cut in the header, and cut inside a block.
         EXPECT_ERROR(copyTruncated(path, "cut-header.cwa", 700), "its 1024-byte header is incomplete");
         const test::Recording cut = test::readAllSamples(copyTruncated(path, "cut-block.cwa", 1024 + 10 * 512 + 100));
@@ -156,7 +157,7 @@ private slots:
     // ---- GENEActiv .bin -------------------------------------------------------------
     void geneactiv() {
         ACCELCAL_SHARED_FILE(path, "data/geneactiv/GENEActiv_testfile.bin");
-        QCOMPARE(detectFormat(path), std::string("bin"));
+        QCOMPARE(detectFormat(path).name, std::string("bin"));
         const test::Recording r = test::readAllSamples(path);
         const SampleChunk& s = r.samples;
         QCOMPARE(r.info.nominalRateHz, 85.7);
@@ -221,7 +222,7 @@ private slots:
     // ---- ActiGraph .gt3x and ActiLife CSV ---------------------------------------------
     void gt3xAsGgirReadsIt() {
         ACCELCAL_SHARED_FILE(path, "data/gt3x/GGIR_actigraph_testfile.gt3x");
-        QCOMPARE(detectFormat(path), std::string("gt3x"));
+        QCOMPARE(detectFormat(path).name, std::string("gt3x"));
         ReadOptions noFill;
         noFill.fillIdleSleep = false;  // GGIR reads through read.gt3x without imputation
         const test::Recording r = test::readAllSamples(path, noFill);
@@ -255,7 +256,7 @@ private slots:
         QFETCH(int, rows);
         ACCELCAL_SHARED_FILE(a, gt3x.toStdString());
         ACCELCAL_SHARED_FILE(b, csv.toStdString());
-        QCOMPARE(detectFormat(b), std::string("actilife-csv"));
+        QCOMPARE(detectFormat(b).name, std::string("actilife-csv"));
         const test::Recording g = test::readAllSamples(a);
         const test::Recording c = test::readAllSamples(b);
         QCOMPARE(c.samples.size(), std::size_t(rows));

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "accelcal/formats.h"
 #include "accelcal/pipeline.h"
 #include "accelcal/simulate.h"
 #include "device_writers.h"
@@ -37,7 +38,7 @@ class DeviceRoundTripTest : public QObject {
             else if (std::string(format) == "bin") test::writeGeneactivBin(source, path);
             else test::writeGt3x(source, path);
         }
-        QCOMPARE(detectFormat(path), std::string(format));
+        QCOMPARE(detectFormat(path).name, std::string(format));
         const test::Recording back = test::readAllSamples(path);
         SimulatedRecording again(o);
         SampleChunk c;

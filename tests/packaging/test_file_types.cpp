@@ -4,7 +4,9 @@
 // database, then asked through Qt's QMimeDatabase (KDE's file managers use it) for
 // real recordings of ../shared/data under neutral names, so only their content can
 // tell. The negative cases (an old GENEA file, the Activinsights Band, a plain zip, a
-// CSV) must not be taken for recordings of the devices.
+// CSV) must not be taken for recordings of the devices. The declared types and the
+// desktop entry's must be the formats' table's (formats.h), and accelcal's own
+// detection must give each real file the type the file manager gives it.
 #include <QDir>
 #include <QFile>
 #include <QMimeDatabase>
@@ -12,7 +14,11 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QXmlStreamReader>
 
+#include <set>
+
+#include "accelcal/formats.h"
 #include "test_support.h"
 
 class FileTypes : public QObject {
@@ -68,6 +74,45 @@ private slots:
         QFETCH(QString, type);
         ACCELCAL_SHARED_FILE(path, file.toStdString());
         QCOMPARE(typeOf(path, "recording.dat"), type);
+        QCOMPARE(QString::fromStdString(accelcal::detectFormat(path).mimeType), type);
+    }
+
+    void theDeclaredTypesAreTheFormatsTable() {
+        // The device types: each format's own type, with globs only of its extensions.
+        std::set<QString> tableTypes, declaredTypes;
+        for (const accelcal::RecordingFormat& f : accelcal::recordingFormats())
+            if (f.mimeType != "text/csv") tableTypes.insert(QString::fromStdString(f.mimeType));
+        QFile xml(QStringLiteral(ACCELCAL_SOURCE_DIR "/packaging/accelcal-mime.xml"));
+        QVERIFY(xml.open(QIODevice::ReadOnly));
+        QXmlStreamReader r(&xml);
+        QString type;
+        while (!r.atEnd()) {
+            if (r.readNext() != QXmlStreamReader::StartElement) continue;
+            if (r.name() == QLatin1String("mime-type")) {
+                type = r.attributes().value("type").toString();
+                declaredTypes.insert(type);
+            } else if (r.name() == QLatin1String("glob")) {
+                const QString pattern = r.attributes().value("pattern").toString();
+                bool ownExtension = false;
+                for (const accelcal::RecordingFormat& f : accelcal::recordingFormats())
+                    for (const std::string& e : f.extensions)
+                        ownExtension |= f.mimeType == type.toStdString() && pattern == "*." + QString::fromStdString(e);
+                QVERIFY2(ownExtension, qPrintable(type + " declares " + pattern + ", not an extension of its format"));
+            }
+        }
+        QVERIFY2(!r.hasError(), qPrintable(r.errorString()));
+        QVERIFY(declaredTypes == tableTypes);
+        // The desktop entry offers accelcal for every format's type, CSV included.
+        std::set<QString> offered, all;
+        for (const accelcal::RecordingFormat& f : accelcal::recordingFormats()) all.insert(QString::fromStdString(f.mimeType));
+        QFile desktop(QStringLiteral(ACCELCAL_SOURCE_DIR "/packaging/org.accelcal.accelcal.desktop"));
+        QVERIFY(desktop.open(QIODevice::ReadOnly | QIODevice::Text));
+        while (!desktop.atEnd()) {
+            const QString line = QString::fromUtf8(desktop.readLine()).trimmed();
+            if (line.startsWith("MimeType="))
+                for (const QString& t : line.mid(9).split(';', Qt::SkipEmptyParts)) offered.insert(t);
+        }
+        QVERIFY(offered == all);
     }
 
     void devicesByName() {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Opening a recording: the format is found from the file's content, not its name, and
-// the matching reader is returned. One reader per format lives in core/src/readers/.
+// Opening a recording: the format is found from the file's content, not its name
+// (formats.h), and the matching reader is returned. One reader per format lives in
+// core/src/readers/.
 #pragma once
 
 #include <memory>
@@ -36,9 +37,6 @@ struct ReadOptions {
     bool fillIdleSleep = true;
 };
 
-/// The formats accelcal knows, as named in results ("csv", ...), found by content.
-/// Throws Error naming the file when the content is not a known format.
-std::string detectFormat(const std::string& path);
 
 /// For the files of a folder: false, with the reason, when a text file's first lines are
 /// plainly not a recording (a participant sheet: no column named x, y or z, and fewer
