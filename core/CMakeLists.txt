@@ -33,6 +33,7 @@ add_library(accelcal_core SHARED
     src/findings.cpp
     src/identifiability.cpp
     src/calibration.cpp
+    src/calibration_state.cpp
     src/fit/closest_point_iteration.cpp
     src/fit/robust_fit.cpp
     src/pipeline.cpp

@@ -88,26 +88,20 @@ ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent),
 
 QString ResultsPanel::verdict() const { return verdict_->text(); }
 
-// The verdict in bold, then the other findings: one statement of what is applied, never
-// two that contradict ("Rejected by you ... Accepted: ...", "Not applied. Not applied: ...").
-QString ResultsPanel::verdictHtml(const CalibrationResult& r, bool rejected, bool applied) {
+// The verdict in bold, then the other findings, green when the coefficients are
+// applied. A rejected fit's own verdict is already a note (CalibrationState::effective).
+QString ResultsPanel::verdictHtml(const CalibrationResult& r) {
     QStringList rest;
     for (std::size_t i = 1; i < r.findings.size(); ++i) rest << QString::fromStdString(r.findings[i].sentence).toHtmlEscaped();
-    QString head = r.findings.empty() ? QString() : QString::fromStdString(r.findings.front().sentence).toHtmlEscaped();
-    if (rejected) {
-        // The fit passed every check; the person decided otherwise.
-        const QString fit = head.startsWith("Accepted: ") ? head.mid(10) : head;
-        head = tr("Rejected by you: identity is applied.");
-        rest.prepend(tr("The fit had passed the checks: %1").arg(fit));
-    }
-    return QString("<div style='color:%1'><b>%2</b><br>%3</div>").arg(applied ? "#1a7f37" : "#cf222e", head, rest.join("<br>"));
+    const QString head = r.findings.empty() ? QString() : QString::fromStdString(r.findings.front().sentence).toHtmlEscaped();
+    return QString("<div style='color:%1'><b>%2</b><br>%3</div>").arg(r.accepted ? "#1a7f37" : "#cf222e", head, rest.join("<br>"));
 }
 QString ResultsPanel::summary() const { return summary_->text(); }
 
 void ResultsPanel::update() {
     const bool fromFile = session_->source() == Session::Source::File;
     const std::optional<CalibrationResult>& fit = session_->result();
-    const CalibrationResult* r = fromFile ? &session_->fileEvaluation() : (fit ? &*fit : nullptr);
+    const CalibrationResult* r = fromFile || fit ? &session_->effective() : nullptr;
     if (!session_->hasRecording()) status_->setText(tr("Open a recording."));
     else if (fromFile) status_->setText(tr("Coefficients from %1.").arg(QString::fromStdString(session_->fileCoefficients().source)));
     else if (!r) status_->setText(tr("Not calibrated yet: set the threshold, then Calibrate (F5)."));
@@ -121,14 +115,12 @@ void ResultsPanel::update() {
         }
     if (r) {
         summary_->setText(summaryLines(*r).join("\n"));
-        const bool rejected = r->accepted && session_->rejected() && !fromFile;
-        const bool applied = r->accepted && !rejected;
-        verdict_->setText(verdictHtml(*r, rejected, applied));
+        verdict_->setText(verdictHtml(*r));
     } else {
         summary_->clear();
         verdict_->clear();
     }
-    reject_->setEnabled(r && r->accepted && !fromFile);
+    reject_->setEnabled(fit && fit->accepted && !fromFile);  // the fit's own verdict, before any Reject
     if (!reject_->isEnabled() && reject_->isChecked()) {
         const QSignalBlocker block(reject_);
         reject_->setChecked(false);

@@ -34,7 +34,7 @@ signals:
     void saveRequested();
 
 private:
-    static QString verdictHtml(const CalibrationResult& result, bool rejected, bool applied);
+    static QString verdictHtml(const CalibrationResult& result);
     void update();
     void fillComparison();
     Session* session_;

@@ -13,7 +13,7 @@
 
 namespace accelcal::ui {
 
-Session::Session(QObject* parent) : QObject(parent), features_(std::make_shared<FeatureSet>()) {
+Session::Session(QObject* parent) : QObject(parent) {
     connect(&task_, &BackgroundTask::progressed, this, &Session::progressed);
     connect(&task_, &BackgroundTask::finished, this, &Session::finishTask);
 }
@@ -46,47 +46,50 @@ void Session::open(const QString& path, const ReadOptions& read) {
 }
 
 void Session::setMethod(FitMethod method) {
-    if (method == calibration_.method) return;
-    calibration_.method = method;
-    markStale();
+    if (method == calibrationOptions().method) return;
+    CalibrationOptions options = calibrationOptions();
+    options.method = method;
+    const bool wasStale = resultStale();
+    state_.setCalibrationOptions(options);
+    markStale(wasStale);
 }
 
-void Session::markStale() {
-    if (result_ && !stale_) {
-        stale_ = true;
-        emit calibrationChanged();
+// The state has marked a fit stale and judges file coefficients again: the views follow
+// (once when a fit turns stale, not at every step of a threshold drag).
+void Session::markStale(bool wasStale) {
+    if ((result() && !wasStale) || source() == Source::File) emit calibrationChanged();
+}
+
+Session::Source Session::source() const {
+    switch (state_.source()) {
+        case CalibrationState::Source::Given: return Source::File;
+        case CalibrationState::Source::Fit: return Source::Fit;
+        case CalibrationState::Source::None: break;
     }
-    if (source_ == Source::File) {
-        evaluateFile();
-        emit calibrationChanged();
-    }
+    return Source::None;
 }
 
 void Session::calibrate() {
     if (!recording_ || busy()) return;
     job_ = Job::Fit;
-    const StillPoints points = stillPoints();
-    const CalibrationOptions options = calibration_;
-    task_.start([this, points, options](const Progress& progress) {
+    task_.start([this, fit = state_.fitJob()](const Progress& progress) {
         progress.update(0, "fitting");
-        pendingResult_ = accelcal::calibrate(points, options, progress);
+        pendingResult_ = fit(progress);
     });
-    emit busyChanged(true, tr("Fitting (%1) on %2 still windows").arg(methodName(calibration_.method)).arg(points.size()));
+    emit busyChanged(true, tr("Fitting (%1) on %2 still windows").arg(methodName(calibrationOptions().method)).arg(still().windows.size()));
 }
 
 void Session::compareMethods() {
     if (!recording_ || busy()) return;
     job_ = Job::Compare;
-    const StillPoints points = stillPoints();
-    const CalibrationOptions options = calibration_;
-    task_.start([this, points, options](const Progress& progress) {
+    std::vector<std::pair<FitMethod, std::function<CalibrationResult(const Progress&)>>> fits;
+    for (FitMethod m : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust}) fits.emplace_back(m, state_.fitJob(m));
+    task_.start([this, fits](const Progress& progress) {
         std::vector<CalibrationResult> results;
         int done = 0;
-        for (FitMethod m : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust}) {
-            progress.update(done++ / 3.0, methodName(m));
-            CalibrationOptions o = options;
-            o.method = m;
-            results.push_back(accelcal::calibrate(points, o, progress));
+        for (const auto& [method, fit] : fits) {
+            progress.update(done++ / 3.0, methodName(method));
+            results.push_back(fit(progress));
         }
         pendingComparison_ = std::move(results);
     });
@@ -107,40 +110,12 @@ void Session::exportCorrected(const QString& path, const Coefficients& coefficie
 }
 
 FileCalibration Session::snapshot() const {
-    FileCalibration f;
-    if (!recording_) return f;
-    f.info = recording_->info;
-    f.features = *features_;
-    f.still = still_;
-    f.options.read = readOptions_;
-    f.options.features = featureOptions_;
-    f.options.stillness = stillness_;
-    f.options.calibration = calibration_;
-    f.options.calibration.gates.sphereCriterionG = sphereCriterionG_;
-    if (source_ == Source::File) {
-        f.result = fileEvaluation_;
-    } else if (result_) {
-        f.result = *result_;
-        if (rejected_) {
-            f.result.accepted = false;
-            f.result.findings.insert(f.result.findings.begin(),
-                                     makeFinding(finding::kRejectedByUser, FindingKind::Verdict,
-                                                 "Rejected by the user: identity is applied."));
-        }
-    } else {
-        // Not calibrated yet: the still windows as they are, and the gates' verdict.
-        const StillPoints points = stillPoints();
-        f.result.stillWindows = points.size();
-        f.result.errorBeforeMg = calibrationErrorG(points, Coefficients{}) * 1000;
-        f.result.gates = checkGates(points, calibration_.gates);
-        f.result.findings.push_back(makeFinding(finding::kNotFittedYet, FindingKind::Verdict, "Not calibrated yet."));
-    }
-    return f;
+    return recording_ ? state_.snapshot() : FileCalibration{};
 }
 
 void Session::rejectCalibration(bool rejected) {
-    if (rejected_ == rejected) return;
-    rejected_ = rejected;
+    if (state_.rejected() == rejected) return;
+    state_.setRejected(rejected);
     emit calibrationChanged();
 }
 
@@ -151,59 +126,44 @@ bool Session::loadCoefficients(const QString& path) {
         emit loadFailed(path, QString::fromUtf8(e.what()));
         return false;
     }
-    source_ = Source::File;
-    evaluateFile();
+    judgeFile();
     emit calibrationChanged();
     return true;
 }
 
 void Session::clearFileCoefficients() {
-    if (source_ != Source::File) return;
-    source_ = result_ ? Source::Fit : Source::None;
+    if (source() != Source::File) return;
+    state_.clearGiven();
     emit calibrationChanged();
 }
 
-// How coefficients from another recording do on this one's still windows, and
-// whether they pass the QC here.
-void Session::evaluateFile() {
-    // As the command line judges them: of another device serial they are refused.
+// Coefficients from another recording, as the command line takes them: of another
+// device serial they are refused; the state judges them on this recording.
+void Session::judgeFile() {
     CoefficientTarget target;
     if (recording_)
-        target = {recording_->info.path, recording_->info.serial, recording_->features.timeline.firstS,
-                  recording_->features.timeline.lastS};
-    fileEvaluation_ = evaluateGivenCoefficients(stillPoints(), givenFromRecord(file_, target, false),
-                                                recording_ && recording_->info.hasTemperature, calibration_);
-}
-
-Coefficients Session::applied() const {
-    if (source_ == Source::File) return fileEvaluation_.applied();
-    if (source_ == Source::Fit && result_ && !rejected_) return result_->applied();
-    return Coefficients{};
-}
-
-std::optional<Coefficients> Session::shown() const {
-    if (source_ == Source::File) return fileEvaluation_.coefficients;
-    if (result_ && result_->fitted) return result_->coefficients;
-    return std::nullopt;
+        target = {recording_->info.path, recording_->info.serial, features().timeline.firstS, features().timeline.lastS};
+    state_.setGiven(givenFromRecord(file_, target, false));
 }
 
 QString Session::shownLabel() const {
-    if (source_ == Source::File) return fileEvaluation_.accepted ? tr("corrected") : tr("loaded coefficients, not applied");
-    if (result_ && rejected_) return tr("the fit you rejected, not applied");
-    if (result_ && result_->fitted && !result_->accepted) return tr("the refused fit, not applied");
+    const CalibrationResult& r = effective();
+    if (source() == Source::File) return r.accepted ? tr("corrected") : tr("loaded coefficients, not applied");
+    if (result() && rejected()) return tr("the fit you rejected, not applied");
+    if (result() && result()->fitted && !r.accepted) return tr("the refused fit, not applied");
     return tr("corrected");
 }
 
 int Session::windowAt(double t) const {
-    const auto& w = features_->windows;
+    const auto& w = features().windows;
     auto it = std::upper_bound(w.begin(), w.end(), t, [](double v, const Window& x) { return v < x.startS; });
     if (it == w.begin()) return -1;
     --it;
-    return t < it->startS + features_->windowS ? static_cast<int>(it - w.begin()) : -1;
+    return t < it->startS + features().windowS ? static_cast<int>(it - w.begin()) : -1;
 }
 
 void Session::selectWindow(int index) {
-    if (index >= static_cast<int>(features_->windows.size())) index = -1;
+    if (index >= static_cast<int>(features().windows.size())) index = -1;
     if (index == selectedWindow_) return;
     selectedWindow_ = index;
     emit selectedWindowChanged(index);
@@ -233,10 +193,7 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
     if (cancelled) emit taskCancelled();
     if (job == Job::Fit || job == Job::Compare) {
         if (ok && job == Job::Fit) {
-            result_ = std::move(pendingResult_);
-            stale_ = false;
-            rejected_ = false;
-            if (source_ != Source::File) source_ = Source::Fit;
+            state_.setFit(std::move(*pendingResult_));
         } else if (ok) {
             comparison_ = std::move(pendingComparison_);
         } else if (!cancelled) {
@@ -248,17 +205,16 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
     } else if (job == Job::Load) {
         if (ok) {
             recording_ = std::move(loaded_);
-            features_ = std::shared_ptr<const FeatureSet>(recording_, &recording_->features);
             path_ = pendingPath_;
-            readOptions_ = pendingReadOptions_;
-            result_.reset();
+            StillnessOptions stillness = this->stillness();
+            stillness.exclusions.clear();  // they belonged to the recording before
+            state_.setStillness(std::move(stillness));
+            state_.setReadOptions(pendingReadOptions_);
+            state_.setRecording(recording_->info, std::shared_ptr<const FeatureSet>(recording_, &recording_->features));
             comparison_.clear();
-            stale_ = rejected_ = false;
-            source_ = source_ == Source::File ? Source::File : Source::None;
             selectedWindow_ = -1;
-            stillness_.exclusions.clear();  // they belonged to the recording before
             select();
-            if (source_ == Source::File) evaluateFile();
+            if (source() == Source::File) judgeFile();  // against this recording's serial
             emit recordingChanged();
             emit exclusionsChanged();
             emit selectionChanged();
@@ -276,56 +232,62 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             emit loadFailed(pendingPath_, error);
     } else if (job == Job::Features) {
         if (ok) {
-            features_ = std::move(recomputed_);
+            const bool wasStale = resultStale();
+            state_.setFeatures(std::move(recomputed_));
             selectedWindow_ = -1;
             select();
             emit featuresChanged();
             emit selectionChanged();
-            markStale();
+            markStale(wasStale);
         }
         recomputed_.reset();
     }
     // The window length may have changed while another task ran.
-    if (recording_ && features_->windowS != featureOptions_.windowS && !busy()) {
+    if (recording_ && features().windowS != featureOptions_.windowS && !busy()) {
         const double wanted = featureOptions_.windowS;
-        featureOptions_.windowS = features_->windowS;
+        featureOptions_.windowS = features().windowS;
         setWindowS(wanted);
     }
 }
 
+void Session::setStillness(StillnessOptions stillness, bool exclusionsChanged) {
+    const bool wasStale = resultStale();
+    state_.setStillness(std::move(stillness));
+    select();
+    if (exclusionsChanged) emit this->exclusionsChanged();
+    emit selectionChanged();
+    markStale(wasStale);
+}
+
 void Session::setThresholdMg(double mg) {
     const double g = inRange("threshold", mg) / 1000.0;
-    if (g == stillness_.sdThresholdG || !(g > 0)) return;
-    stillness_.sdThresholdG = g;
-    select();
-    emit selectionChanged();
-    markStale();
+    if (g == stillness().sdThresholdG || !(g > 0)) return;
+    StillnessOptions options = stillness();
+    options.sdThresholdG = g;
+    setStillness(std::move(options));
 }
 
 void Session::setGuardG(double g) {
     g = inRange("guard", g);
-    if (g == stillness_.meanGuardG || !(g > 0)) return;
-    stillness_.meanGuardG = g;
-    select();
-    emit selectionChanged();
-    markStale();
+    if (g == stillness().meanGuardG || !(g > 0)) return;
+    StillnessOptions options = stillness();
+    options.meanGuardG = g;
+    setStillness(std::move(options));
 }
 
 void Session::setExclusions(std::vector<Exclusion> exclusions) {
     std::sort(exclusions.begin(), exclusions.end(), [](const Exclusion& a, const Exclusion& b) { return a.startS < b.startS; });
-    if (exclusions == stillness_.exclusions) return;
-    stillness_.exclusions = std::move(exclusions);
-    select();
-    emit exclusionsChanged();
-    emit selectionChanged();
-    markStale();
+    if (exclusions == stillness().exclusions) return;
+    StillnessOptions options = stillness();
+    options.exclusions = std::move(exclusions);
+    setStillness(std::move(options), true);
 }
 
 void Session::addExclusion(double startS, double endS, const std::string& reason) {
     if (!(endS > startS)) return;
     std::vector<Exclusion> merged;
     Exclusion added{startS, endS, reason};
-    for (const Exclusion& e : stillness_.exclusions) {
+    for (const Exclusion& e : stillness().exclusions) {
         if (e.endS < added.startS || e.startS > added.endS) {
             merged.push_back(e);
             continue;
@@ -340,23 +302,16 @@ void Session::addExclusion(double startS, double endS, const std::string& reason
 
 void Session::removeExclusionAt(double t) {
     std::vector<Exclusion> kept;
-    for (const Exclusion& e : stillness_.exclusions)
+    for (const Exclusion& e : stillness().exclusions)
         if (!(t >= e.startS && t < e.endS)) kept.push_back(e);
     setExclusions(std::move(kept));
 }
 
+// The views' per-window mask and the live coverage of the still windows selected now.
 void Session::select() {
-    still_ = selectStill(*features_, stillness_);
-    stillMask_.assign(features_->windows.size(), false);
-    std::vector<Vec3> means;
-    means.reserve(still_.windows.size());
-    for (std::uint32_t i : still_.windows) {
-        stillMask_[i] = true;
-        means.push_back(features_->windows[i].meanG);
-    }
-    coverage_ = sphereCoverage(means, sphereCriterionG_);
+    stillMask_.assign(features().windows.size(), false);
+    for (std::uint32_t i : still().windows) stillMask_[i] = true;
+    coverage_ = state_.coverage();
 }
-
-StillPoints Session::stillPoints() const { return gatherStillPoints(*features_, still_); }
 
 }  // namespace accelcal::ui

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "accelcal/calibration.h"
+#include "accelcal/calibration_state.h"
 #include "accelcal/coefficient_files.h"
 #include "accelcal/features.h"
 #include "accelcal/gates.h"
@@ -36,57 +37,57 @@ public:
     // What is loaded (null before the first file).
     std::shared_ptr<const LoadedRecording> recording() const { return recording_; }
     const QString& path() const { return path_; }
-    const FeatureSet& features() const { return *features_; }
+    const FeatureSet& features() const { return state_.features(); }
     bool hasRecording() const { return recording_ != nullptr; }
 
     // Options.
-    const StillnessOptions& stillness() const { return stillness_; }
-    const ReadOptions& readOptions() const { return readOptions_; }
+    const StillnessOptions& stillness() const { return state_.options().stillness; }
+    const ReadOptions& readOptions() const { return state_.options().read; }
     /// Stretches excluded by hand: never still, never data; cleared when another
     /// recording opens.
-    const std::vector<Exclusion>& exclusions() const { return stillness_.exclusions; }
+    const std::vector<Exclusion>& exclusions() const { return stillness().exclusions; }
+    /// The window length asked for (the features may still be computed for another).
     const FeatureOptions& featureOptions() const { return featureOptions_; }
-    double sphereCriterionG() const { return sphereCriterionG_; }
+    double sphereCriterionG() const { return state_.options().calibration.gates.sphereCriterionG; }
 
     // The still windows under the current options, and what they cover.
-    const StillSelection& still() const { return still_; }
+    const StillSelection& still() const { return state_.still(); }
     const std::vector<bool>& stillMask() const { return stillMask_; }  // per window
     const std::array<AxisCoverage, 3>& coverage() const { return coverage_; }
-    StillPoints stillPoints() const;
+    StillPoints stillPoints() const { return state_.points(); }
 
     /// A background job is running, or has ended and not yet been taken in.
     bool busy() const { return job_ != Job::None; }
 
-    // Calibration.
-    const CalibrationOptions& calibrationOptions() const { return calibration_; }
+    // Calibration: what is applied is decided in one place, CalibrationState::effective().
+    const CalibrationOptions& calibrationOptions() const { return state_.options().calibration; }
     /// The last fit (of the chosen method), if any.
-    const std::optional<CalibrationResult>& result() const { return result_; }
+    const std::optional<CalibrationResult>& result() const { return state_.lastFit(); }
     /// All three methods on the same still windows (after compareMethods).
     const std::vector<CalibrationResult>& comparison() const { return comparison_; }
     /// The options or the data changed since the last fit.
-    bool resultStale() const { return stale_; }
+    bool resultStale() const { return state_.fitStale(); }
     /// Where the coefficients to apply come from.
     enum class Source { None, Fit, File };
-    Source source() const { return source_; }
-    /// Coefficients loaded from a file, their description, and how they do on this
-    /// recording's still windows.
+    Source source() const;
+    /// Coefficients loaded from a file, as the file describes them.
     const CoefficientRecord& fileCoefficients() const { return file_; }
-    const CalibrationResult& fileEvaluation() const { return fileEvaluation_; }
     /// The user rejected an accepted fit (identity is applied then).
-    bool rejected() const { return rejected_; }
+    bool rejected() const { return state_.rejected(); }
+    /// The result as it stands (a fit, file coefficients judged here, a fit the user
+    /// rejected, or not fitted yet): what every view and output shows and applies.
+    const CalibrationResult& effective() const { return state_.effective(); }
     /// What the coefficients shown() are, for a legend: "corrected" when they are
     /// applied, else "the refused fit, not applied" and the like.
     QString shownLabel() const;
-    /// The coefficients to apply now: an accepted fit the user did not reject, or
-    /// coefficients from a file that pass the QC on this recording; identity otherwise.
-    Coefficients applied() const;
+    /// The coefficients to apply now: effective()'s (identity unless accepted).
+    Coefficients applied() const { return state_.effective().applied(); }
     /// The coefficients the sphere view shows corrected points with (a fit's, even
     /// refused, so that it can be judged; or a file's).
-    std::optional<Coefficients> shown() const;
+    std::optional<Coefficients> shown() const { return state_.shown(); }
 
     /// The calibration as it stands, for saving and reports: the recording, its
-    /// windows, the options and the result shown (a fit, file coefficients judged here,
-    /// or a fit the user rejected, which then says so and applies identity).
+    /// windows, the options and effective().
     FileCalibration snapshot() const;
 
     /// The window the user picked (index into features().windows), -1 for none.
@@ -137,10 +138,11 @@ signals:
 private:
     void select();
     void finishTask(bool ok, bool cancelled, const QString& error);
+    void setStillness(StillnessOptions stillness, bool exclusionsChanged = false);
+    void markStale(bool wasStale);
+    void judgeFile();
 
     BackgroundTask task_;
-    void markStale();
-    void evaluateFile();
 
     enum class Job { None, Load, Features, Fit, Compare, Export } job_ = Job::None;
     QString pendingPath_;
@@ -148,26 +150,18 @@ private:
     std::uint64_t memoryBudgetBytes_ = 0;
     std::shared_ptr<LoadedRecording> loaded_;             // the task's result
     std::shared_ptr<FeatureSet> recomputed_;              // the task's result
+    ReadOptions pendingReadOptions_;
+    std::optional<CalibrationResult> pendingResult_;      // the task's result
+    std::vector<CalibrationResult> pendingComparison_;    // the task's result
 
     std::shared_ptr<const LoadedRecording> recording_;
-    std::shared_ptr<const FeatureSet> features_;
     QString path_;
     FeatureOptions featureOptions_;
-    ReadOptions readOptions_, pendingReadOptions_;
-    StillnessOptions stillness_;
-    double sphereCriterionG_ = 0.3;
-    StillSelection still_;
+    CalibrationState state_;
     std::vector<bool> stillMask_;
     std::array<AxisCoverage, 3> coverage_{};
-
-    CalibrationOptions calibration_;
-    std::optional<CalibrationResult> result_, pendingResult_;
-    std::vector<CalibrationResult> comparison_, pendingComparison_;
-    bool stale_ = false;
-    bool rejected_ = false;
-    Source source_ = Source::None;
+    std::vector<CalibrationResult> comparison_;
     CoefficientRecord file_;
-    CalibrationResult fileEvaluation_;
     int selectedWindow_ = -1;
 };
 

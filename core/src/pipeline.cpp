@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "accelcal/pipeline.h"
 
+#include "accelcal/calibration_state.h"
 #include "accelcal/coefficient_choice.h"
 #include "accelcal/option_table.h"
 #include "accelcal/still_point_tables.h"
@@ -10,28 +11,24 @@ namespace accelcal {
 FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
                                   const PipelineOptions& options, const Progress& progress) {
     validate(options);
-    FileCalibration out;
-    out.info = std::move(info);
-    out.features = std::move(features);
-    out.options = options;
-    out.still = selectStill(out.features, options.stillness);
-    const StillPoints points = gatherStillPoints(out.features, out.still);
-    if (options.coefficientsFile.empty() && options.poolTables.empty()) {
-        out.result = calibrate(points, options.calibration, progress);
-    } else if (options.coefficientsFile.empty()) {
+    CalibrationState state(options);
+    state.setRecording(std::move(info), std::make_shared<const FeatureSet>(std::move(features)));
+    if (!options.coefficientsFile.empty()) {
+        const CoefficientTarget target{state.info().path, state.info().serial, state.features().timeline.firstS,
+                                       state.features().timeline.lastS};
+        state.setGiven(givenCoefficientsFor(options.coefficientsFile, target, options.anyDevice));
+    } else if (!options.poolTables.empty()) {
         std::vector<StillPointTable> tables;
         for (const std::string& path : options.poolTables) tables.push_back(readStillPointTable(path));
         std::vector<Finding> notes;
-        const StillPoints pooled = poolStillPoints(points, out.info.serial, tables, options.anyDevice, notes);
-        out.result = calibrate(pooled, options.calibration, progress);
-        out.result.findings.insert(out.result.findings.end(), notes.begin(), notes.end());
+        const StillPoints pooled = poolStillPoints(state.points(), state.info().serial, tables, options.anyDevice, notes);
+        CalibrationResult fit = calibrate(pooled, options.calibration, progress);
+        fit.findings.insert(fit.findings.end(), notes.begin(), notes.end());
+        state.setFit(std::move(fit));
     } else {
-        const CoefficientTarget target{out.info.path, out.info.serial, out.features.timeline.firstS,
-                                       out.features.timeline.lastS};
-        out.result = evaluateGivenCoefficients(points, givenCoefficientsFor(options.coefficientsFile, target, options.anyDevice),
-                                               out.info.hasTemperature, options.calibration);
+        state.setFit(state.fitJob()(progress));
     }
-    return out;
+    return state.snapshot();
 }
 
 FileCalibration calibrateReader(SampleReader& reader, const PipelineOptions& options,

@@ -20,3 +20,4 @@ accelcal_add_test(test_identifiability SOURCES test_identifiability.cpp LIBS acc
 target_compile_definitions(test_identifiability PRIVATE ACCELCAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 accelcal_add_test(test_timestamps SOURCES test_timestamps.cpp LIBS accelcal_device_writers nlohmann_json::nlohmann_json)
 accelcal_add_test(test_clock_changes SOURCES test_clock_changes.cpp LIBS nlohmann_json::nlohmann_json)
+accelcal_add_test(test_calibration_state SOURCES test_calibration_state.cpp LIBS nlohmann_json::nlohmann_json)

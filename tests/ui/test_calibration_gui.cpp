@@ -358,9 +358,9 @@ private slots:
         }
         QVERIFY(session()->loadCoefficients(csv));
         QCOMPARE(session()->source(), Session::Source::File);
-        QVERIFY(session()->fileEvaluation().accepted);
+        QVERIFY(session()->effective().accepted);
         QVERIFY(window_->results()->verdict().contains("<b>Applied: coefficients from"));
-        QVERIFY(std::fabs(session()->fileEvaluation().errorAfterMg - session()->result()->errorAfterMg) < 1e-3);
+        QVERIFY(std::fabs(session()->effective().errorAfterMg - session()->result()->errorAfterMg) < 1e-3);
         // The same coefficients said to be of another device: refused, as the command line refuses them.
         std::ifstream saved(json.toStdString());
         nlohmann::json other = nlohmann::json::parse(saved);
@@ -369,8 +369,8 @@ private slots:
         const QString otherPath = dir_.filePath("other-device.json");
         test::writeText(otherPath.toStdString(), other.dump());
         QVERIFY(session()->loadCoefficients(otherPath));
-        QVERIFY(!session()->fileEvaluation().accepted);
-        QVERIFY(hasFinding(session()->fileEvaluation().findings, finding::kOtherDevice));
+        QVERIFY(!session()->effective().accepted);
+        QVERIFY(hasFinding(session()->effective().findings, finding::kOtherDevice));
         QVERIFY(session()->applied().isIdentity());
         QVERIFY2(window_->results()->verdict().contains("another device"), qPrintable(window_->results()->verdict()));
         session()->clearFileCoefficients();
@@ -380,7 +380,7 @@ private slots:
         QVERIFY(session()->applied().isIdentity());
         // One statement of what is applied: rejected, and the fit's own verdict as history.
         const QString rejected = window_->results()->verdict();
-        QVERIFY(rejected.contains("<b>Rejected by you: identity is applied.</b>"));
+        QVERIFY(rejected.contains("<b>Rejected by the user: identity is applied.</b>"));
         QVERIFY(rejected.contains("The fit had passed the checks"));
         QVERIFY(!rejected.contains("Accepted:") && rejected.contains("#cf222e"));
         // And the sphere no longer calls the blue points corrected.
