@@ -4,6 +4,8 @@
 #include <QElapsedTimer>
 #include <QThread>
 
+#include <utility>
+
 #include "accelcal/error.h"
 
 namespace accelcal::ui {
@@ -22,6 +24,11 @@ void BackgroundTask::stop() {
 }
 
 bool BackgroundTask::running() const { return state_ && !state_->done; }
+
+std::any BackgroundTask::takeResult() {
+    if (!state_ || !state_->done) return {};
+    return std::exchange(state_->result, {});
+}
 
 void BackgroundTask::cancel() {
     if (state_) state_->cancel = true;
@@ -48,7 +55,7 @@ bool BackgroundTask::start(Work work) {
         bool ok = false, cancelled = false;
         QString error;
         try {
-            work(progress);
+            state->result = work(progress);
             ok = true;
         } catch (const Cancelled&) {
             cancelled = true;

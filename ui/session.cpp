@@ -39,8 +39,8 @@ void Session::open(const QString& path, const ReadOptions& read) {
     const std::string file = path.toStdString();
     const FeatureOptions options = featureOptions_;
     const std::uint64_t budget = memoryBudgetBytes_;
-    task_.start([this, file, read, options, budget](const Progress& progress) {
-        loaded_ = loadRecording(file, read, options, progress, budget);
+    task_.start([file, read, options, budget](const Progress& progress) -> std::any {
+        return loadRecording(file, read, options, progress, budget);
     });
     emit busyChanged(true, tr("Reading %1").arg(path));
 }
@@ -72,9 +72,9 @@ Session::Source Session::source() const {
 void Session::calibrate() {
     if (!recording_ || busy()) return;
     job_ = Job::Fit;
-    task_.start([this, fit = state_.fitJob()](const Progress& progress) {
+    task_.start([fit = state_.fitJob()](const Progress& progress) -> std::any {
         progress.update(0, "fitting");
-        pendingResult_ = fit(progress);
+        return fit(progress);
     });
     emit busyChanged(true, tr("Fitting (%1) on %2 still windows").arg(methodName(calibrationOptions().method)).arg(still().windows.size()));
 }
@@ -84,14 +84,14 @@ void Session::compareMethods() {
     job_ = Job::Compare;
     std::vector<std::pair<FitMethod, std::function<CalibrationResult(const Progress&)>>> fits;
     for (FitMethod m : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust}) fits.emplace_back(m, state_.fitJob(m));
-    task_.start([this, fits](const Progress& progress) {
+    task_.start([fits](const Progress& progress) -> std::any {
         std::vector<CalibrationResult> results;
         int done = 0;
         for (const auto& [method, fit] : fits) {
             progress.update(done++ / 3.0, methodName(method));
             results.push_back(fit(progress));
         }
-        pendingComparison_ = std::move(results);
+        return results;
     });
     emit busyChanged(true, tr("Comparing the three methods"));
 }
@@ -102,9 +102,9 @@ void Session::exportCorrected(const QString& path, const Coefficients& coefficie
     pendingPath_ = path;
     auto recording = recording_;
     const std::string file = path.toStdString();
-    task_.start([this, recording, coefficients, file](const Progress& progress) {
+    task_.start([recording, coefficients, file](const Progress& progress) -> std::any {
         const std::unique_ptr<SampleReader> samples = recording->store.reader(recording->info);
-        pendingExport_ = writeCorrectedCsv(*samples, coefficients, file, progress);
+        return writeCorrectedCsv(*samples, coefficients, file, progress);
     });
     emit busyChanged(true, tr("Writing %1").arg(path));
 }
@@ -178,8 +178,8 @@ void Session::setWindowS(double seconds) {
     job_ = Job::Features;
     auto recording = recording_;
     const FeatureOptions options = featureOptions_;
-    task_.start([this, recording, options](const Progress& progress) {
-        recomputed_ = std::make_shared<FeatureSet>(recomputeFeatures(*recording, options, progress));
+    task_.start([recording, options](const Progress& progress) -> std::any {
+        return std::make_shared<const FeatureSet>(recomputeFeatures(*recording, options, progress));
     });
     emit busyChanged(true, tr("Computing %1 s windows").arg(seconds));
 }
@@ -189,22 +189,21 @@ void Session::cancel() { task_.cancel(); }
 void Session::finishTask(bool ok, bool cancelled, const QString& error) {
     const Job job = job_;
     job_ = Job::None;
+    std::any made = task_.takeResult();  // what the work returned, when ok
     emit busyChanged(false, QString());
     if (cancelled) emit taskCancelled();
     if (job == Job::Fit || job == Job::Compare) {
         if (ok && job == Job::Fit) {
-            state_.setFit(std::move(*pendingResult_));
+            state_.setFit(std::any_cast<CalibrationResult>(std::move(made)));
         } else if (ok) {
-            comparison_ = std::move(pendingComparison_);
+            comparison_ = std::any_cast<std::vector<CalibrationResult>>(std::move(made));
         } else if (!cancelled) {
             emit loadFailed(path_, error);
         }
-        pendingResult_.reset();
-        pendingComparison_.clear();
         emit calibrationChanged();
     } else if (job == Job::Load) {
         if (ok) {
-            recording_ = std::move(loaded_);
+            recording_ = std::any_cast<std::shared_ptr<LoadedRecording>>(std::move(made));
             path_ = pendingPath_;
             StillnessOptions stillness = this->stillness();
             stillness.exclusions.clear();  // they belonged to the recording before
@@ -222,25 +221,25 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
         } else if (!cancelled) {
             emit loadFailed(pendingPath_, error);  // the previous recording stays
         }
-        loaded_.reset();
     } else if (job == Job::Export) {
-        if (ok)
+        if (ok) {
+            const auto written = std::any_cast<CorrectedExport>(made);
             emit exported(pendingPath_, tr("%1 samples, %2 MB of text")
-                                            .arg(pendingExport_.samples)
-                                            .arg(pendingExport_.textBytes / 1e6, 0, 'f', 1));
+                                            .arg(written.samples)
+                                            .arg(written.textBytes / 1e6, 0, 'f', 1));
+        }
         else if (!cancelled)
             emit loadFailed(pendingPath_, error);
     } else if (job == Job::Features) {
         if (ok) {
             const bool wasStale = resultStale();
-            state_.setFeatures(std::move(recomputed_));
+            state_.setFeatures(std::any_cast<std::shared_ptr<const FeatureSet>>(std::move(made)));
             selectedWindow_ = -1;
             select();
             emit featuresChanged();
             emit selectionChanged();
             markStale(wasStale);
         }
-        recomputed_.reset();
     }
     // The window length may have changed while another task ran.
     if (recording_ && features().windowS != featureOptions_.windowS && !busy()) {

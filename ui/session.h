@@ -30,8 +30,8 @@ class Session : public QObject {
     Q_OBJECT
 public:
     explicit Session(QObject* parent = nullptr);
-    /// Cancels the background work and waits for it: it writes into this Session's
-    /// members, which must outlive it.
+    /// Cancels the background work and waits for it: it reports through this Session's
+    /// task, which must outlive it.
     ~Session() override;
 
     // What is loaded (null before the first file).
@@ -144,15 +144,12 @@ private:
 
     BackgroundTask task_;
 
+    // The job running, and what it was started with (its result comes back through
+    // task_.takeResult(): the work writes none of these members).
     enum class Job { None, Load, Features, Fit, Compare, Export } job_ = Job::None;
     QString pendingPath_;
-    CorrectedExport pendingExport_;                       // the task's result
-    std::uint64_t memoryBudgetBytes_ = 0;
-    std::shared_ptr<LoadedRecording> loaded_;             // the task's result
-    std::shared_ptr<FeatureSet> recomputed_;              // the task's result
     ReadOptions pendingReadOptions_;
-    std::optional<CalibrationResult> pendingResult_;      // the task's result
-    std::vector<CalibrationResult> pendingComparison_;    // the task's result
+    std::uint64_t memoryBudgetBytes_ = 0;
 
     std::shared_ptr<const LoadedRecording> recording_;
     QString path_;

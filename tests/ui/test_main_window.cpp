@@ -346,7 +346,7 @@ private slots:
     void stoppingATaskWaitsForItsWork() {
         BackgroundTask task;
         std::atomic<bool> returned{false};
-        QVERIFY(task.start([&returned](const Progress& progress) {
+        QVERIFY(task.start([&returned](const Progress& progress) -> std::any {
             struct Mark {
                 std::atomic<bool>& flag;
                 ~Mark() { flag = true; }
