@@ -12,7 +12,9 @@ namespace accelcal::ui {
 
 BackgroundTask::BackgroundTask(QObject* parent) : QObject(parent) {}
 
-BackgroundTask::~BackgroundTask() { stop(); }
+BackgroundTask::~BackgroundTask() {
+    stop();
+}
 
 void BackgroundTask::stop() {
     cancel();
@@ -23,7 +25,9 @@ void BackgroundTask::stop() {
     }
 }
 
-bool BackgroundTask::running() const { return state_ && !state_->done; }
+bool BackgroundTask::running() const {
+    return state_ && !state_->done;
+}
 
 std::any BackgroundTask::takeResult() {
     if (!state_ || !state_->done) return {};
@@ -50,7 +54,8 @@ bool BackgroundTask::start(Work work) {
         progress.report = [this, &sinceReport](double fraction, std::string_view step) {
             if (sinceReport.elapsed() < 50 && fraction < 1) return;
             sinceReport.restart();
-            emit progressed(fraction, QString::fromUtf8(step.data(), static_cast<int>(step.size())));
+            emit progressed(fraction,
+                            QString::fromUtf8(step.data(), static_cast<int>(step.size())));
         };
         bool ok = false, cancelled = false;
         QString error;

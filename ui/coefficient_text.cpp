@@ -8,17 +8,25 @@
 namespace accelcal::ui {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("accelcal", text); }
+QString tr(const char* text) {
+    return QCoreApplication::translate("accelcal", text);
+}
 }  // namespace
 
-QString decimalText(double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QString("–"); }
+QString decimalText(double v, int decimals) {
+    return std::isfinite(v) ? QString::number(v, 'f', decimals) : QString("–");
+}
 
 QString coefficientRowName(CoefficientRow row) {
     switch (row) {
-        case CoefficientRow::Offset: return tr("offset (g)");
-        case CoefficientRow::Scale: return tr("scale");
-        case CoefficientRow::TemperatureSlope: return tr("temp. slope (g/°C)");
-        case CoefficientRow::Intercept: return tr("intercept (g)");
+        case CoefficientRow::Offset:
+            return tr("offset (g)");
+        case CoefficientRow::Scale:
+            return tr("scale");
+        case CoefficientRow::TemperatureSlope:
+            return tr("temp. slope (g/°C)");
+        case CoefficientRow::Intercept:
+            return tr("intercept (g)");
     }
     return {};
 }
@@ -45,7 +53,9 @@ QString coefficientCell(const CalibrationResult& r, CoefficientRow row, int a) {
             if (fit) se = r.standardError->temperatureCoefficientGPerC[a];
             decimals = 6;
             break;
-        case CoefficientRow::Intercept: value = toInterceptForm(c).interceptG[a]; break;
+        case CoefficientRow::Intercept:
+            value = toInterceptForm(c).interceptG[a];
+            break;
     }
     QString s = decimalText(value, decimals);
     if (std::isfinite(se)) s += QString(" ± %1").arg(QString::number(se, 'g', 2));
@@ -65,15 +75,21 @@ QStringList summaryLines(const CalibrationResult& r) {
     lines << tr("||v||: mean %1 g, SD %2 mg before; mean %3 g, SD %4 mg after")
                  .arg(decimalText(r.normBefore.meanG, 4), decimalText(r.normBefore.sdMg, 1),
                       decimalText(r.normAfter.meanG, 4), decimalText(r.normAfter.sdMg, 1));
-    lines << tr("Uncertainty: %1 (95 %, worst direction); %2 still windows in %3 distinct orientations")
+    lines << tr("Uncertainty: %1 (95 %, worst direction); %2 still windows in %3 distinct "
+                "orientations")
                  .arg(uncertaintyText(r))
                  .arg(r.stillWindows)
                  .arg(r.distinctOrientations);
-    if (r.coefficientsFrom.empty()) lines << tr("Iterations: %1 (%2)").arg(r.iterations).arg(QString::fromStdString(r.stopReason));
-    else lines << tr("Coefficients from %1").arg(QString::fromStdString(r.coefficientsFrom));
+    if (r.coefficientsFrom.empty())
+        lines << tr("Iterations: %1 (%2)")
+                     .arg(r.iterations)
+                     .arg(QString::fromStdString(r.stopReason));
+    else
+        lines << tr("Coefficients from %1").arg(QString::fromStdString(r.coefficientsFrom));
     lines << tr("Reference temperature: %1")
-                 .arg(r.coefficients.usesTemperature() ? tr("%1 °C").arg(r.coefficients.referenceTemperatureC, 0, 'f', 2)
-                                                       : tr("none (no temperature terms)"));
+                 .arg(r.coefficients.usesTemperature()
+                          ? tr("%1 °C").arg(r.coefficients.referenceTemperatureC, 0, 'f', 2)
+                          : tr("none (no temperature terms)"));
     return lines;
 }
 

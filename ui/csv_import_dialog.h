@@ -21,7 +21,8 @@ class CsvImportDialog : public QDialog {
     Q_OBJECT
 public:
     /// problem: why the automatic reading failed ("" when asked for from the menu).
-    CsvImportDialog(const QString& path, const ReadOptions& start, const QString& problem, QWidget* parent = nullptr);
+    CsvImportDialog(const QString& path, const ReadOptions& start, const QString& problem,
+                    QWidget* parent = nullptr);
     ReadOptions options() const;
     /// The same choices as accelcal-cli options ("--columns time=1,x=2,... --units g").
     QString commandLine() const;
@@ -32,7 +33,9 @@ public:
     static void remember(const QString& path, const ReadOptions& options);
 
     // For tests: the widgets.
-    QComboBox* columnBox(int which) const { return columns_[which]; }  // 0 time, 1 x, 2 y, 3 z, 4 temperature
+    QComboBox* columnBox(int which) const {
+        return columns_[which];
+    }  // 0 time, 1 x, 2 y, 3 z, 4 temperature
     QComboBox* unitsBox() const { return units_; }
     QComboBox* delimiterBox() const { return delimiter_; }
     QDoubleSpinBox* rateBox() const { return rate_; }

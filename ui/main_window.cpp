@@ -3,11 +3,11 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QComboBox>
 #include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QDir>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -27,23 +27,23 @@
 
 #include <cmath>
 
-#include "accelcal/version.h"
 #include "accelcal/coefficient_files.h"
 #include "accelcal/exclusions.h"
 #include "accelcal/formats.h"
 #include "accelcal/option_table.h"
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
+#include "accelcal/version.h"
 #include "coverage_panel.h"
 #include "csv_import_dialog.h"
 #include "metadata_panel.h"
-#include "sd_histogram.h"
 #include "report.h"
 #include "residual_plot.h"
 #include "results_panel.h"
+#include "sd_histogram.h"
 #include "sd_plot.h"
-#include "sphere_view.h"
 #include "session.h"
+#include "sphere_view.h"
 #include "time_chart_view.h"
 #include "time_plot.h"
 #include "view_range.h"
@@ -58,9 +58,11 @@ QString recordingGlobs() {
     QStringList globs;
     for (const RecordingFormat& format : recordingFormats()) {
         std::vector<std::string> endings = format.extensions;
-        endings.insert(endings.end(), format.dialogOnlyExtensions.begin(), format.dialogOnlyExtensions.end());
+        endings.insert(endings.end(), format.dialogOnlyExtensions.begin(),
+                       format.dialogOnlyExtensions.end());
         for (const std::string& ending : endings)
-            if (!globs.contains("*." + QString::fromStdString(ending))) globs << "*." + QString::fromStdString(ending);
+            if (!globs.contains("*." + QString::fromStdString(ending)))
+                globs << "*." + QString::fromStdString(ending);
     }
     return globs.join(' ');
 }
@@ -77,9 +79,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     connect(session_, &Session::recordingChanged, this, &MainWindow::recordingChanged);
     connect(session_, &Session::loadFailed, this, &MainWindow::showError);
-    connect(session_, &Session::exported, this, [this](const QString& path, const QString& summary) {
-        status_->setText(tr("Corrected recording written to %1 (%2)").arg(path, summary));
-    });
+    connect(session_, &Session::exported, this,
+            [this](const QString& path, const QString& summary) {
+                status_->setText(tr("Corrected recording written to %1 (%2)").arg(path, summary));
+            });
     connect(session_, &Session::busyChanged, this, [this](bool busy, const QString& what) {
         progress_->setVisible(busy);
         cancel_->setVisible(busy);
@@ -107,7 +110,8 @@ QDoubleSpinBox* numberBox(std::string_view name, double step) {
     box->setRange(o.min, o.max);
     box->setDecimals(o.decimals);
     box->setSingleStep(step);
-    if (!o.unit.empty()) box->setSuffix(" " + QString::fromUtf8(o.unit.data(), static_cast<int>(o.unit.size())));
+    if (!o.unit.empty())
+        box->setSuffix(" " + QString::fromUtf8(o.unit.data(), static_cast<int>(o.unit.size())));
     box->setValue(o.defaultValue());
     return box;
 }
@@ -129,7 +133,8 @@ void MainWindow::buildLayout() {
     splitter->setStretchFactor(1, 2);
     setCentralWidget(splitter);
 
-    auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+    auto dock = [this](const QString& title, const QString& name, QWidget* w,
+                       Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(w);
@@ -142,10 +147,12 @@ void MainWindow::buildLayout() {
     coverage_ = new CoveragePanel(session_);
     sphere_ = new SphereView(session_);
     results_ = new ResultsPanel(session_);
-    QDockWidget* sphereDock = dock(tr("Still means on the unit sphere"), "sphere", sphere_, Qt::RightDockWidgetArea);
+    QDockWidget* sphereDock =
+        dock(tr("Still means on the unit sphere"), "sphere", sphere_, Qt::RightDockWidgetArea);
     // The residuals against temperature or time: a tab beside the sphere.
     residuals_ = new ResidualPlot(session_);
-    QDockWidget* residualDock = dock(tr("Residuals"), "residuals", residuals_, Qt::RightDockWidgetArea);
+    QDockWidget* residualDock =
+        dock(tr("Residuals"), "residuals", residuals_, Qt::RightDockWidgetArea);
     tabifyDockWidget(sphereDock, residualDock);
     sphereDock->raise();
     auto* resultsScroll = new QScrollArea;
@@ -160,7 +167,8 @@ void MainWindow::buildLayout() {
     metadataScroll->setFrameShape(QFrame::NoFrame);
     metadataScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     metadataScroll->setMinimumWidth(220);
-    QDockWidget* recording = dock(tr("Recording"), "recording", metadataScroll, Qt::BottomDockWidgetArea);
+    QDockWidget* recording =
+        dock(tr("Recording"), "recording", metadataScroll, Qt::BottomDockWidgetArea);
     QDockWidget* sds = dock(tr("Window SDs"), "histogram", histogram_, Qt::BottomDockWidgetArea);
     QDockWidget* still = dock(tr("Still windows"), "coverage", coverage_, Qt::BottomDockWidgetArea);
     splitDockWidget(recording, sds, Qt::Horizontal);
@@ -175,8 +183,10 @@ void MainWindow::buildLayout() {
     connect(results_, &ResultsPanel::saveRequested, this, &MainWindow::saveCoefficientsDialog);
     // The time plots and the sphere show the same window: a click in a plot picks it; a
     // point picked on the sphere brings its window into view.
-    for (TimeChartView* plot : {static_cast<TimeChartView*>(timePlot_), static_cast<TimeChartView*>(sdPlot_)})
-        connect(plot, &TimeChartView::clickedAt, this, [this](double t) { session_->selectWindow(session_->windowAt(t)); });
+    for (TimeChartView* plot :
+         {static_cast<TimeChartView*>(timePlot_), static_cast<TimeChartView*>(sdPlot_)})
+        connect(plot, &TimeChartView::clickedAt, this,
+                [this](double t) { session_->selectWindow(session_->windowAt(t)); });
     connect(sphere_, &SphereView::windowPicked, this, [this](int window) {
         const double start = session_->features().windows[static_cast<std::size_t>(window)].startS;
         range_->show(start - 300, start + 300 + session_->features().windowS);
@@ -200,17 +210,23 @@ void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::openDialog);
     open->setShortcut(QKeySequence::Open);
-    open->setToolTip(tr("Open a recording: %1 (Ctrl+O)").arg(QString::fromStdString(formatDescriptions())));
+    open->setToolTip(
+        tr("Open a recording: %1 (Ctrl+O)").arg(QString::fromStdString(formatDescriptions())));
     file->addAction(tr("Open CSV &with options…"), this, &MainWindow::openCsvDialog)
-        ->setToolTip(tr("Open a CSV choosing its columns, units, rate and delimiter (remembered for files named alike)"));
+        ->setToolTip(tr("Open a CSV choosing its columns, units, rate and delimiter (remembered "
+                        "for files named alike)"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     file->addSeparator();
-    QAction* exportCsv = file->addAction(tr("&Export corrected recording…"), this, &MainWindow::exportCorrectedDialog);
+    QAction* exportCsv = file->addAction(tr("&Export corrected recording…"), this,
+                                         &MainWindow::exportCorrectedDialog);
     exportCsv->setShortcut(Qt::CTRL | Qt::Key_E);
-    exportCsv->setToolTip(tr("Write the recording with the calibration applied as CSV (or .csv.gz), in the background"));
-    QAction* exportPng = file->addAction(tr("Export &report (PNG)…"), this, &MainWindow::exportReportDialog);
+    exportCsv->setToolTip(tr(
+        "Write the recording with the calibration applied as CSV (or .csv.gz), in the background"));
+    QAction* exportPng =
+        file->addAction(tr("Export &report (PNG)…"), this, &MainWindow::exportReportDialog);
     exportPng->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_E);
-    exportPng->setToolTip(tr("A one-page image of the recording, the fit, the sphere and the verdict"));
+    exportPng->setToolTip(
+        tr("A one-page image of the recording, the fit, the sphere and the verdict"));
     file->addAction(tr("Save &coefficients…"), this, &MainWindow::saveCoefficientsDialog);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -220,25 +236,35 @@ void MainWindow::buildActions() {
     QAction* calibrate = calibration->addAction(tr("&Calibrate"), session_, &Session::calibrate);
     calibrate->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence(Qt::CTRL | Qt::Key_R)});
     calibrate->setToolTip(tr("Fit the chosen method on the still windows selected now (F5)"));
-    calibration->addAction(tr("C&ompare methods"), session_, &Session::compareMethods)->setShortcut(Qt::SHIFT | Qt::Key_F5);
+    calibration->addAction(tr("C&ompare methods"), session_, &Session::compareMethods)
+        ->setShortcut(Qt::SHIFT | Qt::Key_F5);
     calibration->addSeparator();
-    calibration->addAction(tr("&Load coefficients…"), this, &MainWindow::loadCoefficientsDialog)->setShortcut(Qt::CTRL | Qt::Key_L);
-    calibration->addAction(tr("&Save coefficients…"), this, &MainWindow::saveCoefficientsDialog)->setShortcut(QKeySequence::Save);
-    calibration->addAction(tr("&Forget loaded coefficients"), session_, &Session::clearFileCoefficients);
+    calibration->addAction(tr("&Load coefficients…"), this, &MainWindow::loadCoefficientsDialog)
+        ->setShortcut(Qt::CTRL | Qt::Key_L);
+    calibration->addAction(tr("&Save coefficients…"), this, &MainWindow::saveCoefficientsDialog)
+        ->setShortcut(QKeySequence::Save);
+    calibration->addAction(tr("&Forget loaded coefficients"), session_,
+                           &Session::clearFileCoefficients);
     calibration->addSeparator();
     // Stretches excluded by hand (Ctrl+drag on a time plot), and the list the command
     // line takes as --exclude.
     calibration->addAction(tr("Save e&xclusions…"), this, &MainWindow::saveExclusionsDialog)
-        ->setToolTip(tr("Write the excluded stretches as the list accelcal-cli calibrate --exclude reads"));
+        ->setToolTip(
+            tr("Write the excluded stretches as the list accelcal-cli calibrate --exclude reads"));
     calibration->addAction(tr("Load exclusio&ns…"), this, &MainWindow::loadExclusionsDialog);
-    calibration->addAction(tr("Clear exclusions"), session_, [this] { session_->setExclusions({}); });
+    calibration->addAction(tr("Clear exclusions"), session_,
+                           [this] { session_->setExclusions({}); });
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* reset = view->addAction(tr("&Whole recording"), range_, &ViewRange::reset);
     reset->setShortcuts({QKeySequence(Qt::Key_Home), QKeySequence(Qt::CTRL | Qt::Key_0)});
-    QAction* zoomIn = view->addAction(tr("Zoom &in"), this, [this] { range_->zoomAround((range_->startS() + range_->endS()) / 2, 0.5); });
+    QAction* zoomIn = view->addAction(tr("Zoom &in"), this, [this] {
+        range_->zoomAround((range_->startS() + range_->endS()) / 2, 0.5);
+    });
     zoomIn->setShortcut(QKeySequence::ZoomIn);
-    QAction* zoomOut = view->addAction(tr("Zoom &out"), this, [this] { range_->zoomAround((range_->startS() + range_->endS()) / 2, 2); });
+    QAction* zoomOut = view->addAction(tr("Zoom &out"), this, [this] {
+        range_->zoomAround((range_->startS() + range_->endS()) / 2, 2);
+    });
     zoomOut->setShortcut(QKeySequence::ZoomOut);
     magnitude_ = view->addAction(tr("Vector &magnitude"));
     magnitude_->setCheckable(true);
@@ -251,9 +277,11 @@ void MainWindow::buildActions() {
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About accelcal"), this, [this] {
-        QMessageBox::about(this, tr("About accelcal"),
-                           tr("<b>accelcal %1</b><p>Auto-calibration of accelerometer recordings (van Hees et al. "
-                              "2014).</p>").arg(ACCELCAL_VERSION));
+        QMessageBox::about(
+            this, tr("About accelcal"),
+            tr("<b>accelcal %1</b><p>Auto-calibration of accelerometer recordings (van Hees et al. "
+               "2014).</p>")
+                .arg(ACCELCAL_VERSION));
     });
 
     QToolBar* bar = addToolBar(tr("Main"));
@@ -262,19 +290,23 @@ void MainWindow::buildActions() {
     bar->addSeparator();
     bar->addWidget(new QLabel(tr(" Threshold ")));
     threshold_ = numberBox("threshold", 0.5);
-    threshold_->setToolTip(tr("Stillness threshold: a window is still when the SD of each axis is below this (van Hees: "
-                              "13 mg). Also set by dragging the red line.") + rangeTip("threshold"));
+    threshold_->setToolTip(tr("Stillness threshold: a window is still when the SD of each axis is "
+                              "below this (van Hees: "
+                              "13 mg). Also set by dragging the red line.") +
+                           rangeTip("threshold"));
     connect(threshold_, &QDoubleSpinBox::valueChanged, session_, &Session::setThresholdMg);
     bar->addWidget(threshold_);
     bar->addWidget(new QLabel(tr("  Window ")));
     window_ = numberBox("window", 1);
-    window_->setToolTip(tr("Window length: the features are recomputed (in the background) when it changes.") +
-                        rangeTip("window"));
+    window_->setToolTip(
+        tr("Window length: the features are recomputed (in the background) when it changes.") +
+        rangeTip("window"));
     connect(window_, &QDoubleSpinBox::valueChanged, session_, &Session::setWindowS);
     bar->addWidget(window_);
     bar->addWidget(new QLabel(tr("  Guard ")));
     guard_ = numberBox("guard", 0.5);
-    guard_->setToolTip(tr("A still window also needs |mean| below this on every axis, to keep out clipping (GGIR: 2 g).") +
+    guard_->setToolTip(tr("A still window also needs |mean| below this on every axis, to keep out "
+                          "clipping (GGIR: 2 g).") +
                        rangeTip("guard"));
     connect(guard_, &QDoubleSpinBox::valueChanged, session_, &Session::setGuardG);
     bar->addWidget(guard_);
@@ -284,10 +316,12 @@ void MainWindow::buildActions() {
     method_->addItem("robust", static_cast<int>(FitMethod::Robust));
     method_->addItem("converged", static_cast<int>(FitMethod::Converged));
     method_->addItem("ggir", static_cast<int>(FitMethod::Ggir));
-    method_->setToolTip(tr("robust: Ceres least squares with a Huber loss and standard errors (default); converged: "
-                           "GGIR's update run to convergence; ggir: GGIR exactly, early stop included"));
-    connect(method_, &QComboBox::currentIndexChanged, this,
-            [this](int i) { session_->setMethod(static_cast<FitMethod>(method_->itemData(i).toInt())); });
+    method_->setToolTip(tr(
+        "robust: Ceres least squares with a Huber loss and standard errors (default); converged: "
+        "GGIR's update run to convergence; ggir: GGIR exactly, early stop included"));
+    connect(method_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        session_->setMethod(static_cast<FitMethod>(method_->itemData(i).toInt()));
+    });
     bar->addWidget(method_);
     bar->addAction(calibrate);
     bar->addSeparator();
@@ -296,25 +330,28 @@ void MainWindow::buildActions() {
 }
 
 void MainWindow::openDialog() {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open a recording"), lastFolder_,
-        tr("Recordings (%1);;All files (*)").arg(recordingGlobs()));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open a recording"), lastFolder_,
+                                     tr("Recordings (%1);;All files (*)").arg(recordingGlobs()));
     if (!path.isEmpty()) open(path);
 }
 
 void MainWindow::loadCoefficientsDialog() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load calibration coefficients"), lastFolder_,
-                                                      tr("Coefficients: accelcal or actipy JSON, GGIR CSV, omconvert or "
-                                                         "biobank options (*.json *.csv *.txt);;All files (*)"));
-    if (!path.isEmpty() && session_->loadCoefficients(path)) status_->setText(tr("Coefficients loaded from %1").arg(path));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Load calibration coefficients"), lastFolder_,
+        tr("Coefficients: accelcal or actipy JSON, GGIR CSV, omconvert or "
+           "biobank options (*.json *.csv *.txt);;All files (*)"));
+    if (!path.isEmpty() && session_->loadCoefficients(path))
+        status_->setText(tr("Coefficients loaded from %1").arg(path));
 }
 
 void MainWindow::saveCoefficientsDialog() {
     if (!session_->hasRecording()) return;
     const QString base = QFileInfo(session_->path()).fileName();
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save calibration coefficients"),
-                                                      QDir(lastFolder_).filePath(base + ".calibration.json"),
-                                                      tr("accelcal JSON (*.json);;GGIR backup.cal.coef CSV (*.csv)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save calibration coefficients"),
+        QDir(lastFolder_).filePath(base + ".calibration.json"),
+        tr("accelcal JSON (*.json);;GGIR backup.cal.coef CSV (*.csv)"));
     if (!path.isEmpty()) saveCoefficients(path);
 }
 
@@ -334,10 +371,11 @@ bool MainWindow::saveCoefficients(const QString& path) {
             // The row is written (accelcal reads a file's only row whatever its name), but
             // GGIR matches rows by file name and would not find this one.
             if (const std::string why = ggirUnmatchableName(recording); !why.empty())
-                QMessageBox::warning(this, tr("GGIR will not match this row"),
-                                     tr("%1 was written, but GGIR will not apply it to %2: %3. Rename the "
-                                        "recording to give GGIR its coefficients.")
-                                         .arg(path, QString::fromStdString(recording), QString::fromStdString(why)));
+                QMessageBox::warning(
+                    this, tr("GGIR will not match this row"),
+                    tr("%1 was written, but GGIR will not apply it to %2: %3. Rename the "
+                       "recording to give GGIR its coefficients.")
+                        .arg(path, QString::fromStdString(recording), QString::fromStdString(why)));
         }
         status_->setText(tr("Coefficients written to %1").arg(path));
         return true;
@@ -351,33 +389,38 @@ void MainWindow::exportCorrectedDialog() {
     if (!session_->hasRecording() || session_->busy()) return;
     const bool applied = !session_->applied().isIdentity();
     if (!applied &&
-        QMessageBox::question(this, tr("No calibration applied"),
-                              tr("No accepted calibration is applied: the exported values would be those of the "
-                                 "file. Export the recording unchanged?")) != QMessageBox::Yes)
+        QMessageBox::question(
+            this, tr("No calibration applied"),
+            tr("No accepted calibration is applied: the exported values would be those of the "
+               "file. Export the recording unchanged?")) != QMessageBox::Yes)
         return;
     const QString base = QFileInfo(session_->path()).fileName();
     // The dialog asks before replacing a file.
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export the corrected recording"),
-                                                      QDir(lastFolder_).filePath(base + ".corrected.csv"),
-                                                      tr("CSV (*.csv);;Compressed CSV (*.csv.gz)"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export the corrected recording"),
+                                     QDir(lastFolder_).filePath(base + ".corrected.csv"),
+                                     tr("CSV (*.csv);;Compressed CSV (*.csv.gz)"));
     if (!path.isEmpty()) exportCorrected(path);
 }
 
-void MainWindow::exportCorrected(const QString& path) { session_->exportCorrected(path, session_->applied()); }
+void MainWindow::exportCorrected(const QString& path) {
+    session_->exportCorrected(path, session_->applied());
+}
 
 void MainWindow::saveExclusionsDialog() {
     if (!session_->hasRecording()) return;
     const QString base = QFileInfo(session_->path()).fileName();
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save the excluded stretches"),
-                                                      QDir(lastFolder_).filePath(base + ".exclusions.csv"),
-                                                      tr("Exclusion lists (*.csv *.txt)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save the excluded stretches"),
+        QDir(lastFolder_).filePath(base + ".exclusions.csv"), tr("Exclusion lists (*.csv *.txt)"));
     if (!path.isEmpty()) saveExclusions(path);
 }
 
 bool MainWindow::saveExclusions(const QString& path) {
     try {
         writeFileAtomically(path.toStdString(), exclusionsText(session_->exclusions()));
-        status_->setText(tr("%1 excluded stretches written to %2").arg(session_->exclusions().size()).arg(path));
+        status_->setText(
+            tr("%1 excluded stretches written to %2").arg(session_->exclusions().size()).arg(path));
         return true;
     } catch (const std::exception& e) {
         showError(path, QString::fromUtf8(e.what()));
@@ -387,15 +430,17 @@ bool MainWindow::saveExclusions(const QString& path) {
 
 void MainWindow::loadExclusionsDialog() {
     if (!session_->hasRecording()) return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load excluded stretches"), lastFolder_,
-                                                      tr("Exclusion lists (*.csv *.txt);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load excluded stretches"), lastFolder_,
+                                     tr("Exclusion lists (*.csv *.txt);;All files (*)"));
     if (!path.isEmpty()) loadExclusions(path);
 }
 
 bool MainWindow::loadExclusions(const QString& path) {
     try {
         session_->setExclusions(readExclusions(path.toStdString()));
-        status_->setText(tr("%1 excluded stretches from %2").arg(session_->exclusions().size()).arg(path));
+        status_->setText(
+            tr("%1 excluded stretches from %2").arg(session_->exclusions().size()).arg(path));
         return true;
     } catch (const std::exception& e) {
         showError(path, QString::fromUtf8(e.what()));
@@ -408,21 +453,27 @@ void MainWindow::exportReportDialog() {
     bool refit = false;
     if (session_->resultStale()) {
         QMessageBox box(QMessageBox::Question, tr("The calibration is stale"),
-                        tr("The calibration shown was made with other settings than those shown now (the threshold, "
-                           "window, guard or method changed). A report shows one state: calibrate with the settings "
+                        tr("The calibration shown was made with other settings than those shown "
+                           "now (the threshold, "
+                           "window, guard or method changed). A report shows one state: calibrate "
+                           "with the settings "
                            "shown now, then write it?"),
                         QMessageBox::Cancel, this);
-        QPushButton* calibrate = box.addButton(tr("Calibrate, then export"), QMessageBox::AcceptRole);
+        QPushButton* calibrate =
+            box.addButton(tr("Calibrate, then export"), QMessageBox::AcceptRole);
         box.exec();
         if (box.clickedButton() != calibrate) return;
         refit = true;
     }
     const QString base = QFileInfo(session_->path()).fileName();
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export the report"),
-                                                      QDir(lastFolder_).filePath(base + ".report.png"), tr("PNG (*.png)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export the report"), QDir(lastFolder_).filePath(base + ".report.png"),
+        tr("PNG (*.png)"));
     if (path.isEmpty()) return;
-    if (refit) calibrateThenExportReport(path);
-    else exportReport(path);
+    if (refit)
+        calibrateThenExportReport(path);
+    else
+        exportReport(path);
 }
 
 void MainWindow::calibrateThenExportReport(const QString& path) {
@@ -433,8 +484,10 @@ void MainWindow::calibrateThenExportReport(const QString& path) {
         once->deleteLater();
         // The session takes the result in just after it says it is no longer busy.
         QTimer::singleShot(0, this, [this, path] {
-            if (session_->result() && !session_->resultStale()) exportReport(path);
-            else status_->setText(tr("The report was not written: the calibration did not finish."));
+            if (session_->result() && !session_->resultStale())
+                exportReport(path);
+            else
+                status_->setText(tr("The report was not written: the calibration did not finish."));
         });
     });
     session_->calibrate();
@@ -442,8 +495,10 @@ void MainWindow::calibrateThenExportReport(const QString& path) {
 
 bool MainWindow::exportReport(const QString& path) {
     if (session_->resultStale()) {
-        showError(path, tr("the report was not written: the calibration shown was made with other settings than those "
-                           "shown now (the threshold, window, guard or method changed). Calibrate again (F5), then "
+        showError(path, tr("the report was not written: the calibration shown was made with other "
+                           "settings than those "
+                           "shown now (the threshold, window, guard or method changed). Calibrate "
+                           "again (F5), then "
                            "export the report."));
         return false;
     }
@@ -464,22 +519,25 @@ namespace {
 // A plain CSV (or a text export) by its name: the files the import choices apply to.
 bool textFile(const QString& path) {
     const QString p = path.toLower();
-    return p.endsWith(".csv") || p.endsWith(".csv.gz") || p.endsWith(".txt") || p.endsWith(".txt.gz");
+    return p.endsWith(".csv") || p.endsWith(".csv.gz") || p.endsWith(".txt") ||
+           p.endsWith(".txt.gz");
 }
 }  // namespace
 
 void MainWindow::open(const QString& path) {
     lastFolder_ = QFileInfo(path).absolutePath();
     // A CSV of a pattern read before with chosen options is read so again.
-    const std::optional<ReadOptions> remembered = textFile(path) ? CsvImportDialog::remembered(path) : std::nullopt;
+    const std::optional<ReadOptions> remembered =
+        textFile(path) ? CsvImportDialog::remembered(path) : std::nullopt;
     session_->open(path, remembered.value_or(ReadOptions{}));
     if (remembered)
-        status_->setText(tr("Reading %1 as other %2 files were read").arg(QFileInfo(path).fileName(),
-                                                                          CsvImportDialog::patternOf(path)));
+        status_->setText(tr("Reading %1 as other %2 files were read")
+                             .arg(QFileInfo(path).fileName(), CsvImportDialog::patternOf(path)));
 }
 
 void MainWindow::openCsvWithOptions(const QString& path, const QString& problem) {
-    CsvImportDialog dialog(path, CsvImportDialog::remembered(path).value_or(ReadOptions{}), problem, this);
+    CsvImportDialog dialog(path, CsvImportDialog::remembered(path).value_or(ReadOptions{}), problem,
+                           this);
     if (dialog.exec() != QDialog::Accepted) return;
     CsvImportDialog::remember(path, dialog.options());
     lastFolder_ = QFileInfo(path).absolutePath();
@@ -487,8 +545,9 @@ void MainWindow::openCsvWithOptions(const QString& path, const QString& problem)
 }
 
 void MainWindow::openCsvDialog() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a CSV, choosing how to read it"), lastFolder_,
-                                                      tr("CSV (*.csv *.csv.gz *.txt);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open a CSV, choosing how to read it"), lastFolder_,
+                                     tr("CSV (*.csv *.csv.gz *.txt);;All files (*)"));
     if (!path.isEmpty()) openCsvWithOptions(path, QString());
 }
 
@@ -500,21 +559,27 @@ void MainWindow::recordingChanged() {
     range_->setFull(tl.firstS, tl.firstS + std::ceil((tl.lastS - tl.firstS) / windowS) * windowS);
     addRecent(session_->path());
     setWindowTitle(tr("%1 – accelcal").arg(QFileInfo(session_->path()).fileName()));
-    status_->setText(tr("%1: %2 samples, %3 windows").arg(QFileInfo(session_->path()).fileName()).arg(tl.samples)
+    status_->setText(tr("%1: %2 samples, %3 windows")
+                         .arg(QFileInfo(session_->path()).fileName())
+                         .arg(tl.samples)
                          .arg(session_->features().windows.size()));
 }
 
 void MainWindow::showError(const QString& path, const QString& message) {
     if (errorBox_) errorBox_->close();
-    errorBox_ = new QMessageBox(QMessageBox::Warning, tr("Problem with %1").arg(QFileInfo(path).fileName()), message,
-                                QMessageBox::Ok, this);
-    errorBox_->setInformativeText(session_->hasRecording() ? tr("The recording shown before is still open.") : QString());
+    errorBox_ =
+        new QMessageBox(QMessageBox::Warning, tr("Problem with %1").arg(QFileInfo(path).fileName()),
+                        message, QMessageBox::Ok, this);
+    errorBox_->setInformativeText(
+        session_->hasRecording() ? tr("The recording shown before is still open.") : QString());
     errorBox_->setAttribute(Qt::WA_DeleteOnClose);
     // A CSV the automatic reading got wrong: choose its columns, units, rate, delimiter.
     if (textFile(path) && !session_->busy()) {
-        QPushButton* choose = errorBox_->addButton(tr("Choose how to read it…"), QMessageBox::ActionRole);
+        QPushButton* choose =
+            errorBox_->addButton(tr("Choose how to read it…"), QMessageBox::ActionRole);
         connect(choose, &QPushButton::clicked, this, [this, path, message] {
-            QTimer::singleShot(0, this, [this, path, message] { openCsvWithOptions(path, message); });
+            QTimer::singleShot(0, this,
+                               [this, path, message] { openCsvWithOptions(path, message); });
         });
     }
     errorBox_->open();  // window-modal, does not block the event loop
@@ -524,14 +589,16 @@ void MainWindow::addRecent(const QString& path) {
     const QString absolute = QFileInfo(path).absoluteFilePath();
     recent_.removeAll(absolute);
     recent_.prepend(absolute);
-    while (recent_.size() > kRecentFiles) recent_.removeLast();
+    while (recent_.size() > kRecentFiles)
+        recent_.removeLast();
     rebuildRecentMenu();
 }
 
 void MainWindow::rebuildRecentMenu() {
     recentMenu_->clear();
     for (const QString& path : recent_)
-        recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] { open(path); })->setToolTip(path);
+        recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] { open(path); })
+            ->setToolTip(path);
     recentMenu_->setEnabled(!recent_.isEmpty());
 }
 
@@ -546,11 +613,13 @@ void MainWindow::restoreSettings() {
     lastFolder_ = s.value("lastFolder").toString();
     recent_ = s.value("recentFiles").toStringList();
     rebuildRecentMenu();
-    threshold_->setValue(s.value("thresholdMg", numberOption("threshold").defaultValue()).toDouble());
+    threshold_->setValue(
+        s.value("thresholdMg", numberOption("threshold").defaultValue()).toDouble());
     window_->setValue(s.value("windowS", numberOption("window").defaultValue()).toDouble());
     guard_->setValue(s.value("guardG", numberOption("guard").defaultValue()).toDouble());
     magnitude_->setChecked(s.value("showMagnitude", false).toBool());
-    method_->setCurrentIndex(std::max(0, method_->findText(s.value("method", "robust").toString())));
+    method_->setCurrentIndex(
+        std::max(0, method_->findText(s.value("method", "robust").toString())));
 }
 
 void MainWindow::saveSettings() const {
@@ -573,7 +642,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-    if (event->mimeData()->hasUrls() && !event->mimeData()->urls().isEmpty() && event->mimeData()->urls().first().isLocalFile())
+    if (event->mimeData()->hasUrls() && !event->mimeData()->urls().isEmpty() &&
+        event->mimeData()->urls().first().isLocalFile())
         event->acceptProposedAction();
 }
 

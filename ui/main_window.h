@@ -42,7 +42,9 @@ public:
     CoveragePanel* coverage() const { return coverage_; }
     MetadataPanel* metadata() const { return metadata_; }
     SphereView* sphere() const { return sphere_; }
-    class ResidualPlot* residuals() const { return residuals_; }
+    class ResidualPlot* residuals() const {
+        return residuals_;
+    }
     ResultsPanel* results() const { return results_; }
     QComboBox* methodBox() const { return method_; }
     QDoubleSpinBox* thresholdBox() const { return threshold_; }

@@ -36,29 +36,46 @@ struct OffscreenVtk::Context {
 };
 
 OffscreenVtk::OffscreenVtk() : context_(std::make_unique<Context>()) {
-    auto getPlatformDisplay =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (!getPlatformDisplay) throw std::runtime_error("the EGL library has no eglGetPlatformDisplayEXT");
+    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (!getPlatformDisplay)
+        throw std::runtime_error("the EGL library has no eglGetPlatformDisplayEXT");
     Context& c = *context_;
     c.display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
     if (c.display == EGL_NO_DISPLAY || !eglInitialize(c.display, &major, &minor))
         throw std::runtime_error("no surfaceless EGL display (is Mesa's libegl-mesa0 installed?)");
     eglBindAPI(EGL_OPENGL_API);
-    const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                       EGL_RED_SIZE,     8,               EGL_GREEN_SIZE,      8,
-                                       EGL_BLUE_SIZE,    8,               EGL_DEPTH_SIZE,      24,
+    const EGLint configAttributes[] = {EGL_SURFACE_TYPE,
+                                       EGL_PBUFFER_BIT,
+                                       EGL_RENDERABLE_TYPE,
+                                       EGL_OPENGL_BIT,
+                                       EGL_RED_SIZE,
+                                       8,
+                                       EGL_GREEN_SIZE,
+                                       8,
+                                       EGL_BLUE_SIZE,
+                                       8,
+                                       EGL_DEPTH_SIZE,
+                                       24,
                                        EGL_NONE};
     EGLConfig config = nullptr;
     EGLint found = 0;
     if (!eglChooseConfig(c.display, configAttributes, &config, 1, &found) || found == 0)
         throw std::runtime_error("no EGL configuration for OpenGL");
-    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
-                                        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                        3,
+                                        EGL_CONTEXT_MINOR_VERSION,
+                                        2,
+                                        EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                        EGL_NONE};
     c.context = eglCreateContext(c.display, config, EGL_NO_CONTEXT, contextAttributes);
-    if (c.context == EGL_NO_CONTEXT) throw std::runtime_error("cannot create an OpenGL 3.2 core context with EGL");
+    if (c.context == EGL_NO_CONTEXT)
+        throw std::runtime_error("cannot create an OpenGL 3.2 core context with EGL");
     if (!eglMakeCurrent(c.display, EGL_NO_SURFACE, EGL_NO_SURFACE, c.context))
-        throw std::runtime_error("cannot make the EGL context current (surfaceless contexts unsupported?)");
+        throw std::runtime_error(
+            "cannot make the EGL context current (surfaceless contexts unsupported?)");
 
     window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
     renderer_ = vtkSmartPointer<vtkRenderer>::New();
@@ -110,8 +127,10 @@ QImage OffscreenVtk::render(int width, int height) {
     const unsigned char* src = pixels->GetPointer(0);
     for (int y = 0; y < height; ++y) {
         unsigned char* row = image.scanLine(height - 1 - y);
-        std::memcpy(row, src + static_cast<std::size_t>(y) * width * 4, static_cast<std::size_t>(width) * 4);
-        for (int x = 0; x < width; ++x) row[4 * x + 3] = 255;
+        std::memcpy(row, src + static_cast<std::size_t>(y) * width * 4,
+                    static_cast<std::size_t>(width) * 4);
+        for (int x = 0; x < width; ++x)
+            row[4 * x + 3] = 255;
     }
     return image;
 }

@@ -10,13 +10,16 @@
 
 namespace accelcal::ui {
 
-OverlayBands::OverlayBands(Kind kind, const Session* session, const TimeChartView* view, QGraphicsItem* parent)
+OverlayBands::OverlayBands(Kind kind, const Session* session, const TimeChartView* view,
+                           QGraphicsItem* parent)
     : QGraphicsItem(parent), kind_(kind), session_(session), view_(view) {
     // Over the series (4-5), under the threshold line and the tracker.
     setZValue(kind == Kind::Gap ? 6 : 5.5);
 }
 
-QRectF OverlayBands::boundingRect() const { return area_; }
+QRectF OverlayBands::boundingRect() const {
+    return area_;
+}
 
 void OverlayBands::setArea(const QRectF& area) {
     prepareGeometryChange();
@@ -33,12 +36,14 @@ std::vector<std::pair<qreal, qreal>> OverlayBands::bands() const {
         for (const Gap& g : session_->features().timeline.gaps)
             stretches.emplace_back(g.startS + periodS, g.startS + g.durationS - periodS);
     } else {
-        for (const Exclusion& e : session_->exclusions()) stretches.emplace_back(e.startS, e.endS);
+        for (const Exclusion& e : session_->exclusions())
+            stretches.emplace_back(e.startS, e.endS);
     }
     const double t0 = view_->timeAt(area_.left()), t1 = view_->timeAt(area_.right());
     for (const auto& [from, to] : stretches) {
         if (to < t0 || from > t1) continue;
-        const qreal x0 = std::max(area_.left(), view_->xAt(from)), x1 = std::min(area_.right(), view_->xAt(to));
+        const qreal x0 = std::max(area_.left(), view_->xAt(from)),
+                    x1 = std::min(area_.right(), view_->xAt(to));
         if (x1 - x0 < 1) continue;  // too short to see at this zoom
         out.emplace_back(x0, x1);
     }

@@ -17,7 +17,8 @@ class OverlayBands : public QGraphicsItem {
 public:
     enum class Kind { Gap, Exclusion };
 
-    OverlayBands(Kind kind, const Session* session, const TimeChartView* view, QGraphicsItem* parent);
+    OverlayBands(Kind kind, const Session* session, const TimeChartView* view,
+                 QGraphicsItem* parent);
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override;
     void setArea(const QRectF& area);

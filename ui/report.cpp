@@ -18,8 +18,8 @@
 #include "coefficient_text.h"
 #include "offscreen_vtk.h"
 
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 #include "sphere_scene.h"
 #include "window_sd.h"
@@ -29,11 +29,13 @@ namespace accelcal::ui {
 namespace {
 
 constexpr int kWidth = 1600, kHeight = 1200, kMargin = 32;
-const QColor kInk(34, 34, 34), kMuted(105, 105, 105), kGrid(228, 228, 228), kStillBand(216, 238, 222);
+const QColor kInk(34, 34, 34), kMuted(105, 105, 105), kGrid(228, 228, 228),
+    kStillBand(216, 238, 222);
 const QColor kAxisColours[3] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(31, 119, 180)};
 const QColor kThreshold(220, 60, 20);
 const char* const kAxes[3] = {"x", "y", "z"};
-const char* const kMonths[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
+const char* const kMonths[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
+                                 "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
 
 QFont font(int pixels, bool bold = false) {
     QFont f("DejaVu Sans");
@@ -65,7 +67,8 @@ QString clockText(const RecordingInfo& info, double s) {
 }
 
 void drawTimePlot(QPainter& p, const QRect& area, const FileCalibration& c) {
-    title(p, area, "Acceleration against time (g): extremes of x, y, z per column; still windows shaded");
+    title(p, area,
+          "Acceleration against time (g): extremes of x, y, z per column; still windows shaded");
     const QRect plot = area.adjusted(58, 30, -10, -30);
     p.setPen(QPen(kGrid, 1));
     p.drawRect(plot);
@@ -74,12 +77,16 @@ void drawTimePlot(QPainter& p, const QRect& area, const FileCalibration& c) {
     const double t0 = c.features.timeline.firstS;
     const double span = std::max(c.features.timeline.lastS - t0, c.features.windowS);
     const int columns = plot.width();
-    auto columnOf = [&](double t) { return std::clamp(static_cast<int>((t - t0) / span * columns), 0, columns - 1); };
+    auto columnOf = [&](double t) {
+        return std::clamp(static_cast<int>((t - t0) / span * columns), 0, columns - 1);
+    };
     // Columns holding still windows, shaded first.
     std::vector<char> still(static_cast<std::size_t>(columns), 0);
     for (std::size_t i : c.still.windows) {
         const Window& w = windows[i];
-        for (int col = columnOf(w.startS); col <= columnOf(w.startS + c.features.windowS - 1e-6); ++col) still[col] = 1;
+        for (int col = columnOf(w.startS); col <= columnOf(w.startS + c.features.windowS - 1e-6);
+             ++col)
+            still[col] = 1;
     }
     for (int col = 0; col < columns;) {
         if (!still[col]) {
@@ -87,16 +94,21 @@ void drawTimePlot(QPainter& p, const QRect& area, const FileCalibration& c) {
             continue;
         }
         int end = col;
-        while (end < columns && still[end]) ++end;
+        while (end < columns && still[end])
+            ++end;
         p.fillRect(plot.left() + col, plot.top() + 1, end - col, plot.height() - 1, kStillBand);
         col = end;
     }
     // The range: every extreme, rounded out to half a g, at least ±1.5 g, at most ±16 g.
     double extreme = 1.5;
     for (const Window& w : windows)
-        for (int a = 0; a < 3; ++a) extreme = std::max({extreme, std::fabs(double(w.minG[a])), std::fabs(double(w.maxG[a]))});
+        for (int a = 0; a < 3; ++a)
+            extreme =
+                std::max({extreme, std::fabs(double(w.minG[a])), std::fabs(double(w.maxG[a]))});
     extreme = std::min(16.0, std::ceil(extreme * 2) / 2);
-    auto yOf = [&](double g) { return plot.bottom() - (g + extreme) / (2 * extreme) * plot.height(); };
+    auto yOf = [&](double g) {
+        return plot.bottom() - (g + extreme) / (2 * extreme) * plot.height();
+    };
     const double step = extreme > 4 ? 2 : extreme > 2 ? 1 : 0.5;
     p.setFont(font(12));
     for (double g = -std::floor(extreme / step) * step; g <= extreme + 1e-9; g += step) {
@@ -104,7 +116,8 @@ void drawTimePlot(QPainter& p, const QRect& area, const FileCalibration& c) {
         p.setPen(QPen(std::fabs(g) < 1e-9 ? QColor(190, 190, 190) : kGrid, 1));
         p.drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
         p.setPen(kMuted);
-        p.drawText(QRectF(area.left(), y - 8, 52, 16), Qt::AlignRight | Qt::AlignVCenter, QString::number(g, 'f', 1));
+        p.drawText(QRectF(area.left(), y - 8, 52, 16), Qt::AlignRight | Qt::AlignVCenter,
+                   QString::number(g, 'f', 1));
     }
     // Per column and axis, the extremes of the windows it holds.
     constexpr float kNone = std::numeric_limits<float>::infinity();
@@ -135,7 +148,8 @@ void drawTimePlot(QPainter& p, const QRect& area, const FileCalibration& c) {
     // Time ticks: the smallest step that gives at most nine.
     const bool calendar = c.info.timeFormat != TimeFormat::ElapsedSeconds;
     double tickS = 3600;
-    for (double s : {3600.0, 3 * 3600.0, 6 * 3600.0, 12 * 3600.0, 86400.0, 2 * 86400.0, 7 * 86400.0, 28 * 86400.0}) {
+    for (double s : {3600.0, 3 * 3600.0, 6 * 3600.0, 12 * 3600.0, 86400.0, 2 * 86400.0, 7 * 86400.0,
+                     28 * 86400.0}) {
         tickS = s;
         if (span / s <= 9) break;
     }
@@ -162,26 +176,33 @@ void drawTimePlot(QPainter& p, const QRect& area, const FileCalibration& c) {
 
 void drawHistogram(QPainter& p, const QRect& area, const FileCalibration& c) {
     const double thresholdMg = c.options.stillness.sdThresholdG * 1000;
-    title(p, area, QString("Window SDs (largest of x, y, z) and the threshold, %1 mg").arg(thresholdMg, 0, 'g', 4));
+    title(p, area,
+          QString("Window SDs (largest of x, y, z) and the threshold, %1 mg")
+              .arg(thresholdMg, 0, 'g', 4));
     const QRect plot = area.adjusted(58, 30, -10, -36);
     p.setPen(QPen(kGrid, 1));
     p.drawRect(plot);
     const std::vector<int> counts = sdHistogram(c.features);
     const int top = std::max(1, *std::max_element(counts.begin(), counts.end()));
     const double logMin = std::log10(kSdAxisMinMg), logSpan = std::log10(kSdAxisMaxMg) - logMin;
-    auto xOf = [&](double mg) { return plot.left() + (std::log10(mg) - logMin) / logSpan * plot.width(); };
+    auto xOf = [&](double mg) {
+        return plot.left() + (std::log10(mg) - logMin) / logSpan * plot.width();
+    };
     p.setFont(font(12));
     for (double mg : {1.0, 10.0, 100.0, 1000.0}) {
         const double x = xOf(mg);
         p.setPen(QPen(kGrid, 1));
         p.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
         p.setPen(kMuted);
-        p.drawText(QRectF(x - 40, plot.bottom() + 4, 80, 16), Qt::AlignHCenter | Qt::AlignTop, QString::number(mg));
+        p.drawText(QRectF(x - 40, plot.bottom() + 4, 80, 16), Qt::AlignHCenter | Qt::AlignTop,
+                   QString::number(mg));
     }
-    p.drawText(QRectF(plot.left(), plot.bottom() + 18, plot.width(), 16), Qt::AlignHCenter | Qt::AlignTop, "window SD (mg)");
+    p.drawText(QRectF(plot.left(), plot.bottom() + 18, plot.width(), 16),
+               Qt::AlignHCenter | Qt::AlignTop, "window SD (mg)");
     for (int v : {0, top / 2, top}) {
         const double y = plot.bottom() - double(v) / top * plot.height();
-        p.drawText(QRectF(area.left(), y - 8, 52, 16), Qt::AlignRight | Qt::AlignVCenter, QString::number(v));
+        p.drawText(QRectF(area.left(), y - 8, 52, 16), Qt::AlignRight | Qt::AlignVCenter,
+                   QString::number(v));
     }
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(70, 120, 180, 150));
@@ -205,7 +226,8 @@ std::pair<QImage, QImage> renderSpheres(const FileCalibration& c, int size, QStr
         raw.push_back(w.meanG);
         if (r.hasCoefficients()) {
             std::array<double, 3> v{};
-            for (int a = 0; a < 3; ++a) v[a] = r.coefficients.apply(a, w.meanG[a], w.meanTemperatureC);
+            for (int a = 0; a < 3; ++a)
+                v[a] = r.coefficients.apply(a, w.meanG[a], w.meanTemperatureC);
             corrected.push_back(v);
         }
     }
@@ -226,20 +248,22 @@ std::pair<QImage, QImage> renderSpheres(const FileCalibration& c, int size, QStr
         const QImage after = vtk.render(size, size);
         return {before, after};
     } catch (const std::exception& e) {
-        unavailable = QString("The sphere cannot be drawn here: %1").arg(QString::fromUtf8(e.what()));
+        unavailable =
+            QString("The sphere cannot be drawn here: %1").arg(QString::fromUtf8(e.what()));
         return {};
     }
 }
 
-void drawSphere(QPainter& p, const QRect& area, const QImage& image, const QString& heading, const QString& caption,
-                const QString& unavailable) {
+void drawSphere(QPainter& p, const QRect& area, const QImage& image, const QString& heading,
+                const QString& caption, const QString& unavailable) {
     title(p, area, heading);
     const QRect frame(area.left(), area.top() + 26, area.width(), area.width());
     if (image.isNull()) {
         p.fillRect(frame, QColor(245, 245, 245));
         p.setPen(kMuted);
         p.setFont(font(13));
-        p.drawText(frame.adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap, unavailable);
+        p.drawText(frame.adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+                   unavailable);
     } else {
         p.drawImage(frame, image);
     }
@@ -248,7 +272,8 @@ void drawSphere(QPainter& p, const QRect& area, const QImage& image, const QStri
     p.drawRect(frame);
     p.setPen(kMuted);
     p.setFont(font(13));
-    p.drawText(QRect(area.left(), frame.bottom() + 6, area.width(), 40), Qt::AlignLeft | Qt::TextWordWrap, caption);
+    p.drawText(QRect(area.left(), frame.bottom() + 6, area.width(), 40),
+               Qt::AlignLeft | Qt::TextWordWrap, caption);
 }
 
 }  // namespace
@@ -273,8 +298,11 @@ Report renderReport(const FileCalibration& c) {
     p.setFont(font(28, true));
     p.drawText(kMargin, 52, "Calibration report: " + file);
     QStringList left, right;
-    const QString device = QString::fromStdString(info.device.empty() ? info.format : info.format + ", " + info.device);
-    left << QString("Format and device: %1%2").arg(device, info.serial.empty() ? "" : ", serial " + QString::fromStdString(info.serial));
+    const QString device = QString::fromStdString(
+        info.device.empty() ? info.format : info.format + ", " + info.device);
+    left << QString("Format and device: %1%2")
+                .arg(device,
+                     info.serial.empty() ? "" : ", serial " + QString::fromStdString(info.serial));
     left << QString("From %1 to %2 (%3 h, %4)")
                 .arg(clockText(info, tl.firstS), clockText(info, tl.lastS))
                 .arg(tl.durationS() / 3600, 0, 'f', 1)
@@ -295,7 +323,8 @@ Report renderReport(const FileCalibration& c) {
                  .arg(c.still.completeWindows)
                  .arg(c.still.stillHours(), 0, 'f', 1);
     right << QString("Method: %1; accelcal %2")
-                 .arg(r.coefficientsFrom.empty() ? methodName(r.method) : "given coefficients", ACCELCAL_VERSION);
+                 .arg(r.coefficientsFrom.empty() ? methodName(r.method) : "given coefficients",
+                      ACCELCAL_VERSION);
     p.setFont(font(15));
     for (int i = 0; i < 3; ++i) {
         p.setPen(kInk);
@@ -312,7 +341,8 @@ Report renderReport(const FileCalibration& c) {
     constexpr int kSphereSize = 400;
     QString unavailable;
     const auto [before, after] = renderSpheres(c, kSphereSize, unavailable);
-    const QString beforeMg = decimalText(r.errorBeforeMg, 2), afterMg = decimalText(r.errorAfterMg, 2);
+    const QString beforeMg = decimalText(r.errorBeforeMg, 2),
+                  afterMg = decimalText(r.errorAfterMg, 2);
     drawSphere(p, QRect(kMargin, 520, kSphereSize, kSphereSize), before, "Before calibration",
                QString("%1 still-window means; error %2 mg. Circles: the ±%3 g coverage test.")
                    .arg(c.still.windows.size())
@@ -320,39 +350,50 @@ Report renderReport(const FileCalibration& c) {
                    .arg(o.calibration.gates.sphereCriterionG, 0, 'g', 2),
                unavailable);
     drawSphere(p, QRect(kMargin + kSphereSize + 24, 520, kSphereSize, kSphereSize), after,
-               r.hasCoefficients() ? (r.accepted ? "After calibration" : "After the refused fit (not applied)")
-                                   : "After calibration: not fitted",
+               r.hasCoefficients()
+                   ? (r.accepted ? "After calibration" : "After the refused fit (not applied)")
+                   : "After calibration: not fitted",
                r.hasCoefficients() ? QString("The same means calibrated; error %1 mg.").arg(afterMg)
                                    : QString("No coefficients: see the verdict."),
                r.hasCoefficients() ? unavailable : QString("Not calibrated"));
 
     // Under the spheres: how the still means cover each axis (the gate's test).
     const GateReport& gates = r.gates;
-    title(p, QRect(kMargin, 1004, 2 * kSphereSize, 20), "Coverage of the sphere by the still means");
+    title(p, QRect(kMargin, 1004, 2 * kSphereSize, 20),
+          "Coverage of the sphere by the still means");
     p.setFont(font(14));
     for (int a = 0; a < 3; ++a) {
         const AxisCoverage& axis = gates.axes[a];
         const bool any = r.stillWindows > 0;
-        const QString line = any ? QString("%1: %2 to %3 g").arg(kAxes[a]).arg(axis.minG, 0, 'f', 2).arg(axis.maxG, 0, 'f', 2)
+        const QString line = any ? QString("%1: %2 to %3 g")
+                                       .arg(kAxes[a])
+                                       .arg(axis.minG, 0, 'f', 2)
+                                       .arg(axis.maxG, 0, 'f', 2)
                                  : QString("%1: no still windows").arg(kAxes[a]);
         p.setPen(axis.covered() ? QColor(26, 127, 55) : QColor(207, 34, 46));
         p.drawText(kMargin, 1050 + 22 * a, (axis.covered() ? "✓ " : "✗ ") + line);
         figures[QString("coverage_%1").arg(kAxes[a])] = line;
     }
     p.setPen(kInk);
-    p.drawText(QRect(kMargin + 260, 1034, 2 * kSphereSize - 260, 70), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
-               gates.populated ? QString("Every axis has still means below -%1 g and above +%1 g: the sphere is covered.")
-                                     .arg(gates.sphereCriterionG, 0, 'g', 2)
-                               : QString("Some axis lacks still means below -%1 g or above +%1 g: the sphere is not "
-                                         "covered, and no fit can be trusted.")
-                                     .arg(gates.sphereCriterionG, 0, 'g', 2));
+    p.drawText(
+        QRect(kMargin + 260, 1034, 2 * kSphereSize - 260, 70),
+        Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
+        gates.populated
+            ? QString(
+                  "Every axis has still means below -%1 g and above +%1 g: the sphere is covered.")
+                  .arg(gates.sphereCriterionG, 0, 'g', 2)
+            : QString("Some axis lacks still means below -%1 g or above +%1 g: the sphere is not "
+                      "covered, and no fit can be trusted.")
+                  .arg(gates.sphereCriterionG, 0, 'g', 2));
 
     // What the reader noticed (fills, gaps, dropped blocks, a clock off nominal): the
     // report is often all a reviewer sees of a recording.
     const std::vector<std::string> notes = recordingNotes(c.info, c.features.timeline);
     QStringList noteText;
-    for (const std::string& n : notes) noteText << QString::fromStdString(n);
-    const QString readNotes = noteText.isEmpty() ? QString("Reading: nothing to note.") : "Reading: " + noteText.join(" ");
+    for (const std::string& n : notes)
+        noteText << QString::fromStdString(n);
+    const QString readNotes = noteText.isEmpty() ? QString("Reading: nothing to note.")
+                                                 : "Reading: " + noteText.join(" ");
     p.setFont(font(12));
     p.setPen(kInk);
     const QRect notesBox(kMargin, 1122, 2 * kSphereSize + 24, kHeight - kMargin - 1122);
@@ -360,7 +401,9 @@ Report renderReport(const FileCalibration& c) {
     // As many lines as fit; the rest ends in an ellipsis (all of it is in the PNG's text).
     const int noteLines = std::max(1, notesBox.height() / fm.lineSpacing());
     QString shown = readNotes;
-    while (fm.boundingRect(notesBox, Qt::TextWordWrap, shown).height() > noteLines * fm.lineSpacing() && shown.size() > 20)
+    while (fm.boundingRect(notesBox, Qt::TextWordWrap, shown).height() >
+               noteLines * fm.lineSpacing() &&
+           shown.size() > 20)
         shown = shown.left(shown.size() * 9 / 10) + "…";
     p.drawText(notesBox, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, shown);
     figures["notes"] = readNotes;
@@ -368,7 +411,8 @@ Report renderReport(const FileCalibration& c) {
     // Right column: histogram, coefficients, figures, verdict.
     const int x0 = kMargin + 2 * kSphereSize + 56, width = kWidth - kMargin - x0;
     drawHistogram(p, QRect(x0, 520, width, 230), c);
-    title(p, QRect(x0, 776, width, 20), "Coefficients: (raw + offset) × scale + (T − Tref) × slope");
+    title(p, QRect(x0, 776, width, 20),
+          "Coefficients: (raw + offset) × scale + (T − Tref) × slope");
     const int rowH = 26, nameW = 156, cellW = (width - nameW) / 3;
     p.setFont(font(14, true));
     for (int a = 0; a < 3; ++a)
@@ -379,17 +423,20 @@ Report renderReport(const FileCalibration& c) {
         if (row % 2 == 0) p.fillRect(x0, y, width, rowH, QColor(246, 246, 246));
         p.setPen(kInk);
         p.setFont(font(14));
-        p.drawText(QRect(x0 + 6, y, nameW, rowH), Qt::AlignLeft | Qt::AlignVCenter, coefficientRowName(CoefficientRow(row)));
+        p.drawText(QRect(x0 + 6, y, nameW, rowH), Qt::AlignLeft | Qt::AlignVCenter,
+                   coefficientRowName(CoefficientRow(row)));
         for (int a = 0; a < 3; ++a) {
             const QString cell = coefficientCell(r, CoefficientRow(row), a);
             figures[QString("%1_%2").arg(rowKeys[row], kAxes[a])] = cell;
-            p.drawText(QRect(x0 + nameW + a * cellW, y, cellW - 6, rowH), Qt::AlignRight | Qt::AlignVCenter, cell);
+            p.drawText(QRect(x0 + nameW + a * cellW, y, cellW - 6, rowH),
+                       Qt::AlignRight | Qt::AlignVCenter, cell);
         }
     }
     p.setFont(font(14));
     p.setPen(kInk);
     const QStringList lines = summaryLines(r);
-    for (int i = 0; i < lines.size(); ++i) p.drawText(x0, 952 + 20 * i, lines[i]);
+    for (int i = 0; i < lines.size(); ++i)
+        p.drawText(x0, 952 + 20 * i, lines[i]);
     figures["error_before_mg"] = beforeMg;
     figures["error_after_mg"] = afterMg;
     figures["calibration_uncertainty_mg"] = decimalText(r.calibrationUncertaintyMg, 2);
@@ -399,7 +446,9 @@ Report renderReport(const FileCalibration& c) {
     figures["norm_sd_before_mg"] = decimalText(r.normBefore.sdMg, 2);
     figures["norm_sd_after_mg"] = decimalText(r.normAfter.sdMg, 2);
     figures["reference_temperature_c"] =
-        r.coefficients.usesTemperature() ? QString::number(r.coefficients.referenceTemperatureC, 'f', 2) : "none";
+        r.coefficients.usesTemperature()
+            ? QString::number(r.coefficients.referenceTemperatureC, 'f', 2)
+            : "none";
 
     const QRect verdict(x0, 1040, width, kHeight - kMargin - 1040);
     const bool accepted = r.accepted;
@@ -407,17 +456,21 @@ Report renderReport(const FileCalibration& c) {
     p.setBrush(accepted ? QColor(226, 244, 230) : QColor(252, 228, 228));
     p.drawRoundedRect(verdict, 6, 6);
     p.setFont(font(17, true));
-    const QString heading = accepted ? "Accepted: the calibration is applied." : "Refused: identity is applied.";
+    const QString heading =
+        accepted ? "Accepted: the calibration is applied." : "Refused: identity is applied.";
     p.drawText(verdict.adjusted(14, 8, -14, 0), Qt::AlignLeft | Qt::AlignTop, heading);
     QStringList qc;
-    for (const Finding& f : r.findings) qc << QString::fromStdString(f.sentence);
+    for (const Finding& f : r.findings)
+        qc << QString::fromStdString(f.sentence);
     p.setPen(kInk);
     p.setFont(font(14));
-    p.drawText(verdict.adjusted(14, 36, -14, -8), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, qc.join(" "));
+    p.drawText(verdict.adjusted(14, 36, -14, -8), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
+               qc.join(" "));
     figures["verdict"] = accepted ? "accepted" : "refused";
     figures["qc"] = qc.join(" ");
     p.end();
-    for (const auto& [key, value] : figures) image.setText(key, value);
+    for (const auto& [key, value] : figures)
+        image.setText(key, value);
     return report;
 }
 
@@ -426,8 +479,10 @@ void writeReportPng(const FileCalibration& calibration, const std::string& path)
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
-    if (!report.image.save(&buffer, "PNG")) throw Error(path, "", "the report could not be encoded as PNG");
-    writeFileAtomically(path, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+    if (!report.image.save(&buffer, "PNG"))
+        throw Error(path, "", "the report could not be encoded as PNG");
+    writeFileAtomically(
+        path, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
 }
 
 }  // namespace accelcal::ui

@@ -18,9 +18,11 @@ ResidualPlot::ResidualPlot(Session* session, QWidget* parent) : QWidget(parent),
     bar->addWidget(new QLabel(tr("||v|| − 1 against")));
     againstBox_ = new QComboBox;
     againstBox_->addItems({tr("temperature"), tr("time")});
-    againstBox_->setToolTip(tr("A temperature effect shows as a slope against temperature; a drift as a trend "
-                               "against time"));
-    connect(againstBox_, &QComboBox::currentIndexChanged, this, [this](int i) { setAgainst(Against(i)); });
+    againstBox_->setToolTip(
+        tr("A temperature effect shows as a slope against temperature; a drift as a trend "
+           "against time"));
+    connect(againstBox_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { setAgainst(Against(i)); });
     bar->addWidget(againstBox_);
     bar->addStretch();
     layout->addLayout(bar);
@@ -31,7 +33,8 @@ ResidualPlot::ResidualPlot(Session* session, QWidget* parent) : QWidget(parent),
     chart->legend()->setAlignment(Qt::AlignTop);
     before_ = new QScatterSeries;
     after_ = new QScatterSeries;
-    for (auto [series, colour] : {std::pair{before_, QColor(237, 125, 33)}, std::pair{after_, QColor(31, 102, 204)}}) {
+    for (auto [series, colour] :
+         {std::pair{before_, QColor(237, 125, 33)}, std::pair{after_, QColor(31, 102, 204)}}) {
         series->setMarkerSize(4);
         series->setColor(colour);
         series->setBorderColor(colour);
@@ -60,14 +63,19 @@ void ResidualPlot::setAgainst(Against against) {
     rebuild();
 }
 
-int ResidualPlot::pointCount(bool after) const { return static_cast<int>((after ? after_ : before_)->count()); }
+int ResidualPlot::pointCount(bool after) const {
+    return static_cast<int>((after ? after_ : before_)->count());
+}
 
-QString ResidualPlot::title() const { return view_->chart()->title(); }
+QString ResidualPlot::title() const {
+    return view_->chart()->title();
+}
 
 void ResidualPlot::rebuild() {
     QList<QPointF> before, after;
     const auto recording = session_->recording();
-    const bool byTemperature = against_ == Against::Temperature && recording && recording->info.hasTemperature;
+    const bool byTemperature =
+        against_ == Against::Temperature && recording && recording->info.hasTemperature;
     const std::optional<Coefficients> c = session_->shown();
     double lo = 1e300, hi = -1e300, ylo = 0, yhi = 0;
     std::size_t shown = 0, all = 0;
@@ -76,12 +84,16 @@ void ResidualPlot::rebuild() {
         const auto& still = session_->still().windows;
         all = still.size();
         // Every k-th window: thousands of markers draw in milliseconds, 60,000 do not.
-        const std::size_t step = std::max<std::size_t>(1, (still.size() + kMostPoints - 1) / kMostPoints);
+        const std::size_t step =
+            std::max<std::size_t>(1, (still.size() + kMostPoints - 1) / kMostPoints);
         for (std::size_t k = 0; k < still.size(); k += step) {
             const Window& w = windows[still[k]];
-            const double x = byTemperature ? w.meanTemperatureC : (w.startS - session_->features().timeline.firstS) / 3600;
+            const double x = byTemperature
+                                 ? w.meanTemperatureC
+                                 : (w.startS - session_->features().timeline.firstS) / 3600;
             if (!std::isfinite(x)) continue;
-            const double raw = std::sqrt(w.meanG[0] * w.meanG[0] + w.meanG[1] * w.meanG[1] + w.meanG[2] * w.meanG[2]);
+            const double raw = std::sqrt(w.meanG[0] * w.meanG[0] + w.meanG[1] * w.meanG[1] +
+                                         w.meanG[2] * w.meanG[2]);
             before.append(QPointF(x, (raw - 1) * 1000));
             if (c) {
                 double n2 = 0;
@@ -104,7 +116,8 @@ void ResidualPlot::rebuild() {
     before_->replace(before);
     after_->replace(after);
     before_->setName(tr("before"));
-    after_->setName(c ? tr("after: %1").arg(session_->shownLabel()) : tr("after: not calibrated yet"));
+    after_->setName(c ? tr("after: %1").arg(session_->shownLabel())
+                      : tr("after: not calibrated yet"));
     xAxis_->setTitleText(byTemperature ? tr("temperature (°C)") : tr("time since the start (h)"));
     if (shown > 0) {
         const double pad = std::max(0.5, 0.04 * (hi - lo));
@@ -116,7 +129,9 @@ void ResidualPlot::rebuild() {
     if (against_ == Against::Temperature && recording && !recording->info.hasTemperature)
         t = tr("This recording has no temperature: shown against time.");
     else if (shown < all)
-        t = tr("Every %1th of %2 still windows").arg((all + shown - 1) / std::max<std::size_t>(shown, 1)).arg(all);
+        t = tr("Every %1th of %2 still windows")
+                .arg((all + shown - 1) / std::max<std::size_t>(shown, 1))
+                .arg(all);
     view_->chart()->setTitle(t);
 }
 

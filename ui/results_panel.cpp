@@ -17,7 +17,9 @@
 namespace accelcal::ui {
 
 namespace {
-QString number(double v, int decimals) { return decimalText(v, decimals); }
+QString number(double v, int decimals) {
+    return decimalText(v, decimals);
+}
 const char* kAxes[3] = {"x", "y", "z"};
 }  // namespace
 
@@ -27,14 +29,20 @@ ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent),
     auto* calibrate = new QPushButton(tr("Calibrate"));
     calibrate->setToolTip(tr("Fit with the chosen method on the still windows now selected (F5)"));
     auto* compare = new QPushButton(tr("Compare methods"));
-    compare->setToolTip(tr("Fit ggir, converged and robust on the same still windows and show them side by side"));
+    compare->setToolTip(
+        tr("Fit ggir, converged and robust on the same still windows and show them side by side"));
     reject_ = new QPushButton(tr("Reject"));
     reject_->setCheckable(true);
-    reject_->setToolTip(tr("Do not apply this calibration even though the QC accepts it (identity is applied)"));
+    reject_->setToolTip(
+        tr("Do not apply this calibration even though the QC accepts it (identity is applied)"));
     auto* load = new QPushButton(tr("Load coefficients…"));
-    load->setToolTip(tr("Apply the coefficients of another recording of the same device (accelcal JSON or GGIR CSV)"));
+    load->setToolTip(
+        tr("Apply the coefficients of another recording of the same device (accelcal JSON or GGIR "
+           "CSV)"));
     auto* save = new QPushButton(tr("Save coefficients…"));
-    save->setToolTip(tr("Write the coefficients as accelcal JSON (.json) or as the CSV GGIR takes as backup.cal.coef (.csv)"));
+    save->setToolTip(
+        tr("Write the coefficients as accelcal JSON (.json) or as the CSV GGIR takes as "
+           "backup.cal.coef (.csv)"));
     buttons->addWidget(calibrate, 0, 0);
     buttons->addWidget(compare, 0, 1);
     buttons->addWidget(reject_, 0, 2);
@@ -58,10 +66,13 @@ ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent),
     table_ = new QTableWidget(4, 3);
     table_->setHorizontalHeaderLabels({"x", "y", "z"});
     QStringList rowNames;
-    for (int row = 0; row < kCoefficientRows; ++row) rowNames << coefficientRowName(CoefficientRow(row));
+    for (int row = 0; row < kCoefficientRows; ++row)
+        rowNames << coefficientRowName(CoefficientRow(row));
     table_->setVerticalHeaderLabels(rowNames);
-    table_->verticalHeaderItem(0)->setToolTip(tr("cal = (raw + offset) × scale + (T − Tref) × slope (GGIR's form)"));
-    table_->verticalHeaderItem(3)->setToolTip(tr("The same model as cal = intercept + scale × raw + slope × T (actipy's form)"));
+    table_->verticalHeaderItem(0)->setToolTip(
+        tr("cal = (raw + offset) × scale + (T − Tref) × slope (GGIR's form)"));
+    table_->verticalHeaderItem(3)->setToolTip(
+        tr("The same model as cal = intercept + scale × raw + slope × T (actipy's form)"));
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setMinimumHeight(4 * 26 + 30);
@@ -86,30 +97,48 @@ ResultsPanel::ResultsPanel(Session* session, QWidget* parent) : QWidget(parent),
     update();
 }
 
-QString ResultsPanel::verdict() const { return verdict_->text(); }
+QString ResultsPanel::verdict() const {
+    return verdict_->text();
+}
 
 // The verdict in bold, then the other findings, green when the coefficients are
 // applied. A rejected fit's own verdict is already a note (CalibrationState::effective).
 QString ResultsPanel::verdictHtml(const CalibrationResult& r) {
     QStringList rest;
-    for (std::size_t i = 1; i < r.findings.size(); ++i) rest << QString::fromStdString(r.findings[i].sentence).toHtmlEscaped();
-    const QString head = r.findings.empty() ? QString() : QString::fromStdString(r.findings.front().sentence).toHtmlEscaped();
-    return QString("<div style='color:%1'><b>%2</b><br>%3</div>").arg(r.accepted ? "#1a7f37" : "#cf222e", head, rest.join("<br>"));
+    for (std::size_t i = 1; i < r.findings.size(); ++i)
+        rest << QString::fromStdString(r.findings[i].sentence).toHtmlEscaped();
+    const QString head = r.findings.empty()
+                             ? QString()
+                             : QString::fromStdString(r.findings.front().sentence).toHtmlEscaped();
+    return QString("<div style='color:%1'><b>%2</b><br>%3</div>")
+        .arg(r.accepted ? "#1a7f37" : "#cf222e", head, rest.join("<br>"));
 }
-QString ResultsPanel::summary() const { return summary_->text(); }
+QString ResultsPanel::summary() const {
+    return summary_->text();
+}
 
 void ResultsPanel::update() {
     const bool fromFile = session_->source() == Session::Source::File;
     const std::optional<CalibrationResult>& fit = session_->result();
     const CalibrationResult* r = fromFile || fit ? &session_->effective() : nullptr;
-    if (!session_->hasRecording()) status_->setText(tr("Open a recording."));
-    else if (fromFile) status_->setText(tr("Coefficients from %1.").arg(QString::fromStdString(session_->fileCoefficients().source)));
-    else if (!r) status_->setText(tr("Not calibrated yet: set the threshold, then Calibrate (F5)."));
-    else if (session_->resultStale()) status_->setText(tr("<b>Stale:</b> the settings changed since this %1 fit. Calibrate again (F5).").arg(methodName(r->method)));
-    else status_->setText(tr("%1 fit on the still windows selected now.").arg(methodName(r->method)));
+    if (!session_->hasRecording())
+        status_->setText(tr("Open a recording."));
+    else if (fromFile)
+        status_->setText(tr("Coefficients from %1.")
+                             .arg(QString::fromStdString(session_->fileCoefficients().source)));
+    else if (!r)
+        status_->setText(tr("Not calibrated yet: set the threshold, then Calibrate (F5)."));
+    else if (session_->resultStale())
+        status_->setText(
+            tr("<b>Stale:</b> the settings changed since this %1 fit. Calibrate again (F5).")
+                .arg(methodName(r->method)));
+    else
+        status_->setText(
+            tr("%1 fit on the still windows selected now.").arg(methodName(r->method)));
     for (int a = 0; a < 3; ++a)
         for (int row = 0; row < kCoefficientRows; ++row) {
-            auto* item = new QTableWidgetItem(r ? coefficientCell(*r, CoefficientRow(row), a) : QString("–"));
+            auto* item = new QTableWidgetItem(r ? coefficientCell(*r, CoefficientRow(row), a)
+                                                : QString("–"));
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             table_->setItem(row, a, item);
         }
@@ -120,7 +149,8 @@ void ResultsPanel::update() {
         summary_->clear();
         verdict_->clear();
     }
-    reject_->setEnabled(fit && fit->accepted && !fromFile);  // the fit's own verdict, before any Reject
+    reject_->setEnabled(fit && fit->accepted &&
+                        !fromFile);  // the fit's own verdict, before any Reject
     if (!reject_->isEnabled() && reject_->isChecked()) {
         const QSignalBlocker block(reject_);
         reject_->setChecked(false);
@@ -133,22 +163,34 @@ void ResultsPanel::fillComparison() {
     comparison_->setVisible(!results.empty());
     if (results.empty()) return;
     QStringList rows;
-    for (const char* a : kAxes) rows << tr("offset %1 (g)").arg(a);
-    for (const char* a : kAxes) rows << tr("scale %1").arg(a);
-    for (const char* a : kAxes) rows << tr("slope %1 (g/°C)").arg(a);
-    rows << tr("error before (mg)") << tr("error after (mg)") << tr("uncertainty (mg)") << tr("iterations")
-         << tr("verdict");
+    for (const char* a : kAxes)
+        rows << tr("offset %1 (g)").arg(a);
+    for (const char* a : kAxes)
+        rows << tr("scale %1").arg(a);
+    for (const char* a : kAxes)
+        rows << tr("slope %1 (g/°C)").arg(a);
+    rows << tr("error before (mg)") << tr("error after (mg)") << tr("uncertainty (mg)")
+         << tr("iterations") << tr("verdict");
     comparison_->setRowCount(rows.size());
     comparison_->setVerticalHeaderLabels(rows);
-    comparison_->setFixedHeight(comparison_->verticalHeader()->length() + comparison_->horizontalHeader()->height() + 4);
+    comparison_->setFixedHeight(comparison_->verticalHeader()->length() +
+                                comparison_->horizontalHeader()->height() + 4);
     for (int col = 0; col < 3 && col < static_cast<int>(results.size()); ++col) {
         const CalibrationResult& r = results[static_cast<std::size_t>(col)];
         QStringList cells;
-        for (int a = 0; a < 3; ++a) cells << (r.fitted ? number(r.coefficients.offsetG[a], 5) : "–");
-        for (int a = 0; a < 3; ++a) cells << (r.fitted ? number(r.coefficients.scale[a], 5) : "–");
-        for (int a = 0; a < 3; ++a) cells << (r.fitted && r.temperatureUsed ? number(r.coefficients.temperatureCoefficientGPerC[a], 6) : "–");
-        cells << number(r.errorBeforeMg, 2) << number(r.errorAfterMg, 3) << uncertaintyText(r) << QString::number(r.iterations)
-              << (r.accepted ? tr("accepted") : r.fitted ? tr("refused") : tr("not fitted"));
+        for (int a = 0; a < 3; ++a)
+            cells << (r.fitted ? number(r.coefficients.offsetG[a], 5) : "–");
+        for (int a = 0; a < 3; ++a)
+            cells << (r.fitted ? number(r.coefficients.scale[a], 5) : "–");
+        for (int a = 0; a < 3; ++a)
+            cells << (r.fitted && r.temperatureUsed
+                          ? number(r.coefficients.temperatureCoefficientGPerC[a], 6)
+                          : "–");
+        cells << number(r.errorBeforeMg, 2) << number(r.errorAfterMg, 3) << uncertaintyText(r)
+              << QString::number(r.iterations)
+              << (r.accepted ? tr("accepted")
+                  : r.fitted ? tr("refused")
+                             : tr("not fitted"));
         for (int row = 0; row < cells.size(); ++row) {
             auto* item = new QTableWidgetItem(cells[row]);
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

@@ -10,9 +10,12 @@
 
 namespace accelcal::ui {
 
-double SdHistogram::binEdgeMg(int b) { return sdBinEdgeMg(b); }
+double SdHistogram::binEdgeMg(int b) {
+    return sdBinEdgeMg(b);
+}
 
-SdHistogram::SdHistogram(Session* session, QWidget* parent) : QChartView(parent), session_(session) {
+SdHistogram::SdHistogram(Session* session, QWidget* parent)
+    : QChartView(parent), session_(session) {
     chart()->legend()->hide();
     chart()->setMargins(QMargins(4, 4, 4, 4));
     xAxis_ = new QLogValueAxis;
@@ -39,8 +42,9 @@ SdHistogram::SdHistogram(Session* session, QWidget* parent) : QChartView(parent)
     chart()->scene()->addItem(threshold_);
     connect(chart(), &QChart::plotAreaChanged, this, &SdHistogram::placeThreshold);
     setRenderHint(QPainter::Antialiasing);
-    setToolTip(tr("How many windows have each SD (the largest of x, y, z). The peak at a few mg is the still "
-                  "sensor's noise; drag the red line to just above it."));
+    setToolTip(tr(
+        "How many windows have each SD (the largest of x, y, z). The peak at a few mg is the still "
+        "sensor's noise; drag the red line to just above it."));
     connect(session_, &Session::recordingChanged, this, &SdHistogram::rebuild);
     connect(session_, &Session::featuresChanged, this, &SdHistogram::rebuild);
     connect(session_, &Session::selectionChanged, this, &SdHistogram::placeThreshold);
@@ -84,8 +88,10 @@ void SdHistogram::mouseMoveEvent(QMouseEvent* event) {
         session_->setThresholdMg(std::round(mg * 10) / 10);  // the session keeps it in range
         return;
     }
-    if (std::fabs(event->pos().x() - thresholdX()) <= 6) setCursor(Qt::SizeHorCursor);
-    else unsetCursor();
+    if (std::fabs(event->pos().x() - thresholdX()) <= 6)
+        setCursor(Qt::SizeHorCursor);
+    else
+        unsetCursor();
     QChartView::mouseMoveEvent(event);
 }
 

@@ -14,7 +14,8 @@ namespace {
 constexpr qreal kGrabPixels = 6;
 }
 
-SdPlot::SdPlot(Session* session, ViewRange* range, QWidget* parent) : TimeChartView(session, range, parent) {
+SdPlot::SdPlot(Session* session, ViewRange* range, QWidget* parent)
+    : TimeChartView(session, range, parent) {
     valueAxis_ = new QLogValueAxis;
     valueAxis_->setBase(10);
     valueAxis_->setRange(kSdAxisMinMg, kSdAxisMaxMg);
@@ -33,9 +34,11 @@ SdPlot::SdPlot(Session* session, ViewRange* range, QWidget* parent) : TimeChartV
     threshold_->setZValue(6);
     chart()->scene()->addItem(threshold_);
     setMinimumHeight(170);
-    setToolTip(tr("Each window's largest SD of x, y and z. Drag the red line to set the stillness threshold: "
-                  "windows below it count as still.\n") + toolTip());
-    //cacheChartItems();
+    setToolTip(tr("Each window's largest SD of x, y and z. Drag the red line to set the stillness "
+                  "threshold: "
+                  "windows below it count as still.\n") +
+               toolTip());
+    // cacheChartItems();
     connect(session_, &Session::recordingChanged, this, &SdPlot::refresh);
     connect(session_, &Session::featuresChanged, this, &SdPlot::refresh);
     connect(session_, &Session::selectionChanged, this, &SdPlot::placeThreshold);
@@ -68,7 +71,8 @@ void SdPlot::refresh() {
             flush();
             column = c;
             lo = hi = mg;
-            columnTime = perColumn < session_->features().windowS ? mid : t0 + (c + 0.5) * perColumn;
+            columnTime =
+                perColumn < session_->features().windowS ? mid : t0 + (c + 0.5) * perColumn;
         } else {
             lo = std::min(lo, mg);
             hi = std::max(hi, mg);
@@ -95,7 +99,9 @@ double SdPlot::mgAt(qreal y) const {
 }
 
 bool SdPlot::pressContent(QMouseEvent* event) {
-    if (std::fabs(event->pos().y() - thresholdY()) > kGrabPixels || !plotArea().contains(event->pos())) return false;
+    if (std::fabs(event->pos().y() - thresholdY()) > kGrabPixels ||
+        !plotArea().contains(event->pos()))
+        return false;
     dragging_ = true;
     setCursor(Qt::SizeVerCursor);
     return true;
@@ -107,7 +113,8 @@ bool SdPlot::moveContent(QMouseEvent* event) {
         return true;
     }
     // Hovering: show that the line can be grabbed.
-    if (std::fabs(event->pos().y() - thresholdY()) <= kGrabPixels && plotArea().contains(event->pos()))
+    if (std::fabs(event->pos().y() - thresholdY()) <= kGrabPixels &&
+        plotArea().contains(event->pos()))
         setCursor(Qt::SizeVerCursor);
     else
         unsetCursor();

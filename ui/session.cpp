@@ -26,7 +26,9 @@ double inRange(std::string_view option, double value) {
 }
 }  // namespace
 
-Session::~Session() { task_.stop(); }
+Session::~Session() {
+    task_.stop();
+}
 
 void Session::open(const QString& path, const ReadOptions& read) {
     if (busy()) {
@@ -62,9 +64,12 @@ void Session::markStale(bool wasStale) {
 
 Session::Source Session::source() const {
     switch (state_.source()) {
-        case CalibrationState::Source::Given: return Source::File;
-        case CalibrationState::Source::Fit: return Source::Fit;
-        case CalibrationState::Source::None: break;
+        case CalibrationState::Source::Given:
+            return Source::File;
+        case CalibrationState::Source::Fit:
+            return Source::Fit;
+        case CalibrationState::Source::None:
+            break;
     }
     return Source::None;
 }
@@ -76,14 +81,17 @@ void Session::calibrate() {
         progress.update(0, "fitting");
         return fit(progress);
     });
-    emit busyChanged(true, tr("Fitting (%1) on %2 still windows").arg(methodName(calibrationOptions().method)).arg(still().windows.size()));
+    emit busyChanged(true, tr("Fitting (%1) on %2 still windows")
+                               .arg(methodName(calibrationOptions().method))
+                               .arg(still().windows.size()));
 }
 
 void Session::compareMethods() {
     if (!recording_ || busy()) return;
     job_ = Job::Compare;
     std::vector<std::pair<FitMethod, std::function<CalibrationResult(const Progress&)>>> fits;
-    for (FitMethod m : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust}) fits.emplace_back(m, state_.fitJob(m));
+    for (FitMethod m : {FitMethod::Ggir, FitMethod::Converged, FitMethod::Robust})
+        fits.emplace_back(m, state_.fitJob(m));
     task_.start([fits](const Progress& progress) -> std::any {
         std::vector<CalibrationResult> results;
         int done = 0;
@@ -121,7 +129,9 @@ void Session::rejectCalibration(bool rejected) {
 
 bool Session::loadCoefficients(const QString& path) {
     try {
-        file_ = readCoefficients(path.toStdString(), recording_ ? QFileInfo(path_).fileName().toStdString() : std::string());
+        file_ = readCoefficients(path.toStdString(), recording_
+                                                         ? QFileInfo(path_).fileName().toStdString()
+                                                         : std::string());
     } catch (const std::exception& e) {
         emit loadFailed(path, QString::fromUtf8(e.what()));
         return false;
@@ -142,13 +152,15 @@ void Session::clearFileCoefficients() {
 void Session::judgeFile() {
     CoefficientTarget target;
     if (recording_)
-        target = {recording_->info.path, recording_->info.serial, features().timeline.firstS, features().timeline.lastS};
+        target = {recording_->info.path, recording_->info.serial, features().timeline.firstS,
+                  features().timeline.lastS};
     state_.setGiven(givenFromRecord(file_, target, false));
 }
 
 QString Session::shownLabel() const {
     const CalibrationResult& r = effective();
-    if (source() == Source::File) return r.accepted ? tr("corrected") : tr("loaded coefficients, not applied");
+    if (source() == Source::File)
+        return r.accepted ? tr("corrected") : tr("loaded coefficients, not applied");
     if (result() && rejected()) return tr("the fit you rejected, not applied");
     if (result() && result()->fitted && !r.accepted) return tr("the refused fit, not applied");
     return tr("corrected");
@@ -156,7 +168,8 @@ QString Session::shownLabel() const {
 
 int Session::windowAt(double t) const {
     const auto& w = features().windows;
-    auto it = std::upper_bound(w.begin(), w.end(), t, [](double v, const Window& x) { return v < x.startS; });
+    auto it = std::upper_bound(w.begin(), w.end(), t,
+                               [](double v, const Window& x) { return v < x.startS; });
     if (it == w.begin()) return -1;
     --it;
     return t < it->startS + features().windowS ? static_cast<int>(it - w.begin()) : -1;
@@ -184,7 +197,9 @@ void Session::setWindowS(double seconds) {
     emit busyChanged(true, tr("Computing %1 s windows").arg(seconds));
 }
 
-void Session::cancel() { task_.cancel(); }
+void Session::cancel() {
+    task_.cancel();
+}
 
 void Session::finishTask(bool ok, bool cancelled, const QString& error) {
     const Job job = job_;
@@ -209,7 +224,8 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             stillness.exclusions.clear();  // they belonged to the recording before
             state_.setStillness(std::move(stillness));
             state_.setReadOptions(pendingReadOptions_);
-            state_.setRecording(recording_->info, std::shared_ptr<const FeatureSet>(recording_, &recording_->features));
+            state_.setRecording(recording_->info, std::shared_ptr<const FeatureSet>(
+                                                      recording_, &recording_->features));
             comparison_.clear();
             selectedWindow_ = -1;
             select();
@@ -227,8 +243,7 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             emit exported(pendingPath_, tr("%1 samples, %2 MB of text")
                                             .arg(written.samples)
                                             .arg(written.textBytes / 1e6, 0, 'f', 1));
-        }
-        else if (!cancelled)
+        } else if (!cancelled)
             emit loadFailed(pendingPath_, error);
     } else if (job == Job::Features) {
         if (ok) {
@@ -275,7 +290,8 @@ void Session::setGuardG(double g) {
 }
 
 void Session::setExclusions(std::vector<Exclusion> exclusions) {
-    std::sort(exclusions.begin(), exclusions.end(), [](const Exclusion& a, const Exclusion& b) { return a.startS < b.startS; });
+    std::sort(exclusions.begin(), exclusions.end(),
+              [](const Exclusion& a, const Exclusion& b) { return a.startS < b.startS; });
     if (exclusions == stillness().exclusions) return;
     StillnessOptions options = stillness();
     options.exclusions = std::move(exclusions);
@@ -309,7 +325,8 @@ void Session::removeExclusionAt(double t) {
 // The views' per-window mask and the live coverage of the still windows selected now.
 void Session::select() {
     stillMask_.assign(features().windows.size(), false);
-    for (std::uint32_t i : still().windows) stillMask_[i] = true;
+    for (std::uint32_t i : still().windows)
+        stillMask_[i] = true;
     coverage_ = state_.coverage();
 }
 

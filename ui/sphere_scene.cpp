@@ -126,7 +126,8 @@ SphereScene::SphereScene(vtkRenderer* renderer, double criterionG) : renderer_(r
         label->SetPosition(at);
         label->GetTextProperty()->SetFontSize(15);
         label->GetTextProperty()->BoldOn();
-        label->GetTextProperty()->SetColor(kAxisColour[axis][0], kAxisColour[axis][1], kAxisColour[axis][2]);
+        label->GetTextProperty()->SetColor(kAxisColour[axis][0], kAxisColour[axis][1],
+                                           kAxisColour[axis][2]);
         label->PickableOff();
         r->AddActor(label);
         axisLabels_.push_back(label);
@@ -181,15 +182,20 @@ void SphereScene::setPoints(int layer, const std::vector<std::array<double, 3>>&
     vtkNew<vtkPoints> p;
     const auto n = static_cast<vtkIdType>(points.size());
     p->SetNumberOfPoints(n);
-    for (vtkIdType i = 0; i < n; ++i) p->SetPoint(i, points[static_cast<std::size_t>(i)].data());
+    for (vtkIdType i = 0; i < n; ++i)
+        p->SetPoint(i, points[static_cast<std::size_t>(i)].data());
     points_[layer]->SetPoints(p);
     points_[layer]->SetVerts(everyNth(n, 1));
     previews_[layer]->SetPoints(p);
-    previews_[layer]->SetVerts(everyNth(n, (n + kPreviewPointsPerLayer - 1) / kPreviewPointsPerLayer));
-    for (vtkPolyData* d : {points_[layer].Get(), previews_[layer].Get()}) d->GetPointData()->SetScalars(nullptr);
+    previews_[layer]->SetVerts(
+        everyNth(n, (n + kPreviewPointsPerLayer - 1) / kPreviewPointsPerLayer));
+    for (vtkPolyData* d : {points_[layer].Get(), previews_[layer].Get()})
+        d->GetPointData()->SetScalars(nullptr);
 }
 
-int SphereScene::pointCount(int layer) const { return static_cast<int>(points_[layer]->GetNumberOfPoints()); }
+int SphereScene::pointCount(int layer) const {
+    return static_cast<int>(points_[layer]->GetNumberOfPoints());
+}
 
 std::array<double, 3> SphereScene::point(int layer, int i) const {
     std::array<double, 3> p{};
@@ -197,8 +203,9 @@ std::array<double, 3> SphereScene::point(int layer, int i) const {
     return p;
 }
 
-void SphereScene::colourByValues(const std::array<std::vector<float>, 2>& values, double low, double high,
-                                 double hueLow, double hueHigh, const std::string& title) {
+void SphereScene::colourByValues(const std::array<std::vector<float>, 2>& values, double low,
+                                 double high, double hueLow, double hueHigh,
+                                 const std::string& title) {
     if (!(high > low)) high = low + 1;
     vtkNew<vtkLookupTable> lut;
     lut->SetHueRange(hueLow, hueHigh);
@@ -208,7 +215,8 @@ void SphereScene::colourByValues(const std::array<std::vector<float>, 2>& values
         const auto n = static_cast<vtkIdType>(values[layer].size());
         vtkNew<vtkFloatArray> scalars;
         scalars->SetNumberOfTuples(n);
-        for (vtkIdType i = 0; i < n; ++i) scalars->SetValue(i, values[layer][static_cast<std::size_t>(i)]);
+        for (vtkIdType i = 0; i < n; ++i)
+            scalars->SetValue(i, values[layer][static_cast<std::size_t>(i)]);
         const bool fits = n == points_[layer]->GetNumberOfPoints();
         for (vtkPolyData* d : {points_[layer].Get(), previews_[layer].Get()})
             d->GetPointData()->SetScalars(fits ? scalars.Get() : nullptr);
@@ -239,13 +247,16 @@ void SphereScene::showLayerLegend(bool show) {
     layerLegend_->SetVisibility(show && !byValues_);
 }
 
-std::string SphereScene::legendTitle() const { return byValues_ && legend_->GetTitle() ? legend_->GetTitle() : ""; }
+std::string SphereScene::legendTitle() const {
+    return byValues_ && legend_->GetTitle() ? legend_->GetTitle() : "";
+}
 
 void SphereScene::setLayerVisible(int layer, bool visible) {
     shown_[layer] = visible;
     sphere_->SetVisibility(shown_[kSphere]);
     axes_->SetVisibility(shown_[kSphere]);
-    for (auto& label : axisLabels_) label->SetVisibility(shown_[kSphere]);
+    for (auto& label : axisLabels_)
+        label->SetVisibility(shown_[kSphere]);
     showPoints();
 }
 
@@ -253,7 +264,9 @@ void SphereScene::setCorrectedLabel(const std::string& label) {
     layerLegend_->SetInput(("orange: raw   blue: " + label).c_str());
 }
 
-std::string SphereScene::layerLegendText() const { return layerLegend_->GetInput() ? layerLegend_->GetInput() : ""; }
+std::string SphereScene::layerLegendText() const {
+    return layerLegend_->GetInput() ? layerLegend_->GetInput() : "";
+}
 
 void SphereScene::setMoving(bool moving) {
     moving_ = moving;
@@ -269,8 +282,10 @@ void SphereScene::showPoints() {
 
 void SphereScene::setWireframe(bool wireframe) {
     vtkProperty* p = sphere_->GetProperty();
-    if (wireframe) p->SetRepresentationToWireframe();
-    else p->SetRepresentationToSurface();
+    if (wireframe)
+        p->SetRepresentationToWireframe();
+    else
+        p->SetRepresentationToSurface();
     p->SetOpacity(wireframe ? 0.35 : 0.18);
 }
 

@@ -34,8 +34,8 @@ public:
 
     /// Colours by a value per point of each layer (sized as its points), on a hue ramp
     /// from hueLow to hueHigh over [low, high], with a legend titled title.
-    void colourByValues(const std::array<std::vector<float>, 2>& values, double low, double high, double hueLow,
-                        double hueHigh, const std::string& title);
+    void colourByValues(const std::array<std::vector<float>, 2>& values, double low, double high,
+                        double hueLow, double hueHigh, const std::string& title);
     /// Colours by layer (orange raw, blue corrected), with a legend that says so.
     void colourByLayer();
     std::string legendTitle() const;  // "" when colouring by layer

@@ -25,13 +25,15 @@ SphereView::SphereView(Session* session, QWidget* parent) : QWidget(parent), ses
     auto* bar = new QHBoxLayout;
     auto* bar2 = new QHBoxLayout;
     const char* layerNames[3] = {"raw", "corrected", "sphere"};
-    const char* layerTips[3] = {"Still-window means before calibration (orange)", "The same means calibrated (blue)",
-                                "The unit sphere, its axes and the ±0.3 g circles of the coverage test"};
+    const char* layerTips[3] = {
+        "Still-window means before calibration (orange)", "The same means calibrated (blue)",
+        "The unit sphere, its axes and the ±0.3 g circles of the coverage test"};
     for (int layer = 0; layer < 3; ++layer) {
         auto* box = new QCheckBox(tr(layerNames[layer]));
         box->setChecked(true);
         box->setToolTip(tr(layerTips[layer]));
-        connect(box, &QCheckBox::toggled, this, [this, layer](bool on) { setLayerVisible(layer, on); });
+        connect(box, &QCheckBox::toggled, this,
+                [this, layer](bool on) { setLayerVisible(layer, on); });
         bar->addWidget(box);
     }
     auto* wire = new QCheckBox(tr("wireframe"));
@@ -39,16 +41,21 @@ SphereView::SphereView(Session* session, QWidget* parent) : QWidget(parent), ses
     connect(wire, &QCheckBox::toggled, this, &SphereView::setWireframe);
     bar->addWidget(wire);
     colouringBox_ = new QComboBox;
-    colouringBox_->addItems({tr("by layer"), tr("by temperature"), tr("by residual"), tr("by time")});
-    colouringBox_->setToolTip(tr("Colour the points by layer, by their window's temperature, by their distance from "
-                                 "the sphere (||v|| - 1, mg) or by time"));
-    connect(colouringBox_, &QComboBox::currentIndexChanged, this, [this](int i) { setColouring(Colouring(i)); });
+    colouringBox_->addItems(
+        {tr("by layer"), tr("by temperature"), tr("by residual"), tr("by time")});
+    colouringBox_->setToolTip(
+        tr("Colour the points by layer, by their window's temperature, by their distance from "
+           "the sphere (||v|| - 1, mg) or by time"));
+    connect(colouringBox_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { setColouring(Colouring(i)); });
     bar->addStretch();
     bar2->addWidget(colouringBox_);
     auto* exaggerate = new QCheckBox(tr("residuals ×20"));
-    exaggerate->setToolTip(tr("Draw each point at 1 + 20 × (||v|| − 1) from the centre: the distances from the sphere "
-                              "twenty times larger, so that a few mg of miscalibration show"));
-    connect(exaggerate, &QCheckBox::toggled, this, [this](bool on) { setResidualScale(on ? 20 : 1); });
+    exaggerate->setToolTip(
+        tr("Draw each point at 1 + 20 × (||v|| − 1) from the centre: the distances from the sphere "
+           "twenty times larger, so that a few mg of miscalibration show"));
+    connect(exaggerate, &QCheckBox::toggled, this,
+            [this](bool on) { setResidualScale(on ? 20 : 1); });
     bar2->addWidget(exaggerate);
     bar2->addStretch();
     for (int axis = 0; axis < 3; ++axis) {
@@ -73,8 +80,10 @@ SphereView::SphereView(Session* session, QWidget* parent) : QWidget(parent), ses
         layout->addWidget(hint_);
         return;
     }
-    view_->setToolTip(tr("Drag: rotate. Shift+drag or middle-drag: pan. Wheel or right-drag: zoom. Click a point: show "
-                         "its window in the time plots."));
+    view_->setToolTip(
+        tr("Drag: rotate. Shift+drag or middle-drag: pan. Wheel or right-drag: zoom. Click a "
+           "point: show "
+           "its window in the time plots."));
     layout->addWidget(view_, 1);
     hint_ = new QLabel;
     hint_->setWordWrap(true);
@@ -113,7 +122,8 @@ void SphereView::rebuild() {
         const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
         if (residualScale_ == 1 || !(n > 0)) return v;
         const double r = std::max(0.0, 1 + residualScale_ * (n - 1));
-        for (double& x : v) x *= r / n;
+        for (double& x : v)
+            x *= r / n;
         return v;
     };
     if (recording) {
@@ -124,25 +134,32 @@ void SphereView::rebuild() {
             raw.push_back(placed(win.meanG));
             if (c) {
                 std::array<double, 3> v{};
-                for (int a = 0; a < 3; ++a) v[a] = c->apply(a, win.meanG[a], win.meanTemperatureC);
+                for (int a = 0; a < 3; ++a)
+                    v[a] = c->apply(a, win.meanG[a], win.meanTemperatureC);
                 corrected.push_back(placed(v));
             }
         }
     }
     // What the blue points are: applied, or only shown.
     std::string blue = session_->shownLabel().toStdString();
-    if (residualScale_ != 1) blue += "; distances from the sphere ×" + std::to_string(static_cast<int>(residualScale_));
+    if (residualScale_ != 1)
+        blue += "; distances from the sphere ×" + std::to_string(static_cast<int>(residualScale_));
     scene_->setCorrectedLabel(blue);
     scene_->setPoints(SphereScene::kRaw, raw);
     scene_->setPoints(SphereScene::kCorrected, corrected);
     applyColours();
     markSelection();
     const auto& r = session_->result();
-    if (!recording) hint_->setText(tr("Open a recording to see its still windows on the sphere."));
-    else if (!c) hint_->setText(tr("%1 still windows. Calibrate (F5) to see them corrected.").arg(windows_.size()));
+    if (!recording)
+        hint_->setText(tr("Open a recording to see its still windows on the sphere."));
+    else if (!c)
+        hint_->setText(
+            tr("%1 still windows. Calibrate (F5) to see them corrected.").arg(windows_.size()));
     else if (r && session_->source() != Session::Source::File && session_->resultStale())
-        hint_->setText(tr("The corrected points are from a fit with other settings: calibrate again (F5)."));
-    else hint_->setText(tr("%1 still windows.").arg(windows_.size()));
+        hint_->setText(
+            tr("The corrected points are from a fit with other settings: calibrate again (F5)."));
+    else
+        hint_->setText(tr("%1 still windows.").arg(windows_.size()));
     view_->requestRender();
 }
 
@@ -183,18 +200,23 @@ void SphereView::applyColours() {
     }
 }
 
-QString SphereView::layerLegend() const { return scene_ ? QString::fromStdString(scene_->layerLegendText()) : QString(); }
+QString SphereView::layerLegend() const {
+    return scene_ ? QString::fromStdString(scene_->layerLegendText()) : QString();
+}
 
 void SphereView::setResidualScale(double factor) {
     residualScale_ = factor;
     if (scene_) rebuild();
 }
 
-QString SphereView::legendTitle() const { return scene_ ? QString::fromStdString(scene_->legendTitle()) : QString(); }
+QString SphereView::legendTitle() const {
+    return scene_ ? QString::fromStdString(scene_->legendTitle()) : QString();
+}
 
 void SphereView::setColouring(Colouring colouring) {
     colouring_ = colouring;
-    if (colouringBox_->currentIndex() != static_cast<int>(colouring)) colouringBox_->setCurrentIndex(static_cast<int>(colouring));
+    if (colouringBox_->currentIndex() != static_cast<int>(colouring))
+        colouringBox_->setCurrentIndex(static_cast<int>(colouring));
     if (!scene_) return;  // no 3D view on this machine
     applyColours();
     view_->requestRender();
@@ -206,7 +228,9 @@ void SphereView::setLayerVisible(int layer, bool visible) {
     markSelection();
 }
 
-bool SphereView::layerVisible(int layer) const { return scene_ && scene_->layerVisible(layer); }
+bool SphereView::layerVisible(int layer) const {
+    return scene_ && scene_->layerVisible(layer);
+}
 
 void SphereView::setWireframe(bool wireframe) {
     if (!scene_) return;
@@ -226,12 +250,15 @@ void SphereView::viewAlong(int axis) {
     view_->requestRender();
 }
 
-int SphereView::pointCount(int layer) const { return scene_ ? scene_->pointCount(layer) : 0; }
+int SphereView::pointCount(int layer) const {
+    return scene_ ? scene_->pointCount(layer) : 0;
+}
 
 QPoint SphereView::screenPosition(int layer, int i) const {
     const std::array<double, 2> d = scene_->displayPosition(layer, i);
     const double dpr = view_->devicePixelRatioF();
-    return QPoint(static_cast<int>(std::lround(d[0] / dpr)), view_->height() - static_cast<int>(std::lround(d[1] / dpr)));
+    return QPoint(static_cast<int>(std::lround(d[0] / dpr)),
+                  view_->height() - static_cast<int>(std::lround(d[1] / dpr)));
 }
 
 void SphereView::pick(QPoint at) {
@@ -245,9 +272,10 @@ void SphereView::pick(QPoint at) {
 
 void SphereView::markSelection() {
     const auto it = std::find(windows_.begin(), windows_.end(), session_->selectedWindow());
-    const int layer = pointCount(SphereScene::kCorrected) > 0 && scene_->layerVisible(SphereScene::kCorrected)
-                          ? SphereScene::kCorrected
-                          : SphereScene::kRaw;
+    const int layer =
+        pointCount(SphereScene::kCorrected) > 0 && scene_->layerVisible(SphereScene::kCorrected)
+            ? SphereScene::kCorrected
+            : SphereScene::kRaw;
     scene_->mark(layer, it == windows_.end() ? -1 : static_cast<int>(it - windows_.begin()));
     view_->requestRender();
 }

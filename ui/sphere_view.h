@@ -72,7 +72,7 @@ private:
     Colouring colouring_ = Colouring::Layer;
     double residualScale_ = 1;
     std::unique_ptr<SphereScene> scene_;  // none when this machine has no OpenGL
-    std::vector<int> windows_;  // point i of each layer is window windows_[i]
+    std::vector<int> windows_;            // point i of each layer is window windows_[i]
     QTimer* rebuildTimer_ = nullptr;
 };
 

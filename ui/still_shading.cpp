@@ -18,7 +18,9 @@ StillShading::StillShading(const Session* session, const TimeChartView* view, QG
     setZValue(1.5);
 }
 
-QRectF StillShading::boundingRect() const { return area_; }
+QRectF StillShading::boundingRect() const {
+    return area_;
+}
 
 void StillShading::setArea(const QRectF& area) {
     prepareGeometryChange();
@@ -40,8 +42,10 @@ std::vector<std::pair<qreal, qreal>> StillShading::bands() const {
         const qreal x0 = std::max(area_.left(), view_->xAt(it->startS));
         const qreal x1 = std::min(area_.right(), view_->xAt(it->startS + windowS));
         if (x1 <= x0) continue;
-        if (!out.empty() && x0 - out.back().second < 1.0) out.back().second = std::max(out.back().second, x1);
-        else out.emplace_back(x0, x1);
+        if (!out.empty() && x0 - out.back().second < 1.0)
+            out.back().second = std::max(out.back().second, x1);
+        else
+            out.emplace_back(x0, x1);
     }
     return out;
 }
@@ -51,16 +55,19 @@ void StillShading::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWi
     // translucent one is blended pixel by pixel, ten times slower over a week of bands.
     const QColor band(216, 238, 222);
     for (const auto& [x0, x1] : bands())
-        painter->fillRect(QRectF(x0, area_.top(), std::max<qreal>(1.0, x1 - x0), area_.height()), band);
+        painter->fillRect(QRectF(x0, area_.top(), std::max<qreal>(1.0, x1 - x0), area_.height()),
+                          band);
     // The window the user picked (here or on the sphere), outlined.
     const int selected = session_->selectedWindow();
     if (selected >= 0 && session_->hasRecording()) {
         const Window& w = session_->features().windows[static_cast<std::size_t>(selected)];
-        const qreal x0 = view_->xAt(w.startS), x1 = view_->xAt(w.startS + session_->features().windowS);
+        const qreal x0 = view_->xAt(w.startS),
+                    x1 = view_->xAt(w.startS + session_->features().windowS);
         if (x1 >= area_.left() && x0 <= area_.right()) {
             painter->setPen(QPen(QColor(230, 140, 0), 2));
             painter->setBrush(QColor(250, 200, 60, 90));
-            painter->drawRect(QRectF(std::max(x0, area_.left()), area_.top() + 1, std::max<qreal>(3.0, x1 - x0), area_.height() - 2));
+            painter->drawRect(QRectF(std::max(x0, area_.left()), area_.top() + 1,
+                                     std::max<qreal>(3.0, x1 - x0), area_.height() - 2));
         }
     }
 }

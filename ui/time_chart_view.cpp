@@ -38,9 +38,11 @@ TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setMouseTracking(true);
-    setToolTip(tr("Wheel: zoom around the cursor. Drag: pan. Shift+drag or right-drag: zoom to a stretch. "
-                  "Ctrl+drag: exclude a stretch (not worn, on a shaker): its windows are never still; Ctrl+click "
-                  "in it: take it back. Double-click: whole recording."));
+    setToolTip(
+        tr("Wheel: zoom around the cursor. Drag: pan. Shift+drag or right-drag: zoom to a stretch. "
+           "Ctrl+drag: exclude a stretch (not worn, on a shaker): its windows are never still; "
+           "Ctrl+click "
+           "in it: take it back. Double-click: whole recording."));
     connect(range_, &ViewRange::changed, this, &TimeChartView::applyRange);
     connect(chart(), &QChart::plotAreaChanged, this, [this](const QRectF& area) {
         shading_->setArea(area);
@@ -63,7 +65,9 @@ TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent
     connect(session_, &Session::selectedWindowChanged, this, [this] { shading_->update(); });
 }
 
-void TimeChartView::setShadingVisible(bool visible) { shading_->setVisible(visible); }
+void TimeChartView::setShadingVisible(bool visible) {
+    shading_->setVisible(visible);
+}
 
 int TimeChartView::leftRoomPx() {
     // The value axis' title (turned on its side) and labels as wide as "-10.00".
@@ -78,7 +82,8 @@ void TimeChartView::setTopRoomPx(int px) {
 
 void TimeChartView::placePlotArea() {
     const QSizeF size = chart()->size();
-    const QRectF area(leftRoomPx(), topRoomPx_, std::max(10.0, size.width() - leftRoomPx() - kRightRoomPx),
+    const QRectF area(leftRoomPx(), topRoomPx_,
+                      std::max(10.0, size.width() - leftRoomPx() - kRightRoomPx),
                       std::max(10.0, size.height() - topRoomPx_ - kBottomRoomPx));
     if (chart()->plotArea() != area) {
         chart()->setPlotArea(area);
@@ -102,11 +107,14 @@ void TimeChartView::cacheChartItems() {
         pending.pop_back();
         if (item == chart()->legend()) continue;  // its labels are laid out later: not cached
         item->setCacheMode(QGraphicsItem::DeviceCoordinateCache);
-        for (QGraphicsItem* child : item->childItems()) pending.push_back(child);
+        for (QGraphicsItem* child : item->childItems())
+            pending.push_back(child);
     }
 }
 
-QRectF TimeChartView::plotArea() const { return chart()->plotArea(); }
+QRectF TimeChartView::plotArea() const {
+    return chart()->plotArea();
+}
 
 double TimeChartView::timeAt(qreal x) const {
     const QRectF a = plotArea();
@@ -119,11 +127,15 @@ qreal TimeChartView::xAt(double t) const {
 }
 
 void TimeChartView::applyRange() {
-    timeAxis_->setRange(QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::floor(range_->startS() * 1000))),
-                        QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::ceil(range_->endS() * 1000))));
+    timeAxis_->setRange(
+        QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::floor(range_->startS() * 1000))),
+        QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::ceil(range_->endS() * 1000))));
     // Labels as precise as the span needs.
     const double span = range_->spanS();
-    const QString format = span > 3 * 86400 ? "ddd d MMM hh:mm" : span > 3600 ? "d MMM hh:mm" : span > 60 ? "hh:mm:ss" : "hh:mm:ss.zzz";
+    const QString format = span > 3 * 86400 ? "ddd d MMM hh:mm"
+                           : span > 3600    ? "d MMM hh:mm"
+                           : span > 60      ? "hh:mm:ss"
+                                            : "hh:mm:ss.zzz";
     if (timeAxis_->format() != format) timeAxis_->setFormat(format);
     refreshedWidth_ = plotArea().width();
     refresh();
@@ -154,9 +166,11 @@ void TimeChartView::mousePressEvent(QMouseEvent* event) {
     pressAt_ = event->pos();
     pressStartS_ = range_->startS();
     pressEndS_ = range_->endS();
-    const bool exclude = event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier);
-    const bool zoom = event->button() == Qt::RightButton ||
-                      (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
+    const bool exclude =
+        event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier);
+    const bool zoom =
+        event->button() == Qt::RightButton ||
+        (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier));
     if (exclude || zoom) {
         drag_ = exclude ? Drag::Exclude : Drag::Zoom;
         if (!rubberBand_) rubberBand_ = new QRubberBand(QRubberBand::Rectangle, viewport());
@@ -170,7 +184,9 @@ void TimeChartView::mousePressEvent(QMouseEvent* event) {
 
 void TimeChartView::mouseMoveEvent(QMouseEvent* event) {
     switch (drag_) {
-        case Drag::Content: moveContent(event); return;
+        case Drag::Content:
+            moveContent(event);
+            return;
         case Drag::Pan: {
             const double perPixel = (pressEndS_ - pressStartS_) / plotArea().width();
             const double shift = -(event->pos().x() - pressAt_.x()) * perPixel;
@@ -180,11 +196,15 @@ void TimeChartView::mouseMoveEvent(QMouseEvent* event) {
         case Drag::Exclude:
         case Drag::Zoom: {
             const QRectF a = plotArea();
-            const int x0 = std::min(pressAt_.x(), event->pos().x()), x1 = std::max(pressAt_.x(), event->pos().x());
-            rubberBand_->setGeometry(QRect(x0, static_cast<int>(a.top()), std::max(1, x1 - x0), static_cast<int>(a.height())));
+            const int x0 = std::min(pressAt_.x(), event->pos().x()),
+                      x1 = std::max(pressAt_.x(), event->pos().x());
+            rubberBand_->setGeometry(QRect(x0, static_cast<int>(a.top()), std::max(1, x1 - x0),
+                                           static_cast<int>(a.height())));
             return;
         }
-        case Drag::None: moveContent(event); return;
+        case Drag::None:
+            moveContent(event);
+            return;
     }
 }
 
@@ -199,17 +219,23 @@ void TimeChartView::mouseReleaseEvent(QMouseEvent* event) {
         emit clickedAt(timeAt(event->pos().x()));
     } else if (drag == Drag::Zoom) {
         rubberBand_->hide();
-        const int x0 = std::min(pressAt_.x(), event->pos().x()), x1 = std::max(pressAt_.x(), event->pos().x());
+        const int x0 = std::min(pressAt_.x(), event->pos().x()),
+                  x1 = std::max(pressAt_.x(), event->pos().x());
         if (x1 - x0 >= 4) range_->show(timeAt(x0), timeAt(x1));
     } else if (drag == Drag::Exclude) {
         // Ctrl+drag: exclude the stretch; Ctrl+click in an excluded stretch: take it back.
         rubberBand_->hide();
-        const int x0 = std::min(pressAt_.x(), event->pos().x()), x1 = std::max(pressAt_.x(), event->pos().x());
-        if (x1 - x0 >= 4) session_->addExclusion(timeAt(x0), timeAt(x1));
-        else session_->removeExclusionAt(timeAt(event->pos().x()));
+        const int x0 = std::min(pressAt_.x(), event->pos().x()),
+                  x1 = std::max(pressAt_.x(), event->pos().x());
+        if (x1 - x0 >= 4)
+            session_->addExclusion(timeAt(x0), timeAt(x1));
+        else
+            session_->removeExclusionAt(timeAt(event->pos().x()));
     }
 }
 
-void TimeChartView::mouseDoubleClickEvent(QMouseEvent*) { range_->reset(); }
+void TimeChartView::mouseDoubleClickEvent(QMouseEvent*) {
+    range_->reset();
+}
 
 }  // namespace accelcal::ui

@@ -85,7 +85,7 @@ private:
     enum class Drag { None, Pan, Zoom, Exclude, Content } drag_ = Drag::None;
     QPoint pressAt_;
     double pressStartS_ = 0, pressEndS_ = 0;
-    qreal refreshedWidth_ = -1;   // plot width the series were last built for
+    qreal refreshedWidth_ = -1;  // plot width the series were last built for
     bool refreshPending_ = false;
 };
 

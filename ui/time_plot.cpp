@@ -12,9 +12,11 @@
 
 namespace accelcal::ui {
 
-TimePlot::TimePlot(Session* session, ViewRange* range, QWidget* parent) : TimeChartView(session, range, parent) {
+TimePlot::TimePlot(Session* session, ViewRange* range, QWidget* parent)
+    : TimeChartView(session, range, parent) {
     const char* names[4] = {"x", "y", "z", "|a|"};
-    const QColor colours[4] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(31, 119, 180), QColor(90, 90, 90)};
+    const QColor colours[4] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(31, 119, 180),
+                               QColor(90, 90, 90)};
     valueAxis_ = new QValueAxis;
     valueAxis_->setTitleText(tr("acceleration (g)"));
     valueAxis_->setLabelFormat("%.1f");
@@ -44,7 +46,7 @@ TimePlot::TimePlot(Session* session, ViewRange* range, QWidget* parent) : TimeCh
     trackerText_->hide();
     chart()->scene()->addItem(trackerLine_);
     chart()->scene()->addItem(trackerText_);
-    //cacheChartItems();
+    // cacheChartItems();
     connect(session_, &Session::recordingChanged, this, &TimePlot::refresh);
 }
 
@@ -58,7 +60,8 @@ void TimePlot::refresh() {
     const auto recording = session_->recording();
     if (!recording) return;
     const int columns = std::max(50, static_cast<int>(plotArea().width()));
-    const Envelope e = recording->overview.query(recording->store, range_->startS(), range_->endS(), columns);
+    const Envelope e =
+        recording->overview.query(recording->store, range_->startS(), range_->endS(), columns);
     float lo = 1e30f, hi = -1e30f;
     for (int c = 0; c < 4; ++c) {
         if (c == 3 && !magnitude_) {
@@ -87,7 +90,8 @@ void TimePlot::refresh() {
                 step = m * magnitude;
                 break;
             }
-        const double bottom = std::floor((lo - 0.05 * span) / step) * step, top = std::ceil((hi + 0.05 * span) / step) * step;
+        const double bottom = std::floor((lo - 0.05 * span) / step) * step,
+                     top = std::ceil((hi + 0.05 * span) / step) * step;
         valueAxis_->setRange(bottom, top);
         valueAxis_->setTickCount(static_cast<int>(std::lround((top - bottom) / step)) + 1);
         valueAxis_->setLabelFormat(step < 0.1 ? "%.2f" : "%.1f");
@@ -120,7 +124,9 @@ bool TimePlot::moveContent(QMouseEvent* event) {
     return false;
 }
 
-QString TimePlot::trackerText() const { return trackerText_->isVisible() ? trackerText_->text() : QString(); }
+QString TimePlot::trackerText() const {
+    return trackerText_->isVisible() ? trackerText_->text() : QString();
+}
 
 void TimePlot::leaveEvent(QEvent* event) {
     trackerLine_->hide();

@@ -31,6 +31,8 @@ void ViewRange::zoomAround(double timeS, double factor) {
     show(t - (t - start_) * factor, t + (end_ - t) * factor);
 }
 
-void ViewRange::pan(double deltaS) { show(start_ + deltaS, end_ + deltaS); }
+void ViewRange::pan(double deltaS) {
+    show(start_ + deltaS, end_ + deltaS);
+}
 
 }  // namespace accelcal::ui

@@ -37,7 +37,9 @@ VtkView::VtkView(QWidget* parent) : QWidget(parent) {
     interactor_->EnableRenderOff();
     vtkNew<vtkCallbackCommand> render;
     render->SetClientData(this);
-    render->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<VtkView*>(self)->requestRender(); });
+    render->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+        static_cast<VtkView*>(self)->requestRender();
+    });
     interactor_->AddObserver(vtkCommand::RenderEvent, render);
     wheelEnd_ = new QTimer(this);
     wheelEnd_->setSingleShot(true);
@@ -54,8 +56,12 @@ void VtkView::setInteracting(bool interacting) {
 
 VtkView::~VtkView() = default;
 
-vtkRenderer* VtkView::renderer() const { return vtk_ ? vtk_->renderer() : nullptr; }
-vtkRenderWindow* VtkView::renderWindow() const { return vtk_ ? vtk_->window() : nullptr; }
+vtkRenderer* VtkView::renderer() const {
+    return vtk_ ? vtk_->renderer() : nullptr;
+}
+vtkRenderWindow* VtkView::renderWindow() const {
+    return vtk_ ? vtk_->window() : nullptr;
+}
 
 void VtkView::requestRender() {
     if (renderPending_ || !vtk_) return;
@@ -106,7 +112,8 @@ void VtkView::resizeEvent(QResizeEvent*) {
 void VtkView::forward(QMouseEvent* e, unsigned long vtkEvent) {
     if (!interactor_) return;
     const double dpr = devicePixelRatioF();
-    interactor_->SetEventInformationFlipY(static_cast<int>(e->position().x() * dpr), static_cast<int>(e->position().y() * dpr),
+    interactor_->SetEventInformationFlipY(static_cast<int>(e->position().x() * dpr),
+                                          static_cast<int>(e->position().y() * dpr),
                                           (e->modifiers() & Qt::ControlModifier) ? 1 : 0,
                                           (e->modifiers() & Qt::ShiftModifier) ? 1 : 0);
     interactor_->InvokeEvent(vtkEvent, e);
@@ -115,38 +122,56 @@ void VtkView::forward(QMouseEvent* e, unsigned long vtkEvent) {
 void VtkView::mousePressEvent(QMouseEvent* e) {
     pressAt_ = e->pos();
     switch (e->button()) {
-        case Qt::LeftButton: forward(e, vtkCommand::LeftButtonPressEvent); break;
-        case Qt::MiddleButton: forward(e, vtkCommand::MiddleButtonPressEvent); break;
-        case Qt::RightButton: forward(e, vtkCommand::RightButtonPressEvent); break;
-        default: break;
+        case Qt::LeftButton:
+            forward(e, vtkCommand::LeftButtonPressEvent);
+            break;
+        case Qt::MiddleButton:
+            forward(e, vtkCommand::MiddleButtonPressEvent);
+            break;
+        case Qt::RightButton:
+            forward(e, vtkCommand::RightButtonPressEvent);
+            break;
+        default:
+            break;
     }
 }
 
 void VtkView::mouseMoveEvent(QMouseEvent* e) {
     // A drag, not a click: the camera moves from here on.
-    if (e->buttons() != Qt::NoButton && (e->pos() - pressAt_).manhattanLength() > 3) setInteracting(true);
+    if (e->buttons() != Qt::NoButton && (e->pos() - pressAt_).manhattanLength() > 3)
+        setInteracting(true);
     forward(e, vtkCommand::MouseMoveEvent);
 }
 
 void VtkView::mouseReleaseEvent(QMouseEvent* e) {
     switch (e->button()) {
-        case Qt::LeftButton: forward(e, vtkCommand::LeftButtonReleaseEvent); break;
-        case Qt::MiddleButton: forward(e, vtkCommand::MiddleButtonReleaseEvent); break;
-        case Qt::RightButton: forward(e, vtkCommand::RightButtonReleaseEvent); break;
-        default: break;
+        case Qt::LeftButton:
+            forward(e, vtkCommand::LeftButtonReleaseEvent);
+            break;
+        case Qt::MiddleButton:
+            forward(e, vtkCommand::MiddleButtonReleaseEvent);
+            break;
+        case Qt::RightButton:
+            forward(e, vtkCommand::RightButtonReleaseEvent);
+            break;
+        default:
+            break;
     }
     if (e->buttons() == Qt::NoButton) setInteracting(false);
-    if (e->button() == Qt::LeftButton && (e->pos() - pressAt_).manhattanLength() <= 3) emit clicked(e->pos());
+    if (e->button() == Qt::LeftButton && (e->pos() - pressAt_).manhattanLength() <= 3)
+        emit clicked(e->pos());
 }
 
 void VtkView::wheelEvent(QWheelEvent* e) {
     if (!interactor_) return;
     const double dpr = devicePixelRatioF();
-    interactor_->SetEventInformationFlipY(static_cast<int>(e->position().x() * dpr), static_cast<int>(e->position().y() * dpr),
-                                          0, 0);
+    interactor_->SetEventInformationFlipY(static_cast<int>(e->position().x() * dpr),
+                                          static_cast<int>(e->position().y() * dpr), 0, 0);
     setInteracting(true);
     wheelEnd_->start();
-    interactor_->InvokeEvent(e->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent, e);
+    interactor_->InvokeEvent(e->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent
+                                                     : vtkCommand::MouseWheelBackwardEvent,
+                             e);
 }
 
 }  // namespace accelcal::ui

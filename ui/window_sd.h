@@ -10,7 +10,9 @@
 
 namespace accelcal::ui {
 
-inline double largestSdMg(const Window& w) { return 1000.0 * std::max({w.sdG[0], w.sdG[1], w.sdG[2]}); }
+inline double largestSdMg(const Window& w) {
+    return 1000.0 * std::max({w.sdG[0], w.sdG[1], w.sdG[2]});
+}
 
 /// Limits of the SD plots' log axes, in mg.
 constexpr double kSdAxisMinMg = 0.5, kSdAxisMaxMg = 2000;
@@ -18,7 +20,8 @@ constexpr double kSdAxisMinMg = 0.5, kSdAxisMaxMg = 2000;
 /// Bins of the SD histogram: equal widths in log SD across the axis.
 constexpr int kSdHistogramBins = 72;
 inline double sdBinEdgeMg(int bin) {
-    return kSdAxisMinMg * std::pow(kSdAxisMaxMg / kSdAxisMinMg, static_cast<double>(bin) / kSdHistogramBins);
+    return kSdAxisMinMg *
+           std::pow(kSdAxisMaxMg / kSdAxisMinMg, static_cast<double>(bin) / kSdHistogramBins);
 }
 /// Complete windows per bin (SDs beyond the axis counted in the end bins).
 inline std::vector<int> sdHistogram(const FeatureSet& features) {

@@ -11,13 +11,15 @@ Arguments::Arguments(const std::vector<std::string>& args, const ArgumentSpec& s
     auto take = [&](const std::string& name, const std::string& value) {
         std::vector<std::string>& values = values_[name];
         if (!values.empty() && !spec.repeatable.count(name))
-            throw UsageError("--" + name + " given twice ('" + values.front() + "' and '" + value + "'): give it once");
+            throw UsageError("--" + name + " given twice ('" + values.front() + "' and '" + value +
+                             "'): give it once");
         values.push_back(value);
     };
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         if (a == "--") {  // the rest are files, whatever they look like
-            positional_.insert(positional_.end(), args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
+            positional_.insert(positional_.end(), args.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                               args.end());
             break;
         }
         std::string name, value;

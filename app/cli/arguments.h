@@ -7,8 +7,8 @@
 
 #include <array>
 #include <map>
-#include <stdexcept>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,9 +20,9 @@ public:
 };
 
 struct ArgumentSpec {
-    std::set<std::string> valued;      // options that take a value
-    std::set<std::string> flags;       // options that do not
-    std::set<std::string> repeatable;  // valued options whose values accumulate
+    std::set<std::string> valued;        // options that take a value
+    std::set<std::string> flags;         // options that do not
+    std::set<std::string> repeatable;    // valued options whose values accumulate
     std::map<char, std::string> shorts;  // -o for --out, ...
 };
 
@@ -38,7 +38,8 @@ public:
     double positiveNumber(const std::string& name, double fallback) const;
     long long integer(const std::string& name, long long fallback) const;
     /// "a,b,c" as three numbers.
-    std::array<double, 3> triple(const std::string& name, const std::array<double, 3>& fallback) const;
+    std::array<double, 3> triple(const std::string& name,
+                                 const std::array<double, 3>& fallback) const;
     const std::vector<std::string>& positional() const { return positional_; }
 
 private:

@@ -15,8 +15,8 @@
 #include "accelcal/result_json.h"
 #include "accelcal/sample_csv_writer.h"
 #include "accelcal/still_point_tables.h"
-#include "text/csv_fields.h"
 #include "out_folder.h"
+#include "text/csv_fields.h"
 
 namespace accelcal::cli {
 
@@ -24,7 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fileName(const std::string& path) { return fs::path(path).filename().string(); }
+std::string fileName(const std::string& path) {
+    return fs::path(path).filename().string();
+}
 
 bool newerOrSame(const std::string& output, const std::string& input) {
     std::error_code ec1, ec2;
@@ -42,11 +44,13 @@ bool exists(const std::string& path) {
 // options, newer than the coefficient file it applied, and the corrected file and report
 // it called for are there (they are written before the result, and removed when the
 // result could not be).
-bool upToDate(const FileOutcome& o, const InputIdentity& input, const PipelineOptions& options, const BatchOptions& b) {
+bool upToDate(const FileOutcome& o, const InputIdentity& input, const PipelineOptions& options,
+              const BatchOptions& b) {
     ResultWriteOptions write;
     write.keepPersonalMetadata = b.keepPersonalMetadata;
     if (!resultUpToDate(o.resultPath, input, options, write)) return false;
-    if (!options.coefficientsFile.empty() && !newerOrSame(o.resultPath, options.coefficientsFile)) return false;
+    if (!options.coefficientsFile.empty() && !newerOrSame(o.resultPath, options.coefficientsFile))
+        return false;
     for (const std::string& table : options.poolTables)
         if (!newerOrSame(o.resultPath, table)) return false;
     if (b.report && !exists(o.reportPath)) return false;
@@ -56,8 +60,8 @@ bool upToDate(const FileOutcome& o, const InputIdentity& input, const PipelineOp
     return !wantsCorrected || exists(o.correctedPath);
 }
 
-FileOutcome processFile(const std::string& input, const PipelineOptions& options, const BatchOptions& b,
-                        const Progress& progress) {
+FileOutcome processFile(const std::string& input, const PipelineOptions& options,
+                        const BatchOptions& b, const Progress& progress) {
     FileOutcome o;
     o.input = input;
     o.resultPath = (fs::path(b.outDir) / resultName(input)).string();
@@ -67,8 +71,10 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
     const InputIdentity identity = identifyInput(input);
     // Two paths with one name tag (1 in 4 billion): never write over the other's result.
     if (const auto stored = storedIdentity(o.resultPath); stored && stored->path != identity.path)
-        throw Error(input, "", "its result's name " + o.resultPath + " is taken by the result of " + stored->path,
-                    "run it into another --out folder");
+        throw Error(
+            input, "",
+            "its result's name " + o.resultPath + " is taken by the result of " + stored->path,
+            "run it into another --out folder");
     if (!b.force && upToDate(o, identity, options, b)) {
         o.status = FileStatus::Skipped;
         o.record = readCoefficients(o.resultPath);
@@ -88,8 +94,11 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
         } else {
             o.correctedPath.clear();
             std::error_code ec;
-            fs::remove((fs::path(b.outDir) / correctedName(input, b.gzip)), ec);  // an earlier run's, now refused
-            note = " No corrected file: the calibration was refused (--force-identity writes one unchanged).";
+            fs::remove((fs::path(b.outDir) / correctedName(input, b.gzip)),
+                       ec);  // an earlier run's, now refused
+            note =
+                " No corrected file: the calibration was refused (--force-identity writes one "
+                "unchanged).";
         }
     }
     if (b.report) {
@@ -110,11 +119,12 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
         int count = 0;
         for (const std::string& path : {o.correctedPath, o.reportPath, o.stillPointsPath})
             if (!path.empty() && fs::remove(path, ec)) removed += (count++ ? " and " : "") + path;
-        throw Error(e.file(), e.where(), e.problem(),
-                    (count == 0 ? "nothing was kept for " + input
-                                : removed + (count == 1 ? " was" : " were") + " removed with it, so that nothing of " +
-                                      input + " is kept") +
-                        "; free some space or choose another folder");
+        throw Error(
+            e.file(), e.where(), e.problem(),
+            (count == 0 ? "nothing was kept for " + input
+                        : removed + (count == 1 ? " was" : " were") +
+                              " removed with it, so that nothing of " + input + " is kept") +
+                "; free some space or choose another folder");
     }
     o.record = recordOf(c.result, fileName(input), c.still.completeHours());
     o.record.serial = c.info.serial;
@@ -151,29 +161,44 @@ std::string number(double v, int decimals) {
 
 const char* statusName(FileStatus s) {
     switch (s) {
-        case FileStatus::Calibrated: return "calibrated";
-        case FileStatus::Refused: return "refused";
-        case FileStatus::Skipped: return "skipped";
-        case FileStatus::Failed: return "failed";
-        case FileStatus::Cancelled: return "cancelled";
-        case FileStatus::NotRecording: return "skipped";
+        case FileStatus::Calibrated:
+            return "calibrated";
+        case FileStatus::Refused:
+            return "refused";
+        case FileStatus::Skipped:
+            return "skipped";
+        case FileStatus::Failed:
+            return "failed";
+        case FileStatus::Cancelled:
+            return "cancelled";
+        case FileStatus::NotRecording:
+            return "skipped";
     }
     return "";
 }
 
-std::string outputStem(const std::string& input) { return fileName(input) + "." + pathTag(input); }
+std::string outputStem(const std::string& input) {
+    return fileName(input) + "." + pathTag(input);
+}
 
-std::string resultName(const std::string& input) { return outputStem(input) + kResultSuffix; }
+std::string resultName(const std::string& input) {
+    return outputStem(input) + kResultSuffix;
+}
 
-std::string reportName(const std::string& input) { return outputStem(input) + ".report.png"; }
-std::string stillPointsName(const std::string& input) { return outputStem(input) + ".still-points.csv"; }
+std::string reportName(const std::string& input) {
+    return outputStem(input) + ".report.png";
+}
+std::string stillPointsName(const std::string& input) {
+    return outputStem(input) + ".still-points.csv";
+}
 
 std::string correctedName(const std::string& input, bool gzip) {
     return outputStem(input) + (gzip ? ".corrected.csv.gz" : ".corrected.csv");
 }
 
-std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const PipelineOptions& options,
-                                  const BatchOptions& b, ProgressLine& progress, const std::atomic<bool>& cancel) {
+std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs,
+                                  const PipelineOptions& options, const BatchOptions& b,
+                                  ProgressLine& progress, const std::atomic<bool>& cancel) {
     const std::size_t n = inputs.size();
     std::vector<FileOutcome> outcomes(n);
     // Two inputs with one output name (a tag collision: one path given twice is run once)
@@ -181,7 +206,8 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
     std::vector<std::string> clash(n);
     std::map<std::string, std::string> owners;
     for (std::size_t i = 0; i < n; ++i)
-        if (auto [it, fresh] = owners.emplace(resultName(inputs[i]), inputs[i]); !fresh) clash[i] = it->second;
+        if (auto [it, fresh] = owners.emplace(resultName(inputs[i]), inputs[i]); !fresh)
+            clash[i] = it->second;
     std::atomic<std::size_t> next{0}, done{0};
     progress.setCounts(0, n);
     auto work = [&](int slot) {
@@ -194,7 +220,8 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
                 if (!clash[i].empty())
                     throw Error(inputs[i], "", "its result would overwrite that of " + clash[i],
                                 "run them into different folders");
-                const std::string label = std::to_string(i + 1) + "/" + std::to_string(n) + " " + fileName(inputs[i]);
+                const std::string label =
+                    std::to_string(i + 1) + "/" + std::to_string(n) + " " + fileName(inputs[i]);
                 o = processFile(inputs[i], options, b, progress.task(slot, label, &cancel));
             } catch (const Cancelled&) {
                 o.status = FileStatus::Cancelled;
@@ -208,18 +235,21 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const 
             if (o.status == FileStatus::Failed) {
                 progress.print(stderr, "accelcal-cli: error: " + o.message);
             } else if (!b.quiet && o.status != FileStatus::Cancelled) {
-                const std::string outputs = o.resultPath + (o.correctedPath.empty() ? "" : ", " + o.correctedPath) +
-                                            (o.reportPath.empty() ? "" : ", " + o.reportPath) +
-                                            (o.stillPointsPath.empty() ? "" : ", " + o.stillPointsPath);
+                const std::string outputs =
+                    o.resultPath + (o.correctedPath.empty() ? "" : ", " + o.correctedPath) +
+                    (o.reportPath.empty() ? "" : ", " + o.reportPath) +
+                    (o.stillPointsPath.empty() ? "" : ", " + o.stillPointsPath);
                 progress.print(stdout, o.input + ": " + o.brief + " -> " + outputs);
             }
         }
     };
     const int jobs = std::max(1, std::min<int>(b.jobs, static_cast<int>(n)));
     std::vector<std::thread> workers;
-    for (int slot = 1; slot < jobs; ++slot) workers.emplace_back(work, slot);
+    for (int slot = 1; slot < jobs; ++slot)
+        workers.emplace_back(work, slot);
     work(0);
-    for (std::thread& t : workers) t.join();
+    for (std::thread& t : workers)
+        t.join();
     progress.clear();
     for (std::size_t i = 0; i < n; ++i)
         if (outcomes[i].input.empty()) {  // never started: interrupted before its turn
@@ -247,7 +277,8 @@ std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::stri
         o.message = o.record.qc;
         if (!o.record.inputPath.empty())
             for (bool gzip : {false, true})
-                if (const fs::path corrected = fs::path(dir) / correctedName(o.input, gzip); exists(corrected.string()))
+                if (const fs::path corrected = fs::path(dir) / correctedName(o.input, gzip);
+                    exists(corrected.string()))
                     o.correctedPath = corrected.string();
         outcomes.push_back(std::move(o));
     }
@@ -260,16 +291,19 @@ StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutco
     std::vector<std::string> unreadable;
     std::vector<FileOutcome> stored = resultsIn(dir, unreadable);
     std::map<std::string, const FileOutcome*> byResult;
-    for (const FileOutcome& o : stored) byResult[fs::path(o.resultPath).lexically_normal().string()] = &o;
+    for (const FileOutcome& o : stored)
+        byResult[fs::path(o.resultPath).lexically_normal().string()] = &o;
     std::vector<FileOutcome> rows;
     std::set<std::string> shown;
     for (FileOutcome o : thisRun) {
-        const std::string key = fs::path(o.resultPath.empty() ? (fs::path(dir) / resultName(o.input)).string()
-                                                              : o.resultPath)
-                                    .lexically_normal()
-                                    .string();
+        const std::string key =
+            fs::path(o.resultPath.empty() ? (fs::path(dir) / resultName(o.input)).string()
+                                          : o.resultPath)
+                .lexically_normal()
+                .string();
         const auto it = byResult.find(key);
-        if (it != byResult.end() && (o.status == FileStatus::Failed || o.status == FileStatus::Cancelled)) {
+        if (it != byResult.end() &&
+            (o.status == FileStatus::Failed || o.status == FileStatus::Cancelled)) {
             // This run left the earlier result in place: its figures, and this run's word.
             const std::string why = o.message;
             const FileStatus status = o.status;
@@ -286,57 +320,73 @@ StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutco
         if (!shown.count(fs::path(o.resultPath).lexically_normal().string())) rows.push_back(o);
     writeFileAtomically((fs::path(dir) / options.summaryName).string(), summaryCsv(rows));
     // GGIR's CSV: every result, in the results' order whatever this run was.
-    writeFileAtomically((fs::path(dir) / options.ggirName).string(), ggirCsv(stored, options.ggirAcceptedOnly));
+    writeFileAtomically((fs::path(dir) / options.ggirName).string(),
+                        ggirCsv(stored, options.ggirAcceptedOnly));
     writeFileAtomically((fs::path(dir) / options.biobankName).string(), biobankFilesCsv(stored));
     const std::set<std::string> shared = sharedRecordingNames(stored);
     StudyTables tables{rows.size(), std::move(unreadable), {shared.begin(), shared.end()}, {}};
     std::set<std::string> seen;
     for (const FileOutcome& o : stored)
-        if (const std::string why = ggirUnmatchableName(o.record.recording); !why.empty() && seen.insert(o.record.recording).second)
+        if (const std::string why = ggirUnmatchableName(o.record.recording);
+            !why.empty() && seen.insert(o.record.recording).second)
             tables.unmatchableNames.emplace_back(o.record.recording, why);
     return tables;
 }
 
 void reportTableWarnings(const StudyTables& tables, const TableOptions& options) {
     for (const std::string& path : tables.unreadable)
-        std::fprintf(stderr, "accelcal-cli: warning: %s: is not a readable accelcal result; the summary leaves it out\n",
+        std::fprintf(stderr,
+                     "accelcal-cli: warning: %s: is not a readable accelcal result; the summary "
+                     "leaves it out\n",
                      path.c_str());
     for (const auto& [name, why] : tables.unmatchableNames)
-        std::fprintf(stderr, "accelcal-cli: warning: %s has no row for %s: %s (GGIR fits it itself; rename the file "
-                     "to give GGIR its coefficients)\n",
-                     options.ggirName.c_str(), name.c_str(), why.c_str());
+        std::fprintf(
+            stderr,
+            "accelcal-cli: warning: %s has no row for %s: %s (GGIR fits it itself; rename the file "
+            "to give GGIR its coefficients)\n",
+            options.ggirName.c_str(), name.c_str(), why.c_str());
     if (tables.sharedNames.empty()) return;
     std::string names;
-    for (const std::string& n : tables.sharedNames) names += (names.empty() ? "" : ", ") + n;
+    for (const std::string& n : tables.sharedNames)
+        names += (names.empty() ? "" : ", ") + n;
     std::fprintf(stderr,
-                 "accelcal-cli: warning: %s has no row for %s: several recordings have that file name and GGIR "
-                 "picks a row by name alone (GGIR fits them itself; the summary and the JSON results have them)\n",
+                 "accelcal-cli: warning: %s has no row for %s: several recordings have that file "
+                 "name and GGIR "
+                 "picks a row by name alone (GGIR fits them itself; the summary and the JSON "
+                 "results have them)\n",
                  options.ggirName.c_str(), names.c_str());
 }
 
 std::string summaryCsv(const std::vector<FileOutcome>& outcomes) {
     std::ostringstream csv;
-    csv << "file,status,accepted,method,error_before_mg,error_after_mg,still_windows,considered_hours,"
+    csv << "file,status,accepted,method,error_before_mg,error_after_mg,still_windows,considered_"
+           "hours,"
            "calibration_uncertainty_mg,distinct_orientations,norm_mean_before_g,norm_mean_after_g,"
-           "norm_sd_before_mg,norm_sd_after_mg,findings,coefficients_from,result,corrected,message\n";
+           "norm_sd_before_mg,norm_sd_after_mg,findings,coefficients_from,result,corrected,"
+           "message\n";
     for (const FileOutcome& o : outcomes) {
         // Figures from a result: this run's, or an earlier one that stands (writeStudyTables).
         const bool has = !o.resultPath.empty() && !o.record.method.empty();
         const CoefficientRecord& r = o.record;
         std::string codes;
-        for (const std::string& c : r.findingCodes) codes += (codes.empty() ? "" : " ") + c;
+        for (const std::string& c : r.findingCodes)
+            codes += (codes.empty() ? "" : " ") + c;
         // An undetermined fit's uncertainty is infinite: "inf", not an empty cell.
         const std::string uncertainty =
             std::isinf(r.calibrationUncertaintyMg) ? "inf" : number(r.calibrationUncertaintyMg, 2);
-        csv << csvField(o.input) << ',' << statusName(o.status) << ',' << (has ? (r.accepted ? "yes" : "no") : "")
-            << ',' << (has ? r.method : "") << ',' << (has ? number(r.errorBeforeMg, 3) : "") << ','
-            << (has ? number(r.errorAfterMg, 3) : "") << ',' << (has ? std::to_string(r.stillWindows) : "") << ','
+        csv << csvField(o.input) << ',' << statusName(o.status) << ','
+            << (has ? (r.accepted ? "yes" : "no") : "") << ',' << (has ? r.method : "") << ','
+            << (has ? number(r.errorBeforeMg, 3) : "") << ','
+            << (has ? number(r.errorAfterMg, 3) : "") << ','
+            << (has ? std::to_string(r.stillWindows) : "") << ','
             << (has ? number(r.consideredHours, 2) : "") << ',' << (has ? uncertainty : "") << ','
-            << (has ? std::to_string(r.distinctOrientations) : "") << ',' << (has ? number(r.normBefore.meanG, 5) : "")
-            << ',' << (has ? number(r.normAfter.meanG, 5) : "") << ',' << (has ? number(r.normBefore.sdMg, 2) : "")
-            << ',' << (has ? number(r.normAfter.sdMg, 2) : "") << ',' << csvField(has ? codes : "") << ','
-            << csvField(has ? r.coefficientsFrom : "") << ',' << csvField(has ? o.resultPath : "") << ','
-            << csvField(has ? o.correctedPath : "") << ',' << csvField(o.message) << '\n';
+            << (has ? std::to_string(r.distinctOrientations) : "") << ','
+            << (has ? number(r.normBefore.meanG, 5) : "") << ','
+            << (has ? number(r.normAfter.meanG, 5) : "") << ','
+            << (has ? number(r.normBefore.sdMg, 2) : "") << ','
+            << (has ? number(r.normAfter.sdMg, 2) : "") << ',' << csvField(has ? codes : "") << ','
+            << csvField(has ? r.coefficientsFrom : "") << ',' << csvField(has ? o.resultPath : "")
+            << ',' << csvField(has ? o.correctedPath : "") << ',' << csvField(o.message) << '\n';
     }
     return csv.str();
 }
@@ -358,8 +408,9 @@ std::string ggirCsv(const std::vector<FileOutcome>& outcomes, bool acceptedOnly)
     // name GGIR would read otherwise.
     const std::set<std::string> shared = sharedRecordingNames(outcomes);
     for (const FileOutcome& o : outcomes)
-        if (!o.resultPath.empty() && !o.record.method.empty() && !shared.count(o.record.recording) &&
-            ggirUnmatchableName(o.record.recording).empty() && (o.record.accepted || !acceptedOnly))
+        if (!o.resultPath.empty() && !o.record.method.empty() &&
+            !shared.count(o.record.recording) && ggirUnmatchableName(o.record.recording).empty() &&
+            (o.record.accepted || !acceptedOnly))
             csv += ggirCsvRow(o.record);
     return csv;
 }

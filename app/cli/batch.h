@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "accelcal/coefficient_files.h"
-#include "accelcal/result_json.h"
 #include "accelcal/pipeline.h"
+#include "accelcal/result_json.h"
 #include "progress_line.h"
 #include "report_loader.h"
 
@@ -34,8 +34,8 @@ struct BatchOptions {
     bool gzip = false;           // ... compressed
     bool forceIdentity = false;  // write the corrected file even when the calibration is refused
     const ReportWriter* report = nullptr;  // also write <name>.report.png with it
-    bool stillPoints = false;    // also write <name>.still-points.csv (still_point_tables.h)
-    bool force = false;          // redo files whose results are up to date
+    bool stillPoints = false;           // also write <name>.still-points.csv (still_point_tables.h)
+    bool force = false;                 // redo files whose results are up to date
     bool keepPersonalMetadata = false;  // personal_metadata.h
     int jobs = 1;
     bool quiet = false;
@@ -65,8 +65,9 @@ std::string reportName(const std::string& input);
 std::string stillPointsName(const std::string& input);
 
 /// Runs every input; cancel (Ctrl-C) stops the work in progress, leaving no partial file.
-std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs, const PipelineOptions& options,
-                                  const BatchOptions& batch, ProgressLine& progress, const std::atomic<bool>& cancel);
+std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs,
+                                  const PipelineOptions& options, const BatchOptions& batch,
+                                  ProgressLine& progress, const std::atomic<bool>& cancel);
 
 /// Every result in dir (*.calibration.json) as an outcome, sorted by name; the paths of
 /// those that cannot be read in unreadable.
@@ -80,7 +81,7 @@ std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::stri
 /// written.
 struct StudyTables {
     std::size_t rows = 0;
-    std::vector<std::string> unreadable;  // results that could not be read: left out
+    std::vector<std::string> unreadable;   // results that could not be read: left out
     std::vector<std::string> sharedNames;  // file names of several recordings: no GGIR row
     /// File names GGIR could not match (ggirUnmatchableName), with why: no GGIR row.
     std::vector<std::pair<std::string, std::string>> unmatchableNames;

@@ -2,11 +2,11 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
-#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 
 #include <signal.h>
@@ -55,7 +55,8 @@ Inputs and outputs
   --extensions LIST    the extensions taken from folders and patterns
 )";
 // Then the default extensions, from the formats' table (formats.h).
-const char* const kHelpOutputs = R"(  --corrected          also write DIR/<file name>.<tag>.corrected.csv: the
+const char* const kHelpOutputs =
+    R"(  --corrected          also write DIR/<file name>.<tag>.corrected.csv: the
                        recording with the calibration applied
                        (time,x,y,z[,temperature])
   --gzip               ... compressed (.corrected.csv.gz)
@@ -95,7 +96,8 @@ const char* const kHelpOutputs = R"(  --corrected          also write DIR/<file 
   --                   the arguments after it are inputs, whatever they look like
 )";
 
-const char* const kHelpStill = R"(  --keep-repeated      keep windows identical to the one before (dropped by default)
+const char* const kHelpStill =
+    R"(  --keep-repeated      keep windows identical to the one before (dropped by default)
   --ggir-windows       choose windows as GGIR does, to reproduce it (with
                        --method ggir): whole hours of samples only, never the
                        first window
@@ -124,7 +126,8 @@ result), 1 when some file could not be, 2 when the command line is wrong,
 std::string numberOptionHelp(const NumberOption& n) {
     constexpr std::size_t kIndent = 23, kWidth = 79;
     std::string lead = "  --" + std::string(n.name) + " " + std::string(n.metavar);
-    std::string text = std::string(n.help) + " (default " + n.format(n.defaultValue()) + "; " + n.rangeText() + ")";
+    std::string text = std::string(n.help) + " (default " + n.format(n.defaultValue()) + "; " +
+                       n.rangeText() + ")";
     std::string out;
     if (lead.size() + 1 > kIndent) {
         out = lead + "\n";
@@ -157,9 +160,10 @@ std::string numberOptionsHelp(std::string_view group) {
 
 std::string calibrateHelp() {
     std::string extensions;
-    for (const std::string& e : recordingExtensions()) extensions += (extensions.empty() ? "" : ",") + e;
-    return std::string(kHelpHead) + "                       (default " + extensions + ")\n" + kHelpOutputs +
-           "Still windows\n" + numberOptionsHelp("Still windows") + kHelpStill +
+    for (const std::string& e : recordingExtensions())
+        extensions += (extensions.empty() ? "" : ",") + e;
+    return std::string(kHelpHead) + "                       (default " + extensions + ")\n" +
+           kHelpOutputs + "Still windows\n" + numberOptionsHelp("Still windows") + kHelpStill +
            "Fit and acceptance\n" + kHelpFit + numberOptionsHelp("Fit and acceptance") + kHelpTail;
 }
 
@@ -172,19 +176,23 @@ CsvColumns parseColumns(const std::string& list) {
         const std::size_t comma = std::min(list.find(',', start), list.size());
         const std::string item = list.substr(start, comma - start);
         const std::size_t eq = item.find('=');
-        if (eq == std::string::npos) throw UsageError("--columns: '" + item + "' is not name=position");
+        if (eq == std::string::npos)
+            throw UsageError("--columns: '" + item + "' is not name=position");
         const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
-        int* slot = name == "time" ? &c.time
-                    : name == "x" ? &c.x
-                    : name == "y" ? &c.y
-                    : name == "z" ? &c.z
+        int* slot = name == "time"          ? &c.time
+                    : name == "x"           ? &c.x
+                    : name == "y"           ? &c.y
+                    : name == "z"           ? &c.z
                     : name == "temperature" ? &c.temperature
                                             : nullptr;
         if (!slot) throw UsageError("--columns: unknown column '" + name + "'");
         if (value == "none") {
-            if (name == "time") c.noTime = true;
-            else if (name == "temperature") c.noTemperature = true;
-            else throw UsageError("--columns: " + name + " cannot be none");
+            if (name == "time")
+                c.noTime = true;
+            else if (name == "temperature")
+                c.noTemperature = true;
+            else
+                throw UsageError("--columns: " + name + " cannot be none");
         } else {
             int position = 0;
             try {
@@ -208,8 +216,10 @@ PipelineOptions parseOptions(const Arguments& a) {
         if (!a.has(name)) continue;
         const double v = a.number(name, 0);
         if (v < n.min || v > n.max)
-            throw UsageError("--" + name + " " + a.text(name, "") + ": it must be " + n.rangeText());
-        if (n.decimals == 0 && v != std::floor(v)) throw UsageError("--" + name + " needs a whole number");
+            throw UsageError("--" + name + " " + a.text(name, "") + ": it must be " +
+                             n.rangeText());
+        if (n.decimals == 0 && v != std::floor(v))
+            throw UsageError("--" + name + " needs a whole number");
         n.set(o, v);
     }
     o.stillness.dropRepeated = !a.has("keep-repeated");
@@ -228,16 +238,23 @@ PipelineOptions parseOptions(const Arguments& a) {
     }
     o.calibration.useTemperature = !a.has("no-temperature");
     const std::string units = a.text("units", "auto");
-    if (units == "auto") o.read.units = Units::Auto;
-    else if (units == "g") o.read.units = Units::G;
-    else if (units == "m/s2" || units == "m/s^2" || units == "mps2") o.read.units = Units::MetersPerSecondSquared;
-    else throw UsageError("--units: use auto, g or m/s2");
+    if (units == "auto")
+        o.read.units = Units::Auto;
+    else if (units == "g")
+        o.read.units = Units::G;
+    else if (units == "m/s2" || units == "m/s^2" || units == "mps2")
+        o.read.units = Units::MetersPerSecondSquared;
+    else
+        throw UsageError("--units: use auto, g or m/s2");
     if (a.has("columns")) o.read.columns = parseColumns(a.text("columns", ""));
     o.read.rateHz = a.has("rate") ? a.positiveNumber("rate", 0) : 0;
     const std::string d = a.text("delimiter", "");
-    if (d == "tab" || d == "\\t") o.read.delimiter = '\t';
-    else if (d == "," || d == ";") o.read.delimiter = d[0];
-    else if (!d.empty()) throw UsageError("--delimiter: use , ; or tab");
+    if (d == "tab" || d == "\\t")
+        o.read.delimiter = '\t';
+    else if (d == "," || d == ";")
+        o.read.delimiter = d[0];
+    else if (!d.empty())
+        throw UsageError("--delimiter: use , ; or tab");
     try {
         validate(o);  // the rules between options (the table's ranges are checked above)
     } catch (const Error& e) {
@@ -262,7 +279,8 @@ void catchStopSignals(bool on) {
     struct sigaction action {};
     action.sa_handler = on ? onStopSignal : SIG_DFL;
     sigemptyset(&action.sa_mask);
-    for (const int s : kStopSignals) ::sigaction(s, &action, nullptr);
+    for (const int s : kStopSignals)
+        ::sigaction(s, &action, nullptr);
 }
 
 // One path given twice (a folder and a list naming the same file) is run once.
@@ -283,16 +301,20 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
     std::map<std::string, std::string> written;  // canonical path -> what writes it
     auto add = [&](const std::string& path, const std::string& what) {
         const auto [it, fresh] = written.emplace(canonicalInputPath(path), what);
-        if (!fresh) throw UsageError(path + " would be written twice: as " + it->second + " and as " + what);
+        if (!fresh)
+            throw UsageError(path + " would be written twice: as " + it->second + " and as " +
+                             what);
     };
     add((out / b.tables.summaryName).string(), "the summary (--summary)");
     add((out / b.tables.ggirName).string(), "the GGIR CSV (--ggir-csv)");
     add((out / b.tables.biobankName).string(), "biobank's files.csv");
     for (const std::string& input : inputs) {
         add((out / resultName(input)).string(), "the result of " + input);
-        if (b.corrected) add((out / correctedName(input, b.gzip)).string(), "the corrected file of " + input);
+        if (b.corrected)
+            add((out / correctedName(input, b.gzip)).string(), "the corrected file of " + input);
         if (b.report) add((out / reportName(input)).string(), "the report of " + input);
-        if (b.stillPoints) add((out / stillPointsName(input)).string(), "the still-point table of " + input);
+        if (b.stillPoints)
+            add((out / stillPointsName(input)).string(), "the still-point table of " + input);
     }
     auto refuseIfWritten = [&](const std::string& path, const std::string& what) {
         const auto it = written.find(canonicalInputPath(path));
@@ -300,16 +322,20 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
             throw UsageError(it->second + " would be written over " + what + " " + path +
                              "; choose another name or --out folder");
     };
-    for (const std::string& input : inputs) refuseIfWritten(input, "the input");
-    if (!coefficientsFile.empty()) refuseIfWritten(coefficientsFile, "the coefficient file (--coefficients)");
-    for (const std::string& table : options.poolTables) refuseIfWritten(table, "the still-point table (--pool)");
+    for (const std::string& input : inputs)
+        refuseIfWritten(input, "the input");
+    if (!coefficientsFile.empty())
+        refuseIfWritten(coefficientsFile, "the coefficient file (--coefficients)");
+    for (const std::string& table : options.poolTables)
+        refuseIfWritten(table, "the still-point table (--pool)");
     // Results written into the folder the coefficients are chosen from would change the
     // choice as the run goes.
     std::error_code ec;
     if (!coefficientsFile.empty() && std::filesystem::is_directory(coefficientsFile, ec) &&
         canonicalInputPath(coefficientsFile) == canonicalInputPath(b.outDir))
         throw UsageError("--coefficients " + coefficientsFile +
-                         " is the --out folder: the run would choose among the results it writes; write into another "
+                         " is the --out folder: the run would choose among the results it writes; "
+                         "write into another "
                          "folder");
 }
 
@@ -317,11 +343,19 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
 
 int runCalibrate(const std::vector<std::string>& args) {
     ArgumentSpec spec;
-    spec.valued = {"out", "method", "exclude", "units", "columns", "rate", "delimiter", "coefficients", "jobs", "list", "pool",
-                   "summary", "ggir-csv", "extensions"};
-    for (const NumberOption& n : numberOptions()) spec.valued.insert(std::string(n.name));
-    spec.flags = {"quiet", "keep-repeated", "ggir-windows", "no-temperature", "help", "corrected", "gzip", "force-identity", "force",
-                  "recursive", "report", "keep-personal-metadata", "any-device", "ggir-csv-accepted-only", "still-points"};
+    spec.valued = {"out",  "method",    "exclude",      "units",     "columns",
+                   "rate", "delimiter", "coefficients", "jobs",      "list",
+                   "pool", "summary",   "ggir-csv",     "extensions"};
+    for (const NumberOption& n : numberOptions())
+        spec.valued.insert(std::string(n.name));
+    spec.flags = {"quiet",        "keep-repeated",
+                  "ggir-windows", "no-temperature",
+                  "help",         "corrected",
+                  "gzip",         "force-identity",
+                  "force",        "recursive",
+                  "report",       "keep-personal-metadata",
+                  "any-device",   "ggir-csv-accepted-only",
+                  "still-points"};
     spec.repeatable = {"list", "pool"};
     spec.shorts = {{'o', "out"}, {'j', "jobs"}, {'q', "quiet"}, {'h', "help"}, {'f', "force"}};
     const Arguments a(args, spec);
@@ -335,16 +369,20 @@ int runCalibrate(const std::vector<std::string>& args) {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(options.coefficientsFile, ec) &&
             !std::filesystem::is_directory(options.coefficientsFile, ec))
-            throw UsageError("--coefficients: " + options.coefficientsFile + " is neither a file nor a folder");
+            throw UsageError("--coefficients: " + options.coefficientsFile +
+                             " is neither a file nor a folder");
     }
     for (const std::string& table : a.all("pool")) {
         std::error_code ec;
-        if (!std::filesystem::is_regular_file(table, ec)) throw UsageError("--pool: " + table + " is not a file");
+        if (!std::filesystem::is_regular_file(table, ec))
+            throw UsageError("--pool: " + table + " is not a file");
         options.poolTables.push_back(table);
     }
     if (!options.poolTables.empty() && !options.coefficientsFile.empty())
-        throw UsageError("--pool and --coefficients exclude each other: fit on pooled still windows, or apply given "
-                         "coefficients");
+        throw UsageError(
+            "--pool and --coefficients exclude each other: fit on pooled still windows, or apply "
+            "given "
+            "coefficients");
     options.anyDevice = a.has("any-device");
     if (options.anyDevice && options.coefficientsFile.empty() && options.poolTables.empty())
         throw UsageError("--any-device goes with --coefficients or --pool");
@@ -375,10 +413,14 @@ int runCalibrate(const std::vector<std::string>& args) {
     batch.tables.ggirName = a.text("ggir-csv", batch.tables.ggirName);
     for (const std::string& name : {batch.tables.summaryName, batch.tables.ggirName}) {
         if (name.empty() || name.find('/') != std::string::npos)
-            throw UsageError("--summary and --ggir-csv take a file name (written in --out DIR), not '" + name + "'");
+            throw UsageError(
+                "--summary and --ggir-csv take a file name (written in --out DIR), not '" + name +
+                "'");
         if (name.size() >= std::string(kResultSuffix).size() &&
-            name.compare(name.size() - std::string(kResultSuffix).size(), std::string::npos, kResultSuffix) == 0)
-            throw UsageError("'" + name + "' is named like a result (" + kResultSuffix + "): choose another name");
+            name.compare(name.size() - std::string(kResultSuffix).size(), std::string::npos,
+                         kResultSuffix) == 0)
+            throw UsageError("'" + name + "' is named like a result (" + kResultSuffix +
+                             "): choose another name");
     }
     const std::vector<std::string> lists = a.all("list");
     InputOptions inputOptions;
@@ -387,9 +429,12 @@ int runCalibrate(const std::vector<std::string>& args) {
     const Inputs found = expandInputs(a.positional(), lists, inputOptions);
     const std::vector<std::string> inputs = withoutRepeats(found.recordings);
     if (inputs.empty())
-        throw UsageError(a.positional().empty() && lists.empty() ? "calibrate needs at least one FILE"
-                                                                 : "no recordings found in the inputs given");
-    if (!a.has("out")) throw UsageError("calibrate needs --out DIR: results are never written next to the inputs unasked");
+        throw UsageError(a.positional().empty() && lists.empty()
+                             ? "calibrate needs at least one FILE"
+                             : "no recordings found in the inputs given");
+    if (!a.has("out"))
+        throw UsageError(
+            "calibrate needs --out DIR: results are never written next to the inputs unasked");
     batch.outDir = a.text("out", "");
     refuseOverlappingPaths(inputs, batch, options);
     std::error_code ec;
@@ -423,7 +468,8 @@ int runCalibrate(const std::vector<std::string>& args) {
         outcomes.push_back(std::move(o));
     }
     std::map<FileStatus, int> count;
-    for (const FileOutcome& o : outcomes) ++count[o.status];
+    for (const FileOutcome& o : outcomes)
+        ++count[o.status];
     const std::filesystem::path out = batch.outDir;
     int tablesFailed = 0;
     try {
@@ -438,13 +484,17 @@ int runCalibrate(const std::vector<std::string>& args) {
     catchStopSignals(false);
     if (tablesFailed) return kExitFileFailed;
     if (!batch.quiet && (outcomes.size() > 1 || interrupted))
-        std::cout << outcomes.size() << " files: " << count[FileStatus::Calibrated] << " calibrated, "
-                  << count[FileStatus::Refused] << " refused, " << count[FileStatus::Skipped] << " up to date, "
-                  << count[FileStatus::Failed] << " failed"
+        std::cout << outcomes.size() << " files: " << count[FileStatus::Calibrated]
+                  << " calibrated, " << count[FileStatus::Refused] << " refused, "
+                  << count[FileStatus::Skipped] << " up to date, " << count[FileStatus::Failed]
+                  << " failed"
                   << (count[FileStatus::NotRecording]
-                          ? ", " + std::to_string(count[FileStatus::NotRecording]) + " skipped (not recordings)"
+                          ? ", " + std::to_string(count[FileStatus::NotRecording]) +
+                                " skipped (not recordings)"
                           : "")
-                  << (count[FileStatus::Cancelled] ? ", " + std::to_string(count[FileStatus::Cancelled]) + " interrupted" : "")
+                  << (count[FileStatus::Cancelled]
+                          ? ", " + std::to_string(count[FileStatus::Cancelled]) + " interrupted"
+                          : "")
                   << "; summary in " << (out / batch.tables.summaryName).string() << "\n";
     if (interrupted) return kExitInterrupted;
     return count[FileStatus::Failed] ? kExitFileFailed : kExitOk;

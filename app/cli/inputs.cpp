@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string lower(std::string s) {
@@ -27,7 +28,8 @@ std::string lower(std::string s) {
 }
 
 // A name with one of the extensions, and not one of the files accelcal writes itself.
-bool hasRecordingExtension(const std::string& fileName, const std::vector<std::string>& extensions) {
+bool hasRecordingExtension(const std::string& fileName,
+                           const std::vector<std::string>& extensions) {
     std::string n = lower(fileName);
     if (endsWith(n, ".gz")) n.resize(n.size() - 3);
     if (endsWith(n, ".corrected.csv") || n.rfind("accelcal-", 0) == 0) return false;
@@ -53,11 +55,14 @@ public:
         glob_t matches{};
         if (::glob(a.c_str(), 0, nullptr, &matches) == 0) {
             std::vector<std::string> found;
-            for (std::size_t i = 0; i < matches.gl_pathc; ++i) found.push_back(matches.gl_pathv[i]);
+            for (std::size_t i = 0; i < matches.gl_pathc; ++i)
+                found.push_back(matches.gl_pathv[i]);
             std::sort(found.begin(), found.end());
             for (const std::string& p : found) {
-                if (fs::is_directory(p, ec)) folder(p);
-                else candidate(p);
+                if (fs::is_directory(p, ec))
+                    folder(p);
+                else
+                    candidate(p);
             }
         } else {
             out_.recordings.push_back(a);  // no match: the run says so
@@ -73,21 +78,27 @@ private:
             if (e.is_regular_file(ec)) found.push_back(e.path().string());
         };
         if (options_.recursive) {
-            for (fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
+            for (fs::recursive_directory_iterator
+                     it(dir, fs::directory_options::skip_permission_denied, ec),
+                 end;
                  !ec && it != end; it.increment(ec))
                 add(*it);
         } else {
-            for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) add(*it);
+            for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+                add(*it);
         }
         std::sort(found.begin(), found.end());
-        for (const std::string& p : found) candidate(p);
+        for (const std::string& p : found)
+            candidate(p);
     }
 
     void candidate(const std::string& path) {
         if (!hasRecordingExtension(fs::path(path).filename().string(), options_.extensions)) return;
         std::string why;
-        if (looksLikeRecordingFile(path, why)) out_.recordings.push_back(path);
-        else out_.skipped.push_back({path, why});
+        if (looksLikeRecordingFile(path, why))
+            out_.recordings.push_back(path);
+        else
+            out_.skipped.push_back({path, why});
     }
 
     const InputOptions& options_;
@@ -110,19 +121,22 @@ std::vector<std::string> parseExtensions(const std::string& list) {
     return out;
 }
 
-Inputs expandInputs(const std::vector<std::string>& arguments, const std::vector<std::string>& listFiles,
-                    const InputOptions& options) {
+Inputs expandInputs(const std::vector<std::string>& arguments,
+                    const std::vector<std::string>& listFiles, const InputOptions& options) {
     Inputs out;
     Collector collect(options, out);
-    for (const std::string& a : arguments) collect.argument(a);
+    for (const std::string& a : arguments)
+        collect.argument(a);
     for (const std::string& list : listFiles) {
         std::ifstream in(list);
         if (!in) throw UsageError("--list: cannot read " + list);
         std::string line;
         while (std::getline(in, line)) {
-            while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+            while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
+                line.pop_back();
             std::size_t start = 0;
-            while (start < line.size() && std::isspace(static_cast<unsigned char>(line[start]))) ++start;
+            while (start < line.size() && std::isspace(static_cast<unsigned char>(line[start])))
+                ++start;
             line.erase(0, start);
             if (!line.empty() && line[0] != '#') collect.argument(line);
         }

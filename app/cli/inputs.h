@@ -31,8 +31,8 @@ struct Inputs {
 
 /// A path that names nothing is kept as it is, so that its run fails with a message
 /// naming it. Throws UsageError when a list file cannot be read.
-Inputs expandInputs(const std::vector<std::string>& arguments, const std::vector<std::string>& listFiles,
-                    const InputOptions& options = {});
+Inputs expandInputs(const std::vector<std::string>& arguments,
+                    const std::vector<std::string>& listFiles, const InputOptions& options = {});
 
 /// "cwa,bin,csv.gz" as {"cwa", "bin", "csv.gz"}; throws UsageError for an empty item.
 std::vector<std::string> parseExtensions(const std::string& list);

@@ -44,7 +44,10 @@ int main(int argc, char** argv) {
         throw UsageError("unknown command '" + command + "'");
     } catch (const UsageError& e) {
         std::cerr << "accelcal-cli: " << e.what() << "\n(see accelcal-cli "
-                  << (command == "calibrate" || command == "simulate" || command == "summarize" ? command + " " : "") << "--help)\n";
+                  << (command == "calibrate" || command == "simulate" || command == "summarize"
+                          ? command + " "
+                          : "")
+                  << "--help)\n";
         return kExitUsage;
     }
 }

@@ -45,10 +45,13 @@ std::vector<std::string> removeDeadPartials(const fs::path& dir) {
 }  // namespace
 
 FolderLock::FolderLock(const std::string& dir, Kind kind) {
-    const fs::path path = fs::path(dir) / (kind == Kind::Run ? ".accelcal-run.lock" : ".accelcal-tables.lock");
+    const fs::path path =
+        fs::path(dir) / (kind == Kind::Run ? ".accelcal-run.lock" : ".accelcal-tables.lock");
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, newFileMode());
-    if (fd_ < 0) throw Error(path.string(), "", std::string("cannot create the lock file: ") + std::strerror(errno),
-                             "the --out folder must be writable");
+    if (fd_ < 0)
+        throw Error(path.string(), "",
+                    std::string("cannot create the lock file: ") + std::strerror(errno),
+                    "the --out folder must be writable");
     if (kind == Kind::Tables) {
         lockOnce(fd_, LOCK_EX);
         return;

@@ -7,7 +7,9 @@ namespace accelcal::cli {
 
 ProgressLine::ProgressLine(bool enabled) : enabled_(enabled && ::isatty(STDERR_FILENO)) {}
 
-ProgressLine::~ProgressLine() { clear(); }
+ProgressLine::~ProgressLine() {
+    clear();
+}
 
 Progress ProgressLine::task(int slot, std::string label, const std::atomic<bool>* cancel) {
     {
@@ -16,7 +18,8 @@ Progress ProgressLine::task(int slot, std::string label, const std::atomic<bool>
     }
     Progress p;
     p.cancel = cancel;
-    if (enabled_) p.report = [this, slot](double f, std::string_view step) { update(slot, f, step); };
+    if (enabled_)
+        p.report = [this, slot](double f, std::string_view step) { update(slot, f, step); };
     return p;
 }
 
@@ -43,7 +46,8 @@ void ProgressLine::update(int slot, double fraction, std::string_view step) {
 }
 
 void ProgressLine::draw() {
-    std::string line = total_ > 1 ? "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] " : "";
+    std::string line =
+        total_ > 1 ? "[" + std::to_string(done_) + "/" + std::to_string(total_) + "] " : "";
     bool first = true;
     for (const auto& [slot, t] : tasks_) {
         char percent[16];

@@ -37,14 +37,22 @@ The model: true = (raw + offset) * scale + (T - reference) * coefficient.
 namespace {
 std::string truthPath(std::string out) {
     for (const char* ext : {".gz", ".csv"})
-        if (out.size() > std::string(ext).size() && out.ends_with(ext)) out.resize(out.size() - std::string(ext).size());
+        if (out.size() > std::string(ext).size() && out.ends_with(ext))
+            out.resize(out.size() - std::string(ext).size());
     return out + ".truth.json";
 }
 }  // namespace
 
 int runSimulate(const std::vector<std::string>& args) {
     ArgumentSpec spec;
-    spec.valued = {"days", "rate", "seed", "noise", "non-wear", "offset", "scale", "temperature-coefficient",
+    spec.valued = {"days",
+                   "rate",
+                   "seed",
+                   "noise",
+                   "non-wear",
+                   "offset",
+                   "scale",
+                   "temperature-coefficient",
                    "reference-temperature"};
     spec.flags = {"no-temperature", "quiet", "help"};
     spec.shorts = {{'q', "quiet"}, {'h', "help"}};
@@ -63,11 +71,14 @@ int runSimulate(const std::vector<std::string>& args) {
     o.noiseSdG = a.number("noise", 4) / 1000;
     if (o.noiseSdG < 0) throw UsageError("--noise must not be negative");
     o.nonWearHoursPerDay = a.number("non-wear", o.nonWearHoursPerDay);
-    if (o.nonWearHoursPerDay < 0 || o.nonWearHoursPerDay > 6) throw UsageError("--non-wear must be between 0 and 6 hours");
+    if (o.nonWearHoursPerDay < 0 || o.nonWearHoursPerDay > 6)
+        throw UsageError("--non-wear must be between 0 and 6 hours");
     o.truth.offsetG = a.triple("offset", o.truth.offsetG);
     o.truth.scale = a.triple("scale", o.truth.scale);
-    o.truth.temperatureCoefficientGPerC = a.triple("temperature-coefficient", o.truth.temperatureCoefficientGPerC);
-    o.truth.referenceTemperatureC = a.number("reference-temperature", o.truth.referenceTemperatureC);
+    o.truth.temperatureCoefficientGPerC =
+        a.triple("temperature-coefficient", o.truth.temperatureCoefficientGPerC);
+    o.truth.referenceTemperatureC =
+        a.number("reference-temperature", o.truth.referenceTemperatureC);
     o.temperature = !a.has("no-temperature");
     for (double s : o.truth.scale)
         if (!(s > 0)) throw UsageError("--scale values must be positive");
@@ -80,7 +91,8 @@ int runSimulate(const std::vector<std::string>& args) {
         const std::string truth = truthPath(out);
         writeFileAtomically(truth, simulationTruthToJson(o, summary));
         if (!a.has("quiet"))
-            std::cout << "wrote " << out << " (" << summary.samples << " samples) and " << truth << "\n";
+            std::cout << "wrote " << out << " (" << summary.samples << " samples) and " << truth
+                      << "\n";
     } catch (const Error& e) {
         std::cerr << "accelcal-cli: error: " << e.what() << "\n";
         return kExitFileFailed;

@@ -39,7 +39,8 @@ int runSummarize(const std::vector<std::string>& args) {
     if (a.positional().size() != 1) throw UsageError("summarize needs one folder");
     const std::filesystem::path dir = a.positional()[0];
     std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) throw UsageError("summarize: " + dir.string() + " is not a folder");
+    if (!std::filesystem::is_directory(dir, ec))
+        throw UsageError("summarize: " + dir.string() + " is not a folder");
     TableOptions options;
     options.summaryName = a.text("summary", options.summaryName);
     options.ggirName = a.text("ggir-csv", options.ggirName);
@@ -52,7 +53,8 @@ int runSummarize(const std::vector<std::string>& args) {
         return kExitFileFailed;
     }
     reportTableWarnings(tables, options);
-    const std::string summary = (dir / options.summaryName).string(), ggir = (dir / options.ggirName).string();
+    const std::string summary = (dir / options.summaryName).string(),
+                      ggir = (dir / options.ggirName).string();
     std::cout << tables.rows << " results summarised in " << summary << " and " << ggir << "\n";
     return tables.unreadable.empty() ? kExitOk : kExitFileFailed;
 }

@@ -25,15 +25,19 @@ bool onlyAsksForText(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const bool screen = qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY") ||
+    const bool screen = qEnvironmentVariableIsSet("DISPLAY") ||
+                        qEnvironmentVariableIsSet("WAYLAND_DISPLAY") ||
                         qEnvironmentVariableIsSet("QT_QPA_PLATFORM");
-    if (onlyAsksForText(argc, argv) && !screen) qputenv("QT_QPA_PLATFORM", "offscreen");
+    if (onlyAsksForText(argc, argv) && !screen)
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     else if (!screen) {
-        std::fprintf(stderr, "accelcal: no display (DISPLAY is not set). On a machine without a screen, use "
-                             "accelcal-cli (accelcal-cli calibrate --help).\n");
+        std::fprintf(
+            stderr,
+            "accelcal: no display (DISPLAY is not set). On a machine without a screen, use "
+            "accelcal-cli (accelcal-cli calibrate --help).\n");
         return 1;
     }
-    accelcal::ui::useRecordingClock();    // times on the recording's own clock
+    accelcal::ui::useRecordingClock();  // times on the recording's own clock
     QApplication app(argc, argv);
     QApplication::setApplicationName("accelcal");
     QApplication::setOrganizationName("accelcal");
@@ -41,12 +45,15 @@ int main(int argc, char** argv) {
     QApplication::setDesktopFileName("org.accelcal.accelcal");
     QApplication::setWindowIcon(QIcon::fromTheme("accelcal", QIcon(":/accelcal.png")));
     QCommandLineParser parser;
-    parser.setApplicationDescription("Auto-calibration of accelerometer recordings: open a recording, set the stillness "
-                                     "threshold by eye, calibrate, export.");
+    parser.setApplicationDescription(
+        "Auto-calibration of accelerometer recordings: open a recording, set the stillness "
+        "threshold by eye, calibrate, export.");
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument("file", QString::fromStdString("a recording to open (" + accelcal::formatDescriptions() + ")"),
-                                 "[file]");
+    parser.addPositionalArgument(
+        "file",
+        QString::fromStdString("a recording to open (" + accelcal::formatDescriptions() + ")"),
+        "[file]");
     parser.process(app);
     accelcal::ui::MainWindow window;  // sized as it was left, or to fit the screen
     window.show();

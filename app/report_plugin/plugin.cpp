@@ -23,7 +23,8 @@ void start() {
     // Qt's notes about the desktop (no XDG_RUNTIME_DIR on a cluster node...) are not the
     // user's business here; its errors still are.
     qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& message) {
-        if (type == QtCriticalMsg || type == QtFatalMsg) std::fprintf(stderr, "accelcal-cli: Qt: %s\n", qPrintable(message));
+        if (type == QtCriticalMsg || type == QtFatalMsg)
+            std::fprintf(stderr, "accelcal-cli: Qt: %s\n", qPrintable(message));
     });
     if (!application) application = std::make_unique<QGuiApplication>(argc, argv);
 }
@@ -32,12 +33,16 @@ void write(const accelcal::FileCalibration& calibration, const std::string& path
     accelcal::ui::writeReportPng(calibration, path);
 }
 
-void stop() { application.reset(); }
+void stop() {
+    application.reset();
+}
 
-const accelcal::report_plugin::Api api{ACCELCAL_VERSION, sizeof(accelcal::FileCalibration), start, write, stop};
+const accelcal::report_plugin::Api api{ACCELCAL_VERSION, sizeof(accelcal::FileCalibration), start,
+                                       write, stop};
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const accelcal::report_plugin::Api* accelcal_report_plugin() {
+extern "C" __attribute__((visibility("default"))) const accelcal::report_plugin::Api*
+accelcal_report_plugin() {
     return &api;
 }

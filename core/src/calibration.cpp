@@ -28,24 +28,29 @@ TemperatureDecision decideTemperature(const StillPoints& p, bool wanted) {
     double sum = 0;
     for (double t : p.temperatureC) {
         if (!std::isfinite(t)) {
-            d.note = makeFinding(finding::kTemperatureMissing, FindingKind::Note,
-                                 "Temperature was not used: some still windows have no temperature.");
+            d.note =
+                makeFinding(finding::kTemperatureMissing, FindingKind::Note,
+                            "Temperature was not used: some still windows have no temperature.");
             return d;
         }
         sum += t;
     }
     d.meanC = sum / static_cast<double>(p.size());
     double ss = 0;
-    for (double t : p.temperatureC) ss += (t - d.meanC) * (t - d.meanC);
+    for (double t : p.temperatureC)
+        ss += (t - d.meanC) * (t - d.meanC);
     const double sd = std::sqrt(ss / static_cast<double>(p.size() - 1));
     if (!wanted) {
-        d.note = makeFinding(finding::kTemperatureOff, FindingKind::Note, "Temperature was not used: switched off.");
+        d.note = makeFinding(finding::kTemperatureOff, FindingKind::Note,
+                             "Temperature was not used: switched off.");
     } else if (sd < 0.01) {
-        d.note = makeFinding(finding::kTemperatureConstant, FindingKind::Note,
-                             "Temperature was not used: it varies by less than 0.01 °C across the still windows.");
+        d.note = makeFinding(
+            finding::kTemperatureConstant, FindingKind::Note,
+            "Temperature was not used: it varies by less than 0.01 °C across the still windows.");
     } else if (d.meanC > 120) {
-        d.note = makeFinding(finding::kTemperatureImplausible, FindingKind::Note,
-                             "Temperature was not used: its mean, %.1f °C, is not plausible.", d.meanC);
+        d.note =
+            makeFinding(finding::kTemperatureImplausible, FindingKind::Note,
+                        "Temperature was not used: its mean, %.1f °C, is not plausible.", d.meanC);
     } else {
         d.use = true;
     }
@@ -57,17 +62,19 @@ std::vector<Finding> implausibleCoefficients(const Coefficients& c, const Calibr
     std::vector<Finding> why;
     for (int a = 0; a < 3; ++a) {
         if (!(std::fabs(c.scale[a] - 1) < o.maxScaleDeviation))
-            why.push_back(makeFinding(finding::kScaleImplausible, FindingKind::Refusal,
-                                      "The %s gain, %.4g, is implausible: it is %.0f%% or more from 1.", kAxis[a],
-                                      c.scale[a], o.maxScaleDeviation * 100));
+            why.push_back(
+                makeFinding(finding::kScaleImplausible, FindingKind::Refusal,
+                            "The %s gain, %.4g, is implausible: it is %.0f%% or more from 1.",
+                            kAxis[a], c.scale[a], o.maxScaleDeviation * 100));
         if (!(std::fabs(c.offsetG[a]) < o.maxOffsetG))
             why.push_back(makeFinding(finding::kOffsetImplausible, FindingKind::Refusal,
-                                      "The %s offset, %.4g g, is implausible: beyond ±%.2g g.", kAxis[a],
-                                      c.offsetG[a], o.maxOffsetG));
+                                      "The %s offset, %.4g g, is implausible: beyond ±%.2g g.",
+                                      kAxis[a], c.offsetG[a], o.maxOffsetG));
         if (!(std::fabs(c.temperatureCoefficientGPerC[a]) < o.maxTemperatureCoefficientGPerC))
-            why.push_back(makeFinding(finding::kTemperatureSlopeImplausible, FindingKind::Refusal,
-                                      "The %s temperature slope, %.3g g/°C, is implausible: beyond ±%.2g g/°C.",
-                                      kAxis[a], c.temperatureCoefficientGPerC[a], o.maxTemperatureCoefficientGPerC));
+            why.push_back(makeFinding(
+                finding::kTemperatureSlopeImplausible, FindingKind::Refusal,
+                "The %s temperature slope, %.3g g/°C, is implausible: beyond ±%.2g g/°C.", kAxis[a],
+                c.temperatureCoefficientGPerC[a], o.maxTemperatureCoefficientGPerC));
     }
     return why;
 }
@@ -86,28 +93,33 @@ std::vector<Finding> identifiabilityProblems(const CalibrationResult& r, bool de
                                              const IdentifiabilityOptions& o) {
     std::vector<Finding> why;
     if (r.distinctOrientations < o.minOrientations)
-        why.push_back(makeFinding(finding::kTooFewOrientations, FindingKind::Refusal,
-                                  "The still windows hold only %zu distinct orientations (postures %.0f° or more "
-                                  "apart), and at least %zu are needed to determine and check the fit.",
-                                  r.distinctOrientations, o.orientationRadiusDeg, o.minOrientations));
+        why.push_back(makeFinding(
+            finding::kTooFewOrientations, FindingKind::Refusal,
+            "The still windows hold only %zu distinct orientations (postures %.0f° or more "
+            "apart), and at least %zu are needed to determine and check the fit.",
+            r.distinctOrientations, o.orientationRadiusDeg, o.minOrientations));
     else if (r.orientationSpread[1] < o.minSpreadEigenvalue)
-        why.push_back(makeFinding(finding::kOrientationsOnALine, FindingKind::Refusal,
-                                  "The still windows' orientations lie close to one line: gravity was seen from "
-                                  "too few sides to tell the axes' gains apart."));
+        why.push_back(makeFinding(
+            finding::kOrientationsOnALine, FindingKind::Refusal,
+            "The still windows' orientations lie close to one line: gravity was seen from "
+            "too few sides to tell the axes' gains apart."));
     else if (r.orientationSpread[0] < o.minSpreadEigenvalue)
-        why.push_back(makeFinding(finding::kOrientationsOnAPlane, FindingKind::Refusal,
-                                  "The still windows' orientations lie close to one plane: the gain across it "
-                                  "cannot be determined."));
+        why.push_back(makeFinding(
+            finding::kOrientationsOnAPlane, FindingKind::Refusal,
+            "The still windows' orientations lie close to one plane: the gain across it "
+            "cannot be determined."));
     if (!determined)
-        why.push_back(makeFinding(finding::kUndetermined, FindingKind::Refusal,
-                                  "The still windows do not determine the calibration: leaving out one of their "
-                                  "%zu orientations leaves a coefficient free.",
-                                  r.distinctOrientations));
+        why.push_back(makeFinding(
+            finding::kUndetermined, FindingKind::Refusal,
+            "The still windows do not determine the calibration: leaving out one of their "
+            "%zu orientations leaves a coefficient free.",
+            r.distinctOrientations));
     else if (!(r.calibrationUncertaintyMg <= o.maxUncertaintyMg))
-        why.push_back(makeFinding(finding::kUncertaintyTooHigh, FindingKind::Refusal,
-                                  "The calibration is uncertain by up to %.1f mg (95 %% bound, worst direction), "
-                                  "above the %.3g mg limit: the still windows' orientations do not pin it down.",
-                                  r.calibrationUncertaintyMg, o.maxUncertaintyMg));
+        why.push_back(makeFinding(
+            finding::kUncertaintyTooHigh, FindingKind::Refusal,
+            "The calibration is uncertain by up to %.1f mg (95 %% bound, worst direction), "
+            "above the %.3g mg limit: the still windows' orientations do not pin it down.",
+            r.calibrationUncertaintyMg, o.maxUncertaintyMg));
     return why;
 }
 
@@ -120,12 +132,15 @@ std::optional<CoefficientErrors> standardErrorsOf(const CalibrationUncertainty& 
     for (int a = 0; a < 3; ++a) {
         se.offsetG[a] = std::sqrt(u.covariance[a * (p + 1)]);
         se.scale[a] = std::sqrt(u.covariance[(3 + a) * (p + 1)]);
-        se.temperatureCoefficientGPerC[a] = p == 9 ? std::sqrt(u.covariance[(6 + a) * (p + 1)]) : 0.0;
+        se.temperatureCoefficientGPerC[a] =
+            p == 9 ? std::sqrt(u.covariance[(6 + a) * (p + 1)]) : 0.0;
     }
     return se;
 }
 
-void addAll(std::vector<Finding>& to, const std::vector<Finding>& from) { to.insert(to.end(), from.begin(), from.end()); }
+void addAll(std::vector<Finding>& to, const std::vector<Finding>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+}
 
 }  // namespace
 
@@ -153,33 +168,39 @@ NormStatistics normStatistics(const StillPoints& p, const Coefficients& c) {
     s.meanG = std::accumulate(norms.begin(), norms.end(), 0.0) / static_cast<double>(norms.size());
     if (norms.size() > 1) {
         double ss = 0;
-        for (double n : norms) ss += (n - s.meanG) * (n - s.meanG);
+        for (double n : norms)
+            ss += (n - s.meanG) * (n - s.meanG);
         s.sdMg = std::sqrt(ss / static_cast<double>(norms.size() - 1)) * 1000;
     }
     return s;
 }
 
-std::vector<Finding> acceptanceProblems(const Coefficients& c, double errorBeforeMg, double errorAfterMg,
-                                        const CalibrationOptions& o) {
+std::vector<Finding> acceptanceProblems(const Coefficients& c, double errorBeforeMg,
+                                        double errorAfterMg, const CalibrationOptions& o) {
     if (!finiteCoefficients(c) || !std::isfinite(errorAfterMg))
-        return {makeFinding(finding::kNotFinite, FindingKind::Refusal, "The fit did not produce finite coefficients.")};
+        return {makeFinding(finding::kNotFinite, FindingKind::Refusal,
+                            "The fit did not produce finite coefficients.")};
     std::vector<Finding> why;
     // As GGIR, which compares the errors rounded to 0.01 mg: a recording already
     // calibrated gets a fit at identity, not a refusal over a rounding difference.
     if (!(errorAfterMg <= errorBeforeMg + kErrorResolutionMg))
-        why.push_back(makeFinding(finding::kErrorIncreased, FindingKind::Refusal,
-                                  "The calibration increases the error (%.2f mg before, %.2f mg after).",
-                                  errorBeforeMg, errorAfterMg));
+        why.push_back(
+            makeFinding(finding::kErrorIncreased, FindingKind::Refusal,
+                        "The calibration increases the error (%.2f mg before, %.2f mg after).",
+                        errorBeforeMg, errorAfterMg));
     if (!(errorAfterMg < o.acceptErrorMg))
-        why.push_back(makeFinding(finding::kErrorTooHigh, FindingKind::Refusal,
-                                  "The error after calibration, %.2f mg, is not below the %.3g mg limit.",
-                                  errorAfterMg, o.acceptErrorMg));
+        why.push_back(
+            makeFinding(finding::kErrorTooHigh, FindingKind::Refusal,
+                        "The error after calibration, %.2f mg, is not below the %.3g mg limit.",
+                        errorAfterMg, o.acceptErrorMg));
     addAll(why, implausibleCoefficients(c, o));
     return why;
 }
 
-CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const GivenCoefficients& given,
-                                            bool recordingHasTemperature, const CalibrationOptions& options) {
+CalibrationResult evaluateGivenCoefficients(const StillPoints& points,
+                                            const GivenCoefficients& given,
+                                            bool recordingHasTemperature,
+                                            const CalibrationOptions& options) {
     CalibrationResult r;
     r.method = options.method;
     r.coefficientsFrom = given.source;
@@ -202,35 +223,41 @@ CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const Giv
         // the reference temperature.
         r.coefficients.temperatureCoefficientGPerC = {0, 0, 0};
         r.coefficients.referenceTemperatureC = std::nan("");
-        notes.push_back(makeFinding(finding::kTemperatureTermsDropped, FindingKind::Note,
-                                    "Their temperature terms were dropped: this recording has no temperature."));
+        notes.push_back(makeFinding(
+            finding::kTemperatureTermsDropped, FindingKind::Note,
+            "Their temperature terms were dropped: this recording has no temperature."));
     }
     r.temperatureUsed = r.coefficients.usesTemperature();
     std::vector<Finding> why;
     if (!finiteCoefficients(r.coefficients))
-        why.push_back(makeFinding(finding::kNotFinite, FindingKind::Refusal, "They are not finite numbers."));
+        why.push_back(
+            makeFinding(finding::kNotFinite, FindingKind::Refusal, "They are not finite numbers."));
     else
         why = implausibleCoefficients(r.coefficients, options);
-    for (const Finding& f : given.findings) (f.kind == FindingKind::Refusal ? why : notes).push_back(f);
+    for (const Finding& f : given.findings)
+        (f.kind == FindingKind::Refusal ? why : notes).push_back(f);
     // Their uncertainty comes from the recording they were fitted on; this one's still
     // windows only check that they do not make it worse.
     if (std::isnan(given.uncertaintyMg))
-        notes.push_back(makeFinding(finding::kUncertaintyUnknown, FindingKind::Warning,
-                                    "Their calibration uncertainty is not known (the file does not give it)."));
+        notes.push_back(
+            makeFinding(finding::kUncertaintyUnknown, FindingKind::Warning,
+                        "Their calibration uncertainty is not known (the file does not give it)."));
     else if (!(given.uncertaintyMg <= options.identifiability.maxUncertaintyMg))
-        why.push_back(makeFinding(finding::kUncertaintyTooHigh, FindingKind::Refusal,
-                                  "They are uncertain by up to %.1f mg (95 %% bound where they were fitted), above "
-                                  "the %.3g mg limit.",
-                                  given.uncertaintyMg, options.identifiability.maxUncertaintyMg));
+        why.push_back(makeFinding(
+            finding::kUncertaintyTooHigh, FindingKind::Refusal,
+            "They are uncertain by up to %.1f mg (95 %% bound where they were fitted), above "
+            "the %.3g mg limit.",
+            given.uncertaintyMg, options.identifiability.maxUncertaintyMg));
     if (points.size() > 0) {
         r.errorBeforeMg = calibrationErrorG(points, Coefficients{}) * 1000;
         r.errorAfterMg = calibrationErrorG(points, r.coefficients) * 1000;
         r.normBefore = normStatistics(points, Coefficients{});
         r.normAfter = normStatistics(points, r.coefficients);
         if (!(r.errorAfterMg <= r.errorBeforeMg + kGivenCoefficientsToleranceMg))
-            why.push_back(makeFinding(finding::kGivenWorse, FindingKind::Refusal,
-                                      "They make this recording's error worse: %.2f mg before, %.2f mg after.",
-                                      r.errorBeforeMg, r.errorAfterMg));
+            why.push_back(makeFinding(
+                finding::kGivenWorse, FindingKind::Refusal,
+                "They make this recording's error worse: %.2f mg before, %.2f mg after.",
+                r.errorBeforeMg, r.errorAfterMg));
     } else {
         r.errorBeforeMg = r.errorAfterMg = std::nan("");
         notes.push_back(makeFinding(finding::kGivenUnchecked, FindingKind::Warning,
@@ -238,17 +265,18 @@ CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const Giv
     }
     r.accepted = why.empty();
     if (r.accepted && points.size() > 0)
-        r.findings.push_back(makeFinding(finding::kGivenApplied, FindingKind::Verdict,
-                                         "Applied: coefficients from %s; the error on %zu still windows went from "
-                                         "%.2f mg to %.2f mg.",
-                                         given.source.c_str(), points.size(), r.errorBeforeMg, r.errorAfterMg));
+        r.findings.push_back(
+            makeFinding(finding::kGivenApplied, FindingKind::Verdict,
+                        "Applied: coefficients from %s; the error on %zu still windows went from "
+                        "%.2f mg to %.2f mg.",
+                        given.source.c_str(), points.size(), r.errorBeforeMg, r.errorAfterMg));
     else if (r.accepted)
         r.findings.push_back(makeFinding(finding::kGivenApplied, FindingKind::Verdict,
                                          "Applied: coefficients from %s.", given.source.c_str()));
     else
-        r.findings.push_back(makeFinding(finding::kGivenRefused, FindingKind::Verdict,
-                                         "Not applied: coefficients from %s do not suit this recording.",
-                                         given.source.c_str()));
+        r.findings.push_back(makeFinding(
+            finding::kGivenRefused, FindingKind::Verdict,
+            "Not applied: coefficients from %s do not suit this recording.", given.source.c_str()));
     addAll(r.findings, why);
     addAll(r.findings, notes);
     return r;
@@ -256,9 +284,12 @@ CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const Giv
 
 const char* methodName(FitMethod m) {
     switch (m) {
-        case FitMethod::Ggir: return "ggir";
-        case FitMethod::Converged: return "converged";
-        case FitMethod::Robust: return "robust";
+        case FitMethod::Ggir:
+            return "ggir";
+        case FitMethod::Converged:
+            return "converged";
+        case FitMethod::Robust:
+            return "robust";
     }
     return "?";
 }
@@ -272,11 +303,13 @@ FitMethod parseMethod(const std::string& name) {
 double calibrationErrorG(const StillPoints& p, const Coefficients& c) {
     if (p.size() == 0) return std::numeric_limits<double>::quiet_NaN();
     double sum = 0;
-    for (double n : correctedNorms(p, c)) sum += std::fabs(n - 1);
+    for (double n : correctedNorms(p, c))
+        sum += std::fabs(n - 1);
     return sum / static_cast<double>(p.size());
 }
 
-CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions& options, const Progress& progress) {
+CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions& options,
+                            const Progress& progress) {
     CalibrationResult r;
     r.method = options.method;
     r.stillWindows = points.size();
@@ -291,8 +324,9 @@ CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions&
     const TemperatureDecision temperature = decideTemperature(points, options.useTemperature);
 
     if (!r.gates.passed()) {
-        r.findings.push_back(makeFinding(finding::kNotCalibrated, FindingKind::Verdict,
-                                         "Not calibrated: the data cannot support a trustworthy fit."));
+        r.findings.push_back(
+            makeFinding(finding::kNotCalibrated, FindingKind::Verdict,
+                        "Not calibrated: the data cannot support a trustworthy fit."));
         addAll(r.findings, r.gates.problems);
         addAll(r.findings, r.gates.warnings);
         r.stopReason = "not fitted";
@@ -302,15 +336,20 @@ CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions&
     fit::FitInput input{points.meanG, {}, temperature.meanC};
     if (temperature.use) {
         input.centredTemperatureC.reserve(points.size());
-        for (double t : points.temperatureC) input.centredTemperatureC.push_back(t - temperature.meanC);
+        for (double t : points.temperatureC)
+            input.centredTemperatureC.push_back(t - temperature.meanC);
     }
     fit::FitOutcome outcome;
     switch (options.method) {
-        case FitMethod::Ggir: outcome = fit::fitClosestPointIteration(input, true, options, progress); break;
+        case FitMethod::Ggir:
+            outcome = fit::fitClosestPointIteration(input, true, options, progress);
+            break;
         case FitMethod::Converged:
             outcome = fit::fitClosestPointIteration(input, false, options, progress);
             break;
-        case FitMethod::Robust: outcome = fit::fitRobust(input, options, progress); break;
+        case FitMethod::Robust:
+            outcome = fit::fitRobust(input, options, progress);
+            break;
     }
     r.fitted = true;
     r.coefficients = outcome.coefficients;
@@ -324,19 +363,22 @@ CalibrationResult calibrate(const StillPoints& points, const CalibrationOptions&
     r.calibrationUncertaintyMg = uncertainty.boundMg;
     r.standardError = standardErrorsOf(uncertainty);
 
-    std::vector<Finding> why = acceptanceProblems(r.coefficients, r.errorBeforeMg, r.errorAfterMg, options);
+    std::vector<Finding> why =
+        acceptanceProblems(r.coefficients, r.errorBeforeMg, r.errorAfterMg, options);
     addAll(why, identifiabilityProblems(r, uncertainty.determined, options.identifiability));
     r.accepted = why.empty();
     if (r.accepted) {
-        r.findings.push_back(makeFinding(finding::kCalibrated, FindingKind::Verdict,
-                                         "Accepted: the error on %zu still windows fell from %.2f mg to %.2f mg "
-                                         "(%s fit, %d iterations); the calibration is uncertain by up to %.1f mg "
-                                         "(95 %% bound, worst direction, %zu orientations).",
-                                         points.size(), r.errorBeforeMg, r.errorAfterMg, methodName(options.method),
-                                         r.iterations, r.calibrationUncertaintyMg, r.distinctOrientations));
+        r.findings.push_back(
+            makeFinding(finding::kCalibrated, FindingKind::Verdict,
+                        "Accepted: the error on %zu still windows fell from %.2f mg to %.2f mg "
+                        "(%s fit, %d iterations); the calibration is uncertain by up to %.1f mg "
+                        "(95 %% bound, worst direction, %zu orientations).",
+                        points.size(), r.errorBeforeMg, r.errorAfterMg, methodName(options.method),
+                        r.iterations, r.calibrationUncertaintyMg, r.distinctOrientations));
     } else {
-        r.findings.push_back(makeFinding(finding::kRefused, FindingKind::Verdict,
-                                         "Refused: the fit is not trustworthy and will not be applied."));
+        r.findings.push_back(
+            makeFinding(finding::kRefused, FindingKind::Verdict,
+                        "Refused: the fit is not trustworthy and will not be applied."));
         addAll(r.findings, why);
     }
     addAll(r.findings, r.gates.warnings);
@@ -356,12 +398,12 @@ std::string CalibrationResult::briefReport() const {
         }
         return s + (accepted ? ", applied" : ", not applied");
     }
-    std::snprintf(buf, sizeof buf, "method %s, %zu still windows, error %.2f mg", methodName(method), stillWindows,
-                  errorBeforeMg);
+    std::snprintf(buf, sizeof buf, "method %s, %zu still windows, error %.2f mg",
+                  methodName(method), stillWindows, errorBeforeMg);
     std::string s = buf;
     if (fitted) {
-        std::snprintf(buf, sizeof buf, " -> %.2f mg, %d iterations, uncertainty %.1f mg", errorAfterMg, iterations,
-                      calibrationUncertaintyMg);
+        std::snprintf(buf, sizeof buf, " -> %.2f mg, %d iterations, uncertainty %.1f mg",
+                      errorAfterMg, iterations, calibrationUncertaintyMg);
         s += buf;
     }
     s += accepted ? ", accepted" : (fitted ? ", refused" : ", not calibrated");

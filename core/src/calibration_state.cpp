@@ -10,7 +10,8 @@ CalibrationState::CalibrationState(PipelineOptions options)
     select();
 }
 
-void CalibrationState::setRecording(RecordingInfo info, std::shared_ptr<const FeatureSet> features) {
+void CalibrationState::setRecording(RecordingInfo info,
+                                    std::shared_ptr<const FeatureSet> features) {
     info_ = std::move(info);
     features_ = std::move(features);
     options_.features.windowS = features_->windowS;
@@ -64,12 +65,15 @@ void CalibrationState::changed() {
     effective_.reset();
 }
 
-void CalibrationState::select() { still_ = selectStill(*features_, options_.stillness); }
+void CalibrationState::select() {
+    still_ = selectStill(*features_, options_.stillness);
+}
 
 std::array<AxisCoverage, 3> CalibrationState::coverage() const {
     std::vector<Vec3> means;
     means.reserve(still_.windows.size());
-    for (std::uint32_t i : still_.windows) means.push_back(features_->windows[i].meanG);
+    for (std::uint32_t i : still_.windows)
+        means.push_back(features_->windows[i].meanG);
     return sphereCoverage(means, options_.calibration.gates.sphereCriterionG);
 }
 
@@ -78,17 +82,21 @@ CalibrationState::Source CalibrationState::source() const {
     return fit_ ? Source::Fit : Source::None;
 }
 
-std::function<CalibrationResult(const Progress&)> CalibrationState::fitJob(std::optional<FitMethod> method) const {
+std::function<CalibrationResult(const Progress&)> CalibrationState::fitJob(
+    std::optional<FitMethod> method) const {
     CalibrationOptions options = options_.calibration;
     if (method) options.method = *method;
-    return [points = points(), options](const Progress& progress) { return calibrate(points, options, progress); };
+    return [points = points(), options](const Progress& progress) {
+        return calibrate(points, options, progress);
+    };
 }
 
 const CalibrationResult& CalibrationState::effective() const {
     if (effective_) return *effective_;
     CalibrationResult r;
     if (given_) {
-        r = evaluateGivenCoefficients(points(), *given_, info_.hasTemperature, options_.calibration);
+        r = evaluateGivenCoefficients(points(), *given_, info_.hasTemperature,
+                                      options_.calibration);
     } else if (fit_) {
         r = *fit_;
         if (rejected_ && r.accepted) {
@@ -98,11 +106,14 @@ const CalibrationResult& CalibrationState::effective() const {
                 Finding& own = r.findings.front();
                 own.kind = FindingKind::Note;
                 const std::string accepted = "Accepted: ";
-                own.sentence = "The fit had passed the checks: " +
-                               (own.sentence.rfind(accepted, 0) == 0 ? own.sentence.substr(accepted.size()) : own.sentence);
+                own.sentence =
+                    "The fit had passed the checks: " + (own.sentence.rfind(accepted, 0) == 0
+                                                             ? own.sentence.substr(accepted.size())
+                                                             : own.sentence);
             }
-            r.findings.insert(r.findings.begin(), makeFinding(finding::kRejectedByUser, FindingKind::Verdict,
-                                                              "Rejected by the user: identity is applied."));
+            r.findings.insert(r.findings.begin(),
+                              makeFinding(finding::kRejectedByUser, FindingKind::Verdict,
+                                          "Rejected by the user: identity is applied."));
         }
     } else {
         // Not calibrated yet: the still windows as they are, and the gates' verdict.
@@ -110,14 +121,16 @@ const CalibrationResult& CalibrationState::effective() const {
         r.stillWindows = p.size();
         r.errorBeforeMg = calibrationErrorG(p, Coefficients{}) * 1000;
         r.gates = checkGates(p, options_.calibration.gates);
-        r.findings.push_back(makeFinding(finding::kNotFittedYet, FindingKind::Verdict, "Not calibrated yet."));
+        r.findings.push_back(
+            makeFinding(finding::kNotFittedYet, FindingKind::Verdict, "Not calibrated yet."));
     }
     effective_ = std::move(r);
     return *effective_;
 }
 
 std::optional<Coefficients> CalibrationState::shown() const {
-    if (given_) return effective().coefficients;  // as judged here (terms dropped without temperature)
+    if (given_)
+        return effective().coefficients;  // as judged here (terms dropped without temperature)
     if (fit_ && fit_->fitted) return fit_->coefficients;
     return std::nullopt;
 }

@@ -15,11 +15,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string named(const std::string& serial) { return "'" + serial + "'"; }
+std::string named(const std::string& serial) {
+    return "'" + serial + "'";
+}
 
 // The time between two recordings, 0 when they overlap; infinite when either is unknown.
 double gapS(const CoefficientRecord& r, const CoefficientTarget& t) {
-    if (!std::isfinite(r.startS) || !std::isfinite(t.firstS)) return std::numeric_limits<double>::infinity();
+    if (!std::isfinite(r.startS) || !std::isfinite(t.firstS))
+        return std::numeric_limits<double>::infinity();
     const double rEnd = std::isfinite(r.endS) ? r.endS : r.startS;
     const double tEnd = std::isfinite(t.lastS) ? t.lastS : t.firstS;
     return std::max({0.0, r.startS - tEnd, t.firstS - rEnd});
@@ -31,9 +34,10 @@ std::string fromText(const CoefficientRecord& r) {
 
 }  // namespace
 
-GivenCoefficients givenFromRecord(const CoefficientRecord& record, const CoefficientTarget& target, bool anyDevice) {
-    GivenCoefficients given{record.coefficients, record.source, record.calibrationUncertaintyMg, record.notes,
-                            record.recording, record.serial};
+GivenCoefficients givenFromRecord(const CoefficientRecord& record, const CoefficientTarget& target,
+                                  bool anyDevice) {
+    GivenCoefficients given{record.coefficients, record.source,    record.calibrationUncertaintyMg,
+                            record.notes,        record.recording, record.serial};
     if (record.serial.empty() || target.serial.empty()) {
         given.findings.push_back(makeFinding(
             finding::kDeviceNotChecked, FindingKind::Warning,
@@ -41,19 +45,22 @@ GivenCoefficients givenFromRecord(const CoefficientRecord& record, const Coeffic
             record.serial.empty() ? "the coefficient file" : "this recording"));
     } else if (record.serial != target.serial) {
         const bool allowed = anyDevice;
-        given.findings.push_back(makeFinding(
-            allowed ? finding::kOtherDeviceAllowed : finding::kOtherDevice,
-            allowed ? FindingKind::Warning : FindingKind::Refusal,
-            "They are of another device: serial %s, this recording's is %s%s.", named(record.serial).c_str(),
-            named(target.serial).c_str(), allowed ? " (applied anyway: --any-device)" : " (accelcal-cli's --any-device applies them anyway)"));
+        given.findings.push_back(
+            makeFinding(allowed ? finding::kOtherDeviceAllowed : finding::kOtherDevice,
+                        allowed ? FindingKind::Warning : FindingKind::Refusal,
+                        "They are of another device: serial %s, this recording's is %s%s.",
+                        named(record.serial).c_str(), named(target.serial).c_str(),
+                        allowed ? " (applied anyway: --any-device)"
+                                : " (accelcal-cli's --any-device applies them anyway)"));
     }
     return given;
 }
 
 CoefficientRecord nearestOfSameDevice(const std::string& folder, const CoefficientTarget& target) {
     if (target.serial.empty())
-        throw Error(target.path, "", "the recording does not say its device serial, so no result in " + folder +
-                                         " can be chosen for it",
+        throw Error(target.path, "",
+                    "the recording does not say its device serial, so no result in " + folder +
+                        " can be chosen for it",
                     "give one coefficient file (--coefficients FILE) instead of a folder");
     const std::string targetPath = target.path.empty() ? "" : canonicalInputPath(target.path);
     std::optional<CoefficientRecord> best;
@@ -70,7 +77,9 @@ CoefficientRecord nearestOfSameDevice(const std::string& folder, const Coefficie
         ++sameSerial;
         // Only coefficients fitted on a recording's own data and accepted there, and of
         // another recording: the target's own earlier result is no rescue for it.
-        if (!r.accepted || !fittedOnOwnData(r) || (!targetPath.empty() && r.inputPath == targetPath)) continue;
+        if (!r.accepted || !fittedOnOwnData(r) ||
+            (!targetPath.empty() && r.inputPath == targetPath))
+            continue;
         const double gap = gapS(r, target);
         if (!best || gap < bestGapS) {  // the folder's name order breaks ties
             best = std::move(r);
@@ -85,24 +94,27 @@ CoefficientRecord nearestOfSameDevice(const std::string& folder, const Coefficie
                     "calibrate another recording of this device into it first");
     best->source = fromText(*best);
     if (std::isfinite(bestGapS))
-        best->notes.push_back(makeFinding(finding::kFromSameDevice, FindingKind::Note,
-                                          "Chosen as the accepted result of serial %s nearest in time (%.1f days "
-                                          "apart).",
-                                          named(target.serial).c_str(), bestGapS / 86400));
+        best->notes.push_back(
+            makeFinding(finding::kFromSameDevice, FindingKind::Note,
+                        "Chosen as the accepted result of serial %s nearest in time (%.1f days "
+                        "apart).",
+                        named(target.serial).c_str(), bestGapS / 86400));
     else
-        best->notes.push_back(makeFinding(finding::kFromSameDevice, FindingKind::Note,
-                                          "Chosen as the accepted result of serial %s (the times cannot be compared).",
-                                          named(target.serial).c_str()));
+        best->notes.push_back(makeFinding(
+            finding::kFromSameDevice, FindingKind::Note,
+            "Chosen as the accepted result of serial %s (the times cannot be compared).",
+            named(target.serial).c_str()));
     return *best;
 }
 
-GivenCoefficients givenCoefficientsFor(const std::string& fileOrFolder, const CoefficientTarget& target,
-                                       bool anyDevice) {
+GivenCoefficients givenCoefficientsFor(const std::string& fileOrFolder,
+                                       const CoefficientTarget& target, bool anyDevice) {
     std::error_code ec;
     if (fs::is_directory(fileOrFolder, ec))
         return givenFromRecord(nearestOfSameDevice(fileOrFolder, target), target, anyDevice);
-    return givenFromRecord(readCoefficients(fileOrFolder, fs::path(target.path).filename().string()), target,
-                           anyDevice);
+    return givenFromRecord(
+        readCoefficients(fileOrFolder, fs::path(target.path).filename().string()), target,
+        anyDevice);
 }
 
 }  // namespace accelcal

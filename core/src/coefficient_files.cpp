@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,21 +21,26 @@
 namespace accelcal {
 namespace {
 
-double jsonNumber(const nlohmann::json& j, double fallback = std::numeric_limits<double>::quiet_NaN()) {
+double jsonNumber(const nlohmann::json& j,
+                  double fallback = std::numeric_limits<double>::quiet_NaN()) {
     return j.is_number() ? j.get<double>() : fallback;
 }
 
-std::array<double, 3> jsonTriple(const nlohmann::json& j, const char* key, const std::string& path) {
+std::array<double, 3> jsonTriple(const nlohmann::json& j, const char* key,
+                                 const std::string& path) {
     if (!j.contains(key) || !j[key].is_array() || j[key].size() != 3)
         throw Error(path, "", std::string("the coefficients lack '") + key + "'");
     return {jsonNumber(j[key][0]), jsonNumber(j[key][1]), jsonNumber(j[key][2])};
 }
 
 // actipy's info dictionary saved as JSON (its calibration keys, CalibOK, the errors).
-CoefficientRecord fromActipy(const std::string& path, const nlohmann::json& j, const Coefficients& c) {
+CoefficientRecord fromActipy(const std::string& path, const nlohmann::json& j,
+                             const Coefficients& c) {
     if (j.contains("CalibOK") && j["CalibOK"].is_number() && j["CalibOK"].get<double>() == 0)
-        throw Error(path, "", "actipy says its calibration failed (CalibOK 0): it did not apply these coefficients",
-                    "give the coefficients of a recording actipy calibrated");
+        throw Error(
+            path, "",
+            "actipy says its calibration failed (CalibOK 0): it did not apply these coefficients",
+            "give the coefficients of a recording actipy calibrated");
     CoefficientRecord r;
     r.coefficients = c;
     if (j.contains("CalibErrorBefore(mg)")) r.errorBeforeMg = jsonNumber(j["CalibErrorBefore(mg)"]);
@@ -52,7 +57,9 @@ std::optional<CoefficientRecord> fromToolOptions(const std::string& path, const 
     CoefficientRecord r;
     if (text.find("--cal") != std::string::npos) {
         const std::optional<Coefficients> c = fromBiobankArguments(text);
-        if (!c) throw Error(path, "", "biobank's --calOffset, --calSlope, --calTemp need three numbers each");
+        if (!c)
+            throw Error(path, "",
+                        "biobank's --calOffset, --calSlope, --calTemp need three numbers each");
         r.coefficients = *c;
         r.source = path + " (biobank's options)";
         return r;
@@ -73,43 +80,53 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
         throw Error(path, "", std::string("not valid JSON: ") + e.what());
     }
     CoefficientRecord r;
-    if (const std::optional<Coefficients> actipy = fromActipyInfo(j)) return fromActipy(path, j, *actipy);
+    if (const std::optional<Coefficients> actipy = fromActipyInfo(j))
+        return fromActipy(path, j, *actipy);
     // A result file: the coefficients it applied; a bare coefficient object works too.
     const nlohmann::json& c = j.contains("applied") ? j["applied"] : j;
     r.coefficients.offsetG = jsonTriple(c, "offset_g", path);
     r.coefficients.scale = jsonTriple(c, "scale", path);
-    r.coefficients.temperatureCoefficientGPerC = jsonTriple(c, "temperature_coefficient_g_per_c", path);
-    r.coefficients.referenceTemperatureC = c.contains("reference_temperature_c") ? jsonNumber(c["reference_temperature_c"]) : std::nan("");
+    r.coefficients.temperatureCoefficientGPerC =
+        jsonTriple(c, "temperature_coefficient_g_per_c", path);
+    r.coefficients.referenceTemperatureC = c.contains("reference_temperature_c")
+                                               ? jsonNumber(c["reference_temperature_c"])
+                                               : std::nan("");
     const auto text = [&](const char* key) {
         return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
     };
-    r.recording = text("file").empty() ? "" : std::filesystem::path(text("file")).filename().string();
+    r.recording =
+        text("file").empty() ? "" : std::filesystem::path(text("file")).filename().string();
     if (j.contains("error_before_mg")) r.errorBeforeMg = jsonNumber(j["error_before_mg"]);
     if (j.contains("error_after_mg")) r.errorAfterMg = jsonNumber(j["error_after_mg"]);
     if (j.contains("still_windows") && j["still_windows"].is_number_unsigned())
         r.stillWindows = j["still_windows"].get<std::size_t>();
     if (j.contains("considered_hours")) r.consideredHours = jsonNumber(j["considered_hours"]);
-    if (j.contains("accepted") && j["accepted"].is_boolean()) r.accepted = j["accepted"].get<bool>();
+    if (j.contains("accepted") && j["accepted"].is_boolean())
+        r.accepted = j["accepted"].get<bool>();
     r.method = text("method");
     r.coefficientsFrom = text("coefficients_from");
     r.serial = text("serial");
-    if (j.contains("input") && j["input"].is_object() && j["input"].contains("path") && j["input"]["path"].is_string())
+    if (j.contains("input") && j["input"].is_object() && j["input"].contains("path") &&
+        j["input"]["path"].is_string())
         r.inputPath = j["input"]["path"].get<std::string>();
     for (auto [key, seconds] : {std::pair{"start_time", &r.startS}, std::pair{"end_time", &r.endS}})
-        if (const std::optional<ParsedDateTime> t = parseIsoDateTime(text(key))) *seconds = t->seconds;
+        if (const std::optional<ParsedDateTime> t = parseIsoDateTime(text(key)))
+            *seconds = t->seconds;
     if (j.contains("qc") && j["qc"].is_array())
         for (const auto& sentence : j["qc"])
-            if (sentence.is_string()) r.qc += (r.qc.empty() ? "" : " ") + sentence.get<std::string>();
+            if (sentence.is_string())
+                r.qc += (r.qc.empty() ? "" : " ") + sentence.get<std::string>();
     if (j.contains("findings") && j["findings"].is_array())
         for (const auto& f : j["findings"])
-            if (f.is_object() && f.contains("code") && f["code"].is_string()) r.findingCodes.push_back(f["code"]);
+            if (f.is_object() && f.contains("code") && f["code"].is_string())
+                r.findingCodes.push_back(f["code"]);
     // JSON has no infinity: an undetermined fit's uncertainty is null beside "fitted": true.
     if (j.contains("calibration_uncertainty_mg"))
         r.calibrationUncertaintyMg = j["calibration_uncertainty_mg"].is_number()
                                          ? j["calibration_uncertainty_mg"].get<double>()
-                                         : j.contains("fitted") && j["fitted"] == true
-                                               ? std::numeric_limits<double>::infinity()
-                                               : std::numeric_limits<double>::quiet_NaN();
+                                     : j.contains("fitted") && j["fitted"] == true
+                                         ? std::numeric_limits<double>::infinity()
+                                         : std::numeric_limits<double>::quiet_NaN();
     if (j.contains("distinct_orientations") && j["distinct_orientations"].is_number_unsigned())
         r.distinctOrientations = j["distinct_orientations"].get<std::size_t>();
     if (j.contains("norm_mean_before_g")) r.normBefore.meanG = jsonNumber(j["norm_mean_before_g"]);
@@ -136,7 +153,8 @@ char separatorOf(const std::string& header) {
     bool inQuotes = false;
     for (char c : header) {
         if (c == '"') inQuotes = !inQuotes;
-        for (int k = 0; k < 3 && !inQuotes; ++k) counts[k] += c == candidates[k];
+        for (int k = 0; k < 3 && !inQuotes; ++k)
+            counts[k] += c == candidates[k];
     }
     if (counts[0] > 0) return ',';
     return counts[1] >= counts[2] && counts[1] > 0 ? ';' : counts[2] > 0 ? '\t' : ',';
@@ -151,7 +169,8 @@ int columnOf(const std::vector<std::string>& header, std::initializer_list<const
 }
 
 // The row named recordingName (the only row when there is one and no name is asked).
-std::size_t rowFor(const std::string& path, const std::vector<std::string>& names, const std::string& recordingName) {
+std::size_t rowFor(const std::string& path, const std::vector<std::string>& names,
+                   const std::string& recordingName) {
     std::size_t pick = 0;
     if (names.size() == 1 && recordingName.empty()) return 0;
     bool found = false;
@@ -161,14 +180,17 @@ std::size_t rowFor(const std::string& path, const std::vector<std::string>& name
             // row is whose cannot be told from the name.
             if (found)
                 throw Error(path, "line " + std::to_string(i + 2),
-                            "two rows are named '" + recordingName + "' (lines " + std::to_string(pick + 2) + " and " +
-                                std::to_string(i + 2) + "): which is this recording's cannot be told",
+                            "two rows are named '" + recordingName + "' (lines " +
+                                std::to_string(pick + 2) + " and " + std::to_string(i + 2) +
+                                "): which is this recording's cannot be told",
                             "give the accelcal JSON result of the recording instead");
             pick = i;
             found = true;
         }
     if (!found && names.size() > 1)
-        throw Error(path, "", "no row for '" + recordingName + "' among its " + std::to_string(names.size()) + " rows",
+        throw Error(path, "",
+                    "no row for '" + recordingName + "' among its " + std::to_string(names.size()) +
+                        " rows",
                     "name the recording the coefficients belong to");
     return pick;
 }
@@ -176,30 +198,40 @@ std::size_t rowFor(const std::string& path, const std::vector<std::string>& name
 // biobank's files.csv (accWriteCmds): fileName and its options' values, three numbers
 // a cell separated by spaces; an older meanTemp column centres the temperature on it.
 CoefficientRecord fromBiobankFiles(const std::string& path, const std::vector<std::string>& header,
-                                   const std::vector<std::vector<std::string>>& rows, const std::string& recordingName) {
+                                   const std::vector<std::vector<std::string>>& rows,
+                                   const std::string& recordingName) {
     std::vector<std::string> names;
     const int file = columnOf(header, {"fileName"}), meanTemp = columnOf(header, {"meanTemp"});
     for (const auto& row : rows)
-        names.push_back(file < static_cast<int>(row.size()) ? std::filesystem::path(row[file]).filename().string() : "");
+        names.push_back(file < static_cast<int>(row.size())
+                            ? std::filesystem::path(row[file]).filename().string()
+                            : "");
     const std::size_t pick = rowFor(path, names, recordingName);
     const std::vector<std::string>& row = rows[pick];
     std::string options;
     for (const char* option : {"calOffset", "calSlope", "calTemp"})
-        if (const int c = columnOf(header, {option}); c >= 0 && c < static_cast<int>(row.size()) && !row[c].empty())
+        if (const int c = columnOf(header, {option});
+            c >= 0 && c < static_cast<int>(row.size()) && !row[c].empty())
             options += std::string(" --") + option + " " + row[c];
     std::optional<Coefficients> c = fromBiobankArguments(options);
-    if (!c) throw Error(path, "line " + std::to_string(pick + 2), "calOffset, calSlope, calTemp need three numbers each");
-    const double centre = meanTemp >= 0 && meanTemp < static_cast<int>(row.size()) ? csvNumber(row[meanTemp], ',') : std::nan("");
+    if (!c)
+        throw Error(path, "line " + std::to_string(pick + 2),
+                    "calOffset, calSlope, calTemp need three numbers each");
+    const double centre = meanTemp >= 0 && meanTemp < static_cast<int>(row.size())
+                              ? csvNumber(row[meanTemp], ',')
+                              : std::nan("");
     // cal = I + S v + K (T - M) is the line of offset I / S around Tref M (read as Tref 0).
     if (std::isfinite(centre) && c->usesTemperature()) c->referenceTemperatureC = centre;
     CoefficientRecord r;
     r.coefficients = *c;
     r.recording = names[pick];
-    r.source = path + " (biobank's files.csv, row " + std::to_string(pick + 1) + ", " + r.recording + ")";
+    r.source =
+        path + " (biobank's files.csv, row " + std::to_string(pick + 1) + ", " + r.recording + ")";
     return r;
 }
 
-CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const std::string& recordingName) {
+CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in,
+                              const std::string& recordingName) {
     std::string line;
     if (!std::getline(in, line)) throw Error(path, "", "the file is empty");
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -209,7 +241,8 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     const int file = column({"filename"});
     const int scale[3] = {column({"scale.x"}), column({"scale.y"}), column({"scale.z"})};
     const int offset[3] = {column({"offset.x"}), column({"offset.y"}), column({"offset.z"})};
-    const int temp[3] = {column({"temperature.offset.x"}), column({"temperature.offset.y"}), column({"temperature.offset.z"})};
+    const int temp[3] = {column({"temperature.offset.x"}), column({"temperature.offset.y"}),
+                         column({"temperature.offset.z"})};
     // GGIR applies a row's temperature terms around its meantempcal, and none when the
     // file has no such column. Its own data_quality_report.csv has none: its mean.temp
     // is the whole recording's mean temperature, not the fit's reference.
@@ -223,10 +256,12 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
         if (!line.empty()) rows.push_back(splitCsvLine(line, separator));
     }
     if (rows.empty()) throw Error(path, "", "the file has a header but no coefficients");
-    if (column({"fileName"}) >= 0 && column({"calOffset"}) >= 0) return fromBiobankFiles(path, header, rows, recordingName);
+    if (column({"fileName"}) >= 0 && column({"calOffset"}) >= 0)
+        return fromBiobankFiles(path, header, rows, recordingName);
     for (int a = 0; a < 3; ++a)
         if (scale[a] < 0 || offset[a] < 0)
-            throw Error(path, "line 1", "no scale.x..z and offset.x..z columns: not a GGIR coefficient file");
+            throw Error(path, "line 1",
+                        "no scale.x..z and offset.x..z columns: not a GGIR coefficient file");
     // GGIR names rows after its meta files: "meta_<recording>.RData".
     auto recordingOf = [&](const std::vector<std::string>& row) {
         std::string n = file >= 0 && file < static_cast<int>(row.size()) ? row[file] : "";
@@ -235,10 +270,13 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
         return n;
     };
     std::vector<std::string> names;
-    for (const auto& row : rows) names.push_back(recordingOf(row));
+    for (const auto& row : rows)
+        names.push_back(recordingOf(row));
     const std::size_t pick = rowFor(path, names, recordingName);
     const std::vector<std::string>& row = rows[pick];
-    auto field = [&](int c) { return c >= 0 && c < static_cast<int>(row.size()) ? row[c] : std::string(); };
+    auto field = [&](int c) {
+        return c >= 0 && c < static_cast<int>(row.size()) ? row[c] : std::string();
+    };
     CoefficientRecord r;
     r.recording = recordingOf(row);
     auto number = [&](int c) { return csvNumber(field(c), separator); };
@@ -248,25 +286,30 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
         r.coefficients.offsetG[a] = number(offset[a]);
         const double t = number(temp[a]);
         r.coefficients.temperatureCoefficientGPerC[a] = std::isnan(t) ? 0 : t;
-        hasTemperatureTerms = hasTemperatureTerms || r.coefficients.temperatureCoefficientGPerC[a] != 0;
+        hasTemperatureTerms =
+            hasTemperatureTerms || r.coefficients.temperatureCoefficientGPerC[a] != 0;
         if (!std::isfinite(r.coefficients.scale[a]) || !std::isfinite(r.coefficients.offsetG[a]))
-            throw Error(path, "line " + std::to_string(pick + 2), "the row's scale or offset is not a number");
+            throw Error(path, "line " + std::to_string(pick + 2),
+                        "the row's scale or offset is not a number");
     }
     if (meanTemp < 0 && hasTemperatureTerms) {
         r.coefficients.temperatureCoefficientGPerC = {0, 0, 0};
-        r.notes.push_back(makeFinding(
-            finding::kTemperatureTermsDropped, FindingKind::Note, "%s",
-            hasMeanTempMeanOfRecording
-                ? "Their temperature terms were left out, as GGIR leaves them out: the file gives mean.temp (the "
-                  "recording's mean temperature), not the fit's reference temperature (meantempcal)."
-                : "Their temperature terms were left out, as GGIR leaves them out: the file has no meantempcal "
-                  "column to centre them on."));
+        r.notes.push_back(makeFinding(finding::kTemperatureTermsDropped, FindingKind::Note, "%s",
+                                      hasMeanTempMeanOfRecording
+                                          ? "Their temperature terms were left out, as GGIR leaves "
+                                            "them out: the file gives mean.temp (the "
+                                            "recording's mean temperature), not the fit's "
+                                            "reference temperature (meantempcal)."
+                                          : "Their temperature terms were left out, as GGIR leaves "
+                                            "them out: the file has no meantempcal "
+                                            "column to centre them on."));
     }
     r.coefficients.referenceTemperatureC = number(meanTemp);
     if (hasTemperatureTerms && meanTemp >= 0 && std::isnan(r.coefficients.referenceTemperatureC))
         throw Error(path, "line " + std::to_string(pick + 2),
                     "the row has temperature offsets but its meantempcal is not a number",
-                    "GGIR would make every sample NA with it; without it the temperature terms cannot be applied");
+                    "GGIR would make every sample NA with it; without it the temperature terms "
+                    "cannot be applied");
     r.errorBeforeMg = number(before) * 1000;
     r.errorAfterMg = number(after) * 1000;
     const double windows = number(column({"n.10sec.windows"}));
@@ -274,17 +317,23 @@ CoefficientRecord fromGgirCsv(const std::string& path, std::istream& in, const s
     r.consideredHours = number(column({"n.hours.considered"}));
     r.qc = field(qc);
     r.serial = field(serial);
-    r.source = path + " (row " + std::to_string(pick + 1) + (r.recording.empty() ? "" : ", " + r.recording) + ")";
+    r.source = path + " (row " + std::to_string(pick + 1) +
+               (r.recording.empty() ? "" : ", " + r.recording) + ")";
     return r;
 }
 
-std::string formatG(double v) { return std::isfinite(v) ? text::formatRoundTrip(v) : "NA"; }
+std::string formatG(double v) {
+    return std::isfinite(v) ? text::formatRoundTrip(v) : "NA";
+}
 
 }  // namespace
 
 CoefficientRecord readCoefficients(const std::string& path, const std::string& recordingName) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path, "", std::filesystem::is_directory(path) ? "this is a folder, not a coefficient file" : "cannot open the file");
+    if (!in)
+        throw Error(path, "",
+                    std::filesystem::is_directory(path) ? "this is a folder, not a coefficient file"
+                                                        : "cannot open the file");
     const int first = in.peek();
     in.clear();
     if (first == '{') return fromJson(path, in);
@@ -297,8 +346,10 @@ CoefficientRecord readCoefficients(const std::string& path, const std::string& r
 }
 
 std::string ggirCsvHeader() {
-    return "filename,scale.x,scale.y,scale.z,offset.x,offset.y,offset.z,temperature.offset.x,temperature.offset.y,"
-           "temperature.offset.z,meantempcal,cal.error.start,cal.error.end,n.10sec.windows,n.hours.considered,"
+    return "filename,scale.x,scale.y,scale.z,offset.x,offset.y,offset.z,temperature.offset.x,"
+           "temperature.offset.y,"
+           "temperature.offset.z,meantempcal,cal.error.start,cal.error.end,n.10sec.windows,n.hours."
+           "considered,"
            "use.temperature,QCmessage,device.serial.number\n";
 }
 
@@ -306,7 +357,8 @@ bool fittedOnOwnData(const CoefficientRecord& r) {
     return r.coefficientsFrom.empty() && r.method != "given" && !r.method.empty();
 }
 
-CoefficientRecord recordOf(const CalibrationResult& result, const std::string& recording, double consideredHours) {
+CoefficientRecord recordOf(const CalibrationResult& result, const std::string& recording,
+                           double consideredHours) {
     CoefficientRecord r;
     r.source = recording;
     r.recording = recording;
@@ -336,9 +388,11 @@ std::string ggirUnmatchableName(const std::string& name) {
     // fread keeps the doubled quotes of a quoted field, so a name with a quote must be
     // written bare: without a separator, line break or space at its ends (fread strips
     // those of a bare field), and not starting with a quote.
-    if (name.front() == '"' || name.find_first_of(",\r\n") != std::string::npos || std::isspace(static_cast<unsigned char>(name.front())) ||
+    if (name.front() == '"' || name.find_first_of(",\r\n") != std::string::npos ||
+        std::isspace(static_cast<unsigned char>(name.front())) ||
         std::isspace(static_cast<unsigned char>(name.back())))
-        return "GGIR's reader (fread) cannot read back a file name with a double quote and a comma, a line break "
+        return "GGIR's reader (fread) cannot read back a file name with a double quote and a "
+               "comma, a line break "
                "or a space at its ends";
     return "";
 }
@@ -349,16 +403,20 @@ std::string ggirCsvRow(const CoefficientRecord& r) {
     std::ostringstream row;
     // Quoted, as R writes names; one with a quote in it bare, as fread reads it back.
     row << (r.recording.find('"') == std::string::npos ? quotedCsvField(r.recording) : r.recording);
-    for (double v : c.scale) row << ',' << formatG(v);
-    for (double v : c.offsetG) row << ',' << formatG(v);
-    for (double v : c.temperatureCoefficientGPerC) row << ',' << formatG(t ? v : 0.0);
+    for (double v : c.scale)
+        row << ',' << formatG(v);
+    for (double v : c.offsetG)
+        row << ',' << formatG(v);
+    for (double v : c.temperatureCoefficientGPerC)
+        row << ',' << formatG(t ? v : 0.0);
     // Always a number: GGIR adds (T - meantempcal) / (1 / temperature.offset) whenever the
     // data have a temperature column, and an NA there makes every sample NA. With zero
     // offsets the term is (T - c) / Inf = 0 for any finite c: 0 then.
     const double meantempcal = t ? c.referenceTemperatureC : 0.0;
     row << ',' << formatG(meantempcal) << ',' << formatG(r.errorBeforeMg / 1000) << ','
-        << formatG(r.errorAfterMg / 1000) << ',' << r.stillWindows << ',' << formatG(r.consideredHours) << ','
-        << (t ? "TRUE" : "FALSE") << ',' << quotedCsvField(r.qc) << ',' << quotedCsvField(r.serial) << '\n';
+        << formatG(r.errorAfterMg / 1000) << ',' << r.stillWindows << ','
+        << formatG(r.consideredHours) << ',' << (t ? "TRUE" : "FALSE") << ','
+        << quotedCsvField(r.qc) << ',' << quotedCsvField(r.serial) << '\n';
     return row.str();
 }
 

@@ -22,7 +22,9 @@ std::optional<double> parseNumber(const std::string& s) {
     return v && std::isfinite(*v) ? v : std::nullopt;
 }
 
-bool anyNonZero(const std::array<double, 3>& v) { return v[0] != 0 || v[1] != 0 || v[2] != 0; }
+bool anyNonZero(const std::array<double, 3>& v) {
+    return v[0] != 0 || v[1] != 0 || v[2] != 0;
+}
 
 }  // namespace
 
@@ -41,10 +43,15 @@ Coefficients fromInterceptForm(const InterceptForm& f) {
 std::string toOmconvertCalibration(const Coefficients& c) {
     const bool t = c.usesTemperature();
     std::string out;
-    for (double v : c.scale) out += formatRoundTrip(v) + ",";
-    for (double v : c.offsetG) out += formatRoundTrip(v) + ",";
-    for (double v : c.temperatureCoefficientGPerC) out += formatRoundTrip(t ? v / kOmconvertTemperatureGain : 0.0) + ",";
-    return out + formatRoundTrip(t ? kOmconvertTemperatureGain * c.referenceTemperatureC + kOmconvertTemperatureShiftC : 0.0);
+    for (double v : c.scale)
+        out += formatRoundTrip(v) + ",";
+    for (double v : c.offsetG)
+        out += formatRoundTrip(v) + ",";
+    for (double v : c.temperatureCoefficientGPerC)
+        out += formatRoundTrip(t ? v / kOmconvertTemperatureGain : 0.0) + ",";
+    return out + formatRoundTrip(t ? kOmconvertTemperatureGain * c.referenceTemperatureC +
+                                         kOmconvertTemperatureShiftC
+                                   : 0.0);
 }
 
 std::optional<Coefficients> fromOmconvertCalibration(const std::string& text) {
@@ -61,7 +68,8 @@ std::optional<Coefficients> fromOmconvertCalibration(const std::string& text) {
         return true;
     };
     for (char ch : s) {
-        if (ch == ',' || ch == ';' || ch == ' ' || ch == '\t' || ch == '"' || ch == '\'' || ch == '\n' || ch == '\r') {
+        if (ch == ',' || ch == ';' || ch == ' ' || ch == '\t' || ch == '"' || ch == '\'' ||
+            ch == '\n' || ch == '\r') {
             if (!flush()) return std::nullopt;
         } else {
             token += ch;
@@ -74,9 +82,10 @@ std::optional<Coefficients> fromOmconvertCalibration(const std::string& text) {
         c.offsetG[a] = values[3 + a];
         c.temperatureCoefficientGPerC[a] = values[6 + a] * kOmconvertTemperatureGain;
     }
-    c.referenceTemperatureC = anyNonZero(c.temperatureCoefficientGPerC)
-                                  ? (values[9] - kOmconvertTemperatureShiftC) / kOmconvertTemperatureGain
-                                  : std::nan("");
+    c.referenceTemperatureC =
+        anyNonZero(c.temperatureCoefficientGPerC)
+            ? (values[9] - kOmconvertTemperatureShiftC) / kOmconvertTemperatureGain
+            : std::nan("");
     return c;
 }
 
@@ -85,7 +94,8 @@ std::string toBiobankArguments(const Coefficients& c) {
     std::string out;
     auto triple = [&](const char* option, const std::array<double, 3>& v) {
         out += std::string(out.empty() ? "" : " ") + option;
-        for (double x : v) out += " " + formatRoundTrip(x);
+        for (double x : v)
+            out += " " + formatRoundTrip(x);
     };
     triple("--calOffset", f.interceptG);
     triple("--calSlope", f.slope);
@@ -96,11 +106,12 @@ std::string toBiobankArguments(const Coefficients& c) {
 std::optional<Coefficients> fromBiobankArguments(const std::string& text) {
     std::istringstream in(text);
     std::vector<std::string> words;
-    for (std::string w; in >> w;) words.push_back(w);
+    for (std::string w; in >> w;)
+        words.push_back(w);
     InterceptForm f;
     bool any = false;
     for (std::size_t i = 0; i < words.size(); ++i) {
-        std::array<double, 3>* target = words[i] == "--calOffset" ? &f.interceptG
+        std::array<double, 3>* target = words[i] == "--calOffset"  ? &f.interceptG
                                         : words[i] == "--calSlope" ? &f.slope
                                         : words[i] == "--calTemp"  ? &f.slopeTGPerC
                                                                    : nullptr;
@@ -118,13 +129,16 @@ std::optional<Coefficients> fromBiobankArguments(const std::string& text) {
     return fromInterceptForm(f);
 }
 
-std::string biobankFilesCsvHeader() { return "fileName,calOffset,calSlope,calTemp\n"; }
+std::string biobankFilesCsvHeader() {
+    return "fileName,calOffset,calSlope,calTemp\n";
+}
 
 std::string biobankFilesCsvRow(const std::string& fileName, const Coefficients& c) {
     const InterceptForm f = toInterceptForm(c);
     std::string row = csvField(fileName);  // pandas reads R's quoting
     for (const auto* v : {&f.interceptG, &f.slope, &f.slopeTGPerC})
-        row += "," + formatRoundTrip((*v)[0]) + " " + formatRoundTrip((*v)[1]) + " " + formatRoundTrip((*v)[2]);
+        row += "," + formatRoundTrip((*v)[0]) + " " + formatRoundTrip((*v)[1]) + " " +
+               formatRoundTrip((*v)[2]);
     return row + "\n";
 }
 
@@ -132,9 +146,12 @@ nlohmann::ordered_json toActipyInfo(const Coefficients& c) {
     const InterceptForm f = toInterceptForm(c);
     nlohmann::ordered_json j;
     const char* axis[3] = {"x", "y", "z"};
-    for (int a = 0; a < 3; ++a) j[std::string("Calib") + axis[a] + "Intercept"] = f.interceptG[a];
-    for (int a = 0; a < 3; ++a) j[std::string("Calib") + axis[a] + "Slope"] = f.slope[a];
-    for (int a = 0; a < 3; ++a) j[std::string("Calib") + axis[a] + "SlopeT"] = f.slopeTGPerC[a];
+    for (int a = 0; a < 3; ++a)
+        j[std::string("Calib") + axis[a] + "Intercept"] = f.interceptG[a];
+    for (int a = 0; a < 3; ++a)
+        j[std::string("Calib") + axis[a] + "Slope"] = f.slope[a];
+    for (int a = 0; a < 3; ++a)
+        j[std::string("Calib") + axis[a] + "SlopeT"] = f.slopeTGPerC[a];
     return j;
 }
 

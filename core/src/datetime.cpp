@@ -2,8 +2,8 @@
 #include "accelcal/datetime.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 
 namespace accelcal {
 
@@ -72,12 +72,14 @@ std::optional<ParsedDateTime> parseIsoDateTime(std::string_view s) {
     }
     // A zone name after the offset: "+01:00[Europe/London]", "+0100 [Europe/London]".
     if (const std::size_t open = s.find('[', pos); open != std::string_view::npos) {
-        if (s.back() != ']' || open + 2 >= s.size() || s.find_first_of("[] ", open + 1) != s.size() - 1)
+        if (s.back() != ']' || open + 2 >= s.size() ||
+            s.find_first_of("[] ", open + 1) != s.size() - 1)
             return std::nullopt;
         out.zoneName = s.substr(open + 1, s.size() - open - 2);
         s = s.substr(0, open);
         if (!s.empty() && s.back() == ' ') s.remove_suffix(1);
-        if (pos >= s.size()) return std::nullopt;  // a name needs an offset: it does not say which one applies
+        if (pos >= s.size())
+            return std::nullopt;  // a name needs an offset: it does not say which one applies
     }
     if (pos < s.size()) {
         if (s[pos] == 'Z' && pos + 1 == s.size()) {
@@ -95,9 +97,8 @@ std::optional<ParsedDateTime> parseIsoDateTime(std::string_view s) {
             return std::nullopt;
         }
     }
-    const double wholeSeconds =
-        static_cast<double>(daysFromCivil(year, month, day) * 86400 + hour * 3600 +
-                            minute * 60 + second);
+    const double wholeSeconds = static_cast<double>(daysFromCivil(year, month, day) * 86400 +
+                                                    hour * 3600 + minute * 60 + second);
     out.seconds = wholeSeconds + fraction - (out.zoneOffsetS ? *out.zoneOffsetS : 0);
     return out;
 }
@@ -106,7 +107,8 @@ std::string formatUtcOffset(int offsetS, bool zeroAsZ) {
     if (offsetS == 0 && zeroAsZ) return "Z";
     const int off = std::abs(offsetS);
     char buf[16];
-    std::snprintf(buf, sizeof buf, "%c%02d:%02d", offsetS < 0 ? '-' : '+', off / 3600, off / 60 % 60);
+    std::snprintf(buf, sizeof buf, "%c%02d:%02d", offsetS < 0 ? '-' : '+', off / 3600,
+                  off / 60 % 60);
     return buf;
 }
 

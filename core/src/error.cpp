@@ -5,8 +5,8 @@
 
 namespace accelcal {
 namespace {
-std::string fullMessage(const std::string& file, const std::string& where,
-                        const std::string& what, const std::string& hint) {
+std::string fullMessage(const std::string& file, const std::string& where, const std::string& what,
+                        const std::string& hint) {
     std::string m;
     if (!file.empty()) m += file + ": ";
     if (!where.empty()) m += where + ": ";

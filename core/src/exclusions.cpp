@@ -54,8 +54,11 @@ std::vector<Exclusion> readExclusions(const std::string& path) {
         if (number == 1 && trimmed(fields[0]) == "start") continue;  // the header
         const std::string where = "line " + std::to_string(number);
         Exclusion e;
-        if (fields.size() < 2 || !timeOf(trimmed(fields[0]), e.startS) || !timeOf(trimmed(fields[1]), e.endS))
-            throw Error(path, where, "not 'start,end[,reason]' with times as ISO-8601 or Unix seconds: '" + line + "'");
+        if (fields.size() < 2 || !timeOf(trimmed(fields[0]), e.startS) ||
+            !timeOf(trimmed(fields[1]), e.endS))
+            throw Error(
+                path, where,
+                "not 'start,end[,reason]' with times as ISO-8601 or Unix seconds: '" + line + "'");
         if (!(e.endS > e.startS)) throw Error(path, where, "the stretch ends before it starts");
         if (fields.size() > 2) e.reason = trimmed(fields[2]);
         out.push_back(e);
@@ -66,7 +69,8 @@ std::vector<Exclusion> readExclusions(const std::string& path) {
 std::string exclusionsText(const std::vector<Exclusion>& exclusions) {
     std::string text = "start,end,reason\n";
     for (const Exclusion& e : exclusions)
-        text += formatIsoDateTime(e.startS, 3) + "," + formatIsoDateTime(e.endS, 3) + "," + csvField(e.reason) + "\n";
+        text += formatIsoDateTime(e.startS, 3) + "," + formatIsoDateTime(e.endS, 3) + "," +
+                csvField(e.reason) + "\n";
     return text;
 }
 

@@ -17,8 +17,7 @@ std::size_t FeatureSet::completeWindows() const {
 FeatureExtractor::FeatureExtractor(const FeatureOptions& options, double nominalRateHz,
                                    bool hasTemperature)
     : options_(options) {
-    if (!(options.windowS > 0))
-        throw Error("", "", "the window length must be positive");
+    if (!(options.windowS > 0)) throw Error("", "", "the window length must be positive");
     if (!(nominalRateHz > 0))
         throw Error("", "", "the sample rate is unknown", "give the rate of the recording");
     set_.windowS = options.windowS;
@@ -43,7 +42,8 @@ void FeatureExtractor::startWindow(double timeS) {
     count_ = 0;
     temperatureCount_ = 0;
     windowTouchedByGap_ = false;
-    for (int a = 0; a < 3; ++a) sum_[a] = sumSq_[a] = 0;
+    for (int a = 0; a < 3; ++a)
+        sum_[a] = sumSq_[a] = 0;
     sumMagnitude_ = sumTemperature_ = 0;
 }
 
@@ -60,7 +60,8 @@ void FeatureExtractor::closeWindow() {
         w.maxG[a] = max_[a];
     }
     w.meanMagnitudeG = sumMagnitude_ / n;
-    if (set_.hasTemperature && temperatureCount_ > 0) w.meanTemperatureC = sumTemperature_ / temperatureCount_;
+    if (set_.hasTemperature && temperatureCount_ > 0)
+        w.meanTemperatureC = sumTemperature_ / temperatureCount_;
     w.samples = count_;
     // Whether it holds enough samples is judged at the end, against the measured rate.
     w.complete = !windowTouchedByGap_;
@@ -186,14 +187,17 @@ void FeatureExtractor::reserveFor(std::uint64_t samples) {
 void FeatureExtractor::judgeCompleteness() {
     Timeline& tl = set_.timeline;
     const double expected = options_.windowS * tl.measuredRateHz;
-    for (Window& w : set_.windows) w.complete = w.complete && w.samples >= options_.minFillFraction * expected;
+    for (Window& w : set_.windows)
+        w.complete = w.complete && w.samples >= options_.minFillFraction * expected;
     const double off = tl.measuredRateHz / tl.nominalRateHz - 1;
     if (std::fabs(off) > 0.005) {
         char buf[256];
         std::snprintf(buf, sizeof buf,
-                      "The samples come at %.4g Hz, %.1f %% %s the nominal %.4g Hz: windows were judged against "
+                      "The samples come at %.4g Hz, %.1f %% %s the nominal %.4g Hz: windows were "
+                      "judged against "
                       "the measured rate.",
-                      tl.measuredRateHz, std::fabs(off) * 100, off < 0 ? "below" : "above", tl.nominalRateHz);
+                      tl.measuredRateHz, std::fabs(off) * 100, off < 0 ? "below" : "above",
+                      tl.nominalRateHz);
         tl.notes.push_back(buf);
     }
 }
@@ -208,10 +212,12 @@ FeatureSet FeatureExtractor::finish() {
     if (tl.implausibleTemperatures) {
         char buf[256];
         std::snprintf(buf, sizeof buf,
-                      "%llu temperature readings (%.2g %% of the samples) outside %.0f to %.0f °C were left out of "
+                      "%llu temperature readings (%.2g %% of the samples) outside %.0f to %.0f °C "
+                      "were left out of "
                       "the windows' temperatures.",
                       static_cast<unsigned long long>(tl.implausibleTemperatures),
-                      100.0 * static_cast<double>(tl.implausibleTemperatures) / static_cast<double>(tl.samples),
+                      100.0 * static_cast<double>(tl.implausibleTemperatures) /
+                          static_cast<double>(tl.samples),
                       options_.lowestTemperatureC, options_.highestTemperatureC);
         tl.notes.push_back(buf);
     }
@@ -238,8 +244,7 @@ FeatureSet extractFeatures(SampleReader& reader, const FeatureOptions& options,
             progress.update(reader.fractionRead(), "reading");
         }
         FeatureSet set = extractor.finish();
-        if (set.timeline.samples == 0)
-            throw Error(info.path, "", "the recording holds no samples");
+        if (set.timeline.samples == 0) throw Error(info.path, "", "the recording holds no samples");
         return set;
     } catch (const Error& e) {
         if (!e.file().empty()) throw;

@@ -9,10 +9,14 @@ namespace accelcal {
 
 const char* findingKindName(FindingKind kind) {
     switch (kind) {
-        case FindingKind::Verdict: return "verdict";
-        case FindingKind::Refusal: return "refusal";
-        case FindingKind::Warning: return "warning";
-        case FindingKind::Note: return "note";
+        case FindingKind::Verdict:
+            return "verdict";
+        case FindingKind::Refusal:
+            return "refusal";
+        case FindingKind::Warning:
+            return "warning";
+        case FindingKind::Note:
+            return "note";
     }
     return "note";
 }
@@ -29,12 +33,14 @@ Finding makeFinding(std::string_view code, FindingKind kind, const char* format,
 std::vector<std::string> sentencesOf(const std::vector<Finding>& findings) {
     std::vector<std::string> out;
     out.reserve(findings.size());
-    for (const Finding& f : findings) out.push_back(f.sentence);
+    for (const Finding& f : findings)
+        out.push_back(f.sentence);
     return out;
 }
 
 bool hasFinding(const std::vector<Finding>& findings, std::string_view code) {
-    return std::any_of(findings.begin(), findings.end(), [&](const Finding& f) { return f.code == code; });
+    return std::any_of(findings.begin(), findings.end(),
+                       [&](const Finding& f) { return f.code == code; });
 }
 
 }  // namespace accelcal

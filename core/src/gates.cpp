@@ -52,31 +52,35 @@ GateReport checkGates(const StillPoints& points, const GateOptions& options) {
 
     r.enoughData = points.completeHours >= options.minCompleteHours - 1e-9;
     if (!r.enoughData)
-        r.problems.push_back(makeFinding(finding::kTooShort, FindingKind::Refusal,
-                                         "The recording is too short: it holds %.1f min of complete windows "
-                                         "(a device's fill not counted), and at least %.1f min are needed.",
-                                         points.completeHours * 60, options.minCompleteHours * 60));
+        r.problems.push_back(
+            makeFinding(finding::kTooShort, FindingKind::Refusal,
+                        "The recording is too short: it holds %.1f min of complete windows "
+                        "(a device's fill not counted), and at least %.1f min are needed.",
+                        points.completeHours * 60, options.minCompleteHours * 60));
 
     r.enoughStill = points.size() >= options.minStillWindows;
     if (!r.enoughStill) {
         r.problems.push_back(makeFinding(finding::kTooFewStillWindows, FindingKind::Refusal,
-                                         "Too few still windows: %zu found, at least %zu needed.", points.size(),
-                                         options.minStillWindows));
+                                         "Too few still windows: %zu found, at least %zu needed.",
+                                         points.size(), options.minStillWindows));
     } else if (points.size() < options.warnStillWindows) {
-        r.warnings.push_back(makeFinding(finding::kFewStillWindows, FindingKind::Warning,
-                                         "Only %zu still windows (fewer than %zu): the coefficients may be "
-                                         "imprecise.",
-                                         points.size(), options.warnStillWindows));
+        r.warnings.push_back(
+            makeFinding(finding::kFewStillWindows, FindingKind::Warning,
+                        "Only %zu still windows (fewer than %zu): the coefficients may be "
+                        "imprecise.",
+                        points.size(), options.warnStillWindows));
     }
 
-    r.populated = points.size() > 0 &&
-                  std::all_of(r.axes.begin(), r.axes.end(),
-                              [](const AxisCoverage& a) { return a.covered(); });
+    r.populated =
+        points.size() > 0 && std::all_of(r.axes.begin(), r.axes.end(),
+                                         [](const AxisCoverage& a) { return a.covered(); });
     if (!r.populated && points.size() > 0) {
         std::string s = "The still windows do not cover the sphere: ";
         const auto missing = describeMissingCoverage(r.axes, options.sphereCriterionG);
-        for (std::size_t i = 0; i < missing.size(); ++i) s += (i ? "; " : "") + missing[i];
-        r.problems.push_back(Finding{std::string(finding::kSphereNotCovered), FindingKind::Refusal, s + "."});
+        for (std::size_t i = 0; i < missing.size(); ++i)
+            s += (i ? "; " : "") + missing[i];
+        r.problems.push_back(
+            Finding{std::string(finding::kSphereNotCovered), FindingKind::Refusal, s + "."});
     }
     return r;
 }

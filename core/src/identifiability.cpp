@@ -18,7 +18,9 @@ Vec3 unit(const Vec3& v) {
     return n > 0 ? Vec3{v[0] / n, v[1] / n, v[2] / n} : Vec3{0, 0, 0};
 }
 
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const Vec3& a, const Vec3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // Where the calibration's error is looked for: the error varies slowly with direction
 // (a quadratic form in it), so 500 directions find its worst.
@@ -30,7 +32,8 @@ const std::vector<Vec3>& sphereDirections() {
 // The Jacobian of ||cal(m)|| at the fitted coefficients with respect to (offset, scale,
 // slope) for a point whose corrected value has direction u: (u_a s_a, u_a (m_a + o_a),
 // u_a tc). The fit's residuals and the calibration function share it.
-void gradient(const Vec3& u, const Vec3& shifted, double tc, const Coefficients& c, int p, double* row) {
+void gradient(const Vec3& u, const Vec3& shifted, double tc, const Coefficients& c, int p,
+              double* row) {
     for (int a = 0; a < 3; ++a) {
         row[a] = u[a] * c.scale[a];
         row[3 + a] = u[a] * shifted[a];
@@ -82,7 +85,8 @@ OrientationClusters clusterOrientations(const std::vector<Vec3>& means, double r
             sums.push_back({0, 0, 0});
             out.size.push_back(0);
         }
-        for (int a = 0; a < 3; ++a) sums[found][a] += u[a];
+        for (int a = 0; a < 3; ++a)
+            sums[found][a] += u[a];
         ++out.size[found];
         out.clusterOf[i] = static_cast<std::uint32_t>(found);
     }
@@ -97,13 +101,16 @@ OrientationClusters clusterOrientations(const std::vector<Vec3>& means, double r
     if (!sums.empty()) {
         moment /= static_cast<double>(sums.size());
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moment);
-        for (int a = 0; a < 3; ++a) out.spread[a] = std::max(0.0, eigen.eigenvalues()[a]);
+        for (int a = 0; a < 3; ++a)
+            out.spread[a] = std::max(0.0, eigen.eigenvalues()[a]);
     }
     return out;
 }
 
-CalibrationUncertainty calibrationUncertainty(const StillPoints& points, const std::vector<double>& weights,
-                                              const Coefficients& c, const OrientationClusters& clusters) {
+CalibrationUncertainty calibrationUncertainty(const StillPoints& points,
+                                              const std::vector<double>& weights,
+                                              const Coefficients& c,
+                                              const OrientationClusters& clusters) {
     using Matrix = Eigen::MatrixXd;
     using Vector = Eigen::VectorXd;
     CalibrationUncertainty out;
@@ -153,14 +160,16 @@ CalibrationUncertainty calibrationUncertainty(const StillPoints& points, const s
     for (std::size_t k = 0; k < g; ++k) {
         const Matrix rest = all - information[k];
         const Eigen::SelfAdjointEigenSolver<Matrix> eigen(rest);
-        if (!(eigen.eigenvalues().minCoeff() > floor)) return out;  // one posture decides a coefficient
-        leftOut[k] = -eigen.eigenvectors() *
-                     (eigen.eigenvectors().transpose() * (total - score[k])).cwiseQuotient(eigen.eigenvalues());
+        if (!(eigen.eigenvalues().minCoeff() > floor))
+            return out;  // one posture decides a coefficient
+        leftOut[k] = -eigen.eigenvectors() * (eigen.eigenvectors().transpose() * (total - score[k]))
+                                                 .cwiseQuotient(eigen.eigenvalues());
         mean += leftOut[k];
     }
     mean /= static_cast<double>(g);
     Matrix covariance = Matrix::Zero(p, p);
-    for (const Vector& d : leftOut) covariance += (d - mean) * (d - mean).transpose();
+    for (const Vector& d : leftOut)
+        covariance += (d - mean) * (d - mean).transpose();
     covariance *= static_cast<double>(g - 1) / static_cast<double>(g);
     out.determined = true;
     out.covariance.assign(covariance.data(), covariance.data() + p * p);
@@ -168,7 +177,8 @@ CalibrationUncertainty calibrationUncertainty(const StillPoints& points, const s
     // The calibration function's gradient at every direction and at the ends of the
     // temperature span (the error is linear in the temperature, so the ends bound it).
     std::vector<double> temperatures;
-    if (withT && std::isfinite(points.temperatureSpanC[0]) && std::isfinite(points.temperatureSpanC[1]))
+    if (withT && std::isfinite(points.temperatureSpanC[0]) &&
+        std::isfinite(points.temperatureSpanC[1]))
         temperatures = {points.temperatureSpanC[0], points.temperatureSpanC[1]};
     else if (withT)
         temperatures = {c.referenceTemperatureC};
@@ -182,7 +192,8 @@ CalibrationUncertainty calibrationUncertainty(const StillPoints& points, const s
         for (const Vec3& u : directions) {
             // The raw value the fitted calibration maps onto u at this temperature.
             Vec3 shifted;
-            for (int a = 0; a < 3; ++a) shifted[a] = (u[a] - tc * c.temperatureCoefficientGPerC[a]) / c.scale[a];
+            for (int a = 0; a < 3; ++a)
+                shifted[a] = (u[a] - tc * c.temperatureCoefficientGPerC[a]) / c.scale[a];
             gradient(u, shifted, tc, c, p, row.data());
             grad.row(r++) = row.transpose();
         }
@@ -191,8 +202,9 @@ CalibrationUncertainty calibrationUncertainty(const StillPoints& points, const s
     // The worst direction's error over draws from the covariance (Student's t with
     // clusters - 1 degrees of freedom), plus the unconverged step; its 95th percentile.
     const Eigen::SelfAdjointEigenSolver<Matrix> eigen(covariance);
-    const Matrix root = eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0).cwiseSqrt().asDiagonal();
-    const Matrix rootGrad = grad * root;                 // rows: directions; columns: draws' axes
+    const Matrix root =
+        eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0).cwiseSqrt().asDiagonal();
+    const Matrix rootGrad = grad * root;  // rows: directions; columns: draws' axes
     const Vector bias = grad * unconverged;
     constexpr int kDraws = 2000;
     const int dof = static_cast<int>(g - 1);
@@ -201,13 +213,15 @@ CalibrationUncertainty calibrationUncertainty(const StillPoints& points, const s
     std::vector<Eigen::Index> worstRow(kDraws);
     Vector z(p);
     for (int d = 0; d < kDraws; ++d) {
-        for (int j = 0; j < p; ++j) z[j] = random.normal();
+        for (int j = 0; j < p; ++j)
+            z[j] = random.normal();
         const double t = dof >= 200 ? 1.0 : std::sqrt(dof / chiSquared(random, dof));
         const Vector e = (bias + rootGrad * z * t).cwiseAbs();
         worst[d] = e.maxCoeff(&worstRow[d]);
     }
     std::vector<int> order(kDraws);
-    for (int d = 0; d < kDraws; ++d) order[d] = d;
+    for (int d = 0; d < kDraws; ++d)
+        order[d] = d;
     const int at = static_cast<int>(0.95 * kDraws);
     std::nth_element(order.begin(), order.begin() + at, order.end(),
                      [&](int a, int b) { return worst[a] < worst[b]; });

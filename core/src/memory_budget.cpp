@@ -45,8 +45,10 @@ std::uint64_t statValue(const std::string& file, const std::string& key) {
 
 // The group's limit minus its usage; the usage counts the page cache, of which the
 // inactive part is given back on demand, so that part counts as room.
-std::uint64_t room(const std::string& dir, const char* limitFile, const char* usageFile, const char* inactiveKey) {
-    const std::uint64_t limit = fileNumber(dir + "/" + limitFile), usage = fileNumber(dir + "/" + usageFile);
+std::uint64_t room(const std::string& dir, const char* limitFile, const char* usageFile,
+                   const char* inactiveKey) {
+    const std::uint64_t limit = fileNumber(dir + "/" + limitFile),
+                        usage = fileNumber(dir + "/" + usageFile);
     if (limit == kUnknown || usage == kUnknown) return kUnknown;
     const std::uint64_t inactive = std::min(usage, statValue(dir + "/memory.stat", inactiveKey));
     return limit > usage - inactive ? limit - (usage - inactive) : 0;
@@ -61,13 +63,16 @@ std::uint64_t cgroupRoom() {
     for (std::string line; std::getline(in, line);) {
         const std::size_t colon = line.find(':'), second = line.find(':', colon + 1);
         if (colon == std::string::npos || second == std::string::npos) continue;
-        const std::string controllers = line.substr(colon + 1, second - colon - 1), group = line.substr(second + 1);
+        const std::string controllers = line.substr(colon + 1, second - colon - 1),
+                          group = line.substr(second + 1);
         if (line.rfind("0::", 0) == 0) {
             for (const std::string& dir : {"/sys/fs/cgroup" + group, std::string("/sys/fs/cgroup")})
                 best = std::min(best, room(dir, "memory.max", "memory.current", "inactive_file"));
         } else if (controllers == "memory") {
-            for (const std::string& dir : {"/sys/fs/cgroup/memory" + group, std::string("/sys/fs/cgroup/memory")})
-                best = std::min(best, room(dir, "memory.limit_in_bytes", "memory.usage_in_bytes", "total_inactive_file"));
+            for (const std::string& dir :
+                 {"/sys/fs/cgroup/memory" + group, std::string("/sys/fs/cgroup/memory")})
+                best = std::min(best, room(dir, "memory.limit_in_bytes", "memory.usage_in_bytes",
+                                           "total_inactive_file"));
         }
     }
     return best;
@@ -84,13 +89,16 @@ std::uint64_t addressSpaceRoom() {
 }  // namespace
 
 std::uint64_t availableMemoryBytes() {
-    return std::min({procKiloBytes("/proc/meminfo", "MemAvailable"), cgroupRoom(), addressSpaceRoom()});
+    return std::min(
+        {procKiloBytes("/proc/meminfo", "MemAvailable"), cgroupRoom(), addressSpaceRoom()});
 }
 
 std::string formatBytes(std::uint64_t bytes) {
     char text[32];
-    if (bytes >= (1ull << 30)) std::snprintf(text, sizeof text, "%.1f GB", bytes / double(1ull << 30));
-    else std::snprintf(text, sizeof text, "%.0f MB", bytes / double(1ull << 20));
+    if (bytes >= (1ull << 30))
+        std::snprintf(text, sizeof text, "%.1f GB", bytes / double(1ull << 30));
+    else
+        std::snprintf(text, sizeof text, "%.0f MB", bytes / double(1ull << 20));
     return text;
 }
 

@@ -16,8 +16,7 @@ namespace {
 // an SD threshold above 200 mg takes walking as still; a guard above 16 g is beyond every
 // wrist device's range; below 0.05 g the sphere criterion asks nothing of an axis.
 const std::vector<NumberOption> kNumbers = {
-    {"window", "window_s", "S", "s", "Still windows", 2, 600, 0,
-     "window length in seconds",
+    {"window", "window_s", "S", "s", "Still windows", 2, 600, 0, "window length in seconds",
      [](const PipelineOptions& o) { return o.features.windowS; },
      [](PipelineOptions& o, double v) { o.features.windowS = v; }},
     {"threshold", "threshold_mg", "MG", "mg", "Still windows", 0.5, 200, 1,
@@ -38,21 +37,30 @@ const std::vector<NumberOption> kNumbers = {
      [](PipelineOptions& o, double v) { o.calibration.acceptErrorMg = v; }},
     {"min-still", "min_still_windows", "N", "", "Fit and acceptance", 1, 1e7, 0,
      "still windows needed",
-     [](const PipelineOptions& o) { return static_cast<double>(o.calibration.gates.minStillWindows); },
-     [](PipelineOptions& o, double v) { o.calibration.gates.minStillWindows = static_cast<std::size_t>(v); }},
+     [](const PipelineOptions& o) {
+         return static_cast<double>(o.calibration.gates.minStillWindows);
+     },
+     [](PipelineOptions& o, double v) {
+         o.calibration.gates.minStillWindows = static_cast<std::size_t>(v);
+     }},
     {"sphere", "sphere_criterion_g", "G", "g", "Fit and acceptance", 0.05, 1, 2,
      "every axis needs still means below -G and above +G",
      [](const PipelineOptions& o) { return o.calibration.gates.sphereCriterionG; },
      [](PipelineOptions& o, double v) { o.calibration.gates.sphereCriterionG = v; }},
     {"max-uncertainty-mg", "max_uncertainty_mg", "MG", "mg", "Fit and acceptance", 0.1, 1000, 1,
-     "refuse when the calibration uncertainty (95 % bound on the corrected norm's error, worst direction) is "
+     "refuse when the calibration uncertainty (95 % bound on the corrected norm's error, worst "
+     "direction) is "
      "above this",
      [](const PipelineOptions& o) { return o.calibration.identifiability.maxUncertaintyMg; },
      [](PipelineOptions& o, double v) { o.calibration.identifiability.maxUncertaintyMg = v; }},
     {"min-orientations", "min_orientations", "N", "", "Fit and acceptance", 1, 1000, 0,
      "distinct orientations (postures 15 degrees apart) the still windows need",
-     [](const PipelineOptions& o) { return static_cast<double>(o.calibration.identifiability.minOrientations); },
-     [](PipelineOptions& o, double v) { o.calibration.identifiability.minOrientations = static_cast<std::size_t>(v); }},
+     [](const PipelineOptions& o) {
+         return static_cast<double>(o.calibration.identifiability.minOrientations);
+     },
+     [](PipelineOptions& o, double v) {
+         o.calibration.identifiability.minOrientations = static_cast<std::size_t>(v);
+     }},
 };
 
 std::string number(double v, int decimals) {
@@ -60,7 +68,8 @@ std::string number(double v, int decimals) {
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     std::string s = buf;
     if (s.find('.') != std::string::npos) {  // 13.0 -> 13, 0.30 -> 0.3
-        while (s.back() == '0') s.pop_back();
+        while (s.back() == '0')
+            s.pop_back();
         if (s.back() == '.') s.pop_back();
     }
     return s;
@@ -76,7 +85,9 @@ std::string NumberOption::rangeText() const {
     return "from " + number(min, std::max(decimals, 2)) + " to " + format(max);
 }
 
-const std::vector<NumberOption>& numberOptions() { return kNumbers; }
+const std::vector<NumberOption>& numberOptions() {
+    return kNumbers;
+}
 
 const NumberOption& numberOption(std::string_view name) {
     for (const NumberOption& o : kNumbers)
@@ -88,9 +99,12 @@ void validate(const PipelineOptions& options) {
     for (const NumberOption& o : kNumbers) {
         const double v = o.get(options);
         if (!std::isfinite(v) || v < o.min || v > o.max)
-            throw Error("", "options", std::string(o.name) + " is " + number(v, 6) + "; it must be " + o.rangeText());
+            throw Error(
+                "", "options",
+                std::string(o.name) + " is " + number(v, 6) + "; it must be " + o.rangeText());
         if (o.decimals == 0 && v != std::floor(v))
-            throw Error("", "options", std::string(o.name) + " needs a whole number, not " + number(v, 6));
+            throw Error("", "options",
+                        std::string(o.name) + " needs a whole number, not " + number(v, 6));
     }
     if (options.stillness.minSdG > 0 && options.stillness.minSdG >= options.stillness.sdThresholdG)
         throw Error("", "options",
@@ -99,8 +113,10 @@ void validate(const PipelineOptions& options) {
                         numberOption("threshold").format(options.stillness.sdThresholdG * 1000) +
                         "): no window could be still");
     if (!options.coefficientsFile.empty() && !options.poolTables.empty())
-        throw Error("", "options", "given coefficients and pooled still windows exclude each other: apply the one or "
-                                   "fit on the other");
+        throw Error(
+            "", "options",
+            "given coefficients and pooled still windows exclude each other: apply the one or "
+            "fit on the other");
 }
 
 }  // namespace accelcal

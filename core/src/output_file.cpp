@@ -25,7 +25,9 @@ struct OutputFile::Deflater {
 };
 
 namespace {
-std::string systemReason() { return std::strerror(errno); }
+std::string systemReason() {
+    return std::strerror(errno);
+}
 
 constexpr char kPartialMark[] = ".partial-";
 
@@ -58,7 +60,8 @@ unsigned readUmask() {
     std::ifstream status("/proc/self/status");
     std::string line;
     while (std::getline(status, line))
-        if (line.rfind("Umask:", 0) == 0) return static_cast<unsigned>(std::stoul(line.substr(6), nullptr, 8));
+        if (line.rfind("Umask:", 0) == 0)
+            return static_cast<unsigned>(std::stoul(line.substr(6), nullptr, 8));
     const mode_t mask = ::umask(022);
     ::umask(mask);
     return mask;
@@ -168,7 +171,8 @@ void OutputFile::commit() {
         } while (rc == Z_OK);
         if (rc != Z_STREAM_END) throw Error(path_, "", "gzip compression failed");
     }
-    if (::fchmod(fd_, newFileMode()) != 0) throw Error(path_, "", "cannot set the file's permissions: " + systemReason());
+    if (::fchmod(fd_, newFileMode()) != 0)
+        throw Error(path_, "", "cannot set the file's permissions: " + systemReason());
     if (::fsync(fd_) != 0 && errno != EINVAL)
         throw Error(path_, "", "writing failed: " + systemReason());
     if (::close(fd_) != 0) {

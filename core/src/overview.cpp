@@ -27,7 +27,8 @@ void MinMaxPyramid::build(const SampleStore& s) {
         }
         float mlo = 1e30f, mhi = -1e30f;
         for (std::size_t i = from; i < to; ++i) {
-            const float m = std::sqrt(axis[0][i] * axis[0][i] + axis[1][i] * axis[1][i] + axis[2][i] * axis[2][i]);
+            const float m = std::sqrt(axis[0][i] * axis[0][i] + axis[1][i] * axis[1][i] +
+                                      axis[2][i] * axis[2][i]);
             mlo = std::min(mlo, m);
             mhi = std::max(mhi, m);
         }
@@ -46,10 +47,12 @@ void MinMaxPyramid::build(const SampleStore& s) {
             up.hi[c].resize(m);
             for (std::size_t b = 0; b < m; ++b) {
                 const std::size_t from = 4 * b, to = std::min(below.lo[c].size(), from + 4);
-                up.lo[c][b] = *std::min_element(below.lo[c].begin() + static_cast<std::ptrdiff_t>(from),
-                                                below.lo[c].begin() + static_cast<std::ptrdiff_t>(to));
-                up.hi[c][b] = *std::max_element(below.hi[c].begin() + static_cast<std::ptrdiff_t>(from),
-                                                below.hi[c].begin() + static_cast<std::ptrdiff_t>(to));
+                up.lo[c][b] =
+                    *std::min_element(below.lo[c].begin() + static_cast<std::ptrdiff_t>(from),
+                                      below.lo[c].begin() + static_cast<std::ptrdiff_t>(to));
+                up.hi[c][b] =
+                    *std::max_element(below.hi[c].begin() + static_cast<std::ptrdiff_t>(from),
+                                      below.hi[c].begin() + static_cast<std::ptrdiff_t>(to));
             }
         }
         levels_.push_back(std::move(up));
@@ -59,7 +62,8 @@ void MinMaxPyramid::build(const SampleStore& s) {
 std::size_t MinMaxPyramid::bytes() const {
     std::size_t b = 0;
     for (const Level& l : levels_)
-        for (int c = 0; c < 4; ++c) b += (l.lo[c].capacity() + l.hi[c].capacity()) * sizeof(float);
+        for (int c = 0; c < 4; ++c)
+            b += (l.lo[c].capacity() + l.hi[c].capacity()) * sizeof(float);
     return b;
 }
 
@@ -72,7 +76,8 @@ Envelope MinMaxPyramid::query(const SampleStore& s, double t0, double t1, int co
     const std::size_t count = i1 - i0;
     const float* axis[3] = {s.x().data(), s.y().data(), s.z().data()};
     auto magnitude = [&](std::size_t i) {
-        return std::sqrt(axis[0][i] * axis[0][i] + axis[1][i] * axis[1][i] + axis[2][i] * axis[2][i]);
+        return std::sqrt(axis[0][i] * axis[0][i] + axis[1][i] * axis[1][i] +
+                         axis[2][i] * axis[2][i]);
     };
     if (count <= static_cast<std::size_t>(2 * columns)) {
         // Few enough to draw each sample; one more each side so lines reach the edges.
@@ -101,7 +106,8 @@ Envelope MinMaxPyramid::query(const SampleStore& s, double t0, double t1, int co
         e.timeS.push_back(s.time().at(from));
         float lo[4] = {1e30f, 1e30f, 1e30f, 1e30f}, hi[4] = {-1e30f, -1e30f, -1e30f, -1e30f};
         if (level) {
-            const std::size_t b0 = from / level->bucket, b1 = std::max(b0 + 1, (to + level->bucket - 1) / level->bucket);
+            const std::size_t b0 = from / level->bucket,
+                              b1 = std::max(b0 + 1, (to + level->bucket - 1) / level->bucket);
             for (int c = 0; c < 4; ++c) {
                 const std::size_t end = std::min(b1, level->lo[c].size());
                 lo[c] = *std::min_element(level->lo[c].begin() + static_cast<std::ptrdiff_t>(b0),

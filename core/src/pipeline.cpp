@@ -14,14 +14,17 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
     CalibrationState state(options);
     state.setRecording(std::move(info), std::make_shared<const FeatureSet>(std::move(features)));
     if (!options.coefficientsFile.empty()) {
-        const CoefficientTarget target{state.info().path, state.info().serial, state.features().timeline.firstS,
+        const CoefficientTarget target{state.info().path, state.info().serial,
+                                       state.features().timeline.firstS,
                                        state.features().timeline.lastS};
         state.setGiven(givenCoefficientsFor(options.coefficientsFile, target, options.anyDevice));
     } else if (!options.poolTables.empty()) {
         std::vector<StillPointTable> tables;
-        for (const std::string& path : options.poolTables) tables.push_back(readStillPointTable(path));
+        for (const std::string& path : options.poolTables)
+            tables.push_back(readStillPointTable(path));
         std::vector<Finding> notes;
-        const StillPoints pooled = poolStillPoints(state.points(), state.info().serial, tables, options.anyDevice, notes);
+        const StillPoints pooled =
+            poolStillPoints(state.points(), state.info().serial, tables, options.anyDevice, notes);
         CalibrationResult fit = calibrate(pooled, options.calibration, progress);
         fit.findings.insert(fit.findings.end(), notes.begin(), notes.end());
         state.setFit(std::move(fit));

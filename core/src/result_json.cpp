@@ -26,18 +26,22 @@ ordered_json validUtf8(const ordered_json& j) {
     if (j.is_string()) return text::asUtf8(j.get_ref<const std::string&>());
     if (j.is_array()) {
         ordered_json out = ordered_json::array();
-        for (const auto& v : j) out.push_back(validUtf8(v));
+        for (const auto& v : j)
+            out.push_back(validUtf8(v));
         return out;
     }
     if (j.is_object()) {
         ordered_json out = ordered_json::object();
-        for (auto it = j.begin(); it != j.end(); ++it) out[text::asUtf8(it.key())] = validUtf8(it.value());
+        for (auto it = j.begin(); it != j.end(); ++it)
+            out[text::asUtf8(it.key())] = validUtf8(it.value());
         return out;
     }
     return j;
 }
 
-ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+ordered_json number(double v) {
+    return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
+}
 
 ordered_json triple(const std::array<double, 3>& v) {
     return ordered_json::array({number(v[0]), number(v[1]), number(v[2])});
@@ -66,7 +70,8 @@ ordered_json interceptJson(const Coefficients& c) {
 // for .cwa recordings, the only ones it reads, in its temperature scale.
 ordered_json otherFormsJson(const Coefficients& applied, const std::string& format) {
     ordered_json j;
-    j["omconvert_calibration"] = format == "cwa" ? ordered_json(toOmconvertCalibration(applied)) : ordered_json(nullptr);
+    j["omconvert_calibration"] =
+        format == "cwa" ? ordered_json(toOmconvertCalibration(applied)) : ordered_json(nullptr);
     j["biobank_options"] = toBiobankArguments(applied);
     j["actipy_info"] = toActipyInfo(applied);
     return j;
@@ -75,22 +80,28 @@ ordered_json otherFormsJson(const Coefficients& applied, const std::string& form
 ordered_json exclusionsJson(const std::vector<Exclusion>& exclusions) {
     ordered_json list = ordered_json::array();
     for (const Exclusion& e : exclusions)
-        list.push_back({{"start", formatIsoDateTime(e.startS, 3)}, {"end", formatIsoDateTime(e.endS, 3)}, {"reason", e.reason}});
+        list.push_back({{"start", formatIsoDateTime(e.startS, 3)},
+                        {"end", formatIsoDateTime(e.endS, 3)},
+                        {"reason", e.reason}});
     return list;
 }
 
 ordered_json optionsJson(const PipelineOptions& o) {
     const ReadOptions& r = o.read;
     const CsvColumns& c = r.columns;
-    ordered_json j = {{"units", r.units == Units::Auto ? "auto" : r.units == Units::G ? "g" : "m/s2"},
-                      {"columns", {c.time, c.x, c.y, c.z, c.temperature, c.noTime, c.noTemperature}},
-                      {"delimiter", std::string(r.delimiter ? 1 : 0, r.delimiter)},
-                      {"rate_hz", r.rateHz},
-                      {"fill_idle_sleep", r.fillIdleSleep}};
+    ordered_json j = {
+        {"units", r.units == Units::Auto ? "auto"
+                  : r.units == Units::G  ? "g"
+                                         : "m/s2"},
+        {"columns", {c.time, c.x, c.y, c.z, c.temperature, c.noTime, c.noTemperature}},
+        {"delimiter", std::string(r.delimiter ? 1 : 0, r.delimiter)},
+        {"rate_hz", r.rateHz},
+        {"fill_idle_sleep", r.fillIdleSleep}};
     // The numbers, under their keys, from the one table of them.
     for (const NumberOption& n : numberOptions()) {
         const double v = n.get(o);
-        j[std::string(n.jsonKey)] = n.decimals == 0 ? ordered_json(static_cast<std::int64_t>(v)) : ordered_json(v);
+        j[std::string(n.jsonKey)] =
+            n.decimals == 0 ? ordered_json(static_cast<std::int64_t>(v)) : ordered_json(v);
     }
     j["drop_repeated"] = o.stillness.dropRepeated;
     j["ggir_windows"] = o.stillness.ggirWindows;
@@ -98,7 +109,8 @@ ordered_json optionsJson(const PipelineOptions& o) {
     j["method"] = methodName(o.calibration.method);
     j["use_temperature"] = o.calibration.useTemperature;
     j["orientation_radius_deg"] = o.calibration.identifiability.orientationRadiusDeg;
-    j["coefficients_file"] = o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile);
+    j["coefficients_file"] =
+        o.coefficientsFile.empty() ? ordered_json(nullptr) : ordered_json(o.coefficientsFile);
     j["pool"] = o.poolTables;
     j["any_device"] = o.anyDevice;
     return validUtf8(j);
@@ -106,7 +118,9 @@ ordered_json optionsJson(const PipelineOptions& o) {
 
 // A time as the file's clock shows it: with its UTC offset when the file gives one
 // (the first sample's for the start, the last's for the end), as local text otherwise.
-std::string personalMetadataText(bool kept) { return kept ? "kept" : "left out"; }
+std::string personalMetadataText(bool kept) {
+    return kept ? "kept" : "left out";
+}
 
 std::string timeText(const RecordingInfo& info, double s, bool atEnd) {
     if (!std::isfinite(s)) return "";
@@ -122,9 +136,11 @@ std::vector<std::string> resultFilesIn(const std::string& folder) {
     std::vector<std::string> paths;
     std::error_code ec;
     const std::string suffix = kResultSuffix;
-    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end;
+         it.increment(ec)) {
         const std::string name = it->path().filename().string();
-        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        if (name.size() > suffix.size() &&
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
             paths.push_back(it->path().string());
     }
     std::sort(paths.begin(), paths.end());
@@ -178,20 +194,24 @@ std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& wri
     sphere["populated"] = r.gates.populated;
     j["sphere"] = sphere;
     j["method"] = r.coefficientsFrom.empty() ? methodName(r.method) : "given";
-    j["coefficients_from"] = r.coefficientsFrom.empty() ? ordered_json(nullptr) : ordered_json(r.coefficientsFrom);
-    const auto textOrNull = [](const std::string& s) { return s.empty() ? ordered_json(nullptr) : ordered_json(s); };
+    j["coefficients_from"] =
+        r.coefficientsFrom.empty() ? ordered_json(nullptr) : ordered_json(r.coefficientsFrom);
+    const auto textOrNull = [](const std::string& s) {
+        return s.empty() ? ordered_json(nullptr) : ordered_json(s);
+    };
     j["coefficients_recording"] = textOrNull(r.coefficientsRecording);
     j["coefficients_serial"] = textOrNull(r.coefficientsSerial);
     j["fitted"] = r.fitted;
     const ordered_json coefficients = coefficientsJson(r.coefficients);
-    for (auto it = coefficients.begin(); it != coefficients.end(); ++it) j[it.key()] = it.value();
+    for (auto it = coefficients.begin(); it != coefficients.end(); ++it)
+        j[it.key()] = it.value();
     if (r.standardError) {
         const CoefficientErrors& se = *r.standardError;
-        j["standard_error"] = {{"offset_g", triple(se.offsetG)},
-                               {"scale", triple(se.scale)},
-                               {"temperature_coefficient_g_per_c",
-                                r.temperatureUsed ? triple(se.temperatureCoefficientGPerC)
-                                                  : ordered_json(nullptr)}};
+        j["standard_error"] = {
+            {"offset_g", triple(se.offsetG)},
+            {"scale", triple(se.scale)},
+            {"temperature_coefficient_g_per_c",
+             r.temperatureUsed ? triple(se.temperatureCoefficientGPerC) : ordered_json(nullptr)}};
     } else {
         j["standard_error"] = nullptr;
     }
@@ -213,7 +233,8 @@ std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& wri
     j["qc"] = r.qc();
     ordered_json findings = ordered_json::array();
     for (const Finding& x : r.findings)
-        findings.push_back({{"code", x.code}, {"kind", findingKindName(x.kind)}, {"sentence", x.sentence}});
+        findings.push_back(
+            {{"code", x.code}, {"kind", findingKindName(x.kind)}, {"sentence", x.sentence}});
     j["findings"] = findings;
     j["applied"] = coefficientsJson(r.applied());
     j["intercept_form"] = interceptJson(r.coefficients);
@@ -225,7 +246,9 @@ std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& wri
     return validUtf8(j).dump(2) + "\n";
 }
 
-std::string optionsToJson(const PipelineOptions& options) { return optionsJson(options).dump(); }
+std::string optionsToJson(const PipelineOptions& options) {
+    return optionsJson(options).dump();
+}
 
 namespace {
 std::optional<ordered_json> readJson(const std::string& path) {
@@ -242,26 +265,33 @@ std::optional<ordered_json> readJson(const std::string& path) {
 std::optional<InputIdentity> storedIdentity(const std::string& resultPath) {
     const std::optional<ordered_json> stored = readJson(resultPath);
     InputIdentity id;
-    if (!stored || !stored->is_object() || !stored->contains("input") || !identityFromJson((*stored)["input"], id))
+    if (!stored || !stored->is_object() || !stored->contains("input") ||
+        !identityFromJson((*stored)["input"], id))
         return std::nullopt;
     return id;
 }
 
-bool resultUpToDate(const std::string& resultPath, const InputIdentity& input, const PipelineOptions& options,
-                    const ResultWriteOptions& write) {
+bool resultUpToDate(const std::string& resultPath, const InputIdentity& input,
+                    const PipelineOptions& options, const ResultWriteOptions& write) {
     const std::optional<ordered_json> stored = readJson(resultPath);
-    if (!stored || !stored->is_object() || !stored->contains("options") || !stored->contains("input")) return false;
+    if (!stored || !stored->is_object() || !stored->contains("options") ||
+        !stored->contains("input"))
+        return false;
     InputIdentity id;
-    return identityFromJson((*stored)["input"], id) && id == input && (*stored)["options"] == optionsJson(options) &&
-           stored->value("personal_metadata", "") == personalMetadataText(write.keepPersonalMetadata);
+    return identityFromJson((*stored)["input"], id) && id == input &&
+           (*stored)["options"] == optionsJson(options) &&
+           stored->value("personal_metadata", "") ==
+               personalMetadataText(write.keepPersonalMetadata);
 }
 
 std::string simulationTruthToJson(const SimulationOptions& o, const SimulationSummary& s) {
     ordered_json j;
     j["what"] = "the truth of a recording simulated by accelcal";
-    j["model"] = "true = (raw + offset) * scale + (T - reference_temperature) * temperature_coefficient";
+    j["model"] =
+        "true = (raw + offset) * scale + (T - reference_temperature) * temperature_coefficient";
     const ordered_json c = coefficientsJson(o.truth);
-    for (auto it = c.begin(); it != c.end(); ++it) j[it.key()] = it.value();
+    for (auto it = c.begin(); it != c.end(); ++it)
+        j[it.key()] = it.value();
     j["intercept_form"] = interceptJson(o.truth);
     j["accelcal_version"] = ACCELCAL_VERSION;
     j["seed"] = o.seed;

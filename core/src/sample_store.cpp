@@ -41,9 +41,11 @@ double TimeAxis::at(std::size_t i) const {
 void TimeAxis::fill(std::size_t from, std::size_t n, double* out) const {
     if (n == 0) return;
     auto it = std::upper_bound(runs_.begin(), runs_.end(), static_cast<std::uint64_t>(from),
-                               [](std::uint64_t v, const Run& r) { return v < r.first; }) - 1;
+                               [](std::uint64_t v, const Run& r) { return v < r.first; }) -
+              1;
     for (std::size_t i = from; i < from + n; ++i) {
-        while (it + 1 != runs_.end() && (it + 1)->first <= i) ++it;
+        while (it + 1 != runs_.end() && (it + 1)->first <= i)
+            ++it;
         out[i - from] = it->startS + static_cast<double>(i - it->first) * it->periodS;
     }
 }
@@ -56,18 +58,22 @@ double timeToleranceFor(const RecordingInfo& info) {
 
 std::size_t TimeAxis::lowerBound(double t) const {
     if (runs_.empty()) return 0;
-    auto it = std::upper_bound(runs_.begin(), runs_.end(), t, [](double v, const Run& r) { return v < r.startS; });
+    auto it = std::upper_bound(runs_.begin(), runs_.end(), t,
+                               [](double v, const Run& r) { return v < r.startS; });
     if (it == runs_.begin()) return 0;
     const Run& r = *(it - 1);
     const std::uint64_t end = it == runs_.end() ? count_ : it->first;
     std::uint64_t i = r.first;
     if (r.periodS > 0) {
         const double k = std::ceil((t - r.startS) / r.periodS);
-        i = r.first + static_cast<std::uint64_t>(std::max(0.0, std::min(k, static_cast<double>(end - r.first))));
+        i = r.first + static_cast<std::uint64_t>(
+                          std::max(0.0, std::min(k, static_cast<double>(end - r.first))));
     }
     // Settle rounding: the first index at or after t.
-    while (i > r.first && at(static_cast<std::size_t>(i - 1)) >= t) --i;
-    while (i < end && at(static_cast<std::size_t>(i)) < t) ++i;
+    while (i > r.first && at(static_cast<std::size_t>(i - 1)) >= t)
+        --i;
+    while (i < end && at(static_cast<std::size_t>(i)) < t)
+        ++i;
     return static_cast<std::size_t>(i);
 }
 
@@ -81,7 +87,8 @@ void SampleStore::append(const SampleChunk& c) {
     z_.insert(z_.end(), c.z.begin(), c.z.end());
     if (!c.temperatureC.empty()) {
         for (float t : c.temperatureC)
-            temperatureCentiC_.push_back(static_cast<std::int16_t>(std::clamp(std::lround(t * 100.0f), -32768L, 32767L)));
+            temperatureCentiC_.push_back(
+                static_cast<std::int16_t>(std::clamp(std::lround(t * 100.0f), -32768L, 32767L)));
     }
 }
 
@@ -111,18 +118,20 @@ void SampleStore::reserve(std::size_t n, bool withTemperature) {
 }
 
 std::size_t SampleStore::bytes() const {
-    return (x_.size() + y_.size() + z_.size()) * sizeof(float) + temperatureCentiC_.size() * sizeof(std::int16_t) +
-           time_.bytes();
+    return (x_.size() + y_.size() + z_.size()) * sizeof(float) +
+           temperatureCentiC_.size() * sizeof(std::int16_t) + time_.bytes();
 }
 
 namespace {
 
 class StoreReader final : public SampleReader {
 public:
-    StoreReader(const SampleStore& store, RecordingInfo info) : store_(store), info_(std::move(info)) {}
+    StoreReader(const SampleStore& store, RecordingInfo info)
+        : store_(store), info_(std::move(info)) {}
     const RecordingInfo& info() const override { return info_; }
     double fractionRead() const override {
-        return store_.size() ? static_cast<double>(next_) / static_cast<double>(store_.size()) : 1.0;
+        return store_.size() ? static_cast<double>(next_) / static_cast<double>(store_.size())
+                             : 1.0;
     }
     bool read(SampleChunk& c) override {
         c.clear();
@@ -131,17 +140,23 @@ public:
         c.reserve(n, store_.hasTemperature());
         c.timeS.resize(n);
         store_.time().fill(next_, n, c.timeS.data());
-        c.x.assign(store_.x().begin() + static_cast<std::ptrdiff_t>(next_), store_.x().begin() + static_cast<std::ptrdiff_t>(next_ + n));
-        c.y.assign(store_.y().begin() + static_cast<std::ptrdiff_t>(next_), store_.y().begin() + static_cast<std::ptrdiff_t>(next_ + n));
-        c.z.assign(store_.z().begin() + static_cast<std::ptrdiff_t>(next_), store_.z().begin() + static_cast<std::ptrdiff_t>(next_ + n));
+        c.x.assign(store_.x().begin() + static_cast<std::ptrdiff_t>(next_),
+                   store_.x().begin() + static_cast<std::ptrdiff_t>(next_ + n));
+        c.y.assign(store_.y().begin() + static_cast<std::ptrdiff_t>(next_),
+                   store_.y().begin() + static_cast<std::ptrdiff_t>(next_ + n));
+        c.z.assign(store_.z().begin() + static_cast<std::ptrdiff_t>(next_),
+                   store_.z().begin() + static_cast<std::ptrdiff_t>(next_ + n));
         if (store_.hasTemperature())
-            for (std::size_t i = next_; i < next_ + n; ++i) c.temperatureC.push_back(store_.temperatureC(i));
+            for (std::size_t i = next_; i < next_ + n; ++i)
+                c.temperatureC.push_back(store_.temperatureC(i));
         // The clock runs of these samples, as the file's reader gave them.
         const auto& runs = store_.clockRuns();
-        auto it = std::upper_bound(runs.begin(), runs.end(), next_,
-                                   [](std::size_t i, const SampleChunk::ClockRun& r) { return i < r.first; });
+        auto it = std::upper_bound(
+            runs.begin(), runs.end(), next_,
+            [](std::size_t i, const SampleChunk::ClockRun& r) { return i < r.first; });
         if (it != runs.begin()) c.clockRuns.push_back({0, std::prev(it)->writeOffsetS});
-        for (; it != runs.end() && it->first < next_ + n; ++it) c.clockRuns.push_back({it->first - next_, it->writeOffsetS});
+        for (; it != runs.end() && it->first < next_ + n; ++it)
+            c.clockRuns.push_back({it->first - next_, it->writeOffsetS});
         next_ += n;
         return true;
     }

@@ -18,7 +18,8 @@ namespace accelcal {
 namespace {
 
 constexpr const char* kHeader =
-    "recording,serial,recording_hours,start_s,start_time,mean_x_g,mean_y_g,mean_z_g,sd_x_g,sd_y_g,sd_z_g,"
+    "recording,serial,recording_hours,start_s,start_time,mean_x_g,mean_y_g,mean_z_g,sd_x_g,sd_y_g,"
+    "sd_z_g,"
     "temperature_c,used";
 
 std::string number(double v, const char* format = "%.10g") {
@@ -30,7 +31,8 @@ std::string number(double v, const char* format = "%.10g") {
 
 double parsed(const std::string& s, const std::string& path, std::size_t line) {
     const std::optional<double> v = text::parseWholeNumber(s);
-    if (!v || !std::isfinite(*v)) throw Error(path, "line " + std::to_string(line), "'" + s + "' is not a number");
+    if (!v || !std::isfinite(*v))
+        throw Error(path, "line " + std::to_string(line), "'" + s + "' is not a number");
     return *v;
 }
 
@@ -49,8 +51,10 @@ std::string stillPointTableCsv(const FileCalibration& f) {
         if (!used && !isStill(w, f.options.stillness)) continue;
         csv += recording + ',' + serial + ',' + hours + ',' + number(w.startS, "%.3f") + ',' +
                formatIsoDateTime(w.startS, 3);
-        for (double v : w.meanG) csv += ',' + number(v);
-        for (double v : w.sdG) csv += ',' + number(v);
+        for (double v : w.meanG)
+            csv += ',' + number(v);
+        for (double v : w.sdG)
+            csv += ',' + number(v);
         csv += ',' + number(w.meanTemperatureC, "%.4f") + ',' + (used ? "1" : "0") + '\n';
     }
     return csv;
@@ -63,8 +67,10 @@ StillPointTable readStillPointTable(const std::string& path) {
     std::getline(in, line);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line != kHeader)
-        throw Error(path, "line 1", "not an accelcal still-point table (its header is not " + std::string(kHeader) + ")",
-                    "write one with accelcal-cli calibrate --still-points");
+        throw Error(
+            path, "line 1",
+            "not an accelcal still-point table (its header is not " + std::string(kHeader) + ")",
+            "write one with accelcal-cli calibrate --still-points");
     StillPointTable t;
     t.path = path;
     std::vector<double> temperatures;
@@ -83,7 +89,8 @@ StillPointTable readStillPointTable(const std::string& path) {
                         "give each recording's table on its own");
         }
         if (f[12] != "1") continue;
-        t.points.meanG.push_back({parsed(f[5], path, n), parsed(f[6], path, n), parsed(f[7], path, n)});
+        t.points.meanG.push_back(
+            {parsed(f[5], path, n), parsed(f[6], path, n), parsed(f[7], path, n)});
         everyTemperature = everyTemperature && !f[11].empty();
         temperatures.push_back(f[11].empty() ? std::nan("") : parsed(f[11], path, n));
     }
@@ -104,17 +111,20 @@ StillPoints poolStillPoints(const StillPoints& own, const std::string& ownSerial
             unchecked.insert(t.recording);
         } else if (t.serial != ownSerial) {
             if (!anyDevice)
-                throw Error(t.path, "", "its still windows are of device serial '" + t.serial +
-                                            "', this recording's is '" + ownSerial + "'",
+                throw Error(t.path, "",
+                            "its still windows are of device serial '" + t.serial +
+                                "', this recording's is '" + ownSerial + "'",
                             "pool the tables of one device (--any-device pools them anyway)");
-            findings.push_back(makeFinding(finding::kOtherDeviceAllowed, FindingKind::Warning,
-                                           "The still windows of %s are of another device (serial '%s'), pooled "
-                                           "anyway (--any-device).",
-                                           t.recording.c_str(), t.serial.c_str()));
+            findings.push_back(
+                makeFinding(finding::kOtherDeviceAllowed, FindingKind::Warning,
+                            "The still windows of %s are of another device (serial '%s'), pooled "
+                            "anyway (--any-device).",
+                            t.recording.c_str(), t.serial.c_str()));
         }
         pooled.meanG.insert(pooled.meanG.end(), t.points.meanG.begin(), t.points.meanG.end());
         if (t.points.hasTemperature())
-            pooled.temperatureC.insert(pooled.temperatureC.end(), t.points.temperatureC.begin(), t.points.temperatureC.end());
+            pooled.temperatureC.insert(pooled.temperatureC.end(), t.points.temperatureC.begin(),
+                                       t.points.temperatureC.end());
         pooled.completeHours += t.recordingHours;
         added += t.points.size();
     }
@@ -122,20 +132,23 @@ StillPoints poolStillPoints(const StillPoints& own, const std::string& ownSerial
     // leaves the counts unequal.
     if (pooled.temperatureC.size() != pooled.meanG.size()) {
         if (!pooled.temperatureC.empty())
-            findings.push_back(makeFinding(finding::kTemperatureMissing, FindingKind::Note,
-                                           "Temperature terms were not fitted: not every pooled recording has "
-                                           "temperatures."));
+            findings.push_back(
+                makeFinding(finding::kTemperatureMissing, FindingKind::Note,
+                            "Temperature terms were not fitted: not every pooled recording has "
+                            "temperatures."));
         pooled.temperatureC.clear();
     }
     for (const std::string& name : unchecked)
-        findings.push_back(makeFinding(finding::kDeviceNotChecked, FindingKind::Warning,
-                                       "Whether the still windows of %s are of this device was not checked: a serial "
-                                       "is not known.",
-                                       name.c_str()));
-    findings.push_back(makeFinding(finding::kPooled, FindingKind::Note,
-                                   "Fitted on %zu still windows of this recording and %zu of %zu other recording%s "
-                                   "pooled with it.",
-                                   own.size(), added, tables.size(), tables.size() == 1 ? "" : "s"));
+        findings.push_back(makeFinding(
+            finding::kDeviceNotChecked, FindingKind::Warning,
+            "Whether the still windows of %s are of this device was not checked: a serial "
+            "is not known.",
+            name.c_str()));
+    findings.push_back(makeFinding(
+        finding::kPooled, FindingKind::Note,
+        "Fitted on %zu still windows of this recording and %zu of %zu other recording%s "
+        "pooled with it.",
+        own.size(), added, tables.size(), tables.size() == 1 ? "" : "s"));
     return pooled;
 }
 

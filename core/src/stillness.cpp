@@ -21,7 +21,9 @@ namespace {
 bool sameWindow(const Window& a, const Window& b) {
     return a.meanG == b.meanG && a.sdG == b.sdG;
 }
-bool flat(const Window& w) { return w.sdG[0] == 0 && w.sdG[1] == 0 && w.sdG[2] == 0; }
+bool flat(const Window& w) {
+    return w.sdG[0] == 0 && w.sdG[1] == 0 && w.sdG[2] == 0;
+}
 
 // The end of the whole hours of samples GGIR reads: it reads samples in hours of
 // 3600 * rate (counting samples, as the windows of a file without gaps are counted).
@@ -38,7 +40,8 @@ StillSelection selectStill(const FeatureSet& features, const StillnessOptions& o
     StillSelection s;
     s.windowS = features.windowS;
     const auto& ws = features.windows;
-    const double readEndS = options.ggirWindows ? ggirReadEndS(features) : std::numeric_limits<double>::infinity();
+    const double readEndS =
+        options.ggirWindows ? ggirReadEndS(features) : std::numeric_limits<double>::infinity();
     bool firstCounted = false;
     for (std::size_t i = 0; i < ws.size(); ++i) {
         if (!ws[i].complete) continue;
@@ -60,7 +63,8 @@ StillSelection selectStill(const FeatureSet& features, const StillnessOptions& o
         ++s.completeWindows;
         const bool droppedFirst = options.ggirWindows && !firstCounted;
         firstCounted = true;
-        if (!droppedFirst && isStill(ws[i], options)) s.windows.push_back(static_cast<std::uint32_t>(i));
+        if (!droppedFirst && isStill(ws[i], options))
+            s.windows.push_back(static_cast<std::uint32_t>(i));
     }
     return s;
 }
@@ -88,7 +92,8 @@ StillPoints gatherStillPoints(const FeatureSet& features, const StillSelection& 
     p.completeHours = selection.completeHours();
     if (features.hasTemperature) p.temperatureSpanC = temperatureSpan(features);
     p.meanG.reserve(selection.windows.size());
-    for (std::uint32_t i : selection.windows) p.meanG.push_back(features.windows[i].meanG);
+    for (std::uint32_t i : selection.windows)
+        p.meanG.push_back(features.windows[i].meanG);
     if (features.hasTemperature) {
         p.temperatureC.reserve(selection.windows.size());
         for (std::uint32_t i : selection.windows)

@@ -15,14 +15,18 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        const accelcal::FileCalibration c = accelcal::calibrateFile(argv[1], accelcal::PipelineOptions{});
+        const accelcal::FileCalibration c =
+            accelcal::calibrateFile(argv[1], accelcal::PipelineOptions{});
         const accelcal::CalibrationResult& r = c.result;
         const accelcal::Coefficients applied = r.applied();
         std::printf("%s: %s, %zu still windows, error %.1f mg before, %.1f mg after\n", argv[1],
-                    r.accepted ? "accepted" : "refused", r.stillWindows, r.errorBeforeMg, r.errorAfterMg);
+                    r.accepted ? "accepted" : "refused", r.stillWindows, r.errorBeforeMg,
+                    r.errorAfterMg);
         for (int axis = 0; axis < 3; ++axis)
-            std::printf("  %c: offset %+.4f g, scale %.4f\n", "xyz"[axis], applied.offsetG[axis], applied.scale[axis]);
-        for (const std::string& sentence : r.qc()) std::printf("  %s\n", sentence.c_str());
+            std::printf("  %c: offset %+.4f g, scale %.4f\n", "xyz"[axis], applied.offsetG[axis],
+                        applied.scale[axis]);
+        for (const std::string& sentence : r.qc())
+            std::printf("  %s\n", sentence.c_str());
         std::cout << accelcal::resultToJson(c);
         return r.accepted ? 0 : 1;
     } catch (const accelcal::Error& e) {

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
         p.setBrush(QColor(31, 102, 204));
         p.drawEllipse(QPointF(128 + 86 * std::cos(a), 128 + 86 * std::sin(a)), 9, 9);
         p.setBrush(QColor(237, 125, 33));
-        p.drawEllipse(QPointF(128 + 104 * std::cos(a + 0.45), 128 + 104 * std::sin(a + 0.45)), 8, 8);
+        p.drawEllipse(QPointF(128 + 104 * std::cos(a + 0.45), 128 + 104 * std::sin(a + 0.45)), 8,
+                      8);
     }
     p.end();
     return image.save(QString::fromLocal8Bit(argv[2])) ? 0 : 1;

@@ -38,26 +38,31 @@ std::vector<SampleChunk> simulatedChunks(double days, double rateHz) {
     SimulatedRecording rec(o, 1 << 20);
     std::vector<SampleChunk> chunks;
     SampleChunk c;
-    while (rec.read(c)) chunks.push_back(c);
+    while (rec.read(c))
+        chunks.push_back(c);
     return chunks;
 }
 
 void benchFeatures(bool quick) {
-    const std::vector<SampleChunk> chunks = simulatedChunks(quick ? 0.05 : 0.25, 100);  // 6 h at 100 Hz
+    const std::vector<SampleChunk> chunks =
+        simulatedChunks(quick ? 0.05 : 0.25, 100);  // 6 h at 100 Hz
     std::size_t samples = 0;
-    for (const auto& c : chunks) samples += c.size();
+    for (const auto& c : chunks)
+        samples += c.size();
     const int passes = quick ? 1 : 10;
     double best = 1e9;
     for (int pass = 0; pass < passes; ++pass) {
         FeatureExtractor fx(FeatureOptions{}, 100, true);
         const auto start = Clock::now();
-        for (const auto& c : chunks) fx.add(c);
+        for (const auto& c : chunks)
+            fx.add(c);
         const FeatureSet f = fx.finish();
         best = std::min(best, seconds(start));
         if (f.windows.empty()) std::printf("no windows?\n");
     }
-    std::printf("features     %.1f M samples/s (x, y, z, temperature; %zu samples, best of %d passes)\n",
-                samples / best / 1e6, samples, passes);
+    std::printf(
+        "features     %.1f M samples/s (x, y, z, temperature; %zu samples, best of %d passes)\n",
+        samples / best / 1e6, samples, passes);
 }
 
 double readAll(const std::string& path, std::uint64_t& samples) {
@@ -65,7 +70,8 @@ double readAll(const std::string& path, std::uint64_t& samples) {
     auto reader = openRecording(path);
     SampleChunk c;
     samples = 0;
-    while (reader->read(c)) samples += c.size();
+    while (reader->read(c))
+        samples += c.size();
     return seconds(start);
 }
 
@@ -79,9 +85,11 @@ void benchCsv(const std::filesystem::path& work, bool quick) {
         const double mb = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
         std::uint64_t samples = 0;
         double best = 1e9;
-        for (int pass = 0; pass < (quick ? 1 : 3); ++pass) best = std::min(best, readAll(path.string(), samples));
-        std::printf("csv          %-18s %7.1f MB in %.2f s: %.0f MB/s, %.1f M rows/s (file bytes)\n", name, mb,
-                    best, mb / best, samples / best / 1e6);
+        for (int pass = 0; pass < (quick ? 1 : 3); ++pass)
+            best = std::min(best, readAll(path.string(), samples));
+        std::printf(
+            "csv          %-18s %7.1f MB in %.2f s: %.0f MB/s, %.1f M rows/s (file bytes)\n", name,
+            mb, best, mb / best, samples / best / 1e6);
     }
 }
 
@@ -106,18 +114,23 @@ void benchFits(bool quick) {
         const auto start = Clock::now();
         const CalibrationResult r = calibrate(p, options);
         const double s = seconds(start);
-        std::printf("fit          %-9s on %zu windows: %7.1f ms, %4d iterations, %.2f -> %.3f mg, uncertainty %.2f mg\n",
-                    methodName(m), n, s * 1000, r.iterations, r.errorBeforeMg, r.errorAfterMg,
-                    r.calibrationUncertaintyMg);
+        std::printf(
+            "fit          %-9s on %zu windows: %7.1f ms, %4d iterations, %.2f -> %.3f mg, "
+            "uncertainty %.2f mg\n",
+            methodName(m), n, s * 1000, r.iterations, r.errorBeforeMg, r.errorAfterMg,
+            r.calibrationUncertaintyMg);
         if (m != FitMethod::Robust) continue;
         // What the identifiability check costs within that: clusters and the jackknife.
         const auto check = Clock::now();
-        const OrientationClusters clusters = clusterOrientations(p.meanG, options.identifiability.orientationRadiusDeg);
+        const OrientationClusters clusters =
+            clusterOrientations(p.meanG, options.identifiability.orientationRadiusDeg);
         const CalibrationUncertainty u =
             calibrationUncertainty(p, std::vector<double>(p.size(), 1.0), r.coefficients, clusters);
         const double c = seconds(check);
-        std::printf("identifiability on %zu windows: %7.1f ms (%.0f %% of the robust fit), %zu orientations, %.2f mg\n",
-                    n, c * 1000, 100 * c / s, clusters.count(), u.boundMg);
+        std::printf(
+            "identifiability on %zu windows: %7.1f ms (%.0f %% of the robust fit), %zu "
+            "orientations, %.2f mg\n",
+            n, c * 1000, 100 * c / s, clusters.count(), u.boundMg);
     }
 }
 
@@ -128,31 +141,41 @@ void benchEndToEnd(const std::filesystem::path& work, bool quick) {
     const std::string days = quick ? "0.02" : "7";
     const std::filesystem::path csv = work / ("bench-" + days + "d-100hz.csv");
     if (!std::filesystem::exists(csv)) {
-        const ChildRun sim = runChild({ACCELCAL_CLI, "simulate", "--days", days, "--rate", "100", "--quiet", csv.string()});
-        std::printf("simulate     %s days at 100 Hz: %.1f s, %.0f MB peak\n", days.c_str(), sim.wallS, sim.peakMb);
+        const ChildRun sim = runChild(
+            {ACCELCAL_CLI, "simulate", "--days", days, "--rate", "100", "--quiet", csv.string()});
+        std::printf("simulate     %s days at 100 Hz: %.1f s, %.0f MB peak\n", days.c_str(),
+                    sim.wallS, sim.peakMb);
     }
     const double gb = static_cast<double>(std::filesystem::file_size(csv)) / 1e9;
     const std::string results = (work / "bench-results").string();
     double robustS = 0;
     for (const char* method : {"converged", "robust"}) {
-        const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--method", method, csv.string(),
-                                       "--out", results});
-        std::printf("end-to-end   calibrate %s days at 100 Hz (%.2f GB CSV), %s: %.2f s wall, %.0f MB peak, "
-                    "exit %d\n", days.c_str(), gb, method, run.wallS, run.peakMb, run.status);
+        const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--method",
+                                       method, csv.string(), "--out", results});
+        std::printf(
+            "end-to-end   calibrate %s days at 100 Hz (%.2f GB CSV), %s: %.2f s wall, %.0f MB "
+            "peak, "
+            "exit %d\n",
+            days.c_str(), gb, method, run.wallS, run.peakMb, run.status);
         robustS = run.wallS;
     }
     // The corrected export: a second pass over the input, values applied and written.
     for (const bool gzip : {false, true}) {
-        const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--force-identity",
-                                       gzip ? "--gzip" : "--corrected", csv.string(), "--out", results});
+        const ChildRun run =
+            runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--force-identity",
+                      gzip ? "--gzip" : "--corrected", csv.string(), "--out", results});
         const std::filesystem::path written =
-            std::filesystem::path(results) / (csv.filename().string() + (gzip ? ".corrected.csv.gz" : ".corrected.csv"));
-        const double mb = std::filesystem::exists(written) ? std::filesystem::file_size(written) / 1e6 : 0;
+            std::filesystem::path(results) /
+            (csv.filename().string() + (gzip ? ".corrected.csv.gz" : ".corrected.csv"));
+        const double mb =
+            std::filesystem::exists(written) ? std::filesystem::file_size(written) / 1e6 : 0;
         const double exportS = std::max(1e-3, run.wallS - robustS);
-        std::printf("export       corrected %s days at 100 Hz%s: %.2f s wall (%.2f s more than calibrating), "
-                    "%.0f MB written: %.0f MB/s, %.1f M samples/s; %.0f MB peak, exit %d\n",
-                    days.c_str(), gzip ? " gzip" : "", run.wallS, exportS, mb, mb / exportS,
-                    std::stod(days) * 86400 * 100 / exportS / 1e6, run.peakMb, run.status);
+        std::printf(
+            "export       corrected %s days at 100 Hz%s: %.2f s wall (%.2f s more than "
+            "calibrating), "
+            "%.0f MB written: %.0f MB/s, %.1f M samples/s; %.0f MB peak, exit %d\n",
+            days.c_str(), gzip ? " gzip" : "", run.wallS, exportS, mb, mb / exportS,
+            std::stod(days) * 86400 * 100 / exportS / 1e6, run.peakMb, run.status);
         std::filesystem::remove(written);  // gigabytes
     }
 }
@@ -170,11 +193,14 @@ void benchBatch(const std::filesystem::path& work, bool quick) {
                       std::to_string(i + 1), "--quiet", f.string()});
     }
     for (const char* jobs : {"1", "2"}) {
-        const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--jobs", jobs, study.string(),
-                                       "--out", (work / "bench-study-results").string()});
-        std::printf("batch        %d files of %s days at 30 Hz (CSV), --jobs %s: %.2f s wall, %.0f files/min, %.0f MB "
-                    "peak, exit %d\n",
-                    files, days.c_str(), jobs, run.wallS, files / run.wallS * 60, run.peakMb, run.status);
+        const ChildRun run =
+            runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--jobs", jobs,
+                      study.string(), "--out", (work / "bench-study-results").string()});
+        std::printf(
+            "batch        %d files of %s days at 30 Hz (CSV), --jobs %s: %.2f s wall, %.0f "
+            "files/min, %.0f MB "
+            "peak, exit %d\n",
+            files, days.c_str(), jobs, run.wallS, files / run.wallS * 60, run.peakMb, run.status);
     }
 }
 
@@ -186,16 +212,20 @@ int main(int argc, char** argv) {
     std::filesystem::path work = "bench-data";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--quick") quick = true;
-        else if (a == "--work" && i + 1 < argc) work = argv[++i];
-        else if (a == "--only" && i + 1 < argc) only = argv[++i];
+        if (a == "--quick")
+            quick = true;
+        else if (a == "--work" && i + 1 < argc)
+            work = argv[++i];
+        else if (a == "--only" && i + 1 < argc)
+            only = argv[++i];
         else {
             std::fprintf(stderr, "usage: accelcal-bench [--quick] [--work DIR] [--only SECTION]\n");
             return 2;
         }
     }
     std::filesystem::create_directories(work);
-    std::printf("accelcal core benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "", work.c_str());
+    std::printf("accelcal core benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "",
+                work.c_str());
     const auto section = [&](const char* name) { return only.empty() || only == name; };
     if (section("features")) benchFeatures(quick);
     if (section("csv")) benchCsv(work, quick);

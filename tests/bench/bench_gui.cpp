@@ -14,18 +14,18 @@
 #include <cstdio>
 #include <vector>
 
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 #include "accelcal/simulate.h"
 #include "device_writers.h"
 #include "main_window.h"
 #include "sd_histogram.h"
 #include "sd_plot.h"
 #include "session.h"
+#include "sphere_view.h"
 #include "time_chart_view.h"
 #include "time_plot.h"
-#include "sphere_view.h"
 #include "view_range.h"
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 #include "vtk_view.h"
 
 using namespace accelcal;
@@ -37,12 +37,15 @@ double rssMb() {
     QFile f("/proc/self/status");
     f.open(QIODevice::ReadOnly);
     for (const QByteArray& line : f.readAll().split('\n'))
-        if (line.startsWith("VmRSS:")) return line.mid(6).trimmed().split(' ').first().toDouble() / 1024;
+        if (line.startsWith("VmRSS:"))
+            return line.mid(6).trimmed().split(' ').first().toDouble() / 1024;
     return 0;
 }
 
 // Paints a plot now into an image, whatever the window system would have repainted.
-void paint(QWidget* w) { (void)w->grab(); }
+void paint(QWidget* w) {
+    (void)w->grab();
+}
 
 void repaintAll(MainWindow& w) {
     paint(w.timePlot());
@@ -79,7 +82,8 @@ int main(int argc, char** argv) {
     const QString work = w > 0 && w + 1 < args.size() ? args[w + 1] : "bench-data";
     QDir().mkpath(work);
     const double days = quick ? 0.05 : 7;
-    const QString path = QDir(work).filePath(QString("bench-%1h-100hz.cwa").arg(static_cast<int>(days * 24)));
+    const QString path =
+        QDir(work).filePath(QString("bench-%1h-100hz.cwa").arg(static_cast<int>(days * 24)));
     if (!QFileInfo::exists(path)) {
         SimulationOptions o;
         o.days = days;
@@ -88,7 +92,8 @@ int main(int argc, char** argv) {
         test::writeCwa(source, path.toStdString());
     }
     std::printf("accelcal GUI benchmark%s: %s (%.0f MB), platform %s\n", quick ? " (quick)" : "",
-                qPrintable(QFileInfo(path).fileName()), QFileInfo(path).size() / 1e6, qPrintable(app.platformName()));
+                qPrintable(QFileInfo(path).fileName()), QFileInfo(path).size() / 1e6,
+                qPrintable(app.platformName()));
     const double rssBefore = rssMb();
     MainWindow window;
     window.resize(1600, 1000);
@@ -104,7 +109,8 @@ int main(int argc, char** argv) {
     });
     clock.start();
     window.open(path);
-    while (!loaded) app.processEvents(QEventLoop::WaitForMoreEvents, 50);
+    while (!loaded)
+        app.processEvents(QEventLoop::WaitForMoreEvents, 50);
     // The data are read (with features and overview); now the first plot.
     QElapsedTimer plot;
     plot.start();
@@ -115,38 +121,48 @@ int main(int argc, char** argv) {
     const auto recording = window.session()->recording();
     std::printf("open -> data read (samples, features, overview): %.2f s\n", readMs / 1000.0);
     std::printf("data read -> first plot painted: %.0f ms\n", firstPlotMs);
-    std::printf("memory once loaded: %.0f MB resident (%.0f MB before; recording %.0f MB for %.1f M samples)\n", rss,
-                rssBefore, recording->bytes() / 1e6, recording->store.size() / 1e6);
+    std::printf(
+        "memory once loaded: %.0f MB resident (%.0f MB before; recording %.0f MB for %.1f M "
+        "samples)\n",
+        rss, rssBefore, recording->bytes() / 1e6, recording->store.size() / 1e6);
 
     const double thresholds[] = {8, 10, 13, 16, 20, 25, 11, 14};
     const Stats change = timeEach(40, [&](int i) {
         window.session()->setThresholdMg(thresholds[i % 8] + 0.1 * i);
         repaintAll(window);
     });
-    std::printf("threshold change -> selection, counters and the three plots repainted: %.1f ms mean, %.1f ms worst\n",
-                change.mean, change.worst);
-    const Stats select = timeEach(40, [&](int i) { window.session()->setThresholdMg(thresholds[i % 8] + 0.1 * i); });
+    std::printf(
+        "threshold change -> selection, counters and the three plots repainted: %.1f ms mean, %.1f "
+        "ms worst\n",
+        change.mean, change.worst);
+    const Stats select =
+        timeEach(40, [&](int i) { window.session()->setThresholdMg(thresholds[i % 8] + 0.1 * i); });
     const Stats timePaint = timeEach(20, [&](int) { paint(window.timePlot()); });
     const Stats sdPaint = timeEach(20, [&](int) { paint(window.sdPlot()); });
     const Stats histogramPaint = timeEach(20, [&](int) { paint(window.histogram()); });
-    std::printf("  (time plot %dx%d, SD plot %dx%d, histogram %dx%d)\n", window.timePlot()->width(), window.timePlot()->height(),
-                window.sdPlot()->width(), window.sdPlot()->height(), window.histogram()->width(), window.histogram()->height());
-    std::printf("  of which: selection and counters %.1f ms; repaint time plot %.1f, SD plot %.1f, histogram %.1f ms\n",
-                select.mean, timePaint.mean, sdPaint.mean, histogramPaint.mean);
+    std::printf("  (time plot %dx%d, SD plot %dx%d, histogram %dx%d)\n", window.timePlot()->width(),
+                window.timePlot()->height(), window.sdPlot()->width(), window.sdPlot()->height(),
+                window.histogram()->width(), window.histogram()->height());
+    std::printf(
+        "  of which: selection and counters %.1f ms; repaint time plot %.1f, SD plot %.1f, "
+        "histogram %.1f ms\n",
+        select.mean, timePaint.mean, sdPaint.mean, histogramPaint.mean);
     ViewRange* range = window.viewRange();
     const Stats zoom = timeEach(20, [&](int i) {
         range->zoomAround((range->fullStartS() + range->fullEndS()) / 2, i < 10 ? 0.5 : 2.0);
         app.processEvents();
         repaintAll(window);
     });
-    std::printf("zoom step (x2) -> plots rebuilt and repainted: %.1f ms mean, %.1f ms worst\n", zoom.mean, zoom.worst);
+    std::printf("zoom step (x2) -> plots rebuilt and repainted: %.1f ms mean, %.1f ms worst\n",
+                zoom.mean, zoom.worst);
     range->reset();
     const Stats pan = timeEach(20, [&](int i) {
         range->show(range->fullStartS() + i * 3600, range->fullStartS() + i * 3600 + 6 * 3600);
         app.processEvents();
         repaintAll(window);
     });
-    std::printf("pan over 6 h views -> plots rebuilt and repainted: %.1f ms mean, %.1f ms worst\n", pan.mean, pan.worst);
+    std::printf("pan over 6 h views -> plots rebuilt and repainted: %.1f ms mean, %.1f ms worst\n",
+                pan.mean, pan.worst);
     // Calibrate -> results shown (fit in the worker, results panel and sphere rebuilt), for
     // each method, on the simulation's still windows and then on every window.
     for (const double thresholdMg : {13.0, 1000.0}) {
@@ -157,13 +173,16 @@ int main(int argc, char** argv) {
             QElapsedTimer t;
             t.start();
             window.session()->calibrate();
-            while (window.session()->busy()) app.processEvents(QEventLoop::WaitForMoreEvents, 5);
+            while (window.session()->busy())
+                app.processEvents(QEventLoop::WaitForMoreEvents, 5);
             app.processEvents();
             repaintAll(window);
             (void)window.sphere()->view()->frame();
-            std::printf("Calibrate -> results shown, %s on %zu still windows: %.0f ms (%d iterations)\n",
-                        methodName(method), window.session()->still().windows.size(), t.nsecsElapsed() / 1e6,
-                        window.session()->result() ? window.session()->result()->iterations : -1);
+            std::printf(
+                "Calibrate -> results shown, %s on %zu still windows: %.0f ms (%d iterations)\n",
+                methodName(method), window.session()->still().windows.size(),
+                t.nsecsElapsed() / 1e6,
+                window.session()->result() ? window.session()->result()->iterations : -1);
         }
     }
     // The sphere view: the still means (raw and corrected) of every window, rotating.
@@ -179,9 +198,11 @@ int main(int argc, char** argv) {
     sphere->view()->setInteracting(true);  // as while the mouse drags
     const Stats moving = timeEach(30, rotate);
     sphere->view()->setInteracting(false);
-    std::printf("sphere view %dx%d, %d raw + %d corrected points: %.1f ms a frame (%.1f worst) with every point; "
-                "%.1f ms (%.1f worst) while the camera moves\n",
-                sphere->view()->width(), sphere->view()->height(), sphere->pointCount(0), sphere->pointCount(1), still.mean,
-                still.worst, moving.mean, moving.worst);
+    std::printf(
+        "sphere view %dx%d, %d raw + %d corrected points: %.1f ms a frame (%.1f worst) with every "
+        "point; "
+        "%.1f ms (%.1f worst) while the camera moves\n",
+        sphere->view()->width(), sphere->view()->height(), sphere->pointCount(0),
+        sphere->pointCount(1), still.mean, still.worst, moving.mean, moving.worst);
     return 0;
 }

@@ -26,7 +26,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+double seconds(Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+}
 
 struct Pass {
     double s = 1e9;
@@ -41,14 +43,17 @@ Pass decode(const std::string& path, bool features) {
         p.samples = extractFeatures(*reader, FeatureOptions{}).timeline.samples;
     } else {
         SampleChunk c;
-        while (reader->read(c)) p.samples += c.size();
+        while (reader->read(c))
+            p.samples += c.size();
     }
     p.s = seconds(start);
     return p;
 }
 
 void benchFormat(const char* format, double days, const std::filesystem::path& work, bool quick) {
-    const std::filesystem::path path = work / (std::string("bench-") + std::to_string(static_cast<int>(days * 24)) + "h-100hz." + format);
+    const std::filesystem::path path =
+        work /
+        (std::string("bench-") + std::to_string(static_cast<int>(days * 24)) + "h-100hz." + format);
     if (!std::filesystem::exists(path)) {
         SimulationOptions o;
         o.days = days;
@@ -56,9 +61,12 @@ void benchFormat(const char* format, double days, const std::filesystem::path& w
         if (std::string(format) == "gt3x") o.temperature = false;
         SimulatedRecording source(o);
         const auto start = Clock::now();
-        if (std::string(format) == "cwa") test::writeCwa(source, path.string());
-        else if (std::string(format) == "bin") test::writeGeneactivBin(source, path.string());
-        else test::writeGt3x(source, path.string());
+        if (std::string(format) == "cwa")
+            test::writeCwa(source, path.string());
+        else if (std::string(format) == "bin")
+            test::writeGeneactivBin(source, path.string());
+        else
+            test::writeGt3x(source, path.string());
         std::printf("  (wrote %s in %.1f s)\n", path.filename().c_str(), seconds(start));
     }
     const double mb = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
@@ -68,14 +76,18 @@ void benchFormat(const char* format, double days, const std::filesystem::path& w
             const Pass p = decode(path.string(), f == 1);
             if (p.s < best[f].s) best[f] = p;
         }
-    std::printf("%-5s %7.1f MB, %6.1f M samples: decode %6.1f M samples/s; decode + features %6.1f M samples/s (%.2f s)\n",
-                format, mb, best[0].samples / 1e6, best[0].samples / best[0].s / 1e6, best[1].samples / best[1].s / 1e6,
-                best[1].s);
+    std::printf(
+        "%-5s %7.1f MB, %6.1f M samples: decode %6.1f M samples/s; decode + features %6.1f M "
+        "samples/s (%.2f s)\n",
+        format, mb, best[0].samples / 1e6, best[0].samples / best[0].s / 1e6,
+        best[1].samples / best[1].s / 1e6, best[1].s);
 }
 
 // accelcal-cli calibrate on one file, as its own process.
-bench::ChildRun calibrateInChild(const std::filesystem::path& path, const std::filesystem::path& out) {
-    return bench::runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", path.string(), "--out", out.string()});
+bench::ChildRun calibrateInChild(const std::filesystem::path& path,
+                                 const std::filesystem::path& out) {
+    return bench::runChild(
+        {ACCELCAL_CLI, "calibrate", "--quiet", "--force", path.string(), "--out", out.string()});
 }
 
 // The files the readers once spent memory on: .gt3x gaps between records (the idle-sleep
@@ -103,23 +115,28 @@ void faults(const std::filesystem::path& work, bool quick) {
         {"fault-gap-20h.gt3x", {.gapFromBlock = middle, .gapS = 20 * 3600.0}},
         {"fault-gap-5d.gt3x", {.gapFromBlock = middle, .gapS = 5 * 86400.0}},
         {"fault-gap-60d.gt3x", {.gapFromBlock = middle, .gapS = 60 * 86400.0}},
-        {"fault-info-bomb.gt3x", {.infoPaddingBytes = (quick ? std::size_t(64) : std::size_t(1536)) << 20}},
+        {"fault-info-bomb.gt3x",
+         {.infoPaddingBytes = (quick ? std::size_t(64) : std::size_t(1536)) << 20}},
     };
     double baseline = 0;
     for (const Case& c : cases) {
         const std::filesystem::path path = write(c.name, c.faults);
         const bench::ChildRun r = calibrateInChild(path, work / "fault-results");
         if (baseline == 0) baseline = r.peakMb;
-        std::printf("faults %-22s %8.1f MB on disk: %.2f s, %4.0f MB peak (%.2fx the clean file), exit %d\n", c.name,
-                    std::filesystem::file_size(path) / 1e6, r.wallS, r.peakMb, r.peakMb / baseline, r.status);
+        std::printf(
+            "faults %-22s %8.1f MB on disk: %.2f s, %4.0f MB peak (%.2fx the clean file), exit "
+            "%d\n",
+            c.name, std::filesystem::file_size(path) / 1e6, r.wallS, r.peakMb, r.peakMb / baseline,
+            r.status);
     }
 }
 
 void endToEnd(const std::filesystem::path& work, double days) {
-    const std::filesystem::path path = work / ("bench-" + std::to_string(static_cast<int>(days * 24)) + "h-100hz.cwa");
+    const std::filesystem::path path =
+        work / ("bench-" + std::to_string(static_cast<int>(days * 24)) + "h-100hz.cwa");
     const bench::ChildRun r = calibrateInChild(path, work / "results");
-    std::printf("end-to-end calibrate %s: %.2f s wall, %.0f MB peak, exit %d\n", path.filename().c_str(), r.wallS,
-                r.peakMb, r.status);
+    std::printf("end-to-end calibrate %s: %.2f s wall, %.0f MB peak, exit %d\n",
+                path.filename().c_str(), r.wallS, r.peakMb, r.status);
 }
 
 }  // namespace
@@ -130,17 +147,23 @@ int main(int argc, char** argv) {
     std::filesystem::path work = "bench-data";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--quick") quick = true;
-        else if (a == "--work" && i + 1 < argc) work = argv[++i];
-        else if (a == "--only" && i + 1 < argc) only = argv[++i];
+        if (a == "--quick")
+            quick = true;
+        else if (a == "--work" && i + 1 < argc)
+            work = argv[++i];
+        else if (a == "--only" && i + 1 < argc)
+            only = argv[++i];
         else {
-            std::fprintf(stderr, "usage: accelcal-bench-readers [--quick] [--work DIR] [--only decode|faults]\n");
+            std::fprintf(
+                stderr,
+                "usage: accelcal-bench-readers [--quick] [--work DIR] [--only decode|faults]\n");
             return 2;
         }
     }
     std::filesystem::create_directories(work);
     const double week = quick ? 0.05 : 7;
-    std::printf("accelcal reader benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "", work.c_str());
+    std::printf("accelcal reader benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "",
+                work.c_str());
     if (only.empty() || only == "decode") {
         benchFormat("cwa", week, work, quick);
         benchFormat("gt3x", week, work, quick);

@@ -26,22 +26,24 @@ inline CliRun cli(const QStringList& args, const QStringList& without = {},
     QProcess p;
     if (inChild) p.setChildProcessModifier(inChild);
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    for (const QString& name : without) env.remove(name);
+    for (const QString& name : without)
+        env.remove(name);
     p.setProcessEnvironment(env);
     p.start(ACCELCAL_CLI, args);
     if (!p.waitForFinished(120000)) {
         p.kill();
         return {};
     }
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
 }
 
 /// The output of a recording in a results folder: DIR/<file name>.<tag><suffix>, where
 /// tag is the 8 hex digits of the recording's path (batch.h); "" when there is not
 /// exactly one.
 inline QString outputOf(const QString& dir, const QString& fileName, const QString& suffix) {
-    const QStringList found =
-        QDir(dir).entryList({fileName + ".????????" + suffix}, QDir::Files | QDir::Hidden, QDir::Name);
+    const QStringList found = QDir(dir).entryList({fileName + ".????????" + suffix},
+                                                  QDir::Files | QDir::Hidden, QDir::Name);
     return found.size() == 1 ? QDir(dir).filePath(found.front()) : QString();
 }
 

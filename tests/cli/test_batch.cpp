@@ -13,8 +13,8 @@
 #include "test_support.h"
 
 using accelcal::test::cli;
-using accelcal::test::outputOf;
 using accelcal::test::CliRun;
+using accelcal::test::outputOf;
 using accelcal::test::readJson;
 
 namespace {
@@ -30,17 +30,23 @@ QList<QStringList> readSummary(const QString& path) {
         bool quoted = false;
         for (int i = 0; i < line.size(); ++i) {
             const QChar c = line[i];
-            if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') field += c, ++i;
-            else if (c == '"') quoted = !quoted;
-            else if (c == ',' && !quoted) fields << field, field.clear();
-            else field += c;
+            if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+                field += c, ++i;
+            else if (c == '"')
+                quoted = !quoted;
+            else if (c == ',' && !quoted)
+                fields << field, field.clear();
+            else
+                field += c;
         }
         rows << (fields << field);
     }
     return rows;
 }
 
-QDateTime modified(const QString& path) { return QFileInfo(path).lastModified(); }
+QDateTime modified(const QString& path) {
+    return QFileInfo(path).lastModified();
+}
 
 }  // namespace
 
@@ -54,11 +60,12 @@ private slots:
         study_ = dir_.filePath("study");
         QDir().mkpath(study_);
         for (int seed = 1; seed <= 3; ++seed)
-            QCOMPARE(cli({"simulate", "--days", "1", "--rate", "10", "--seed", QString::number(seed), "--quiet",
-                          study_ + QString("/p%1.csv").arg(seed)})
+            QCOMPARE(cli({"simulate", "--days", "1", "--rate", "10", "--seed",
+                          QString::number(seed), "--quiet", study_ + QString("/p%1.csv").arg(seed)})
                          .exitCode,
                      0);
-        accelcal::test::writeText((study_ + "/p0-corrupt.csv").toStdString(), "time,x,y,z\n1,2,3\nnot,a,recording,at all\n");
+        accelcal::test::writeText((study_ + "/p0-corrupt.csv").toStdString(),
+                                  "time,x,y,z\n1,2,3\nnot,a,recording,at all\n");
     }
 
     void aFolderWithACorruptFileOnBothCores() {
@@ -76,7 +83,8 @@ private slots:
             QCOMPARE(rows[i][1], QString("calibrated"));
             QCOMPARE(rows[i][2], QString("yes"));
             QVERIFY(rows[i][5].toDouble() < 1.0);  // error after, mg
-            QVERIFY(QFileInfo::exists(rows[i][rows[0].indexOf("corrected")]));  // the corrected file
+            QVERIFY(
+                QFileInfo::exists(rows[i][rows[0].indexOf("corrected")]));  // the corrected file
             // The identifiability figures: a day of simulated wear is well determined.
             QVERIFY(rows[i][rows[0].indexOf("calibration_uncertainty_mg")].toDouble() < 1.0);
             QVERIFY(rows[i][rows[0].indexOf("distinct_orientations")].toInt() >= 20);
@@ -93,27 +101,32 @@ private slots:
         const QString single = dir_.filePath("out-single");
         QCOMPARE(cli({"calibrate", study_, "--out", single, "--quiet"}).exitCode, 1);
         const auto again = readSummary(single + "/accelcal-summary.csv");
-        for (int i = 2; i <= 4; ++i) QCOMPARE(again[i].mid(0, 8), rows[i].mid(0, 8));
+        for (int i = 2; i <= 4; ++i)
+            QCOMPARE(again[i].mid(0, 8), rows[i].mid(0, 8));
     }
 
     void upToDateResultsAreSkipped() {
         const QString out = dir_.filePath("out");
         const QString result = outputOf(out, "p1.csv", ".calibration.json");
         const QDateTime before = modified(result);
-        CliRun r = cli({"calibrate", study_ + "/p1.csv", study_ + "/p2.csv", "--out", out, "--corrected"});
+        CliRun r =
+            cli({"calibrate", study_ + "/p1.csv", study_ + "/p2.csv", "--out", out, "--corrected"});
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(r.out.count("up to date, skipped"), 2);
         QCOMPARE(modified(result), before);
         QCOMPARE(readSummary(out + "/accelcal-summary.csv")[1][1], QString("skipped"));
         // Other options make the old result stale; so does --force, and a newer input.
-        r = cli({"calibrate", study_ + "/p1.csv", "--out", out, "--corrected", "--threshold", "12"});
+        r = cli(
+            {"calibrate", study_ + "/p1.csv", "--out", out, "--corrected", "--threshold", "12"});
         QVERIFY(!r.out.contains("up to date"));
         QCOMPARE(readJson(result)["threshold_mg"].get<double>(), 12.0);
-        r = cli({"calibrate", study_ + "/p1.csv", "--out", out, "--corrected", "--threshold", "12", "--force"});
+        r = cli({"calibrate", study_ + "/p1.csv", "--out", out, "--corrected", "--threshold", "12",
+                 "--force"});
         QVERIFY(!r.out.contains("up to date"));
         QFile input(study_ + "/p2.csv");
         QVERIFY(input.open(QIODevice::ReadWrite));
-        QVERIFY(input.setFileTime(QDateTime::currentDateTime().addSecs(60), QFileDevice::FileModificationTime));
+        QVERIFY(input.setFileTime(QDateTime::currentDateTime().addSecs(60),
+                                  QFileDevice::FileModificationTime));
         input.close();
         r = cli({"calibrate", study_ + "/p2.csv", "--out", out, "--corrected"});
         QVERIFY2(!r.out.contains("up to date"), qPrintable(r.out));
@@ -123,28 +136,35 @@ private slots:
         // GGIR's CSV of a run over the study: each file gets its own row.
         const QString coefficients = dir_.filePath("out-single/accelcal-ggir-coefficients.csv");
         const QString out = dir_.filePath("given");
-        const CliRun r = cli({"calibrate", study_ + "/p3.csv", "--out", out, "--coefficients", coefficients, "--corrected"});
+        const CliRun r = cli({"calibrate", study_ + "/p3.csv", "--out", out, "--coefficients",
+                              coefficients, "--corrected"});
         QCOMPARE(r.exitCode, 0);
-        QVERIFY2(r.out.contains("coefficients from") && r.out.contains("applied"), qPrintable(r.out));
+        QVERIFY2(r.out.contains("coefficients from") && r.out.contains("applied"),
+                 qPrintable(r.out));
         const auto j = readJson(outputOf(out, "p3.csv", ".calibration.json"));
         QCOMPARE(j["method"].get<std::string>(), std::string("given"));
-        QVERIFY(j["coefficients_from"].get<std::string>().find("accelcal-ggir-coefficients.csv (row 3, p3.csv)") !=
-                std::string::npos);
-        const auto fitted = readJson(outputOf(dir_.filePath("out-single"), "p3.csv", ".calibration.json"));
+        QVERIFY(j["coefficients_from"].get<std::string>().find(
+                    "accelcal-ggir-coefficients.csv (row 3, p3.csv)") != std::string::npos);
+        const auto fitted =
+            readJson(outputOf(dir_.filePath("out-single"), "p3.csv", ".calibration.json"));
         for (int a = 0; a < 3; ++a)
-            QVERIFY(std::fabs(j["applied"]["scale"][a].get<double>() - fitted["applied"]["scale"][a].get<double>()) < 1e-12);
+            QVERIFY(std::fabs(j["applied"]["scale"][a].get<double>() -
+                              fitted["applied"]["scale"][a].get<double>()) < 1e-12);
         QVERIFY(j["accepted"].get<bool>());
         QVERIFY(QFileInfo::exists(outputOf(out, "p3.csv", ".corrected.csv")));
         // A file the CSV has no row for fails, naming both.
         QFile::copy(study_ + "/p1.csv", dir_.filePath("stranger.csv"));
-        const CliRun stranger = cli({"calibrate", dir_.filePath("stranger.csv"), "--out", out, "--coefficients", coefficients});
+        const CliRun stranger = cli({"calibrate", dir_.filePath("stranger.csv"), "--out", out,
+                                     "--coefficients", coefficients});
         QCOMPARE(stranger.exitCode, 1);
-        QVERIFY2(stranger.err.contains("stranger.csv") && stranger.err.contains("no row"), qPrintable(stranger.err));
+        QVERIFY2(stranger.err.contains("stranger.csv") && stranger.err.contains("no row"),
+                 qPrintable(stranger.err));
     }
 
     void aRefusedCalibrationWritesNoCorrectedFileUnlessForced() {
         const QString shortFile = dir_.filePath("lab.csv");
-        QCOMPARE(cli({"simulate", "--days", "0.02", "--rate", "10", "--quiet", shortFile}).exitCode, 0);
+        QCOMPARE(cli({"simulate", "--days", "0.02", "--rate", "10", "--quiet", shortFile}).exitCode,
+                 0);
         const QString out = dir_.filePath("refused");
         CliRun r = cli({"calibrate", shortFile, "--out", out, "--corrected"});
         QCOMPARE(r.exitCode, 0);
@@ -157,11 +177,18 @@ private slots:
 
     void listFilesAndSummarize() {
         const QString list = dir_.filePath("part-a.txt");
-        accelcal::test::writeText(list.toStdString(), "# part A of the study\n" + (study_ + "/p1.csv").toStdString() +
-                                                          "\n\n  " + (study_ + "/p2.csv").toStdString() + "  \n");
+        accelcal::test::writeText(list.toStdString(),
+                                  "# part A of the study\n" + (study_ + "/p1.csv").toStdString() +
+                                      "\n\n  " + (study_ + "/p2.csv").toStdString() + "  \n");
         const QString out = dir_.filePath("split");
-        QCOMPARE(cli({"calibrate", "--list", list, "--out", out, "--summary", "summary-a.csv", "--quiet"}).exitCode, 0);
-        QCOMPARE(cli({"calibrate", study_ + "/p3*", "--out", out, "--summary", "summary-b.csv", "--quiet"}).exitCode, 0);
+        QCOMPARE(cli({"calibrate", "--list", list, "--out", out, "--summary", "summary-a.csv",
+                      "--quiet"})
+                     .exitCode,
+                 0);
+        QCOMPARE(cli({"calibrate", study_ + "/p3*", "--out", out, "--summary", "summary-b.csv",
+                      "--quiet"})
+                     .exitCode,
+                 0);
         QCOMPARE(readSummary(out + "/summary-a.csv").size(), 3);
         // Each summary is of the whole folder: this run's file first (the quoted glob
         // matched p3.csv), then the results already there.
@@ -186,8 +213,10 @@ private slots:
         QCOMPARE(png.size(), QSize(1600, 1200));
         const auto j = readJson(outputOf(out, "p1.csv", ".calibration.json"));
         QCOMPARE(png.text("verdict"), QString("accepted"));
-        QCOMPARE(png.text("error_after_mg"), QString::number(j["error_after_mg"].get<double>(), 'f', 2));
-        QVERIFY(png.text("scale_z").startsWith(QString::number(j["scale"][2].get<double>(), 'f', 5)));
+        QCOMPARE(png.text("error_after_mg"),
+                 QString::number(j["error_after_mg"].get<double>(), 'f', 2));
+        QVERIFY(
+            png.text("scale_z").startsWith(QString::number(j["scale"][2].get<double>(), 'f', 5)));
         // The sphere was drawn (not the "cannot be drawn here" placeholder): orange points before.
         int orange = 0;
         for (int y = 547; y < 945; ++y)
@@ -220,7 +249,8 @@ private slots:
         left.removeAll("accelcal-summary.csv");
         left.removeAll("accelcal-ggir-coefficients.csv");
         left.removeAll("accelcal-biobank-files.csv");
-        QVERIFY2(left.isEmpty(), qPrintable(left.join(", ")));  // no result, no partial corrected file
+        QVERIFY2(left.isEmpty(),
+                 qPrintable(left.join(", ")));  // no result, no partial corrected file
         QCOMPARE(readSummary(out + "/accelcal-summary.csv")[1][1], QString("cancelled"));
     }
 };

@@ -19,7 +19,8 @@ class CliTest : public QObject {
 private slots:
     void initTestCase() {
         recording_ = dir_.filePath("day.csv");
-        const Run r = cli({"simulate", "--days", "1", "--rate", "20", "--seed", "5", "--quiet", recording_});
+        const Run r =
+            cli({"simulate", "--days", "1", "--rate", "20", "--seed", "5", "--quiet", recording_});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(QFileInfo::exists(recording_));
         QVERIFY(QFileInfo::exists(dir_.filePath("day.truth.json")));
@@ -31,12 +32,33 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains("accepted"), qPrintable(r.out));
         const auto j = readJson(outputOf(out, "day.csv", ".calibration.json"));
-        for (const char* key : {"file", "format", "samples", "sample_rate_hz", "duration_h", "window_s",
-                                "threshold_mg", "windows", "still_windows", "sphere", "method", "offset_g",
-                                "scale", "temperature_coefficient_g_per_c", "reference_temperature_c",
-                                "standard_error", "error_before_mg", "error_after_mg", "iterations",
-                                "accepted", "qc", "findings", "norm_mean_before_g", "norm_mean_after_g",
-                                "norm_sd_before_mg", "norm_sd_after_mg", "calibration_uncertainty_mg",
+        for (const char* key : {"file",
+                                "format",
+                                "samples",
+                                "sample_rate_hz",
+                                "duration_h",
+                                "window_s",
+                                "threshold_mg",
+                                "windows",
+                                "still_windows",
+                                "sphere",
+                                "method",
+                                "offset_g",
+                                "scale",
+                                "temperature_coefficient_g_per_c",
+                                "reference_temperature_c",
+                                "standard_error",
+                                "error_before_mg",
+                                "error_after_mg",
+                                "iterations",
+                                "accepted",
+                                "qc",
+                                "findings",
+                                "norm_mean_before_g",
+                                "norm_mean_after_g",
+                                "norm_sd_before_mg",
+                                "norm_sd_after_mg",
+                                "calibration_uncertainty_mg",
                                 "distinct_orientations"})
             QVERIFY2(j.contains(key), key);
         // The verdict first, as a code with its sentence; qc keeps the sentences.
@@ -64,7 +86,8 @@ private slots:
         for (int a = 0; a < 3; ++a) {
             const double s = truth["scale"][a].get<double>();
             const double k = truth["temperature_coefficient_g_per_c"][a].get<double>();
-            const double o = truth["offset_g"][a].get<double>() + (tm - truth["reference_temperature_c"].get<double>()) * k / s;
+            const double o = truth["offset_g"][a].get<double>() +
+                             (tm - truth["reference_temperature_c"].get<double>()) * k / s;
             QVERIFY(std::fabs(j["scale"][a].get<double>() - s) < 2e-4);
             QVERIFY(std::fabs(j["offset_g"][a].get<double>() - o) < 2e-4);
         }
@@ -72,14 +95,15 @@ private slots:
 
     void otherMethodsAndOptions() {
         const QString out = dir_.filePath("converged");
-        const Run r = cli({"calibrate", "--method", "converged", "--threshold", "12", "--window", "5",
-                           recording_, "--out", out});
+        const Run r = cli({"calibrate", "--method", "converged", "--threshold", "12", "--window",
+                           "5", recording_, "--out", out});
         QCOMPARE(r.exitCode, 0);
         const auto j = readJson(outputOf(out, "day.csv", ".calibration.json"));
         QCOMPARE(j["method"].get<std::string>(), std::string("converged"));
         QCOMPARE(j["threshold_mg"].get<double>(), 12.0);
         QCOMPARE(j["window_s"].get<double>(), 5.0);
-        QVERIFY(j["standard_error"]["scale"][0].get<double>() > 0);  // every method: from the jackknife
+        QVERIFY(j["standard_error"]["scale"][0].get<double>() >
+                0);  // every method: from the jackknife
         QVERIFY(j["accepted"].get<bool>());
     }
 
@@ -97,13 +121,16 @@ private slots:
         const QStringList lines = r.err.trimmed().split('\n');
         QCOMPARE(lines.size(), 2);  // one line per failed file, each naming it
         QVERIFY2(lines[0].contains("broken.csv"), qPrintable(r.err));
-        QVERIFY2(lines[1].contains("missing.csv") && lines[1].contains("no such file"), qPrintable(r.err));
+        QVERIFY2(lines[1].contains("missing.csv") && lines[1].contains("no such file"),
+                 qPrintable(r.err));
         QVERIFY(QFileInfo::exists(outputOf(out, "day.csv", ".calibration.json")));
         QVERIFY(!QFileInfo::exists(outputOf(out, "broken.csv", ".calibration.json")));
         // The result, the run's summary, its GGIR CSV and biobank files.csv: no partial files.
-        QCOMPARE(QDir(out).entryList(QDir::Files),
-                 QStringList({"accelcal-biobank-files.csv", "accelcal-ggir-coefficients.csv", "accelcal-summary.csv",
-                              QFileInfo(outputOf(out, "day.csv", ".calibration.json")).fileName()}));
+        QCOMPARE(
+            QDir(out).entryList(QDir::Files),
+            QStringList({"accelcal-biobank-files.csv", "accelcal-ggir-coefficients.csv",
+                         "accelcal-summary.csv",
+                         QFileInfo(outputOf(out, "day.csv", ".calibration.json")).fileName()}));
     }
 
     // A list of stretches excluded by hand (as the desktop application saves it): their
@@ -114,22 +141,27 @@ private slots:
                                   "start,end,reason\n# the first morning, off the wrist\n"
                                   "2026-01-05 06:00:00,2026-01-05 10:00:00,not worn\n");
         const QString out = dir_.filePath("excluded");
-        QCOMPARE(cli({"calibrate", recording_, "--out", out, "--exclude", list, "--quiet"}).exitCode, 0);
+        QCOMPARE(
+            cli({"calibrate", recording_, "--out", out, "--exclude", list, "--quiet"}).exitCode, 0);
         const auto j = readJson(outputOf(out, "day.csv", ".calibration.json"));
         QCOMPARE(j["excluded_windows"].get<int>(), 4 * 360);
-        QCOMPARE(j["options"]["exclusions"][0]["reason"].get<std::string>(), std::string("not worn"));
-        const auto all = readJson(outputOf(dir_.filePath("results"), "day.csv", ".calibration.json"));
+        QCOMPARE(j["options"]["exclusions"][0]["reason"].get<std::string>(),
+                 std::string("not worn"));
+        const auto all =
+            readJson(outputOf(dir_.filePath("results"), "day.csv", ".calibration.json"));
         QVERIFY(j["complete_windows"].get<int>() <= all["complete_windows"].get<int>() - 4 * 360);
         accelcal::test::writeText(list.toStdString(), "2026-01-05 10:00:00,2026-01-05 06:00:00\n");
         const Run bad = cli({"calibrate", recording_, "--out", out, "--exclude", list});
         QCOMPARE(bad.exitCode, 2);
-        QVERIFY2(bad.err.contains("ends before it starts") && bad.err.contains("line 1"), qPrintable(bad.err));
+        QVERIFY2(bad.err.contains("ends before it starts") && bad.err.contains("line 1"),
+                 qPrintable(bad.err));
     }
 
     void refusedCalibrationIsAResult() {
         // A 20 minute recording: too short, refused, but processed.
         const QString shortFile = dir_.filePath("short.csv");
-        QCOMPARE(cli({"simulate", "--days", "0.014", "--rate", "10", "--quiet", shortFile}).exitCode, 0);
+        QCOMPARE(
+            cli({"simulate", "--days", "0.014", "--rate", "10", "--quiet", shortFile}).exitCode, 0);
         const QString out = dir_.filePath("short-results");
         const Run r = cli({"calibrate", shortFile, "--out", out});
         QCOMPARE(r.exitCode, 0);
@@ -141,15 +173,23 @@ private slots:
         QVERIFY(j["qc"].dump().find("too short") != std::string::npos);
         QCOMPARE(j["findings"][0]["code"].get<std::string>(), std::string("not_calibrated"));
         QCOMPARE(j["findings"][1]["code"].get<std::string>(), std::string("too_short"));
-        QVERIFY(j["calibration_uncertainty_mg"].is_null());  // no fit, nothing to be uncertain about
+        QVERIFY(
+            j["calibration_uncertainty_mg"].is_null());  // no fit, nothing to be uncertain about
     }
 
     void usageErrors() {
-        QCOMPARE(cli({"calibrate", recording_}).exitCode, 2);  // no --out: never next to the input unasked
-        QCOMPARE(cli({"calibrate", "--method", "magic", recording_, "--out", dir_.path()}).exitCode, 2);
-        QCOMPARE(cli({"calibrate", "--threshold", "abc", recording_, "--out", dir_.path()}).exitCode, 2);
-        QCOMPARE(cli({"calibrate", "--max-uncertainty-mg", "-1", recording_, "--out", dir_.path()}).exitCode, 2);
-        QCOMPARE(cli({"calibrate", "--min-orientations", "0", recording_, "--out", dir_.path()}).exitCode, 2);
+        QCOMPARE(cli({"calibrate", recording_}).exitCode,
+                 2);  // no --out: never next to the input unasked
+        QCOMPARE(cli({"calibrate", "--method", "magic", recording_, "--out", dir_.path()}).exitCode,
+                 2);
+        QCOMPARE(
+            cli({"calibrate", "--threshold", "abc", recording_, "--out", dir_.path()}).exitCode, 2);
+        QCOMPARE(cli({"calibrate", "--max-uncertainty-mg", "-1", recording_, "--out", dir_.path()})
+                     .exitCode,
+                 2);
+        QCOMPARE(cli({"calibrate", "--min-orientations", "0", recording_, "--out", dir_.path()})
+                     .exitCode,
+                 2);
         QCOMPARE(cli({"frobnicate"}).exitCode, 2);
         const Run r = cli({"calibrate", "--bogus", recording_, "--out", dir_.path()});
         QCOMPARE(r.exitCode, 2);

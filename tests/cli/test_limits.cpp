@@ -30,7 +30,9 @@ class LimitsTest : public QObject {
 private slots:
     void aMonthAt100HzCalibratesInFlatMemory() {
 #ifdef ACCELCAL_ASAN
-        QSKIP("AddressSanitizer reserves terabytes of address space: no address-space limit can be set");
+        QSKIP(
+            "AddressSanitizer reserves terabytes of address space: no address-space limit can be "
+            "set");
 #endif
         SimulationOptions o;
         o.days = 30;
@@ -47,19 +49,24 @@ private slots:
               QFileInfo(path).size() / 1e9, static_cast<unsigned long long>(samples), writtenS);
 
         constexpr rlim_t kAddressSpace = 1ull << 30;
-        QVERIFY2(bytesToHold(samples, true) > 3 * kAddressSpace, "the recording is larger than the memory allowed");
+        QVERIFY2(bytesToHold(samples, true) > 3 * kAddressSpace,
+                 "the recording is larger than the memory allowed");
         t.restart();
-        const auto run = test::cli({"calibrate", path, "--out", dir_.filePath("out"), "--quiet"}, {}, [] {
-            const rlimit limit{kAddressSpace, kAddressSpace};
-            setrlimit(RLIMIT_AS, &limit);
-        });
+        const auto run =
+            test::cli({"calibrate", path, "--out", dir_.filePath("out"), "--quiet"}, {}, [] {
+                const rlimit limit{kAddressSpace, kAddressSpace};
+                setrlimit(RLIMIT_AS, &limit);
+            });
         const double calibratedS = t.elapsed() / 1000.0;
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
         rusage usage{};
         getrusage(RUSAGE_CHILDREN, &usage);  // the largest child's peak: accelcal-cli's
-        qInfo("calibrated in %.1f s (%.0f M samples/s) within a 1 GB address-space limit; peak resident %.0f MB",
-              calibratedS, samples / calibratedS / 1e6, usage.ru_maxrss / 1024.0);
-        const auto result = test::readJson(test::outputOf(dir_.filePath("out"), "month.cwa", ".calibration.json"));
+        qInfo(
+            "calibrated in %.1f s (%.0f M samples/s) within a 1 GB address-space limit; peak "
+            "resident %.0f MB",
+            calibratedS, samples / calibratedS / 1e6, usage.ru_maxrss / 1024.0);
+        const auto result =
+            test::readJson(test::outputOf(dir_.filePath("out"), "month.cwa", ".calibration.json"));
         QVERIFY2(result["accepted"].get<bool>(), qPrintable(QString::fromStdString(result.dump())));
         QFile::remove(path);
     }

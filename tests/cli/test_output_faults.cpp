@@ -30,7 +30,9 @@ std::function<void()> fileSizeLimit(rlim_t bytes) {
 }
 
 /// The files in dir; a partial file shows as *.partial-*.
-QStringList filesIn(const QString& dir) { return QDir(dir).entryList(QDir::Files | QDir::Hidden); }
+QStringList filesIn(const QString& dir) {
+    return QDir(dir).entryList(QDir::Files | QDir::Hidden);
+}
 
 }  // namespace
 
@@ -44,15 +46,17 @@ class OutputFaultsTest : public QObject {
     // A run that fails while writing the input's output with this suffix: its error names
     // the file and the reason; nothing half-written, and no output without its result, is
     // left in the folder; the input is unchanged.
-    void expectCleanFailure(const accelcal::test::CliRun& run, const QString& folder, const QString& suffix,
-                            const QString& reason) {
+    void expectCleanFailure(const accelcal::test::CliRun& run, const QString& folder,
+                            const QString& suffix, const QString& reason) {
         QCOMPARE(run.exitCode, 1);
-        QVERIFY2(run.err.contains(folder + "/input.csv.") && run.err.contains(suffix + ":") && run.err.contains(reason),
+        QVERIFY2(run.err.contains(folder + "/input.csv.") && run.err.contains(suffix + ":") &&
+                     run.err.contains(reason),
                  qPrintable(run.err));
         for (const QString& name : filesIn(folder)) {
             QVERIFY2(!name.contains(".partial-"), qPrintable(name));
             QVERIFY2(!name.endsWith(suffix), qPrintable("the file that failed exists: " + name));
-            QVERIFY2(!name.endsWith(".calibration.json"), qPrintable("a result of a failed run: " + name));
+            QVERIFY2(!name.endsWith(".calibration.json"),
+                     qPrintable("a result of a failed run: " + name));
         }
         QCOMPARE(sha256(input_), inputSum_);
     }
@@ -75,15 +79,17 @@ private slots:
                              fileSizeLimit(1 << 20));
         expectCleanFailure(run, folder, ".corrected.csv", "File too large");
         // The same run with room to write succeeds: the limit was the only problem.
-        const auto again = cli({"calibrate", input_, "--out", folder, "--corrected", "--quiet", "--force"});
+        const auto again =
+            cli({"calibrate", input_, "--out", folder, "--corrected", "--quiet", "--force"});
         QVERIFY2(again.exitCode == 0, qPrintable(again.err));
         QVERIFY(QFileInfo(outputOf(folder, "input.csv", ".corrected.csv")).size() > (1 << 20));
     }
 
     void gzipExportHitsAFileSizeLimit() {
         const QString folder = out("limit-gzip");
-        const auto run = cli({"calibrate", input_, "--out", folder, "--corrected", "--gzip", "--quiet"}, {},
-                             fileSizeLimit(256 << 10));
+        const auto run =
+            cli({"calibrate", input_, "--out", folder, "--corrected", "--gzip", "--quiet"}, {},
+                fileSizeLimit(256 << 10));
         expectCleanFailure(run, folder, ".corrected.csv.gz", "File too large");
     }
 
@@ -100,7 +106,9 @@ private slots:
         const QString folder = out("full-disk");
         QVERIFY(QDir().mkpath(folder));
         if (::mount("tmpfs", folder.toLocal8Bit().constData(), "tmpfs", 0, "size=2m") != 0)
-            QSKIP("cannot mount a tmpfs here (needs root); the file-size limit tests cover the same paths");
+            QSKIP(
+                "cannot mount a tmpfs here (needs root); the file-size limit tests cover the same "
+                "paths");
         const auto run = cli({"calibrate", input_, "--out", folder, "--corrected", "--quiet"});
         expectCleanFailure(run, folder, ".corrected.csv", "No space left on device");
         // Fill what is left, then the report cannot be written either.
@@ -108,12 +116,15 @@ private slots:
             QFile filler(folder + "/filler");
             QVERIFY(filler.open(QIODevice::WriteOnly));
             const QByteArray block(64 << 10, 'x');
-            while (filler.write(block) == block.size()) {}
+            while (filler.write(block) == block.size()) {
+            }
         }
-        const auto report = cli({"calibrate", input_, "--out", folder, "--report", "--quiet", "--force"});
+        const auto report =
+            cli({"calibrate", input_, "--out", folder, "--report", "--quiet", "--force"});
         QCOMPARE(report.exitCode, 1);
         QVERIFY2(report.err.contains("No space left on device"), qPrintable(report.err));
-        for (const QString& name : filesIn(folder)) QVERIFY2(!name.contains(".partial-"), qPrintable(name));
+        for (const QString& name : filesIn(folder))
+            QVERIFY2(!name.contains(".partial-"), qPrintable(name));
         QVERIFY(!QFileInfo::exists(outputOf(folder, "input.csv", ".report.png")));
         QCOMPARE(sha256(input_), inputSum_);
         QVERIFY(::umount(folder.toLocal8Bit().constData()) == 0);

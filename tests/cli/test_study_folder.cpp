@@ -23,9 +23,13 @@ using accelcal::test::sha256;
 
 namespace {
 
-QStringList filesIn(const QString& dir) { return QDir(dir).entryList(QDir::Files | QDir::Hidden, QDir::Name); }
+QStringList filesIn(const QString& dir) {
+    return QDir(dir).entryList(QDir::Files | QDir::Hidden, QDir::Name);
+}
 
-QStringList partialsIn(const QString& dir) { return QDir(dir).entryList({"*.partial-*"}, QDir::Files | QDir::Hidden); }
+QStringList partialsIn(const QString& dir) {
+    return QDir(dir).entryList({"*.partial-*"}, QDir::Files | QDir::Hidden);
+}
 
 // Rows of a CSV without quoted commas (the GGIR CSV's file names, our summaries' paths).
 QStringList dataLines(const QString& path) {
@@ -37,10 +41,13 @@ QStringList dataLines(const QString& path) {
 }
 
 std::array<double, 3> offsets(const nlohmann::json& result) {
-    return {result["offset_g"][0].get<double>(), result["offset_g"][1].get<double>(), result["offset_g"][2].get<double>()};
+    return {result["offset_g"][0].get<double>(), result["offset_g"][1].get<double>(),
+            result["offset_g"][2].get<double>()};
 }
 
-QString canonical(const QString& path) { return QFileInfo(path).canonicalFilePath(); }
+QString canonical(const QString& path) {
+    return QFileInfo(path).canonicalFilePath();
+}
 
 // Sets a file's modification time (as cp -p keeps one).
 void setModified(const QString& path, const QDateTime& when) {
@@ -66,15 +73,16 @@ class StudyFolderTest : public QObject {
     QTemporaryDir dir_;
     QString siteA_, siteB_;  // siteA/P01.csv and siteB/P01.csv: two recordings, one name
     std::array<double, 3> offsetsA_{}, offsetsB_{};  // each fitted alone, in its own folder
-    QString study_;          // p1..p3.csv
-    QString big_;            // two days at 50 Hz: its corrected export takes a while
+    QString study_;                                  // p1..p3.csv
+    QString big_;  // two days at 50 Hz: its corrected export takes a while
 
     QString path(const QString& name) { return dir_.filePath(name); }
 
     // Each P01.csv's result in the folder is its own: the stored path is its path and the
     // coefficients are those it gets alone.
     void checkOwnResults(const QString& out) {
-        const QStringList results = QDir(out).entryList({"P01.csv.*.calibration.json"}, QDir::Files);
+        const QStringList results =
+            QDir(out).entryList({"P01.csv.*.calibration.json"}, QDir::Files);
         QCOMPARE(results.size(), 2);
         int matched = 0;
         for (const QString& name : results) {
@@ -83,7 +91,8 @@ class StudyFolderTest : public QObject {
             const auto fitted = offsets(j);
             const auto& expected = input == canonical(siteA_) ? offsetsA_ : offsetsB_;
             QVERIFY2(input == canonical(siteA_) || input == canonical(siteB_), qPrintable(input));
-            for (int a = 0; a < 3; ++a) QCOMPARE(fitted[a], expected[a]);
+            for (int a = 0; a < 3; ++a)
+                QCOMPARE(fitted[a], expected[a]);
             ++matched;
         }
         QCOMPARE(matched, 2);
@@ -97,8 +106,11 @@ private slots:
         siteA_ = path("siteA/P01.csv");
         siteB_ = path("siteB/P01.csv");
         // Different seeds: different miscalibrations, so a swapped result shows.
-        QCOMPARE(cli({"simulate", "--days", "1", "--rate", "10", "--seed", "1", "-q", siteA_}).exitCode, 0);
-        QCOMPARE(cli({"simulate", "--days", "1", "--rate", "10", "--seed", "2", "--offset", "0.03,-0.02,0.01", "-q", siteB_})
+        QCOMPARE(
+            cli({"simulate", "--days", "1", "--rate", "10", "--seed", "1", "-q", siteA_}).exitCode,
+            0);
+        QCOMPARE(cli({"simulate", "--days", "1", "--rate", "10", "--seed", "2", "--offset",
+                      "0.03,-0.02,0.01", "-q", siteB_})
                      .exitCode,
                  0);
         QCOMPARE(cli({"calibrate", siteA_, "-o", path("alone-A"), "-q"}).exitCode, 0);
@@ -109,8 +121,8 @@ private slots:
         study_ = path("study");
         QDir().mkpath(study_);
         for (int seed = 1; seed <= 3; ++seed)
-            QCOMPARE(cli({"simulate", "--days", "1", "--rate", "10", "--seed", QString::number(seed + 10), "-q",
-                          study_ + QString("/p%1.csv").arg(seed)})
+            QCOMPARE(cli({"simulate", "--days", "1", "--rate", "10", "--seed",
+                          QString::number(seed + 10), "-q", study_ + QString("/p%1.csv").arg(seed)})
                          .exitCode,
                      0);
         big_ = path("big/week.csv");
@@ -123,7 +135,8 @@ private slots:
         QCOMPARE(cli({"calibrate", siteA_, "-o", out, "-q"}).exitCode, 0);
         const CliRun second = cli({"calibrate", siteB_, "-o", out});
         QCOMPARE(second.exitCode, 0);
-        QVERIFY2(!second.out.contains("up to date"), qPrintable(second.out));  // was: skipped, given A's result
+        QVERIFY2(!second.out.contains("up to date"),
+                 qPrintable(second.out));  // was: skipped, given A's result
         checkOwnResults(out);
         // GGIR picks a row by file name alone: neither gets one, and the run says why.
         QVERIFY2(second.err.contains("no row for P01.csv"), qPrintable(second.err));
@@ -164,7 +177,8 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(!r.out.contains("up to date"), qPrintable(r.out));
         const auto fitted = offsets(readJson(outputOf(out, "P01.csv", ".calibration.json")));
-        for (int a = 0; a < 3; ++a) QCOMPARE(fitted[a], offsetsB_[a]);
+        for (int a = 0; a < 3; ++a)
+            QCOMPARE(fitted[a], offsetsB_[a]);
         // Same size and time, another last block: still not the same recording.
         {
             QFile f(input);
@@ -194,7 +208,8 @@ private slots:
         const QByteArray namedBefore = sha256(named);
         r = cli({"calibrate", named, "-o", path("siteA")});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains("the summary (--summary) would be written over the input"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("the summary (--summary) would be written over the input"),
+                 qPrintable(r.err));
         QCOMPARE(sha256(named), namedBefore);
         QVERIFY(QFile::remove(named));
         // The GGIR CSV a run applies is not the one it rebuilds.
@@ -202,7 +217,9 @@ private slots:
                  path("alone-A/accelcal-ggir-coefficients.csv")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("coefficient file"), qPrintable(r.err));
-        QVERIFY(filesIn(path("siteA")).filter("calibration.json").isEmpty());  // refused before anything ran
+        QVERIFY(filesIn(path("siteA"))
+                    .filter("calibration.json")
+                    .isEmpty());  // refused before anything ran
     }
 
     // The GGIR CSV is every result in the folder: a subset run, a Ctrl-C or a SIGTERM in a
@@ -213,24 +230,28 @@ private slots:
         const QStringList all = dataLines(out + "/accelcal-ggir-coefficients.csv");
         QCOMPARE(all.size(), 3);
         QCOMPARE(cli({"calibrate", study_ + "/p2.csv", "-o", out, "-q", "--force"}).exitCode, 0);
-        QCOMPARE(dataLines(out + "/accelcal-ggir-coefficients.csv"), all);  // the same rows, in the same order
+        QCOMPARE(dataLines(out + "/accelcal-ggir-coefficients.csv"),
+                 all);  // the same rows, in the same order
         // A re-run with a slow export, stopped while it writes.
         QVERIFY(QFile::copy(big_, study_ + "/p4.csv"));
         for (const int signal : {SIGINT, SIGTERM}) {
             QProcess p;
-            QVERIFY2(startAndWaitForWriting(p, {"calibrate", study_, "-o", out, "--force", "--corrected"}, out),
+            QVERIFY2(startAndWaitForWriting(
+                         p, {"calibrate", study_, "-o", out, "--force", "--corrected"}, out),
                      "the run never wrote");
             ::kill(static_cast<pid_t>(p.processId()), signal);
             QVERIFY(p.waitForFinished(60000));
             QCOMPARE(p.exitCode(), 130);
             QVERIFY(partialsIn(out).isEmpty());
             const QStringList rows = dataLines(out + "/accelcal-ggir-coefficients.csv");
-            for (const QString& row : all) QVERIFY2(rows.contains(row), qPrintable(QString::number(signal) + ": " + row));
+            for (const QString& row : all)
+                QVERIFY2(rows.contains(row), qPrintable(QString::number(signal) + ": " + row));
             const QString summary = QString::fromUtf8([&] {
                 QFile f(out + "/accelcal-summary.csv");
                 return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
             }());
-            QVERIFY2(summary.contains(",cancelled,") || summary.contains("interrupted"), qPrintable(summary));
+            QVERIFY2(summary.contains(",cancelled,") || summary.contains("interrupted"),
+                     qPrintable(summary));
         }
         QVERIFY(QFile::remove(study_ + "/p4.csv"));
     }
@@ -242,30 +263,37 @@ private slots:
     void ggirRowsAreOnesGgirMatches() {
         const QString in = path("ggir-names"), out = path("ggir-names-out");
         QDir().mkpath(in);
-        for (const QString& name : {QString("meta_p.csv"), QString("q\"uote.csv"), QString("strict.csv")})
+        for (const QString& name :
+             {QString("meta_p.csv"), QString("q\"uote.csv"), QString("strict.csv")})
             QVERIFY(QFile::copy(study_ + "/p1.csv", in + "/" + name));
         CliRun r = cli({"calibrate", in + "/meta_p.csv", in + "/q\"uote.csv", "-o", out, "-q"});
         QCOMPARE(r.exitCode, 0);
-        QVERIFY2(r.err.contains("no row for meta_p.csv") && r.err.contains("meta_"), qPrintable(r.err));
-        r = cli({"calibrate", in + "/strict.csv", "-o", out, "-q", "--accept-mg", "0.1"});  // refused
+        QVERIFY2(r.err.contains("no row for meta_p.csv") && r.err.contains("meta_"),
+                 qPrintable(r.err));
+        r = cli(
+            {"calibrate", in + "/strict.csv", "-o", out, "-q", "--accept-mg", "0.1"});  // refused
         QCOMPARE(r.exitCode, 0);
         QStringList rows = dataLines(out + "/accelcal-ggir-coefficients.csv");
         QCOMPARE(rows.size(), 2);
-        QVERIFY2(rows[0].startsWith("q\"uote.csv,"), qPrintable(rows[0]));  // bare, as fread reads it back
-        QVERIFY2(rows[1].startsWith("\"strict.csv\",1,1,1,0,0,0,"), qPrintable(rows[1]));  // identity
+        QVERIFY2(rows[0].startsWith("q\"uote.csv,"),
+                 qPrintable(rows[0]));  // bare, as fread reads it back
+        QVERIFY2(rows[1].startsWith("\"strict.csv\",1,1,1,0,0,0,"),
+                 qPrintable(rows[1]));  // identity
         r = cli({"summarize", out, "--ggir-csv-accepted-only"});
         QCOMPARE(r.exitCode, 0);
         rows = dataLines(out + "/accelcal-ggir-coefficients.csv");
         QCOMPARE(rows.size(), 1);
         QVERIFY(rows[0].startsWith("q\"uote.csv,"));
-        QCOMPARE(cli({"calibrate", in + "/strict.csv", "-o", out, "-q", "--accept-mg", "0.1", "--ggir-csv-accepted-only"})
+        QCOMPARE(cli({"calibrate", in + "/strict.csv", "-o", out, "-q", "--accept-mg", "0.1",
+                      "--ggir-csv-accepted-only"})
                      .exitCode,
                  0);
         QCOMPARE(dataLines(out + "/accelcal-ggir-coefficients.csv"), rows);
         // biobank's files.csv: the accepted ones by path, whatever their names.
         const QStringList biobank = dataLines(out + "/accelcal-biobank-files.csv");
         QCOMPARE(biobank.size(), 2);
-        QVERIFY2(biobank[0].startsWith(canonical(in + "/meta_p.csv") + ","), qPrintable(biobank[0]));
+        QVERIFY2(biobank[0].startsWith(canonical(in + "/meta_p.csv") + ","),
+                 qPrintable(biobank[0]));
     }
 
     // --coefficients DIR chooses by device serial; the rules around it are checked first.
@@ -279,12 +307,15 @@ private slots:
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("--any-device goes with --coefficients"), qPrintable(r.err));
         // A CSV does not say its device serial: nothing in the folder can be chosen for it.
-        r = cli({"calibrate", study_ + "/p2.csv", "-o", path("by-serial-2"), "--coefficients", out});
+        r = cli(
+            {"calibrate", study_ + "/p2.csv", "-o", path("by-serial-2"), "--coefficients", out});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("does not say its device serial"), qPrintable(r.err));
         // --still-points writes each recording's table; --pool fits another's with it.
         const QString tables = path("tables");
-        QCOMPARE(cli({"calibrate", study_ + "/p1.csv", "-o", tables, "-q", "--still-points"}).exitCode, 0);
+        QCOMPARE(
+            cli({"calibrate", study_ + "/p1.csv", "-o", tables, "-q", "--still-points"}).exitCode,
+            0);
         const QString table = outputOf(tables, "p1.csv", ".still-points.csv");
         QVERIFY(!table.isEmpty());
         QVERIFY(dataLines(table).size() > 100);
@@ -293,9 +324,11 @@ private slots:
         const auto pooled = readJson(outputOf(tables, "p2.csv", ".calibration.json"));
         QCOMPARE(pooled["options"]["pool"][0].get<std::string>(), table.toStdString());
         bool saysPooled = false;
-        for (const auto& f : pooled["findings"]) saysPooled = saysPooled || f["code"] == "pooled";
+        for (const auto& f : pooled["findings"])
+            saysPooled = saysPooled || f["code"] == "pooled";
         QVERIFY(saysPooled);
-        r = cli({"calibrate", study_ + "/p2.csv", "-o", tables, "--pool", table, "--coefficients", table});
+        r = cli({"calibrate", study_ + "/p2.csv", "-o", tables, "--pool", table, "--coefficients",
+                 table});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("exclude each other"), qPrintable(r.err));
         r = cli({"calibrate", study_ + "/p1.csv", "-o", tables, "--still-points", "--pool", table});
@@ -313,20 +346,25 @@ private slots:
             std::vector<int> sent;
             std::vector<int> exitCodes;
         };
-        const Case cases[] = {{"SIGTERM", {SIGTERM}, {130}},
-                              {"SIGHUP", {SIGHUP}, {130}},
-                              {"SIGTERM and SIGHUP", {SIGTERM, SIGHUP}, {128 + SIGTERM, 128 + SIGHUP}},
-                              {"double SIGINT", {SIGINT, SIGINT}, {130}}};
+        const Case cases[] = {
+            {"SIGTERM", {SIGTERM}, {130}},
+            {"SIGHUP", {SIGHUP}, {130}},
+            {"SIGTERM and SIGHUP", {SIGTERM, SIGHUP}, {128 + SIGTERM, 128 + SIGHUP}},
+            {"double SIGINT", {SIGINT, SIGINT}, {130}}};
         for (const Case& c : cases) {
             const QString out = path(QString("signal-%1").arg(c.name).replace(' ', '-'));
             QProcess p;
-            QVERIFY2(startAndWaitForWriting(p, {"calibrate", big_, "-o", out, "--gzip"}, out), c.name);
-            for (const int s : c.sent) ::kill(static_cast<pid_t>(p.processId()), s);
+            QVERIFY2(startAndWaitForWriting(p, {"calibrate", big_, "-o", out, "--gzip"}, out),
+                     c.name);
+            for (const int s : c.sent)
+                ::kill(static_cast<pid_t>(p.processId()), s);
             QVERIFY(p.waitForFinished(60000));
             QVERIFY2(p.exitStatus() == QProcess::NormalExit, c.name);
-            QVERIFY2(std::find(c.exitCodes.begin(), c.exitCodes.end(), p.exitCode()) != c.exitCodes.end(),
+            QVERIFY2(std::find(c.exitCodes.begin(), c.exitCodes.end(), p.exitCode()) !=
+                         c.exitCodes.end(),
                      qPrintable(QString("%1: exit %2").arg(c.name).arg(p.exitCode())));
-            QVERIFY2(partialsIn(out).isEmpty(), qPrintable(QString(c.name) + ": " + partialsIn(out).join(", ")));
+            QVERIFY2(partialsIn(out).isEmpty(),
+                     qPrintable(QString(c.name) + ": " + partialsIn(out).join(", ")));
             QVERIFY(filesIn(out).filter(".corrected.csv").isEmpty());
         }
     }
@@ -349,21 +387,24 @@ private slots:
 
     void filesFollowTheUmask() {
         const QString out = path("private");
-        const CliRun r = cli({"calibrate", siteA_, "-o", out, "-q", "--corrected"}, {}, [] { ::umask(077); });
+        const CliRun r =
+            cli({"calibrate", siteA_, "-o", out, "-q", "--corrected"}, {}, [] { ::umask(077); });
         QCOMPARE(r.exitCode, 0);
         const QStringList files = filesIn(out);
         QVERIFY(files.size() >= 4);  // result, corrected, summary, GGIR CSV (and the locks)
         for (const QString& name : files) {
             struct stat st {};
             QVERIFY(::stat(QDir(out).filePath(name).toLocal8Bit().constData(), &st) == 0);
-            QVERIFY2((st.st_mode & 0777) == 0600, qPrintable(name + QString(" %1").arg(st.st_mode & 0777, 0, 8)));
+            QVERIFY2((st.st_mode & 0777) == 0600,
+                     qPrintable(name + QString(" %1").arg(st.st_mode & 0777, 0, 8)));
         }
         const mode_t mask = ::umask(022);
         ::umask(mask);
         const QString open = path("shared");
         QCOMPARE(cli({"calibrate", siteA_, "-o", open, "-q"}).exitCode, 0);
         struct stat st {};
-        QVERIFY(::stat(outputOf(open, "P01.csv", ".calibration.json").toLocal8Bit().constData(), &st) == 0);
+        QVERIFY(::stat(outputOf(open, "P01.csv", ".calibration.json").toLocal8Bit().constData(),
+                       &st) == 0);
         QCOMPARE(st.st_mode & 0777, 0666 & ~mask);
     }
 
@@ -375,8 +416,9 @@ private slots:
         QDir().mkpath(path("subject"));
         {
             accelcal::SimulatedRecording source(o);
-            accelcal::test::writeGt3x(source, input.toStdString(),
-                                      {.headerText = "Jane Doe\r\nSex: Female\r\nHeight: 171\r\nMass: 64\r\nAge: 37"});
+            accelcal::test::writeGt3x(
+                source, input.toStdString(),
+                {.headerText = "Jane Doe\r\nSex: Female\r\nHeight: 171\r\nMass: 64\r\nAge: 37"});
         }
         const QString out = path("subject-out");
         QCOMPARE(cli({"calibrate", input, "-o", out, "-q", "--corrected", "--report"}).exitCode, 0);
@@ -386,35 +428,44 @@ private slots:
             QVERIFY2(!f.readAll().contains("Jane Doe"), qPrintable(name));
         }
         const auto j = readJson(outputOf(out, "P07.gt3x", ".calibration.json"));
-        for (const char* key : {"Subject Name", "Sex", "Height", "Mass", "Age"}) QVERIFY2(!j["metadata"].contains(key), key);
+        for (const char* key : {"Subject Name", "Sex", "Height", "Mass", "Age"})
+            QVERIFY2(!j["metadata"].contains(key), key);
         QVERIFY(j["metadata"].contains("Device Type"));  // the rest of the header stays
         QCOMPARE(j["personal_metadata"].get<std::string>(), std::string("left out"));
         // Up to date in every other way: asking for the personal fields redoes it.
-        QCOMPARE(cli({"calibrate", input, "-o", out, "-q", "--keep-personal-metadata"}).exitCode, 0);
-        QCOMPARE(readJson(outputOf(out, "P07.gt3x", ".calibration.json"))["metadata"]["Subject Name"].get<std::string>(),
-                 std::string("Jane Doe"));
+        QCOMPARE(cli({"calibrate", input, "-o", out, "-q", "--keep-personal-metadata"}).exitCode,
+                 0);
+        QCOMPARE(
+            readJson(outputOf(out, "P07.gt3x", ".calibration.json"))["metadata"]["Subject Name"]
+                .get<std::string>(),
+            std::string("Jane Doe"));
     }
 
     void optionRules() {
         const QString out = path("options");
         // Repeated --list accumulate.
-        accelcal::test::writeText(path("a.txt").toStdString(), (study_ + "/p1.csv\n").toStdString());
-        accelcal::test::writeText(path("b.txt").toStdString(), (study_ + "/p2.csv\n").toStdString());
-        CliRun r = cli({"calibrate", "--list", path("a.txt"), "--list", path("b.txt"), "-o", out, "-q"});
+        accelcal::test::writeText(path("a.txt").toStdString(),
+                                  (study_ + "/p1.csv\n").toStdString());
+        accelcal::test::writeText(path("b.txt").toStdString(),
+                                  (study_ + "/p2.csv\n").toStdString());
+        CliRun r =
+            cli({"calibrate", "--list", path("a.txt"), "--list", path("b.txt"), "-o", out, "-q"});
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(dataLines(out + "/accelcal-summary.csv").size(), 2);
         // Other options given twice are refused, not "the last wins".
-        for (const QStringList& twice : {QStringList{"--out", "x", "--out", "y"}, QStringList{"--method", "robust", "--method", "ggir"}}) {
+        for (const QStringList& twice : {QStringList{"--out", "x", "--out", "y"},
+                                         QStringList{"--method", "robust", "--method", "ggir"}}) {
             r = cli(QStringList{"calibrate", siteA_} + twice);
             QCOMPARE(r.exitCode, 2);
             QVERIFY2(r.err.contains("given twice"), qPrintable(r.err));
         }
         // Out of range: exit 2, naming the range.
-        const std::pair<QStringList, const char*> ranges[] = {{{"--sphere", "-1"}, "from 0.05 to 1 g"},
-                                                             {{"--guard", "1e9"}, "from 0.5 to 16 g"},
-                                                             {{"--min-sd", "-5"}, "from 0 to 100 mg"},
-                                                             {{"--threshold", "0"}, "from 0.5 to 200 mg"},
-                                                             {{"--min-still", "2.5"}, "whole number"}};
+        const std::pair<QStringList, const char*> ranges[] = {
+            {{"--sphere", "-1"}, "from 0.05 to 1 g"},
+            {{"--guard", "1e9"}, "from 0.5 to 16 g"},
+            {{"--min-sd", "-5"}, "from 0 to 100 mg"},
+            {{"--threshold", "0"}, "from 0.5 to 200 mg"},
+            {{"--min-still", "2.5"}, "whole number"}};
         for (const auto& [args, says] : ranges) {
             r = cli(QStringList{"calibrate", siteA_, "-o", out} + args);
             QCOMPARE(r.exitCode, 2);
@@ -442,7 +493,8 @@ private slots:
         const QString folder = path("with-sheet");
         QDir().mkpath(folder);
         QVERIFY(QFile::copy(siteA_, folder + "/P01.csv"));
-        accelcal::test::writeText((folder + "/participants.csv").toStdString(), "id,sex,age\nP01,F,37\nP02,M,41\n");
+        accelcal::test::writeText((folder + "/participants.csv").toStdString(),
+                                  "id,sex,age\nP01,F,37\nP02,M,41\n");
         accelcal::test::writeText((folder + "/broken.csv").toStdString(), "time,x,y,z\n1,2\n");
         const QString out = path("with-sheet-out");
         CliRun r = cli({"calibrate", folder, "-o", out});
@@ -469,7 +521,8 @@ private slots:
         QVERIFY(QDir().mkpath(result));
         const CliRun r = cli({"calibrate", siteA_, "-o", out, "-q", "--corrected"});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains(result) && r.err.contains("was removed with it"), qPrintable(r.err));
+        QVERIFY2(r.err.contains(result) && r.err.contains("was removed with it"),
+                 qPrintable(r.err));
         QVERIFY(!QFileInfo::exists(corrected));
         QVERIFY(partialsIn(out).isEmpty());
     }

@@ -33,7 +33,8 @@ std::string readBytes(const std::string& path) {
 }
 
 void writeBytes(const std::string& path, const std::string& bytes) {
-    std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 /// What reading a file gave: samples (and whether they keep recording.h's promises),
@@ -57,7 +58,8 @@ Outcome readOutcome(const std::string& path) {
     } catch (const accelcal::Error& e) {
         o.refused = true;
         o.error = e.what();
-        if (e.file() != path || e.problem().empty()) o.broken = "the error does not name the file and the problem";
+        if (e.file() != path || e.problem().empty())
+            o.broken = "the error does not name the file and the problem";
     }
     return o;
 }
@@ -79,7 +81,8 @@ std::map<std::string, std::string> zipEntries(const std::string& path) {
         zip_stat_index(z, static_cast<zip_uint64_t>(i), 0, &st);
         std::string bytes(st.size, '\0');
         zip_file_t* f = zip_fopen_index(z, static_cast<zip_uint64_t>(i), 0);
-        bytes.resize(static_cast<std::size_t>(std::max<zip_int64_t>(0, zip_fread(f, bytes.data(), bytes.size()))));
+        bytes.resize(static_cast<std::size_t>(
+            std::max<zip_int64_t>(0, zip_fread(f, bytes.data(), bytes.size()))));
         zip_fclose(f);
         entries[st.name] = bytes;
     }
@@ -91,7 +94,8 @@ void writeZip(const std::string& path, const std::map<std::string, std::string>&
     int error = 0;
     zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error);
     for (const auto& [name, bytes] : entries)
-        zip_file_add(z, name.c_str(), zip_source_buffer(z, bytes.data(), bytes.size(), 0), ZIP_FL_OVERWRITE);
+        zip_file_add(z, name.c_str(), zip_source_buffer(z, bytes.data(), bytes.size(), 0),
+                     ZIP_FL_OVERWRITE);
     zip_close(z);
 }
 
@@ -139,17 +143,25 @@ private slots:
         const std::string bytes = readBytes(path);
         const Outcome whole = readOutcome(path);
         QVERIFY2(!whole.refused, whole.error.c_str());
-        std::set<std::size_t> cuts = {0, 1, 2, 3, 4, 5, 8, 16, 100, 511, 512, 513, 1023, 1024, 1025, 1536, 2048};
-        for (int i = 1; i < 60; ++i) cuts.insert(bytes.size() * i / 60);
+        std::set<std::size_t> cuts = {0,   1,   2,   3,    4,    5,    8,    16,  100,
+                                      511, 512, 513, 1023, 1024, 1025, 1536, 2048};
+        for (int i = 1; i < 60; ++i)
+            cuts.insert(bytes.size() * i / 60);
         cuts.insert(bytes.size() - 1);
         int refused = 0, read = 0;
         for (std::size_t cut : cuts) {
             if (cut >= bytes.size()) continue;
-            const Outcome o = damaged(QString("cut-%1-%2").arg(cut).arg(QFileInfo(relative).fileName()), bytes.substr(0, cut));
-            QVERIFY2(o.broken.empty(), qPrintable(QString("cut at %1: %2").arg(cut).arg(QString::fromStdString(o.broken))));
-            QVERIFY2(o.samples <= whole.samples, qPrintable(QString("cut at %1 gave more samples").arg(cut)));
+            const Outcome o =
+                damaged(QString("cut-%1-%2").arg(cut).arg(QFileInfo(relative).fileName()),
+                        bytes.substr(0, cut));
+            QVERIFY2(o.broken.empty(),
+                     qPrintable(
+                         QString("cut at %1: %2").arg(cut).arg(QString::fromStdString(o.broken))));
+            QVERIFY2(o.samples <= whole.samples,
+                     qPrintable(QString("cut at %1 gave more samples").arg(cut)));
             o.refused ? ++refused : ++read;
-            if (o.refused && std::getenv("ACCELCAL_SHOW_REFUSALS")) qInfo("cut at %zu: %s", cut, o.error.c_str());
+            if (o.refused && std::getenv("ACCELCAL_SHOW_REFUSALS"))
+                qInfo("cut at %zu: %s", cut, o.error.c_str());
             if (cut == 0) QVERIFY2(o.error.find("empty") != std::string::npos, o.error.c_str());
         }
         qInfo("%s: %d cuts read, %d refused", qPrintable(relative), read, refused);
@@ -195,7 +207,8 @@ private slots:
         const Outcome whole = readOutcome(path);
         for (int i = 1; i < 40; ++i) {
             const std::size_t cut = log.size() * i / 40 + 3;
-            const bool onABoundary = log[cut] == 0x1E;  // the next record would begin there: nothing is cut
+            const bool onABoundary =
+                log[cut] == 0x1E;  // the next record would begin there: nothing is cut
             entries["log.bin"] = log.substr(0, cut);
             writeZip(scratch("log-cut.gt3x"), entries);
             ++damagedFiles_;
@@ -207,7 +220,8 @@ private slots:
                          qPrintable(QString("cut at %1 of %2 not reported; notes: %3")
                                         .arg(cut)
                                         .arg(log.size())
-                                        .arg(QString::fromStdString(o.notes.empty() ? "" : o.notes.front()))));
+                                        .arg(QString::fromStdString(
+                                            o.notes.empty() ? "" : o.notes.front()))));
         }
     }
 
@@ -222,8 +236,11 @@ private slots:
             std::string copy = bytes;
             const std::size_t at = copy.size() * i / 25;
             std::fill(copy.begin() + at, copy.begin() + std::min(copy.size(), at + 512), '\0');
-            const Outcome o = damaged(QString("zero-%1-%2").arg(at).arg(QFileInfo(relative).fileName()), copy);
-            QVERIFY2(o.broken.empty(), qPrintable(QString("zeros at %1: %2").arg(at).arg(QString::fromStdString(o.broken))));
+            const Outcome o =
+                damaged(QString("zero-%1-%2").arg(at).arg(QFileInfo(relative).fileName()), copy);
+            QVERIFY2(o.broken.empty(),
+                     qPrintable(
+                         QString("zeros at %1: %2").arg(at).arg(QString::fromStdString(o.broken))));
         }
     }
 
@@ -256,12 +273,14 @@ private slots:
         std::size_t at = 0;
         int activity = 0;
         while (at + 8 <= log.size()) {
-            const std::size_t size = static_cast<unsigned char>(log[at + 6]) | (static_cast<unsigned char>(log[at + 7]) << 8);
+            const std::size_t size = static_cast<unsigned char>(log[at + 6]) |
+                                     (static_cast<unsigned char>(log[at + 7]) << 8);
             if (log[at + 1] == 0x00 && ++activity == 2) break;
             at += 8 + size + 1;
         }
         QVERIFY(activity == 2);
-        const std::size_t size = static_cast<unsigned char>(log[at + 6]) | (static_cast<unsigned char>(log[at + 7]) << 8);
+        const std::size_t size = static_cast<unsigned char>(log[at + 6]) |
+                                 (static_cast<unsigned char>(log[at + 7]) << 8);
         log[at + 8 + size] = static_cast<char>(static_cast<unsigned char>(log[at + 8 + size]) + 1);
         writeZip(scratch("checksum.gt3x"), entries);
         const Outcome g = readOutcome(scratch("checksum.gt3x"));
@@ -276,7 +295,8 @@ private slots:
         std::string bytes = readBytes(cwa);
         bytes[1] = 'X';
         Outcome o = damaged("magic.cwa", bytes);
-        QVERIFY2(o.refused && o.error.find("not a recording accelcal knows") != std::string::npos, o.error.c_str());
+        QVERIFY2(o.refused && o.error.find("not a recording accelcal knows") != std::string::npos,
+                 o.error.c_str());
 
         ACCELCAL_SHARED_FILE(bin, "data/geneactiv/GENEActiv_testfile.bin");
         bytes = readBytes(bin);
@@ -288,7 +308,8 @@ private slots:
         bytes = readBytes(gt3x);
         bytes[2] = 9;
         o = damaged("magic.gt3x", bytes);
-        QVERIFY2(o.refused && o.error.find("not a recording accelcal knows") != std::string::npos, o.error.c_str());
+        QVERIFY2(o.refused && o.error.find("not a recording accelcal knows") != std::string::npos,
+                 o.error.c_str());
     }
 
     void gt3xMissingEntries() {
@@ -303,7 +324,8 @@ private slots:
         noLog.erase("log.bin");
         writeZip(scratch("no-log.gt3x"), noLog);
         o = readOutcome(scratch("no-log.gt3x"));
-        QVERIFY2(o.error.find("neither log.bin nor activity.bin") != std::string::npos, o.error.c_str());
+        QVERIFY2(o.error.find("neither log.bin nor activity.bin") != std::string::npos,
+                 o.error.c_str());
         writeZip(scratch("empty-zip.gt3x"), {{"readme.txt", "nothing"}});
         o = readOutcome(scratch("empty-zip.gt3x"));
         QVERIFY2(o.error.find("has no info.txt") != std::string::npos, o.error.c_str());
@@ -317,15 +339,31 @@ private slots:
         QTest::addColumn<QString>("value");
         QTest::addColumn<QString>("expected");  // "" when the file reads
         const QString bin = "data/geneactiv/GENEActiv_testfile.bin";
-        QTest::newRow("bin pages") << bin << "Number of Pages" << "99999999999999999999" << "";
-        QTest::newRow("bin rate huge") << bin << "Measurement Frequency" << "1e300 Hz" << "not a rate";
-        QTest::newRow("bin rate zero") << bin << "Measurement Frequency" << "0 Hz" << "not a rate";
-        QTest::newRow("bin gain") << bin << "x gain" << "1e-300" << "not plausible";
-        QTest::newRow("bin offset") << bin << "y offset" << "1e300" << "not plausible";
+        QTest::newRow("bin pages") << bin << "Number of Pages"
+                                   << "99999999999999999999"
+                                   << "";
+        QTest::newRow("bin rate huge") << bin << "Measurement Frequency"
+                                       << "1e300 Hz"
+                                       << "not a rate";
+        QTest::newRow("bin rate zero") << bin << "Measurement Frequency"
+                                       << "0 Hz"
+                                       << "not a rate";
+        QTest::newRow("bin gain") << bin << "x gain"
+                                  << "1e-300"
+                                  << "not plausible";
+        QTest::newRow("bin offset") << bin << "y offset"
+                                    << "1e300"
+                                    << "not plausible";
         const QString gt3x = "data/gt3x/GGIR_actigraph_testfile.gt3x";
-        QTest::newRow("gt3x rate huge") << gt3x << "Sample Rate" << "4000000000" << "not a rate";
-        QTest::newRow("gt3x rate zero") << gt3x << "Sample Rate" << "0" << "not a rate";
-        QTest::newRow("gt3x scale") << gt3x << "Acceleration Scale" << "1e-300" << "";
+        QTest::newRow("gt3x rate huge") << gt3x << "Sample Rate"
+                                        << "4000000000"
+                                        << "not a rate";
+        QTest::newRow("gt3x rate zero") << gt3x << "Sample Rate"
+                                        << "0"
+                                        << "not a rate";
+        QTest::newRow("gt3x scale") << gt3x << "Acceleration Scale"
+                                    << "1e-300"
+                                    << "";
     }
     void enormousHeaderValues() {
         QFETCH(QString, relative);
@@ -334,7 +372,8 @@ private slots:
         QFETCH(QString, expected);
         ACCELCAL_SHARED_FILE(path, relative.toStdString());
         const bool zip = relative.endsWith(".gt3x");
-        auto entries = zip ? zipEntries(path) : std::map<std::string, std::string>{{"", readBytes(path)}};
+        auto entries =
+            zip ? zipEntries(path) : std::map<std::string, std::string>{{"", readBytes(path)}};
         std::string& text = entries[zip ? "info.txt" : ""];
         const std::string k = key.toStdString() + ":";
         const std::size_t at = text.find(k);
@@ -342,37 +381,54 @@ private slots:
         const std::size_t end = text.find_first_of("\r\n", at);
         text.replace(at, end - at, k + value.toStdString());
         const std::string name = "header" + std::string(zip ? ".gt3x" : ".bin");
-        zip ? writeZip(scratch(QString::fromStdString(name)), entries) : writeBytes(scratch(QString::fromStdString(name)), text);
+        zip ? writeZip(scratch(QString::fromStdString(name)), entries)
+            : writeBytes(scratch(QString::fromStdString(name)), text);
         ++damagedFiles_;
         const Outcome o = readOutcome(scratch(QString::fromStdString(name)));
         QVERIFY2(o.broken.empty(), o.broken.c_str());
-        if (expected.isEmpty()) QVERIFY2(!o.refused, o.error.c_str());
-        else QVERIFY2(o.refused && o.error.find(expected.toStdString()) != std::string::npos, o.error.c_str());
+        if (expected.isEmpty())
+            QVERIFY2(!o.refused, o.error.c_str());
+        else
+            QVERIFY2(o.refused && o.error.find(expected.toStdString()) != std::string::npos,
+                     o.error.c_str());
     }
 
     // Values and times no recording holds.
     void impossibleValues_data() {
         QTest::addColumn<QString>("row");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("NaN") << "1551178507.00,NaN,0.1,0.9" << "column 2 holds 'NaN', which is not a finite number";
-        QTest::newRow("nan") << "1551178507.00,0.1,nan,0.9" << "column 3 holds 'nan', which is not a finite";
-        QTest::newRow("Inf") << "1551178507.00,0.1,0.1,Inf" << "column 4 holds 'Inf', which is not a finite";
-        QTest::newRow("-inf") << "1551178507.00,-inf,0.1,0.9" << "holds '-inf', which is not a finite";
-        QTest::newRow("overflow") << "1551178507.00,1e999,0.1,0.9" << "holds '1e999', which is not a finite";
-        QTest::newRow("time NaN") << "NaN,0.1,0.1,0.9" << "column 1 holds 'NaN'";
-        QTest::newRow("time overflow") << "1e999,0.1,0.1,0.9" << "column 1 holds '1e999'";
-        QTest::newRow("time backwards") << "1551178500.00,0.1,0.1,0.9" << "time goes backwards";
-        QTest::newRow("huge value") << "1551178507.00,1e+30,0.1,0.9" << "1e+30 is not a plausible acceleration";
+        QTest::newRow("NaN") << "1551178507.00,NaN,0.1,0.9"
+                             << "column 2 holds 'NaN', which is not a finite number";
+        QTest::newRow("nan") << "1551178507.00,0.1,nan,0.9"
+                             << "column 3 holds 'nan', which is not a finite";
+        QTest::newRow("Inf") << "1551178507.00,0.1,0.1,Inf"
+                             << "column 4 holds 'Inf', which is not a finite";
+        QTest::newRow("-inf") << "1551178507.00,-inf,0.1,0.9"
+                              << "holds '-inf', which is not a finite";
+        QTest::newRow("overflow") << "1551178507.00,1e999,0.1,0.9"
+                                  << "holds '1e999', which is not a finite";
+        QTest::newRow("time NaN") << "NaN,0.1,0.1,0.9"
+                                  << "column 1 holds 'NaN'";
+        QTest::newRow("time overflow") << "1e999,0.1,0.1,0.9"
+                                       << "column 1 holds '1e999'";
+        QTest::newRow("time backwards") << "1551178500.00,0.1,0.1,0.9"
+                                        << "time goes backwards";
+        QTest::newRow("huge value") << "1551178507.00,1e+30,0.1,0.9"
+                                    << "1e+30 is not a plausible acceleration";
     }
     void impossibleValues() {
         QFETCH(QString, row);
         QFETCH(QString, expected);
         std::string text;
-        for (int i = 0; i < 20; ++i) text += QString("%1,0.01,-0.02,0.98\n").arg(1551178505.0 + 0.1 * i, 0, 'f', 2).toStdString();
+        for (int i = 0; i < 20; ++i)
+            text += QString("%1,0.01,-0.02,0.98\n")
+                        .arg(1551178505.0 + 0.1 * i, 0, 'f', 2)
+                        .toStdString();
         text += row.toStdString() + "\n";
         const Outcome o = damaged("values.csv", text);
         QVERIFY2(o.broken.empty(), o.broken.c_str());
-        QVERIFY2(o.refused && o.error.find(expected.toStdString()) != std::string::npos, o.error.c_str());
+        QVERIFY2(o.refused && o.error.find(expected.toStdString()) != std::string::npos,
+                 o.error.c_str());
         QVERIFY2(o.error.find("line 21") != std::string::npos, o.error.c_str());
     }
 
@@ -391,9 +447,11 @@ private slots:
     }
 
     void emptyFilesWhateverTheirName() {
-        for (const char* name : {"empty.csv", "empty.cwa", "empty.bin", "empty.gt3x", "empty.csv.gz", "empty"}) {
+        for (const char* name :
+             {"empty.csv", "empty.cwa", "empty.bin", "empty.gt3x", "empty.csv.gz", "empty"}) {
             const Outcome o = damaged(name, "");
-            QVERIFY2(o.refused && o.error.find("the file is empty") != std::string::npos, o.error.c_str());
+            QVERIFY2(o.refused && o.error.find("the file is empty") != std::string::npos,
+                     o.error.c_str());
         }
     }
 
@@ -412,8 +470,9 @@ private slots:
         writeBytes(locked, readBytes(path));
         QVERIFY(QFile::setPermissions(QString::fromStdString(locked), QFileDevice::WriteOwner));
         // The folder may be entered by anyone: it is the file that is locked.
-        QVERIFY(QFile::setPermissions(dir_.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner |
-                                                       QFileDevice::ExeOwner | QFileDevice::ExeOther));
+        QVERIFY(
+            QFile::setPermissions(dir_.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner |
+                                                   QFileDevice::ExeOwner | QFileDevice::ExeOther));
         int pipeFds[2];
         QVERIFY(::pipe(pipeFds) == 0);
         const pid_t child = ::fork();
@@ -427,12 +486,15 @@ private slots:
         ::close(pipeFds[1]);
         std::string message;
         char buffer[512];
-        for (ssize_t n; (n = ::read(pipeFds[0], buffer, sizeof buffer)) > 0;) message.append(buffer, n);
+        for (ssize_t n; (n = ::read(pipeFds[0], buffer, sizeof buffer)) > 0;)
+            message.append(buffer, n);
         ::close(pipeFds[0]);
         int status = 0;
         ::waitpid(child, &status, 0);
-        QVERIFY2(WIFEXITED(status) && WEXITSTATUS(status) == 0, "the child read the file and reported");
-        QVERIFY2(message.find(locked) == 0 && message.find("ermission denied") != std::string::npos, message.c_str());
+        QVERIFY2(WIFEXITED(status) && WEXITSTATUS(status) == 0,
+                 "the child read the file and reported");
+        QVERIFY2(message.find(locked) == 0 && message.find("ermission denied") != std::string::npos,
+                 message.c_str());
     }
 };
 

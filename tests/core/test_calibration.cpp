@@ -32,7 +32,8 @@ bool mentions(const CalibrationResult& r, const char* text) {
 
 QString qcText(const CalibrationResult& r) {
     QString s;
-    for (const Finding& f : r.findings) s += QString::fromStdString(f.code + ": " + f.sentence) + " | ";
+    for (const Finding& f : r.findings)
+        s += QString::fromStdString(f.code + ": " + f.sentence) + " | ";
     return s;
 }
 
@@ -40,7 +41,10 @@ QString qcText(const CalibrationResult& r) {
 class SyntheticSource : public SampleReader {
 public:
     SyntheticSource(double hours, double rateHz, bool moving)
-        : total_(static_cast<std::size_t>(hours * 3600 * rateHz)), rate_(rateHz), moving_(moving), noise_(7) {
+        : total_(static_cast<std::size_t>(hours * 3600 * rateHz)),
+          rate_(rateHz),
+          moving_(moving),
+          noise_(7) {
         info_.nominalRateHz = rateHz;
         info_.format = "synthetic";
     }
@@ -63,7 +67,8 @@ private:
     double gauss() {  // cheap, deterministic noise
         noise_ = noise_ * 6364136223846793005ull + 1442695040888963407ull;
         double s = 0;
-        for (int i = 0; i < 4; ++i) s += double((noise_ >> (16 * i)) & 0xffff) / 65535.0;
+        for (int i = 0; i < 4; ++i)
+            s += double((noise_ >> (16 * i)) & 0xffff) / 65535.0;
         return (s - 2) * std::sqrt(3.0);
     }
     RecordingInfo info_;
@@ -91,7 +96,8 @@ private slots:
 
     // Every method stops at its next iteration when cancelled, with no result.
     void aFitStopsWhenCancelled() {
-        const StillPoints points = gatherStillPoints(threeDayFeatures_, selectStill(threeDayFeatures_, {}));
+        const StillPoints points =
+            gatherStillPoints(threeDayFeatures_, selectStill(threeDayFeatures_, {}));
         std::atomic<bool> cancel{true};
         Progress progress;
         progress.cancel = &cancel;
@@ -123,10 +129,11 @@ private slots:
         QVERIFY(r.temperatureUsed);
         const double distanceMg =
             test::calibrationFunctionDistanceG(r.coefficients, threeDays_.truth, 20, 30) * 1000;
-        qInfo("%s: %zu still windows, error %.2f -> %.3f mg, %d iterations; calibration function "
-              "within %.4f mg of the truth (raw -1..1 g, 20-30 °C)",
-              methodName(r.method), points.size(), r.errorBeforeMg, r.errorAfterMg, r.iterations,
-              distanceMg);
+        qInfo(
+            "%s: %zu still windows, error %.2f -> %.3f mg, %d iterations; calibration function "
+            "within %.4f mg of the truth (raw -1..1 g, 20-30 °C)",
+            methodName(r.method), points.size(), r.errorBeforeMg, r.errorAfterMg, r.iterations,
+            distanceMg);
         QVERIFY2(distanceMg < limitMg, qPrintable(QString::number(distanceMg)));
         QVERIFY(r.standardError.has_value());
         // The estimate lies within 4 standard errors of the truth, in GGIR's form.
@@ -134,8 +141,11 @@ private slots:
             const double se = r.standardError->scale[a];
             QVERIFY(se > 0);
             QVERIFY2(std::fabs(r.coefficients.scale[a] - threeDays_.truth.scale[a]) < 4 * se + 1e-5,
-                     qPrintable(QString("axis %1: %2 vs %3, se %4").arg(a).arg(r.coefficients.scale[a])
-                                    .arg(threeDays_.truth.scale[a]).arg(se)));
+                     qPrintable(QString("axis %1: %2 vs %3, se %4")
+                                    .arg(a)
+                                    .arg(r.coefficients.scale[a])
+                                    .arg(threeDays_.truth.scale[a])
+                                    .arg(se)));
         }
     }
 
@@ -148,12 +158,15 @@ private slots:
         const CalibrationResult converged = calibrate(points, o);
         QVERIFY(ggir.iterations < converged.iterations);
         QVERIFY(converged.errorAfterMg < ggir.errorAfterMg);
-        const double ggirMg = test::calibrationFunctionDistanceG(ggir.coefficients, threeDays_.truth) * 1000;
-        const double convergedMg = test::calibrationFunctionDistanceG(converged.coefficients, threeDays_.truth) * 1000;
-        qInfo("ggir stops after %d iterations at %.3f mg on the still points, its calibration "
-              "function %.2f mg from the truth; converged: %d iterations, %.3f mg, %.4f mg",
-              ggir.iterations, ggir.errorAfterMg, ggirMg, converged.iterations, converged.errorAfterMg,
-              convergedMg);
+        const double ggirMg =
+            test::calibrationFunctionDistanceG(ggir.coefficients, threeDays_.truth) * 1000;
+        const double convergedMg =
+            test::calibrationFunctionDistanceG(converged.coefficients, threeDays_.truth) * 1000;
+        qInfo(
+            "ggir stops after %d iterations at %.3f mg on the still points, its calibration "
+            "function %.2f mg from the truth; converged: %d iterations, %.3f mg, %.4f mg",
+            ggir.iterations, ggir.errorAfterMg, ggirMg, converged.iterations,
+            converged.errorAfterMg, convergedMg);
         QVERIFY(ggirMg > 10 * convergedMg);
     }
 
@@ -169,7 +182,8 @@ private slots:
 
     void constantTemperatureIsNotUsed() {
         StillPoints p = stillPoints(threeDayFeatures_);
-        for (double& t : p.temperatureC) t = 25.0;
+        for (double& t : p.temperatureC)
+            t = 25.0;
         const CalibrationResult r = calibrate(p);
         QVERIFY(!r.temperatureUsed);
         QVERIFY(mentions(r, "less than 0.01 °C"));
@@ -182,7 +196,8 @@ private slots:
         QVERIFY(!c.result.fitted);
         QVERIFY(!c.result.accepted);
         QVERIFY(c.result.applied().isIdentity());
-        QVERIFY2(mentions(c.result, "no still data with x below -0.3 g"), qPrintable(qcText(c.result)));
+        QVERIFY2(mentions(c.result, "no still data with x below -0.3 g"),
+                 qPrintable(qcText(c.result)));
         QVERIFY(mentions(c.result, "no still data with z above +0.3 g"));
     }
 
@@ -201,7 +216,8 @@ private slots:
         const FileCalibration c = calibrateReader(moving, PipelineOptions{});
         QCOMPARE(c.still.windows.size(), std::size_t(0));
         QVERIFY(!c.result.accepted);
-        QVERIFY2(mentions(c.result, "Too few still windows: 0 found"), qPrintable(qcText(c.result)));
+        QVERIFY2(mentions(c.result, "Too few still windows: 0 found"),
+                 qPrintable(qcText(c.result)));
     }
 
     void fewStillWindowsWarn() {
@@ -217,9 +233,9 @@ private slots:
         QVERIFY(mentions(r, "fewer than 50"));
     }
 
-    // The trap of docs/method.md 8: with free gains, gains -> 0 and an offset (in intercept form) of
-    // length 1 put every point on one spot of the sphere with zero error. No method may
-    // return it, and the QC refuses it.
+    // The trap of docs/method.md 8: with free gains, gains -> 0 and an offset (in intercept form)
+    // of length 1 put every point on one spot of the sphere with zero error. No method may return
+    // it, and the QC refuses it.
     void theCollapseTrap() {
         const StillPoints points = stillPoints(threeDayFeatures_);
         // The collapse, written in our model: cal = (raw + offset) * scale with the gain
@@ -237,7 +253,8 @@ private slots:
         QVERIFY(trapErrorMg < 0.01);  // the trap is real: it "wins" on the error alone
 
         // The QC refuses it, naming the gains.
-        const auto problems = acceptanceProblems(collapse, rawErrorMg, trapErrorMg, CalibrationOptions{});
+        const auto problems =
+            acceptanceProblems(collapse, rawErrorMg, trapErrorMg, CalibrationOptions{});
         QVERIFY(!problems.empty());
         QCOMPARE(problems.front().code, std::string(finding::kScaleImplausible));
 
@@ -254,7 +271,8 @@ private slots:
                 QVERIFY(r.fitted);
                 // Every point keeps its own direction: the corrected points do not collapse.
                 double spread = 0;
-                for (int a = 0; a < 3; ++a) spread = std::max(spread, std::fabs(r.coefficients.scale[a]));
+                for (int a = 0; a < 3; ++a)
+                    spread = std::max(spread, std::fabs(r.coefficients.scale[a]));
                 QVERIFY2(spread > 0.5, methodName(m));
                 for (int a = 0; a < 3; ++a) {
                     const bool plausible = std::fabs(r.coefficients.scale[a] - 1) < 0.2 &&
@@ -268,7 +286,8 @@ private slots:
     void briefReportSaysWhatHappened() {
         const CalibrationResult r = calibrate(stillPoints(threeDayFeatures_));
         const std::string s = r.briefReport();
-        QVERIFY2(s.find("robust") != std::string::npos && s.find("accepted") != std::string::npos, s.c_str());
+        QVERIFY2(s.find("robust") != std::string::npos && s.find("accepted") != std::string::npos,
+                 s.c_str());
         QCOMPARE(r.findings.front().code, std::string(finding::kCalibrated));
         QVERIFY(r.qc().front().rfind("Accepted", 0) == 0);
     }

@@ -64,13 +64,15 @@ private slots:
         // One verdict: the fit's own is a note now, saying it had passed.
         QCOMPARE(r.findings[1].kind, FindingKind::Note);
         QVERIFY(r.findings[1].sentence.rfind("The fit had passed the checks: ", 0) == 0);
-        for (std::size_t i = 1; i < r.findings.size(); ++i) QVERIFY(r.findings[i].kind != FindingKind::Verdict);
+        for (std::size_t i = 1; i < r.findings.size(); ++i)
+            QVERIFY(r.findings[i].kind != FindingKind::Verdict);
         // The coefficients stay visible for judging; the outputs apply identity.
         QCOMPARE(state.shown()->offsetG, state.lastFit()->coefficients.offsetG);
         const nlohmann::json json = nlohmann::json::parse(resultToJson(state.snapshot()));
         QVERIFY(!json["accepted"].get<bool>());
         QVERIFY(isIdentity(json["applied"]));
-        QCOMPARE(json["findings"][0]["code"].get<std::string>(), std::string(finding::kRejectedByUser));
+        QCOMPARE(json["findings"][0]["code"].get<std::string>(),
+                 std::string(finding::kRejectedByUser));
         const std::string row = ggirCsvRow(recordOf(r, "day.csv", 48));
         QVERIFY2(row.rfind("\"day.csv\",1,1,1,0,0,0,0,0,0,", 0) == 0, row.c_str());
 
@@ -96,7 +98,8 @@ private slots:
         QVERIFY(state.fitStale());
         // Another recording: no fit, not yet calibrated, nothing applied.
         SimulatedRecording next(twoDays());
-        state.setRecording(next.info(), std::make_shared<const FeatureSet>(extractFeatures(next, {})));
+        state.setRecording(next.info(),
+                           std::make_shared<const FeatureSet>(extractFeatures(next, {})));
         QVERIFY(!state.lastFit());
         QCOMPARE(state.effective().findings.front().code, std::string(finding::kNotFittedYet));
         QVERIFY(state.effective().applied().isIdentity());

@@ -32,8 +32,12 @@ constexpr int kSamples = static_cast<int>(4 * 3600 * kRateHz);  // two hours eit
 
 enum class Form { Zoned, Biobank, Local };
 
-double utcOf(int i) { return kStartUtcS + i / kRateHz; }
-int offsetOf(int i) { return utcOf(i) < kChangeUtcS ? 3600 : 0; }
+double utcOf(int i) {
+    return kStartUtcS + i / kRateHz;
+}
+int offsetOf(int i) {
+    return utcOf(i) < kChangeUtcS ? 3600 : 0;
+}
 
 std::string timeText(int i, Form form) {
     const int offset = offsetOf(i);
@@ -49,7 +53,10 @@ std::string writeFile(const std::string& path, Form form) {
     for (int i = 0; i < kSamples; ++i) {
         // Still in a few postures: values only so the file reads as a recording.
         const int posture = (i / 6000) % 3;
-        out << timeText(i, form) << ',' << (posture == 0 ? 1 : 0) << ",0," << (posture == 1 ? 1 : posture == 2 ? -1 : 0)
+        out << timeText(i, form) << ',' << (posture == 0 ? 1 : 0) << ",0,"
+            << (posture == 1   ? 1
+                : posture == 2 ? -1
+                               : 0)
             << '\n';
     }
     return path;
@@ -60,7 +67,8 @@ std::vector<std::string> timeColumn(const std::string& path) {
     std::string line;
     std::getline(in, line);
     std::vector<std::string> times;
-    while (std::getline(in, line)) times.push_back(line.substr(0, line.find(',')));
+    while (std::getline(in, line))
+        times.push_back(line.substr(0, line.find(',')));
     return times;
 }
 
@@ -105,8 +113,9 @@ class ClockChangesTest : public QObject {
             QCOMPARE(written.size(), input.size());
             for (std::size_t i = 0; i < input.size(); ++i)
                 if (written[i] != input[i])
-                    QFAIL(qPrintable(QString::fromStdString(out + ": line " + std::to_string(i + 2) + " says " +
-                                                            written[i] + ", the input " + input[i])));
+                    QFAIL(qPrintable(
+                        QString::fromStdString(out + ": line " + std::to_string(i + 2) + " says " +
+                                               written[i] + ", the input " + input[i])));
         }
     }
 
@@ -119,8 +128,10 @@ private slots:
         QCOMPARE(f.info.timeZone, std::string("+01:00 to +00:00"));
         const auto j = nlohmann::json::parse(resultToJson(f));
         // Each end with its own offset: the same instants as the file's first and last lines.
-        QCOMPARE(j["start_time"].get<std::string>(), formatIsoDateTime(utcOf(0) + 3600, 3) + "+01:00");
-        QCOMPARE(j["end_time"].get<std::string>(), formatIsoDateTime(utcOf(kSamples - 1), 3) + "+00:00");
+        QCOMPARE(j["start_time"].get<std::string>(),
+                 formatIsoDateTime(utcOf(0) + 3600, 3) + "+01:00");
+        QCOMPARE(j["end_time"].get<std::string>(),
+                 formatIsoDateTime(utcOf(kSamples - 1), 3) + "+00:00");
         QCOMPARE(j["gaps"]["count"].get<int>(), 0);
     }
 
@@ -131,7 +142,8 @@ private slots:
         QCOMPARE(f.info.timeZone, std::string("+01:00 to +00:00 (Europe/London)"));
         const auto t = parseIsoDateTime("2014-05-07T13:29:50.439+01:00[Europe/London]");
         QVERIFY(t && t->zoneOffsetS == 3600 && t->zoneName == "Europe/London");
-        QVERIFY(!parseIsoDateTime("2014-05-07 13:29:50 [Europe/London]"));  // a name alone gives no offset
+        QVERIFY(!parseIsoDateTime(
+            "2014-05-07 13:29:50 [Europe/London]"));  // a name alone gives no offset
         QVERIFY(!parseIsoDateTime("2014-05-07 13:29:50+01:00 [Europe/London"));
     }
 
@@ -141,20 +153,25 @@ private slots:
         expectTimesWrittenBack(path);
         const FileCalibration f = calibrateFile(path, {});
         QCOMPARE(f.features.timeline.gaps.size(), std::size_t(0));
-        QVERIFY(std::any_of(f.info.notes.begin(), f.info.notes.end(),
-                            [](const std::string& n) { return n.find("went back an hour 1 time") != std::string::npos; }));
+        QVERIFY(std::any_of(f.info.notes.begin(), f.info.notes.end(), [](const std::string& n) {
+            return n.find("went back an hour 1 time") != std::string::npos;
+        }));
         const auto j = nlohmann::json::parse(resultToJson(f));
-        QCOMPARE(j["end_time"].get<std::string>(), formatIsoDateTime(utcOf(kSamples - 1), 3));  // the last line's local time
+        QCOMPARE(j["end_time"].get<std::string>(),
+                 formatIsoDateTime(utcOf(kSamples - 1), 3));  // the last line's local time
     }
 
     // Not a clock change: two hours back is data out of order, and still refused.
     void otherStepsBackAreStillRefused() {
         const std::string path = file("back.csv");
-        test::writeText(path, "time,x,y,z\n2014-10-26 03:00:00.0,0,0,1\n2014-10-26 03:00:00.1,0,0,1\n"
-                              "2014-10-26 01:00:00.0,0,0,1\n2014-10-26 01:00:00.1,0,0,1\n");
-        QVERIFY2(test::readError(path).find("time goes backwards") != std::string::npos, test::readError(path).c_str());
+        test::writeText(path,
+                        "time,x,y,z\n2014-10-26 03:00:00.0,0,0,1\n2014-10-26 03:00:00.1,0,0,1\n"
+                        "2014-10-26 01:00:00.0,0,0,1\n2014-10-26 01:00:00.1,0,0,1\n");
+        QVERIFY2(test::readError(path).find("time goes backwards") != std::string::npos,
+                 test::readError(path).c_str());
         const std::string mixed = file("mixed.csv");
-        test::writeText(mixed, "time,x,y,z\n2014-10-26 03:00:00.0+01:00,0,0,1\n2014-10-26 03:00:00.1,0,0,1\n");
+        test::writeText(
+            mixed, "time,x,y,z\n2014-10-26 03:00:00.0+01:00,0,0,1\n2014-10-26 03:00:00.1,0,0,1\n");
         QVERIFY2(test::readError(mixed).find("line 3") != std::string::npos &&
                      test::readError(mixed).find("has no UTC offset") != std::string::npos,
                  test::readError(mixed).c_str());

@@ -21,9 +21,9 @@
 #include "accelcal/result_json.h"
 #include "accelcal/simulate.h"
 #include "accelcal/still_point_tables.h"
-#include "text/csv_fields.h"
 #include "device_writers.h"
 #include "test_support.h"
+#include "text/csv_fields.h"
 
 using namespace accelcal;
 
@@ -48,11 +48,13 @@ Coefficients otherTruth() {
 }
 
 // The result of a recording, as the command line writes it (with its identity).
-std::string calibrateInto(const std::string& recording, const std::string& folder, const PipelineOptions& options = {}) {
+std::string calibrateInto(const std::string& recording, const std::string& folder,
+                          const PipelineOptions& options = {}) {
     const FileCalibration f = calibrateFile(recording, options);
     ResultWriteOptions write;
     write.input = identifyInput(recording);
-    const std::string path = folder + "/" + std::filesystem::path(recording).filename().string() + kResultSuffix;
+    const std::string path =
+        folder + "/" + std::filesystem::path(recording).filename().string() + kResultSuffix;
     writeFileAtomically(path, resultToJson(f, write));
     return path;
 }
@@ -75,7 +77,9 @@ class CoefficientChoiceTest : public QObject {
     QTemporaryDir dir_;
     std::string results_, early_, late_, otherDevice_, shortLab_;
 
-    std::string path(const std::string& name) const { return dir_.filePath(QString::fromStdString(name)).toStdString(); }
+    std::string path(const std::string& name) const {
+        return dir_.filePath(QString::fromStdString(name)).toStdString();
+    }
 
 private slots:
     void initTestCase() {
@@ -118,7 +122,8 @@ private slots:
         PipelineOptions options;
         options.coefficientsFile = results_;
         const FileCalibration f = calibrateFile(shortLab_, options);
-        QVERIFY2(f.result.coefficientsFrom.find("late.bin") != std::string::npos, f.result.coefficientsFrom.c_str());
+        QVERIFY2(f.result.coefficientsFrom.find("late.bin") != std::string::npos,
+                 f.result.coefficientsFrom.c_str());
         QVERIFY(hasFinding(f.result.findings, finding::kFromSameDevice));
         QCOMPARE(f.result.coefficientsRecording, std::string("late.bin"));
         QCOMPARE(f.result.coefficientsSerial, std::string("012345"));
@@ -126,10 +131,12 @@ private slots:
         QCOMPARE(j["coefficients_recording"].get<std::string>(), std::string("late.bin"));
         QVERIFY(!hasFinding(f.result.findings, finding::kDeviceNotChecked));
         const FileCalibration late = calibrateFile(late_, {});
-        for (int a = 0; a < 3; ++a) QCOMPARE(f.result.coefficients.scale[a], late.result.coefficients.scale[a]);
+        for (int a = 0; a < 3; ++a)
+            QCOMPARE(f.result.coefficients.scale[a], late.result.coefficients.scale[a]);
         // Its own earlier result is never its own coefficients' source: early.bin gets late.bin's.
         const FileCalibration e = calibrateFile(early_, options);
-        QVERIFY2(e.result.coefficientsFrom.find("late.bin") != std::string::npos, e.result.coefficientsFrom.c_str());
+        QVERIFY2(e.result.coefficientsFrom.find("late.bin") != std::string::npos,
+                 e.result.coefficientsFrom.c_str());
     }
 
     void aFolderWithoutTheDeviceIsAnError() {
@@ -189,16 +196,21 @@ private slots:
         std::vector<Finding> notes;
         const StillPoints pooled = poolStillPoints(a.points, "", {b}, false, notes);
         QCOMPARE(pooled.size(), a.points.size() + b.points.size());
-        QVERIFY(hasFinding(notes, finding::kPooled) && hasFinding(notes, finding::kDeviceNotChecked));
+        QVERIFY(hasFinding(notes, finding::kPooled) &&
+                hasFinding(notes, finding::kDeviceNotChecked));
         const CalibrationResult r = calibrate(pooled, {});
         QVERIFY2(r.accepted, r.briefReport().c_str());
         double worstMg = 0;
         for (double t : {18.0, 25.0, 32.0})
             for (double raw : {-1.0, 0.0, 1.0})
                 for (int axis = 0; axis < 3; ++axis)
-                    worstMg = std::max(worstMg, 1000 * std::fabs(r.coefficients.apply(axis, raw, t) - o.truth.apply(axis, raw, t)));
-        qInfo("pooled fit on %zu + %zu still windows: within %.2f mg of the truth (-1, 0, 1 g; 18-32 °C)",
-              a.points.size(), b.points.size(), worstMg);
+                    worstMg =
+                        std::max(worstMg, 1000 * std::fabs(r.coefficients.apply(axis, raw, t) -
+                                                           o.truth.apply(axis, raw, t)));
+        qInfo(
+            "pooled fit on %zu + %zu still windows: within %.2f mg of the truth (-1, 0, 1 g; 18-32 "
+            "°C)",
+            a.points.size(), b.points.size(), worstMg);
         QVERIFY(worstMg < 3);
     }
 
@@ -220,7 +232,8 @@ private slots:
         options.poolTables = {path("other.still-points.csv")};
         QVERIFY_THROWS_EXCEPTION(Error, calibrateFile(shortLab_, options));
         options.anyDevice = true;
-        QVERIFY(hasFinding(calibrateFile(shortLab_, options).result.findings, finding::kOtherDeviceAllowed));
+        QVERIFY(hasFinding(calibrateFile(shortLab_, options).result.findings,
+                           finding::kOtherDeviceAllowed));
         test::writeText(path("not-a-table.csv"), "time,x,y,z\n0,0,0,1\n");
         options.poolTables = {path("not-a-table.csv")};
         QVERIFY_THROWS_EXCEPTION(Error, calibrateFile(shortLab_, options));

@@ -59,13 +59,17 @@ private slots:
         const std::string text = toOmconvertCalibration(example());
         const std::vector<double> v = numbersIn(text, ",");
         QCOMPARE(v.size(), std::size_t(10));
-        const double byHand[10] = {1.015, 0.992, 1.004, 0.012, -0.025, 0.031, 0.00078125, -0.000390625, 0.0021484375, 17.644};
-        for (int k = 0; k < 10; ++k) QVERIFY2(std::fabs(v[k] - byHand[k]) < 1e-12, qPrintable(QString::number(k)));
+        const double byHand[10] = {1.015, 0.992,      1.004,        0.012,        -0.025,
+                                   0.031, 0.00078125, -0.000390625, 0.0021484375, 17.644};
+        for (int k = 0; k < 10; ++k)
+            QVERIFY2(std::fabs(v[k] - byHand[k]) < 1e-12, qPrintable(QString::number(k)));
         // omconvert's model on its own temperature scale gives the example's values.
         const double omT = 0.512 * kTemperatureC + 5.1;
         for (int a = 0; a < 3; ++a)
-            QVERIFY(std::fabs((kRaw[a] + v[3 + a]) * v[a] + (omT - v[9]) * v[6 + a] - kCalibrated[a]) < 1e-9);
-        const std::optional<Coefficients> back = fromOmconvertCalibration("-calibration \"" + text + "\"");
+            QVERIFY(std::fabs((kRaw[a] + v[3 + a]) * v[a] + (omT - v[9]) * v[6 + a] -
+                              kCalibrated[a]) < 1e-9);
+        const std::optional<Coefficients> back =
+            fromOmconvertCalibration("-calibration \"" + text + "\"");
         QVERIFY(back);
         for (int a = 0; a < 3; ++a)
             QVERIFY(std::fabs(back->apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) < 1e-9);
@@ -74,18 +78,21 @@ private slots:
         Coefficients flat = example();
         flat.temperatureCoefficientGPerC = {0, 0, 0};
         flat.referenceTemperatureC = std::nan("");
-        const std::optional<Coefficients> flatBack = fromOmconvertCalibration(toOmconvertCalibration(flat));
+        const std::optional<Coefficients> flatBack =
+            fromOmconvertCalibration(toOmconvertCalibration(flat));
         QVERIFY(flatBack && !flatBack->usesTemperature());
-        QVERIFY(!fromOmconvertCalibration("1,2,3"));            // not ten numbers
+        QVERIFY(!fromOmconvertCalibration("1,2,3"));  // not ten numbers
         QVERIFY(!fromOmconvertCalibration("1,2,3,4,5,6,7,8,9,x"));
     }
 
     void biobankAndActipyBothWays() {
-        const double intercept[3] = {0.00238, -0.0199, 0.004174};  // by hand: offset · scale − 24.5 · tempcoef
+        const double intercept[3] = {0.00238, -0.0199,
+                                     0.004174};  // by hand: offset · scale − 24.5 · tempcoef
         const std::string options = toBiobankArguments(example());
         std::istringstream in(options);
         std::vector<std::string> words;
-        for (std::string w; in >> w;) words.push_back(w);
+        for (std::string w; in >> w;)
+            words.push_back(w);
         QCOMPARE(words.size(), std::size_t(12));
         QCOMPARE(words[0], std::string("--calOffset"));
         QCOMPARE(words[4], std::string("--calSlope"));
@@ -93,10 +100,12 @@ private slots:
         for (int a = 0; a < 3; ++a) {
             QVERIFY(std::fabs(std::stod(words[1 + a]) - intercept[a]) < 1e-12);
             // biobank's and actipy's model, uncentred temperature: the example's values.
-            const double cal = std::stod(words[1 + a]) + std::stod(words[5 + a]) * kRaw[a] + std::stod(words[9 + a]) * kTemperatureC;
+            const double cal = std::stod(words[1 + a]) + std::stod(words[5 + a]) * kRaw[a] +
+                               std::stod(words[9 + a]) * kTemperatureC;
             QVERIFY(std::fabs(cal - kCalibrated[a]) < 1e-9);
         }
-        const std::optional<Coefficients> back = fromBiobankArguments("--calSlope 1.015 0.992 1.004 " + options);
+        const std::optional<Coefficients> back =
+            fromBiobankArguments("--calSlope 1.015 0.992 1.004 " + options);
         QVERIFY(back);
         for (int a = 0; a < 3; ++a)
             QVERIFY(std::fabs(back->apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) < 1e-9);
@@ -106,7 +115,8 @@ private slots:
         QVERIFY(std::fabs(info["CalibyIntercept"].get<double>() - intercept[1]) < 1e-12);
         QCOMPARE(info["CalibzSlope"].get<double>(), 1.004);
         QCOMPARE(info["CalibxSlopeT"].get<double>(), 0.0004);
-        const std::optional<Coefficients> fromInfo = fromActipyInfo(nlohmann::json::parse(info.dump()));
+        const std::optional<Coefficients> fromInfo =
+            fromActipyInfo(nlohmann::json::parse(info.dump()));
         QVERIFY(fromInfo);
         for (int a = 0; a < 3; ++a)
             QVERIFY(std::fabs(fromInfo->apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) < 1e-9);
@@ -114,7 +124,8 @@ private slots:
 
     // --coefficients and Load coefficients take each form as a file.
     void filesOfEachFormAreRead() {
-        test::writeText(path("omconvert.txt"), "-calibration \"" + toOmconvertCalibration(example()) + "\"\n");
+        test::writeText(path("omconvert.txt"),
+                        "-calibration \"" + toOmconvertCalibration(example()) + "\"\n");
         test::writeText(path("biobank.txt"), toBiobankArguments(example()) + "\n");
         nlohmann::ordered_json info = toActipyInfo(example());
         info["CalibOK"] = 1;
@@ -124,7 +135,9 @@ private slots:
         for (const char* name : {"omconvert.txt", "biobank.txt", "actipy.json"}) {
             const CoefficientRecord r = readCoefficients(path(name));
             for (int a = 0; a < 3; ++a)
-                QVERIFY2(std::fabs(r.coefficients.apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) < 1e-9, name);
+                QVERIFY2(std::fabs(r.coefficients.apply(a, kRaw[a], kTemperatureC) -
+                                   kCalibrated[a]) < 1e-9,
+                         name);
         }
         QCOMPARE(readCoefficients(path("actipy.json")).errorAfterMg, 1.3);
         info["CalibOK"] = 0;  // actipy did not apply them: neither do we
@@ -135,21 +148,26 @@ private slots:
     // biobank's files.csv, as its accWriteCmds reads it (three space-separated numbers a
     // cell), both ways; an older meanTemp column centres the temperature on it.
     void biobankFilesCsvBothWays() {
-        test::writeText(path("files.csv"), biobankFilesCsvHeader() + biobankFilesCsvRow("/data/other.cwa", Coefficients{}) +
-                                               biobankFilesCsvRow("/data/wrist, left.cwa", example()));
+        test::writeText(path("files.csv"),
+                        biobankFilesCsvHeader() +
+                            biobankFilesCsvRow("/data/other.cwa", Coefficients{}) +
+                            biobankFilesCsvRow("/data/wrist, left.cwa", example()));
         const CoefficientRecord r = readCoefficients(path("files.csv"), "wrist, left.cwa");
         for (int a = 0; a < 3; ++a)
-            QVERIFY(std::fabs(r.coefficients.apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) < 1e-9);
+            QVERIFY(std::fabs(r.coefficients.apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) <
+                    1e-9);
         QCOMPARE(r.recording, std::string("wrist, left.cwa"));
         QVERIFY(readCoefficients(path("files.csv"), "other.cwa").coefficients.isIdentity());
         // Old biobank: intercept + slope · v + slopeT · (T − meanTemp), here with the
         // example's centred intercept offset · scale and meanTemp 24.5.
-        test::writeText(path("files-old.csv"),
-                        "fileName,calOffset,calSlope,calTemp,meanTemp\n"
-                        "wrist.cwa,0.01218 -0.0248 0.031124,1.015 0.992 1.004,0.0004 -0.0002 0.0011,24.5\n");
+        test::writeText(
+            path("files-old.csv"),
+            "fileName,calOffset,calSlope,calTemp,meanTemp\n"
+            "wrist.cwa,0.01218 -0.0248 0.031124,1.015 0.992 1.004,0.0004 -0.0002 0.0011,24.5\n");
         const CoefficientRecord old = readCoefficients(path("files-old.csv"), "wrist.cwa");
         for (int a = 0; a < 3; ++a)
-            QVERIFY(std::fabs(old.coefficients.apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) < 1e-9);
+            QVERIFY(std::fabs(old.coefficients.apply(a, kRaw[a], kTemperatureC) - kCalibrated[a]) <
+                    1e-9);
         QCOMPARE(old.coefficients.referenceTemperatureC, 24.5);
     }
 
@@ -161,14 +179,17 @@ private slots:
         f.result.coefficients = example();
         const auto j = nlohmann::json::parse(resultToJson(f));
         const auto& forms = j["applied_in_other_forms"];
-        QCOMPARE(forms["omconvert_calibration"].get<std::string>(), toOmconvertCalibration(example()));
+        QCOMPARE(forms["omconvert_calibration"].get<std::string>(),
+                 toOmconvertCalibration(example()));
         QCOMPARE(forms["biobank_options"].get<std::string>(), toBiobankArguments(example()));
-        QVERIFY(std::fabs(forms["actipy_info"]["CalibzIntercept"].get<double>() - 0.004174) < 1e-12);
+        QVERIFY(std::fabs(forms["actipy_info"]["CalibzIntercept"].get<double>() - 0.004174) <
+                1e-12);
         f.info.format = "bin";
         f.result.accepted = false;  // identity is applied
         const auto refused = nlohmann::json::parse(resultToJson(f));
         QVERIFY(refused["applied_in_other_forms"]["omconvert_calibration"].is_null());
-        QCOMPARE(refused["applied_in_other_forms"]["actipy_info"]["CalibxSlope"].get<double>(), 1.0);
+        QCOMPARE(refused["applied_in_other_forms"]["actipy_info"]["CalibxSlope"].get<double>(),
+                 1.0);
     }
 };
 

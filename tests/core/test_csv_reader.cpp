@@ -70,10 +70,12 @@ private slots:
 
     void headerNamesInAnyOrder() {
         const std::string p = file("named.csv");
-        test::writeText(p, "Temperature (C),Accelerometer Z,Accelerometer Y,Accelerometer X,Timestamp\n"
-                           "25.5,0.99,-0.02,0.01,2019-12-23T21:04:06.690Z\n"
-                           "25.6,0.98,-0.03,0.02,2019-12-23T21:04:06.700Z\n"
-                           "25.7,0.97,-0.04,0.03,2019-12-23T21:04:06.710Z\n");
+        test::writeText(
+            p,
+            "Temperature (C),Accelerometer Z,Accelerometer Y,Accelerometer X,Timestamp\n"
+            "25.5,0.99,-0.02,0.01,2019-12-23T21:04:06.690Z\n"
+            "25.6,0.98,-0.03,0.02,2019-12-23T21:04:06.700Z\n"
+            "25.7,0.97,-0.04,0.03,2019-12-23T21:04:06.710Z\n");
         const Read r = readAll(p);
         QCOMPARE(r.samples.size(), std::size_t(3));
         QCOMPARE(r.samples.x[2], 0.03f);
@@ -89,22 +91,26 @@ private slots:
 
     void shortNamesGyroIgnoredAndZones() {
         const std::string p = file("short.csv");
-        test::writeText(p, "time;gx;gy;gz;ax;ay;az\n"
-                           "2020-01-01 10:00:00.00+01:00;5;5;5;0,5;0,5;0,7\n"
-                           "2020-01-01 10:00:00.50+01:00;5;5;5;0,5;0,5;0,7\n"
-                           "2020-01-01 10:00:01.00+01:00;5;5;5;0,5;0,5;0,7\n");
+        test::writeText(p,
+                        "time;gx;gy;gz;ax;ay;az\n"
+                        "2020-01-01 10:00:00.00+01:00;5;5;5;0,5;0,5;0,7\n"
+                        "2020-01-01 10:00:00.50+01:00;5;5;5;0,5;0,5;0,7\n"
+                        "2020-01-01 10:00:01.00+01:00;5;5;5;0,5;0,5;0,7\n");
         const Read r = readAll(p);
         QCOMPARE(r.samples.size(), std::size_t(3));
-        QCOMPARE(r.samples.x[0], 0.5f);   // decimal comma, ';' delimiter, gyro columns skipped
+        QCOMPARE(r.samples.x[0], 0.5f);  // decimal comma, ';' delimiter, gyro columns skipped
         QCOMPARE(r.samples.z[0], 0.7f);
         QCOMPARE(r.info.timeZone, std::string("+01:00"));
-        QCOMPARE(r.samples.timeS[0], double(daysFromCivil(2020, 1, 1)) * 86400 + 9 * 3600);  // 10:00+01 = 09:00 UTC
+        QCOMPARE(r.samples.timeS[0],
+                 double(daysFromCivil(2020, 1, 1)) * 86400 + 9 * 3600);  // 10:00+01 = 09:00 UTC
         QVERIFY(std::fabs(r.info.nominalRateHz - 2) < 1e-9);
     }
 
     void localIsoTimeHasUnknownZone() {
         const std::string p = file("local.csv");
-        test::writeText(p, "2019-12-23 21:04:06.690\t0.1\t0.2\t0.97\n2019-12-23 21:04:06.700\t0.1\t0.2\t0.97\n");
+        test::writeText(
+            p,
+            "2019-12-23 21:04:06.690\t0.1\t0.2\t0.97\n2019-12-23 21:04:06.700\t0.1\t0.2\t0.97\n");
         const Read r = readAll(p);
         QCOMPARE(r.info.timeZone, std::string("local time, zone unknown"));
         QCOMPARE(r.samples.size(), std::size_t(2));
@@ -183,8 +189,10 @@ private slots:
 
     void crlfBomBlankLinesAndTrailingDelimiters() {
         const std::string p = file("windows.csv");
-        test::writeText(p, "\xEF\xBB\xBFtime,x,y,z,\r\n1551178506.00,0.1,0.2,0.97,\r\n\r\n1551178506.10,0.1,0.2,0.97,\r\n"
-                           "1551178506.20,0.1,0.2,0.97,\r\n");
+        test::writeText(p,
+                        "\xEF\xBB\xBFtime,x,y,z,\r\n1551178506.00,0.1,0.2,0.97,\r\n\r\n1551178506."
+                        "10,0.1,0.2,0.97,\r\n"
+                        "1551178506.20,0.1,0.2,0.97,\r\n");
         const Read r = readAll(p);
         QCOMPARE(r.samples.size(), std::size_t(3));
         QCOMPARE(r.samples.z[2], 0.97f);
@@ -231,33 +239,40 @@ private slots:
 
         const std::string prose = file("prose.txt");
         test::writeText(prose, "Dear colleague,\nplease find the data attached.\n");
-        QVERIFY2(expectError(prose).find("not a recording") != std::string::npos, expectError(prose).c_str());
+        QVERIFY2(expectError(prose).find("not a recording") != std::string::npos,
+                 expectError(prose).c_str());
 
         const std::string headerOnly = file("header.csv");
         test::writeText(headerOnly, "time,x,y,z\n");
-        QVERIFY2(expectError(headerOnly).find("no data") != std::string::npos, expectError(headerOnly).c_str());
+        QVERIFY2(expectError(headerOnly).find("no data") != std::string::npos,
+                 expectError(headerOnly).c_str());
 
         const std::string nan = file("nan.csv");
-        test::writeText(nan, rows(10) + "1551178507.00,NaN,0.1,0.9\n" + "1551178507.10,0.1,0.1,0.9\n");
+        test::writeText(nan,
+                        rows(10) + "1551178507.00,NaN,0.1,0.9\n" + "1551178507.10,0.1,0.1,0.9\n");
         const std::string nanError = expectError(nan);
-        QVERIFY2(nanError.find("line 11") != std::string::npos && nanError.find("NaN") != std::string::npos,
+        QVERIFY2(nanError.find("line 11") != std::string::npos &&
+                     nanError.find("NaN") != std::string::npos,
                  nanError.c_str());
 
         const std::string backwards = file("backwards.csv");
         test::writeText(backwards, rows(10) + "1551178500.00,0.1,0.1,0.9\n");
         const std::string backError = expectError(backwards);
-        QVERIFY2(backError.find("line 11") != std::string::npos && backError.find("time goes backwards") != std::string::npos,
+        QVERIFY2(backError.find("line 11") != std::string::npos &&
+                     backError.find("time goes backwards") != std::string::npos,
                  backError.c_str());
 
         const std::string word = file("word.csv");
         test::writeText(word, rows(5) + "1551178507.00,0.1,oops,0.9\n");
         const std::string wordError = expectError(word);
-        QVERIFY2(wordError.find("line 6") != std::string::npos && wordError.find("'oops' is not a number") != std::string::npos,
+        QVERIFY2(wordError.find("line 6") != std::string::npos &&
+                     wordError.find("'oops' is not a number") != std::string::npos,
                  wordError.c_str());
 
         const std::string shortRow = file("short-row.csv");
         test::writeText(shortRow, rows(5) + "1551178507.00,0.1\n");
-        QVERIFY2(expectError(shortRow).find("columns") != std::string::npos, expectError(shortRow).c_str());
+        QVERIFY2(expectError(shortRow).find("columns") != std::string::npos,
+                 expectError(shortRow).c_str());
 
         QVERIFY(expectError(file("missing.csv")).find("no such file") != std::string::npos);
         QVERIFY(expectError(dir_.path().toStdString()).find("folder") != std::string::npos);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The device readers on the real files of ../shared/data, against the values other
-// readers produced (../shared/data/PROVENANCE.md, docs/formats.md, and the peers' own tests: GGIRread,
-// GGIR, read.gt3x, pygt3x, AGread, GENEAcore). Times are the devices' naive local
-// clocks; GGIRread's Europe/Berlin or London values are converted to those.
+// readers produced (../shared/data/PROVENANCE.md, docs/formats.md, and the peers' own tests:
+// GGIRread, GGIR, read.gt3x, pygt3x, AGread, GENEAcore). Times are the devices' naive local clocks;
+// GGIRread's Europe/Berlin or London values are converted to those.
 #include <QtTest>
 
 #include <zip.h>
@@ -13,8 +13,8 @@
 #include <numeric>
 
 #include "accelcal/datetime.h"
-#include "accelcal/pipeline.h"
 #include "accelcal/formats.h"
+#include "accelcal/pipeline.h"
 #include "accelcal/readers.h"
 #include "posture_study.h"
 #include "test_support.h"
@@ -31,7 +31,8 @@ double sumXyz(const SampleChunk& c, std::size_t from = 0, std::size_t to = SIZE_
     double s = 0;
     const std::size_t end = std::min(to, c.size());
     const float *x = c.x.data(), *y = c.y.data(), *z = c.z.data();
-    for (std::size_t i = from; i < end; ++i) s += double(x[i]) + double(y[i]) + double(z[i]);
+    for (std::size_t i = from; i < end; ++i)
+        s += double(x[i]) + double(y[i]) + double(z[i]);
     return s;
 }
 
@@ -41,11 +42,11 @@ bool hasNote(const RecordingInfo& info, const char* text) {
     return false;
 }
 
-#define EXPECT_ERROR(path, text)                                                        \
-    do {                                                                                \
-        const std::string message = test::readError(path);                              \
-        QVERIFY2(message.find(text) != std::string::npos, message.c_str());             \
-        QVERIFY2(message.find(path) == 0, "the message names the file");                \
+#define EXPECT_ERROR(path, text)                                            \
+    do {                                                                    \
+        const std::string message = test::readError(path);                  \
+        QVERIFY2(message.find(text) != std::string::npos, message.c_str()); \
+        QVERIFY2(message.find(path) == 0, "the message names the file");    \
     } while (0)
 
 }  // namespace
@@ -74,7 +75,7 @@ private slots:
         QCOMPARE(r.info.device, std::string("Axivity AX3"));
         QCOMPARE(r.info.serial, std::string("39434"));  // GGIR's deviceSerialNumber
         QCOMPARE(r.info.nominalRateHz, 100.0);
-        QCOMPARE(s.size(), std::size_t(145 * 120));     // 145 blocks of 120 packed samples
+        QCOMPARE(s.size(), std::size_t(145 * 120));  // 145 blocks of 120 packed samples
         QCOMPARE(r.info.timeZone, std::string("local time, zone unknown"));
         QCOMPARE(r.info.metadata.at("annotation _p"), std::string("right wrist"));
         // Block 0 starts at 10:55:06.000488 (GGIRread: time[5] of the whole file = .040).
@@ -95,7 +96,9 @@ private slots:
         ACCELCAL_SHARED_FILE(path, "data/cwa/ax3_testfile_corrupt_blocks_0_13_14_142_143_144.cwa");
         const test::Recording r = test::readAllSamples(path);
         QCOMPARE(r.samples.size(), std::size_t(139 * 120));
-        QVERIFY2(hasNote(r.info, "6 blocks failed their checksum and were skipped (data blocks 0, 13, 14, 142, 143, 144)"),
+        QVERIFY2(hasNote(r.info,
+                         "6 blocks failed their checksum and were skipped (data blocks 0, 13, 14, "
+                         "142, 143, 144)"),
                  r.info.notes.empty() ? "no notes" : r.info.notes[0].c_str());
         // The first good block is block 1; the missing blocks 13-14 leave a ~3.6 s gap.
         QCOMPARE(r.samples.x[0], 0.765625f);
@@ -114,7 +117,8 @@ private slots:
         QVERIFY(std::fabs(r.samples.timeS[0] - naive(2019, 12, 23, 21, 4, 6.699792)) < 1e-5);
         QVERIFY(std::fabs(r.samples.timeS[40] - naive(2019, 12, 23, 21, 4, 7.103723)) < 1e-5);
         QCOMPARE(r.samples.temperatureC[40], 27.34375f);
-        // Accelerometer, not gyroscope: GGIR's OmGui export row 1 is (0.007324, 0.071289, 0.008789).
+        // Accelerometer, not gyroscope: GGIR's OmGui export row 1 is (0.007324, 0.071289,
+        // 0.008789).
         QVERIFY(std::fabs(r.samples.x[0] - 0.007324) < 5e-7);
         QVERIFY(std::fabs(r.samples.y[0] - 0.071289) < 5e-7);
         QVERIFY(std::fabs(r.samples.z[0] - 0.008789) < 5e-7);
@@ -131,7 +135,8 @@ private slots:
         ACCELCAL_SHARED_FILE(ax6, "data/cwa/skdh_ax6_sample.cwa");
         const test::Recording b = test::readAllSamples(ax6);
         QCOMPARE(b.samples.size(), std::size_t(10360));
-        QCOMPARE(b.info.metadata.at("gyroscope"), std::string("2000 dps, not used for calibration"));
+        QCOMPARE(b.info.metadata.at("gyroscope"),
+                 std::string("2000 dps, not used for calibration"));
         QVERIFY(std::fabs(b.samples.x[0] + 0.5186) < 1e-4);
     }
 
@@ -139,15 +144,18 @@ private slots:
         ACCELCAL_SHARED_FILE(path, "data/cwa/ax3_testfile.cwa");
         // .cwa.gz is read directly.
         const std::string gz = dir_.filePath("ax3.cwa.gz").toStdString();
-        QVERIFY(QProcess::execute("sh", {"-c", QString("gzip -c '%1' > '%2'").arg(QString::fromStdString(path),
-                                                                               QString::fromStdString(gz))}) == 0);
+        QVERIFY(QProcess::execute("sh", {"-c", QString("gzip -c '%1' > '%2'")
+                                                   .arg(QString::fromStdString(path),
+                                                        QString::fromStdString(gz))}) == 0);
         QCOMPARE(test::readAllSamples(gz).samples.size(), std::size_t(17400));
         // Content, not the name, says what a file is.
         const std::string renamed = copyTruncated(path, "looks-like.csv", 1 << 20);
         QCOMPARE(detectFormat(renamed).name, std::string("cwa"));
         // Cut in the header, and cut inside a block.
-        EXPECT_ERROR(copyTruncated(path, "cut-header.cwa", 700), "its 1024-byte header is incomplete");
-        const test::Recording cut = test::readAllSamples(copyTruncated(path, "cut-block.cwa", 1024 + 10 * 512 + 100));
+        EXPECT_ERROR(copyTruncated(path, "cut-header.cwa", 700),
+                     "its 1024-byte header is incomplete");
+        const test::Recording cut =
+            test::readAllSamples(copyTruncated(path, "cut-block.cwa", 1024 + 10 * 512 + 100));
         QCOMPARE(cut.samples.size(), std::size_t(10 * 120));
         QVERIFY(hasNote(cut.info, "partial block of 100 bytes"));
         // A header and nothing else.
@@ -188,15 +196,18 @@ private slots:
         QCOMPARE(b.samples.size(), std::size_t(104 * 300));
         QVERIFY(std::fabs(b.samples.timeS[0] - naive(2012, 5, 23, 16, 47, 50)) < 1e-6);
         // GENEAread's read.bin values for samples 1, 21, 41, 61.
-        const double expected[4][3] = {{0.023516, -0.887283, -0.100785}, {0.027462, -0.933668, -0.140047},
-                                       {0.035354, -1.150135, -0.030114}, {0.070865, -3.229764, -0.619042}};
+        const double expected[4][3] = {{0.023516, -0.887283, -0.100785},
+                                       {0.027462, -0.933668, -0.140047},
+                                       {0.035354, -1.150135, -0.030114},
+                                       {0.070865, -3.229764, -0.619042}};
         for (int k = 0; k < 4; ++k) {
             QVERIFY(std::fabs(b.samples.x[20 * k] - expected[k][0]) < 1e-6);
             QVERIFY(std::fabs(b.samples.y[20 * k] - expected[k][1]) < 1e-6);
             QVERIFY(std::fabs(b.samples.z[20 * k] - expected[k][2]) < 1e-6);
         }
         QCOMPARE(b.samples.temperatureC[0], 25.8f);
-        ACCELCAL_SHARED_FILE(rate667, "data/geneactiv/GENEAcore_1008667Hz.bin");  // new firmware, "66.70 Hz"
+        ACCELCAL_SHARED_FILE(rate667,
+                             "data/geneactiv/GENEAcore_1008667Hz.bin");  // new firmware, "66.70 Hz"
         const test::Recording c = test::readAllSamples(rate667);
         QCOMPARE(c.info.nominalRateHz, 66.7);
         QCOMPARE(c.samples.size(), std::size_t(293 * 300));
@@ -245,10 +256,13 @@ private slots:
         QTest::addColumn<QString>("gt3x");
         QTest::addColumn<QString>("csv");
         QTest::addColumn<int>("rows");  // compared rows (the CSV may cover a part)
-        QTest::newRow("read.gt3x 100 Hz, idle sleep and USB") << "data/gt3x/readgt3x_TAS1H30182785_2019-09-17.gt3x"
-                                                        << "data/actigraph_csv/readgt3x_TAS1H30182785_2019-09-17.csv.gz" << 215300;
-        QTest::newRow("pygt3x NHANES v1") << "data/gt3x/pygt3x_neo_v1.gt3x" << "data/actigraph_csv/pygt3x_neo.csv" << 18004;
-        QTest::newRow("AGread 90 Hz") << "data/gt3x/AGread_example_imu.gt3x" << "data/actigraph_csv/AGread_exampleRAW.csv" << 10800;
+        QTest::newRow("read.gt3x 100 Hz, idle sleep and USB")
+            << "data/gt3x/readgt3x_TAS1H30182785_2019-09-17.gt3x"
+            << "data/actigraph_csv/readgt3x_TAS1H30182785_2019-09-17.csv.gz" << 215300;
+        QTest::newRow("pygt3x NHANES v1") << "data/gt3x/pygt3x_neo_v1.gt3x"
+                                          << "data/actigraph_csv/pygt3x_neo.csv" << 18004;
+        QTest::newRow("AGread 90 Hz") << "data/gt3x/AGread_example_imu.gt3x"
+                                      << "data/actigraph_csv/AGread_exampleRAW.csv" << 10800;
     }
     void gt3xEqualsItsActiLifeExport() {
         QFETCH(QString, gt3x);
@@ -262,7 +276,8 @@ private slots:
         QCOMPARE(c.samples.size(), std::size_t(rows));
         QVERIFY(g.samples.size() >= std::size_t(rows));
         for (int i = 0; i < rows; ++i) {
-            if (g.samples.x[i] != c.samples.x[i] || g.samples.y[i] != c.samples.y[i] || g.samples.z[i] != c.samples.z[i] ||
+            if (g.samples.x[i] != c.samples.x[i] || g.samples.y[i] != c.samples.y[i] ||
+                g.samples.z[i] != c.samples.z[i] ||
                 std::fabs(g.samples.timeS[i] - c.samples.timeS[i]) > 1e-6)
                 QFAIL(qPrintable(QString("sample %1 differs").arg(i)));
         }
@@ -285,7 +300,9 @@ private slots:
         ACCELCAL_SHARED_FILE(neo, "data/gt3x/pygt3x_neo_v1.gt3x");
         const test::Recording r = test::readAllSamples(neo);
         const std::size_t n = r.samples.size();
-        auto mean = [&](const std::vector<float>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(n); };
+        auto mean = [&](const std::vector<float>& v) {
+            return std::accumulate(v.begin(), v.end(), 0.0) / double(n);
+        };
         // pygt3x compares with pytest.approx (relative 1e-6); samples are float32 here.
         QVERIFY(std::fabs(mean(r.samples.x) / -0.06401060875361138 - 1) < 1e-6);
         QVERIFY(std::fabs(mean(r.samples.y) / 0.06239357920462348 - 1) < 1e-6);
@@ -307,15 +324,18 @@ private slots:
     void nhanesPaddingIsDropped() {
         ACCELCAL_SHARED_FILE(path, "data/gt3x/nhanes_sample_v1.gt3x");
         const test::Recording r = test::readAllSamples(path);
-        QVERIFY(std::fabs(r.samples.timeS.back() - r.samples.timeS.front() - 84.5) < 0.1);  // ~85 s of data
+        QVERIFY(std::fabs(r.samples.timeS.back() - r.samples.timeS.front() - 84.5) <
+                0.1);  // ~85 s of data
         QVERIFY(hasNote(r.info, "trailing all-zero samples (padding) were dropped"));
     }
 
     void gt3xCalibrationCandidateAndShaker() {
         ACCELCAL_SHARED_FILE(good, "data/gt3x/skdh_gt3x_sample.gt3x");
         const FileCalibration c = calibrateFile(good, PipelineOptions{});
-        qInfo("skdh_gt3x_sample: %zu still windows, %.2f -> %.2f mg (an independent fit: 15.3 -> 4.1)",
-              c.result.stillWindows, c.result.errorBeforeMg, c.result.errorAfterMg);
+        qInfo(
+            "skdh_gt3x_sample: %zu still windows, %.2f -> %.2f mg (an independent fit: 15.3 -> "
+            "4.1)",
+            c.result.stillWindows, c.result.errorBeforeMg, c.result.errorAfterMg);
         QVERIFY(c.result.gates.populated);
         QVERIFY(c.result.errorAfterMg < 0.4 * c.result.errorBeforeMg);
         // The fit reads well on its 34 windows, but they hold 13 orientations of a few
@@ -325,10 +345,12 @@ private slots:
         QVERIFY(!c.result.accepted);
         QCOMPARE(c.result.distinctOrientations, std::size_t(13));
         QVERIFY(hasFinding(c.result.findings, finding::kUncertaintyTooHigh));
-        const double moved = test::leaveOneOrientationOutMg(gatherStillPoints(c.features, c.still), c.result,
-                                                            c.options.calibration);
-        qInfo("  its calibration uncertainty: %.1f mg; one orientation left out moves it by up to %.1f mg",
-              c.result.calibrationUncertaintyMg, moved);
+        const double moved = test::leaveOneOrientationOutMg(gatherStillPoints(c.features, c.still),
+                                                            c.result, c.options.calibration);
+        qInfo(
+            "  its calibration uncertainty: %.1f mg; one orientation left out moves it by up to "
+            "%.1f mg",
+            c.result.calibrationUncertaintyMg, moved);
         QVERIFY(moved > 20);
         QVERIFY(c.result.calibrationUncertaintyMg > moved);
         ACCELCAL_SHARED_FILE(shaker, "data/gt3x/spades_MOS2A45130451_shaker.gt3x");
@@ -358,7 +380,8 @@ private slots:
         QCOMPARE(a.info.nominalRateHz, 100.0);
         QVERIFY(a.info.hasTemperature);
         QCOMPARE(a.samples.size(), std::size_t(2300));
-        QVERIFY(std::fabs(a.samples.x[0] - 0.012695) < 1e-6);  // Timestamp column first, gyro ignored
+        QVERIFY(std::fabs(a.samples.x[0] - 0.012695) <
+                1e-6);  // Timestamp column first, gyro ignored
         QVERIFY(std::fabs(a.samples.timeS[1] - naive(2019, 2, 14, 8, 58, 0.01)) < 1e-6);
         ACCELCAL_SHARED_FILE(trailing, "data/actigraph_csv/AGread_TestID_LeftWrist_RAW.csv");
         const test::Recording b = test::readAllSamples(trailing);  // trailing commas in the header
@@ -368,19 +391,23 @@ private slots:
         const test::Recording c = test::readAllSamples(precise);  // 18 decimals, 32 Hz
         QCOMPARE(c.samples.size(), std::size_t(1920));
         QCOMPARE(c.samples.x[0], 1.234432211285849013f);
-        ACCELCAL_SHARED_FILE(counts, "data/actigraph_csv/NOT_RAW_epochcounts_ActiGraph13_timestamps_headers.csv");
+        ACCELCAL_SHARED_FILE(
+            counts, "data/actigraph_csv/NOT_RAW_epochcounts_ActiGraph13_timestamps_headers.csv");
         EXPECT_ERROR(counts, "an ActiLife count (epoch) file");
     }
 
     // The declared date format can be wrong (docs/formats.md 4): a field above 12 decides.
     void actilifeDeclaredDateFormatIsChecked() {
         const std::string path = dir_.filePath("dates.csv").toStdString();
-        std::string text = "------------ Data File Created By ActiGraph GT3X+ ActiLife v6.11.9 Firmware v1.7.2 date format dd/MM/yyyy at 30 Hz  Filter Normal -----------\n"
-                           "Serial Number: TAS1D48140206\nStart Time 15:00:00\nStart Date 09-19-2017\n"
-                           "Epoch Period (hh:mm:ss) 00:00:00\nDownload Time 15:29:44\nDownload Date 09-19-2017\n"
-                           "Current Memory Address: 0\nCurrent Battery Voltage: 3.85     Mode = 12\n"
-                           "--------------------------------------------------\n";
-        for (int i = 0; i < 90; ++i) text += "0.01,0.02,0.99\n";
+        std::string text =
+            "------------ Data File Created By ActiGraph GT3X+ ActiLife v6.11.9 Firmware v1.7.2 "
+            "date format dd/MM/yyyy at 30 Hz  Filter Normal -----------\n"
+            "Serial Number: TAS1D48140206\nStart Time 15:00:00\nStart Date 09-19-2017\n"
+            "Epoch Period (hh:mm:ss) 00:00:00\nDownload Time 15:29:44\nDownload Date 09-19-2017\n"
+            "Current Memory Address: 0\nCurrent Battery Voltage: 3.85     Mode = 12\n"
+            "--------------------------------------------------\n";
+        for (int i = 0; i < 90; ++i)
+            text += "0.01,0.02,0.99\n";
         test::writeText(path, text);
         const test::Recording r = test::readAllSamples(path);
         QCOMPARE(r.samples.size(), std::size_t(90));
@@ -394,18 +421,22 @@ private slots:
         const std::string root = test::sharedDir();
         if (root.empty()) QSKIP("needs ../shared (set ACCELCAL_SHARED_DIR)");
         const std::map<std::string, std::size_t> counts = {
-            {"GENEAcore_100650Hz_file.bin", 154 * 300}, {"GENEAcore_20Hz_file.bin", 7 * 300},
-            {"GENEAcore_667Hz.bin", 14 * 300},          {"pygt3x_ISM_Disabled.gt3x", 300 * 30},
+            {"GENEAcore_100650Hz_file.bin", 154 * 300},
+            {"GENEAcore_20Hz_file.bin", 7 * 300},
+            {"GENEAcore_667Hz.bin", 14 * 300},
+            {"pygt3x_ISM_Disabled.gt3x", 300 * 30},
             {"GGIR_ax3_testfile_unix_timestamps.csv", 210},
         };
         const std::map<std::string, std::string> refusals = {
-            {"GENEAcore_Short_header.bin", "cut short"}, {"GENEAcore_Zero_data_pages.bin", "no data pages"},
+            {"GENEAcore_Short_header.bin", "cut short"},
+            {"GENEAcore_Zero_data_pages.bin", "no data pages"},
             {"GENEAcore_Not_a_GENEActiv_bin_file.bin", "Activinsights Band"},
             {"NOT_GENEActiv_old_genea_testfile.bin", "old Unilever GENEA"},
             {"NOT_RAW_epochcounts_ActiGraph13_timestamps_headers.csv", "count (epoch) file"},
         };
         int files = 0;
-        QDirIterator it(QString::fromStdString(root + "/data"), QDir::Files, QDirIterator::Subdirectories);
+        QDirIterator it(QString::fromStdString(root + "/data"), QDir::Files,
+                        QDirIterator::Subdirectories);
         while (it.hasNext()) {
             const QString file = it.next();
             if (file.endsWith(".md")) continue;

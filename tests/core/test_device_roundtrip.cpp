@@ -29,14 +29,17 @@ class DeviceRoundTripTest : public QObject {
         return o;
     }
 
-    void roundTrip(const char* format, const SimulationOptions& o, double valueTolerance, double timeTolerance,
-                   double truthMg, bool packed = true) {
+    void roundTrip(const char* format, const SimulationOptions& o, double valueTolerance,
+                   double timeTolerance, double truthMg, bool packed = true) {
         const std::string path = dir_.filePath(QString("sim.") + format).toStdString();
         {
             SimulatedRecording source(o);
-            if (std::string(format) == "cwa") test::writeCwa(source, path, packed);
-            else if (std::string(format) == "bin") test::writeGeneactivBin(source, path);
-            else test::writeGt3x(source, path);
+            if (std::string(format) == "cwa")
+                test::writeCwa(source, path, packed);
+            else if (std::string(format) == "bin")
+                test::writeGeneactivBin(source, path);
+            else
+                test::writeGt3x(source, path);
         }
         QCOMPARE(detectFormat(path).name, std::string(format));
         const test::Recording back = test::readAllSamples(path);
@@ -54,13 +57,15 @@ class DeviceRoundTripTest : public QObject {
             }
         }
         QCOMPARE(back.samples.size(), i);
-        qInfo("%s: %zu samples, values within %.2g g, times within %.2g s", format, i, worstValue, worstTime);
+        qInfo("%s: %zu samples, values within %.2g g, times within %.2g s", format, i, worstValue,
+              worstTime);
         QVERIFY(worstValue <= valueTolerance);
         QVERIFY(worstTime <= timeTolerance);
 
         const FileCalibration f = calibrateFile(path, PipelineOptions{});
         QVERIFY2(f.result.accepted, f.result.briefReport().c_str());
-        const double distanceMg = test::calibrationFunctionDistanceG(f.result.coefficients, o.truth) * 1000;
+        const double distanceMg =
+            test::calibrationFunctionDistanceG(f.result.coefficients, o.truth) * 1000;
         qInfo("%s: error %.2f -> %.2f mg; calibration function within %.3f mg of the truth", format,
               f.result.errorBeforeMg, f.result.errorAfterMg, distanceMg);
         QVERIFY2(distanceMg < truthMg, qPrintable(QString::number(distanceMg)));
@@ -87,7 +92,8 @@ private slots:
         const test::Recording r = test::readAllSamples(path, noFill);
         QCOMPARE(r.samples.size(), std::size_t(o.days * 86400 * 30 - 30));
         bool noted = false;
-        for (const std::string& n : r.info.notes) noted = noted || n.find("1 log.bin records failed their checksum") != std::string::npos;
+        for (const std::string& n : r.info.notes)
+            noted = noted || n.find("1 log.bin records failed their checksum") != std::string::npos;
         QVERIFY(noted);
     }
 };

@@ -15,8 +15,8 @@
 #include "accelcal/pipeline.h"
 #include "accelcal/sample_csv_writer.h"
 #include "accelcal/simulate.h"
-#include "text/csv_fields.h"
 #include "test_support.h"
+#include "text/csv_fields.h"
 
 using namespace accelcal;
 using accelcal::test::readAllSamples;
@@ -52,7 +52,9 @@ std::vector<std::string> freadFields(const std::string& line) {
         std::string field;
         if (i < line.size() && line[i] == '"') {
             std::size_t end = i + 1;
-            while (end < line.size() && !(line[end] == '"' && (end + 1 == line.size() || line[end + 1] == ','))) ++end;
+            while (end < line.size() &&
+                   !(line[end] == '"' && (end + 1 == line.size() || line[end + 1] == ',')))
+                ++end;
             field = line.substr(i + 1, end - i - 1);
             i = end + 2;
         } else {
@@ -69,7 +71,8 @@ std::vector<std::string> freadFields(const std::string& line) {
 
 std::vector<std::string> filesIn(const QString& dir) {
     std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(dir.toStdString())) names.push_back(e.path().filename().string());
+    for (const auto& e : std::filesystem::directory_iterator(dir.toStdString()))
+        names.push_back(e.path().filename().string());
     return names;
 }
 
@@ -95,7 +98,8 @@ private slots:
             raw.x.insert(raw.x.end(), chunk.x.begin(), chunk.x.end());
             raw.y.insert(raw.y.end(), chunk.y.begin(), chunk.y.end());
             raw.z.insert(raw.z.end(), chunk.z.begin(), chunk.z.end());
-            raw.temperatureC.insert(raw.temperatureC.end(), chunk.temperatureC.begin(), chunk.temperatureC.end());
+            raw.temperatureC.insert(raw.temperatureC.end(), chunk.temperatureC.begin(),
+                                    chunk.temperatureC.end());
         }
         ReadOptions g;
         g.units = Units::G;
@@ -112,10 +116,14 @@ private slots:
                 worstG = std::max(worstG, std::fabs((*read[a])[i] - expected));
             }
             worstTimeS = std::max(worstTimeS, std::fabs(back.samples.timeS[i] - raw.timeS[i]));
-            worstTemperature = std::max(worstTemperature, std::fabs(double(back.samples.temperatureC[i]) - raw.temperatureC[i]));
+            worstTemperature =
+                std::max(worstTemperature,
+                         std::fabs(double(back.samples.temperatureC[i]) - raw.temperatureC[i]));
         }
-        qInfo("%zu samples: worst |written - model| %.2g g, time %.2g s, temperature %.2g °C; %.1f MB of text",
-              raw.size(), worstG, worstTimeS, worstTemperature, e.textBytes / 1e6);
+        qInfo(
+            "%zu samples: worst |written - model| %.2g g, time %.2g s, temperature %.2g °C; %.1f "
+            "MB of text",
+            raw.size(), worstG, worstTimeS, worstTemperature, e.textBytes / 1e6);
         QVERIFY(worstG <= 0.5e-5 + 1e-6);  // 5 decimals, float32 read back
         QVERIFY(worstTimeS < 1e-6);
         QVERIFY(worstTemperature <= 0.005 + 1e-4);
@@ -136,10 +144,13 @@ private slots:
             scale = std::max(scale, std::fabs(c.scale[a] - 1));
             slope = std::max(slope, std::fabs(c.temperatureCoefficientGPerC[a]));
         }
-        qInfo("first fit %.2f -> %.3f mg; re-fit of the corrected file: |offset| %.4f mg, |scale - 1| %.2g, "
-              "|slope| %.2g g/°C, error %.3f -> %.3f mg, %s",
-              first.result.errorBeforeMg, first.result.errorAfterMg, offsetMg, scale, slope, second.result.errorBeforeMg,
-              second.result.errorAfterMg, second.result.accepted ? "accepted" : "refused");
+        qInfo(
+            "first fit %.2f -> %.3f mg; re-fit of the corrected file: |offset| %.4f mg, |scale - "
+            "1| %.2g, "
+            "|slope| %.2g g/°C, error %.3f -> %.3f mg, %s",
+            first.result.errorBeforeMg, first.result.errorAfterMg, offsetMg, scale, slope,
+            second.result.errorBeforeMg, second.result.errorAfterMg,
+            second.result.accepted ? "accepted" : "refused");
         QVERIFY(second.result.accepted);  // an already calibrated recording is not "refused"
         QVERIFY(second.result.errorBeforeMg < 2);
         QVERIFY(second.result.errorAfterMg < 2);
@@ -151,13 +162,19 @@ private slots:
     void timesKeepTheInputsForm_data() {
         QTest::addColumn<QString>("header");
         QTest::addColumn<QStringList>("times");
-        QTest::newRow("iso with T and zone") << "time,x,y,z"
-                                             << QStringList{"2024-03-01T10:00:00.000+01:00", "2024-03-01T10:00:00.040+01:00",
-                                                            "2024-03-01T10:00:00.080+01:00"};
+        QTest::newRow("iso with T and zone")
+            << "time,x,y,z"
+            << QStringList{"2024-03-01T10:00:00.000+01:00", "2024-03-01T10:00:00.040+01:00",
+                           "2024-03-01T10:00:00.080+01:00"};
         QTest::newRow("iso utc") << "timestamp,x,y,z"
-                                 << QStringList{"2024-03-01 10:00:59.96Z", "2024-03-01 10:00:59.98Z", "2024-03-01 10:01:00.00Z"};
-        QTest::newRow("unix ms") << "time,x,y,z" << QStringList{"1709283600000", "1709283600040", "1709283600080"};
-        QTest::newRow("unix s") << "time,x,y,z" << QStringList{"1709283600.000", "1709283600.040", "1709283600.080"};
+                                 << QStringList{"2024-03-01 10:00:59.96Z",
+                                                "2024-03-01 10:00:59.98Z",
+                                                "2024-03-01 10:01:00.00Z"};
+        QTest::newRow("unix ms") << "time,x,y,z"
+                                 << QStringList{"1709283600000", "1709283600040", "1709283600080"};
+        QTest::newRow("unix s") << "time,x,y,z"
+                                << QStringList{"1709283600.000", "1709283600.040",
+                                               "1709283600.080"};
         QTest::newRow("elapsed") << "time,x,y,z" << QStringList{"0.00", "0.04", "0.08"};
     }
 
@@ -165,7 +182,8 @@ private slots:
         QFETCH(QString, header);
         QFETCH(QStringList, times);
         std::string text = header.toStdString() + "\n";
-        for (const QString& t : times) text += t.toStdString() + ",0.0100,-0.0200,0.9900\n";
+        for (const QString& t : times)
+            text += t.toStdString() + ",0.0100,-0.0200,0.9900\n";
         const std::string in = path("times-in.csv"), out = path("times-out.csv");
         writeText(in, text);
         ReadOptions g;
@@ -195,14 +213,18 @@ private slots:
             if (++reports == 3) cancel = true;  // a few chunks in
         };
         const std::string target = (folder + "/out.csv.gz").toStdString();
-        QVERIFY_THROWS_EXCEPTION(Cancelled, writeCorrectedCsv(source, someCoefficients(), target, p));
+        QVERIFY_THROWS_EXCEPTION(Cancelled,
+                                 writeCorrectedCsv(source, someCoefficients(), target, p));
         QVERIFY(filesIn(folder).empty());  // neither the file nor its partial temporary
         // A reading error halfway: the same.
         std::string broken = "time,x,y,z\n";
-        for (int i = 0; i < 200000; ++i) broken += std::to_string(i * 0.04) + ",0,0,1\n";
+        for (int i = 0; i < 200000; ++i)
+            broken += std::to_string(i * 0.04) + ",0,0,1\n";
         writeText((folder + "/broken.csv").toStdString(), broken + "8000.00,zero,0,1\n");
         auto reader = openRecording((folder + "/broken.csv").toStdString());
-        QVERIFY_THROWS_EXCEPTION(Error, writeCorrectedCsv(*reader, Coefficients{}, (folder + "/broken.out.csv").toStdString()));
+        QVERIFY_THROWS_EXCEPTION(
+            Error,
+            writeCorrectedCsv(*reader, Coefficients{}, (folder + "/broken.out.csv").toStdString()));
         QCOMPARE(filesIn(folder), std::vector<std::string>{"broken.csv"});
     }
 
@@ -223,16 +245,20 @@ private slots:
         SimulatedRecording source(smallSimulation(2));
         const FileCalibration f = calibrateReader(source, {});
         QVERIFY(f.result.accepted);
-        const CoefficientRecord written = recordOf(f.result, "day one.cwa", f.still.completeHours());
-        writeText(path("ggir.csv"), ggirCsvHeader() + ggirCsvRow(recordOf(CalibrationResult{}, "other.bin", 3)) +
+        const CoefficientRecord written =
+            recordOf(f.result, "day one.cwa", f.still.completeHours());
+        writeText(path("ggir.csv"), ggirCsvHeader() +
+                                        ggirCsvRow(recordOf(CalibrationResult{}, "other.bin", 3)) +
                                         ggirCsvRow(written));
         const CoefficientRecord back = readCoefficients(path("ggir.csv"), "day one.cwa");
         for (int a = 0; a < 3; ++a) {
             QCOMPARE(back.coefficients.offsetG[a], written.coefficients.offsetG[a]);
             QCOMPARE(back.coefficients.scale[a], written.coefficients.scale[a]);
-            QCOMPARE(back.coefficients.temperatureCoefficientGPerC[a], written.coefficients.temperatureCoefficientGPerC[a]);
+            QCOMPARE(back.coefficients.temperatureCoefficientGPerC[a],
+                     written.coefficients.temperatureCoefficientGPerC[a]);
         }
-        QCOMPARE(back.coefficients.referenceTemperatureC, written.coefficients.referenceTemperatureC);
+        QCOMPARE(back.coefficients.referenceTemperatureC,
+                 written.coefficients.referenceTemperatureC);
         QVERIFY(std::fabs(back.errorBeforeMg - written.errorBeforeMg) < 1e-9);
         QVERIFY(std::fabs(back.errorAfterMg - written.errorAfterMg) < 1e-9);
         QCOMPARE(back.stillWindows, written.stillWindows);
@@ -265,12 +291,13 @@ private slots:
         QVERIFY(!flat.applied().usesTemperature());
         CalibrationResult refused = fitted.result;
         refused.accepted = false;  // applies identity
-        std::vector<CoefficientRecord> records = {recordOf(fitted.result, "with temperature.cwa", 24),
-                                                  recordOf(flat, "without.bin", 24),
-                                                  recordOf(refused, "refused \"quoted\" name.cwa", 24)};
+        std::vector<CoefficientRecord> records = {
+            recordOf(fitted.result, "with temperature.cwa", 24), recordOf(flat, "without.bin", 24),
+            recordOf(refused, "refused \"quoted\" name.cwa", 24)};
         records[0].serial = "AX3-42";
         std::string csv = ggirCsvHeader();
-        for (const CoefficientRecord& r : records) csv += ggirCsvRow(r);
+        for (const CoefficientRecord& r : records)
+            csv += ggirCsvRow(r);
         writeText(path("ggir-rules.csv"), csv);
         std::ifstream in(path("ggir-rules.csv"));
         std::string line;
@@ -281,11 +308,14 @@ private slots:
             return it == header.end() ? -1 : static_cast<int>(it - header.begin());
         };
         QVERIFY(column("device.serial.number") >= 0);
-        auto rNumber = [](const std::string& field) { return field == "NA" ? std::nan("") : std::stod(field); };
+        auto rNumber = [](const std::string& field) {
+            return field == "NA" ? std::nan("") : std::stod(field);
+        };
         for (const CoefficientRecord& r : records) {
             QVERIFY(std::getline(in, line));
             const std::vector<std::string> row = freadFields(line);
-            QCOMPARE(row[static_cast<std::size_t>(column("filename"))], r.recording);  // GGIR's exact match
+            QCOMPARE(row[static_cast<std::size_t>(column("filename"))],
+                     r.recording);  // GGIR's exact match
             QCOMPARE(row[static_cast<std::size_t>(column("device.serial.number"))], r.serial);
             const char* axis[3] = {"x", "y", "z"};
             for (double temperatureC : {18.0, 31.5}) {
@@ -298,9 +328,11 @@ private slots:
                         const double scale = get(std::string("scale.") + axis[a]);
                         const double tOffset = get(std::string("temperature.offset.") + axis[a]);
                         const double meantempcal = get("meantempcal");
-                        const double ggir = (raw + offset) * scale + (temperatureC - meantempcal) / (1.0 / tOffset);
+                        const double ggir =
+                            (raw + offset) * scale + (temperatureC - meantempcal) / (1.0 / tOffset);
                         const double ours = r.coefficients.apply(a, raw, temperatureC);
-                        QVERIFY2(std::isfinite(ggir), qPrintable(QString::fromStdString(r.recording)));
+                        QVERIFY2(std::isfinite(ggir),
+                                 qPrintable(QString::fromStdString(r.recording)));
                         QVERIFY2(std::fabs(ggir - ours) < 1e-12,
                                  qPrintable(QString("%1 axis %2: GGIR %3, ours %4")
                                                 .arg(QString::fromStdString(r.recording))
@@ -315,7 +347,8 @@ private slots:
         for (const CoefficientRecord& r : records) {
             const CoefficientRecord back = readCoefficients(path("ggir-rules.csv"), r.recording);
             for (int a = 0; a < 3; ++a)
-                QVERIFY(std::fabs(back.coefficients.apply(a, 0.5, 25) - r.coefficients.apply(a, 0.5, 25)) < 1e-12);
+                QVERIFY(std::fabs(back.coefficients.apply(a, 0.5, 25) -
+                                  r.coefficients.apply(a, 0.5, 25)) < 1e-12);
             QCOMPARE(back.serial, r.serial);
         }
     }
@@ -323,24 +356,28 @@ private slots:
     // Every name we give a row is read back by fread as the name itself; the names GGIR
     // cannot match are known, and the study table leaves them out with a warning.
     void ggirReadsEveryNameWeGiveARow() {
-        for (const std::string name : {"plain.cwa", "with, comma.bin", "a \"quoted\" name.cwa", " spaced .csv",
-                                       "it's.bin", "semi;colon.cwa"}) {
+        for (const std::string name : {"plain.cwa", "with, comma.bin", "a \"quoted\" name.cwa",
+                                       " spaced .csv", "it's.bin", "semi;colon.cwa"}) {
             QVERIFY2(ggirUnmatchableName(name).empty(), name.c_str());
             const std::string row = ggirCsvRow(recordOf(CalibrationResult{}, name, 1));
             QCOMPARE(freadFields(row.substr(0, row.size() - 1)).front(), name);
             QCOMPARE(splitCsvLine(row.substr(0, row.size() - 1)).front(), name);  // and by us
         }
-        for (const std::string name : {"meta_P01.cwa", "P01meta_.cwa", "\"start.cwa", "x\",y.cwa", "end\" ", "a\"\nb"})
+        for (const std::string name :
+             {"meta_P01.cwa", "P01meta_.cwa", "\"start.cwa", "x\",y.cwa", "end\" ", "a\"\nb"})
             QVERIFY2(!ggirUnmatchableName(name).empty(), name.c_str());
     }
 
     // GGIR's sep_reports = ";" and dec_reports = "," write the report so; fread reads it.
     void readsSemicolonReportsWithDecimalCommas() {
         writeText(path("report-semicolon.csv"),
-                  "\"filename\";\"scale.x\";\"scale.y\";\"scale.z\";\"offset.x\";\"offset.y\";\"offset.z\";"
-                  "\"temperature.offset.x\";\"temperature.offset.y\";\"temperature.offset.z\";\"meantempcal\";"
+                  "\"filename\";\"scale.x\";\"scale.y\";\"scale.z\";\"offset.x\";\"offset.y\";"
+                  "\"offset.z\";"
+                  "\"temperature.offset.x\";\"temperature.offset.y\";\"temperature.offset.z\";"
+                  "\"meantempcal\";"
                   "\"cal.error.start\";\"cal.error.end\";\"QCmessage\"\n"
-                  "\"wrist.bin\";1,01204;0,99123;0,98765;0,01234;-0,02345;0,00345;0,000123;-0,00045;0,00067;"
+                  "\"wrist.bin\";1,01204;0,99123;0,98765;0,01234;-0,02345;0,00345;0,000123;-0,"
+                  "00045;0,00067;"
                   "24,5;0,02123;0,00234;\"recalibration done, no problems detected\"\n");
         const CoefficientRecord r = readCoefficients(path("report-semicolon.csv"), "wrist.bin");
         QCOMPARE(r.coefficients.scale[0], 1.01204);
@@ -355,21 +392,27 @@ private slots:
     void readsGgirsOwnQualityReport() {
         // The layout of GGIR's QC/data_quality_report.csv: more columns than backup.cal.coef
         // needs, mean.temp for the reference temperature, NA for a file that failed.
-        writeText(path("data_quality_report.csv"),
-                  "\"filename\",\"file.corrupt\",\"file.too.short\",\"use.temperature\",\"scale.x\",\"scale.y\","
-                  "\"scale.z\",\"offset.x\",\"offset.y\",\"offset.z\",\"temperature.offset.x\",\"temperature.offset.y\","
-                  "\"temperature.offset.z\",\"cal.error.start\",\"cal.error.end\",\"n.10sec.windows\","
-                  "\"n.hours.considered\",\"QCmessage\",\"mean.temp\",\"device.serial.number\"\n"
-                  "\"broken.bin\",TRUE,FALSE,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,\"\",NA,\"\"\n"
-                  "\"wrist.bin\",FALSE,FALSE,TRUE,1.01204,0.99123,0.98765,0.01234,-0.02345,0.00345,0.000123,-0.00045,"
-                  "0.00067,0.02123,0.00234,1234,168,\"recalibration done, no problems detected\",23.456,\"012345\"\n");
+        writeText(
+            path("data_quality_report.csv"),
+            "\"filename\",\"file.corrupt\",\"file.too.short\",\"use.temperature\",\"scale.x\","
+            "\"scale.y\","
+            "\"scale.z\",\"offset.x\",\"offset.y\",\"offset.z\",\"temperature.offset.x\","
+            "\"temperature.offset.y\","
+            "\"temperature.offset.z\",\"cal.error.start\",\"cal.error.end\",\"n.10sec.windows\","
+            "\"n.hours.considered\",\"QCmessage\",\"mean.temp\",\"device.serial.number\"\n"
+            "\"broken.bin\",TRUE,FALSE,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,NA,\"\",NA,\"\"\n"
+            "\"wrist.bin\",FALSE,FALSE,TRUE,1.01204,0.99123,0.98765,0.01234,-0.02345,0.00345,0."
+            "000123,-0.00045,"
+            "0.00067,0.02123,0.00234,1234,168,\"recalibration done, no problems "
+            "detected\",23.456,\"012345\"\n");
         const CoefficientRecord r = readCoefficients(path("data_quality_report.csv"), "wrist.bin");
         QCOMPARE(r.coefficients.scale[0], 1.01204);
         QCOMPARE(r.coefficients.offsetG[1], -0.02345);
         // mean.temp is the whole recording's mean temperature, not the fit's reference:
         // GGIR applies no temperature term from this file, and neither do we.
         QVERIFY(!r.coefficients.usesTemperature());
-        for (int a = 0; a < 3; ++a) QCOMPARE(r.coefficients.temperatureCoefficientGPerC[a], 0.0);
+        for (int a = 0; a < 3; ++a)
+            QCOMPARE(r.coefficients.temperatureCoefficientGPerC[a], 0.0);
         QVERIFY(hasFinding(r.notes, finding::kTemperatureTermsDropped));
         QVERIFY(std::fabs(r.errorAfterMg - 2.34) < 1e-9);
         QCOMPARE(r.stillWindows, std::size_t(1234));
@@ -390,7 +433,8 @@ private slots:
         const StillPoints points = gatherStillPoints(f.features, f.still);
         const CalibrationOptions options;
         // The simulation's truth helps: applied, error down.
-        const CalibrationResult good = evaluateGivenCoefficients(points, {o.truth, "truth.json", 1.0}, true, options);
+        const CalibrationResult good =
+            evaluateGivenCoefficients(points, {o.truth, "truth.json", 1.0}, true, options);
         QVERIFY(good.accepted);
         QVERIFY(good.errorAfterMg < 1);
         QCOMPARE(good.coefficientsFrom, std::string("truth.json"));
@@ -398,29 +442,35 @@ private slots:
         // Coefficients of another device that make it worse: not applied.
         Coefficients wrong = o.truth;
         wrong.offsetG = {-0.05, 0.06, -0.04};
-        const CalibrationResult bad = evaluateGivenCoefficients(points, {wrong, "other.json", 1.0}, true, options);
+        const CalibrationResult bad =
+            evaluateGivenCoefficients(points, {wrong, "other.json", 1.0}, true, options);
         QVERIFY(!bad.accepted);
         QCOMPARE(bad.findings.front().code, std::string(finding::kGivenRefused));
         QVERIFY(hasFinding(bad.findings, finding::kGivenWorse));
         QVERIFY(bad.applied().isIdentity());
         // No still windows to judge them on (a short lab recording): applied, and said so.
-        const CalibrationResult blind = evaluateGivenCoefficients(StillPoints{}, {o.truth, "truth.json", 1.0}, true, options);
+        const CalibrationResult blind =
+            evaluateGivenCoefficients(StillPoints{}, {o.truth, "truth.json", 1.0}, true, options);
         QVERIFY(blind.accepted);
         QVERIFY(hasFinding(blind.findings, finding::kGivenUnchecked));
         // A recording without temperature: the terms are dropped, and said so.
-        const CalibrationResult flat = evaluateGivenCoefficients(StillPoints{}, {o.truth, "truth.json", 1.0}, false, options);
+        const CalibrationResult flat =
+            evaluateGivenCoefficients(StillPoints{}, {o.truth, "truth.json", 1.0}, false, options);
         QVERIFY(flat.accepted && !flat.coefficients.usesTemperature());
         QVERIFY(hasFinding(flat.findings, finding::kTemperatureTermsDropped));
         // Implausible ones never apply.
         Coefficients implausible = o.truth;
         implausible.scale[1] = 0.5;
-        QVERIFY(!evaluateGivenCoefficients(points, {implausible, "x", 1.0}, true, options).accepted);
+        QVERIFY(
+            !evaluateGivenCoefficients(points, {implausible, "x", 1.0}, true, options).accepted);
         // Their own uncertainty decides too: above the limit, not applied; not known
         // (GGIR's CSV), applied with a warning.
-        const CalibrationResult uncertain = evaluateGivenCoefficients(points, {o.truth, "loose.json", 9.0}, true, options);
+        const CalibrationResult uncertain =
+            evaluateGivenCoefficients(points, {o.truth, "loose.json", 9.0}, true, options);
         QVERIFY(!uncertain.accepted);
         QVERIFY(hasFinding(uncertain.findings, finding::kUncertaintyTooHigh));
-        const CalibrationResult unknown = evaluateGivenCoefficients(points, {o.truth, "ggir.csv", std::nan("")}, true, options);
+        const CalibrationResult unknown =
+            evaluateGivenCoefficients(points, {o.truth, "ggir.csv", std::nan("")}, true, options);
         QVERIFY(unknown.accepted);
         QVERIFY(hasFinding(unknown.findings, finding::kUncertaintyUnknown));
     }

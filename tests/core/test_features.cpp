@@ -41,7 +41,8 @@ SampleChunk slice(const SampleChunk& c, std::size_t from, std::size_t to) {
 
 FeatureSet features(const SampleChunk& c, std::size_t chunkSize, double rateHz = 25) {
     FeatureExtractor fx(FeatureOptions{}, rateHz, true);
-    for (std::size_t i = 0; i < c.size(); i += chunkSize) fx.add(slice(c, i, std::min(c.size(), i + chunkSize)));
+    for (std::size_t i = 0; i < c.size(); i += chunkSize)
+        fx.add(slice(c, i, std::min(c.size(), i + chunkSize)));
     return fx.finish();
 }
 
@@ -63,20 +64,24 @@ private slots:
             for (int a = 0; a < 3; ++a) {
                 // Two-pass reference in long double.
                 long double mean = 0, ss = 0;
-                for (std::size_t i = w * 250; i < (w + 1) * 250; ++i) mean += (*axes[a])[i];
+                for (std::size_t i = w * 250; i < (w + 1) * 250; ++i)
+                    mean += (*axes[a])[i];
                 mean /= 250;
-                for (std::size_t i = w * 250; i < (w + 1) * 250; ++i) ss += ((*axes[a])[i] - mean) * ((*axes[a])[i] - mean);
+                for (std::size_t i = w * 250; i < (w + 1) * 250; ++i)
+                    ss += ((*axes[a])[i] - mean) * ((*axes[a])[i] - mean);
                 const double sd = std::sqrt(static_cast<double>(ss / 249));
                 QVERIFY(std::fabs(win.meanG[a] - static_cast<double>(mean)) < 1e-12);
                 QVERIFY(std::fabs(win.sdG[a] - sd) < 1e-12);
-                const auto first = axes[a]->begin() + static_cast<long>(w * 250), last = first + 250;
+                const auto first = axes[a]->begin() + static_cast<long>(w * 250),
+                           last = first + 250;
                 QCOMPARE(win.minG[a], *std::min_element(first, last));
                 QCOMPARE(win.maxG[a], *std::max_element(first, last));
             }
             double temp = 0, mag = 0;
             for (std::size_t i = w * 250; i < (w + 1) * 250; ++i) {
                 temp += c.temperatureC[i];
-                mag += std::sqrt(double(c.x[i]) * c.x[i] + double(c.y[i]) * c.y[i] + double(c.z[i]) * c.z[i]);
+                mag += std::sqrt(double(c.x[i]) * c.x[i] + double(c.y[i]) * c.y[i] +
+                                 double(c.z[i]) * c.z[i]);
             }
             QVERIFY(std::fabs(win.meanTemperatureC - temp / 250) < 1e-9);
             QVERIFY(std::fabs(win.meanMagnitudeG - mag / 250) < 1e-12);
@@ -95,7 +100,8 @@ private slots:
             for (std::size_t w = 0; w < whole.windows.size(); ++w) {
                 QCOMPARE(parts.windows[w].samples, whole.windows[w].samples);
                 for (int a = 0; a < 3; ++a) {
-                    QVERIFY(std::fabs(parts.windows[w].meanG[a] - whole.windows[w].meanG[a]) < 1e-12);
+                    QVERIFY(std::fabs(parts.windows[w].meanG[a] - whole.windows[w].meanG[a]) <
+                            1e-12);
                     QVERIFY(std::fabs(parts.windows[w].sdG[a] - whole.windows[w].sdG[a]) < 1e-12);
                     QCOMPARE(parts.windows[w].minG[a], whole.windows[w].minG[a]);
                     QCOMPARE(parts.windows[w].maxG[a], whole.windows[w].maxG[a]);
@@ -133,7 +139,8 @@ private slots:
 
     void aSmallJitterIsNoGap() {
         SampleChunk c = pattern(1000, 25);
-        for (std::size_t i = 1; i < c.size(); i += 2) c.timeS[i] += 0.01;  // ±10 ms
+        for (std::size_t i = 1; i < c.size(); i += 2)
+            c.timeS[i] += 0.01;  // ±10 ms
         const FeatureSet f = features(c, 100);
         QVERIFY(f.timeline.gaps.empty());
         QCOMPARE(f.completeWindows(), std::size_t(4));

@@ -24,19 +24,25 @@ nlohmann::json readJson(const std::string& path) {
     return nlohmann::json::parse(in);
 }
 
-double round5(double g) { return std::round(g * 1e5) / 1e5; }
+double round5(double g) {
+    return std::round(g * 1e5) / 1e5;
+}
 
 // Fails when any axis is further than tolerance; prints how close it came.
 void compareTriple(const std::array<double, 3>& got, const nlohmann::json& want, double tolerance,
                    const char* what) {
     double worst = 0;
-    for (int a = 0; a < 3; ++a) worst = std::max(worst, std::fabs(got[a] - want.at(a).get<double>()));
+    for (int a = 0; a < 3; ++a)
+        worst = std::max(worst, std::fabs(got[a] - want.at(a).get<double>()));
     qInfo("%s: largest difference %.3g (tolerance %.3g)", what, worst, tolerance);
     for (int a = 0; a < 3; ++a) {
         const double w = want.at(a).get<double>();
         if (std::fabs(got[a] - w) > tolerance)
             QFAIL(qPrintable(QString("%1[%2]: got %3, GGIR %4 (tolerance %5)")
-                                 .arg(what).arg(a).arg(got[a], 0, 'g', 12).arg(w, 0, 'g', 12)
+                                 .arg(what)
+                                 .arg(a)
+                                 .arg(got[a], 0, 'g', 12)
+                                 .arg(w, 0, 'g', 12)
                                  .arg(tolerance)));
     }
 }
@@ -51,13 +57,18 @@ CalibrationResult fitCase(const std::string& csv, FitMethod method, double hours
 
 // Samples held in memory, served as a recording.
 struct MemoryRecording : SampleReader {
-    explicit MemoryRecording(double rateHz) { info_.nominalRateHz = rateHz; info_.format = "memory"; }
+    explicit MemoryRecording(double rateHz) {
+        info_.nominalRateHz = rateHz;
+        info_.format = "memory";
+    }
     void add(double t, std::array<float, 3> v) {
         timeS.push_back(t);
         xyz.push_back(v);
     }
     const RecordingInfo& info() const override { return info_; }
-    double fractionRead() const override { return timeS.empty() ? 1 : double(next_) / double(timeS.size()); }
+    double fractionRead() const override {
+        return timeS.empty() ? 1 : double(next_) / double(timeS.size());
+    }
     bool read(SampleChunk& c) override {
         c.clear();
         for (std::size_t k = 0; k < 65536 && next_ < timeS.size(); ++k, ++next_) {
@@ -81,21 +92,24 @@ private:
 // read), cuts them into windows of 10 sf samples, drops the first window, and keeps
 // those with every SD below 13 mg and every |mean| below 2 g. The means, in order.
 std::vector<Vec3> ggirStillMeans(const std::vector<std::array<float, 3>>& samples, double sf) {
-    const std::size_t perHour = static_cast<std::size_t>(3600 * sf), perWindow = static_cast<std::size_t>(10 * sf);
+    const std::size_t perHour = static_cast<std::size_t>(3600 * sf),
+                      perWindow = static_cast<std::size_t>(10 * sf);
     const std::size_t used = samples.size() / perHour * perHour;
     std::vector<Vec3> means;
     for (std::size_t w = 1; w < used / perWindow; ++w) {  // from 1: the first window is dropped
         Vec3 mean{}, sd{};
         for (int a = 0; a < 3; ++a) {
             double sum = 0, sumSq = 0;
-            for (std::size_t i = w * perWindow; i < (w + 1) * perWindow; ++i) sum += samples[i][a];
+            for (std::size_t i = w * perWindow; i < (w + 1) * perWindow; ++i)
+                sum += samples[i][a];
             mean[a] = sum / static_cast<double>(perWindow);
             for (std::size_t i = w * perWindow; i < (w + 1) * perWindow; ++i)
                 sumSq += (samples[i][a] - mean[a]) * (samples[i][a] - mean[a]);
             sd[a] = std::sqrt(sumSq / static_cast<double>(perWindow - 1));
         }
         bool still = true;
-        for (int a = 0; a < 3; ++a) still = still && sd[a] < 0.013 && std::fabs(mean[a]) < 2;
+        for (int a = 0; a < 3; ++a)
+            still = still && sd[a] < 0.013 && std::fabs(mean[a]) < 2;
         if (still) means.push_back(mean);
     }
     return means;
@@ -115,10 +129,12 @@ private slots:
         QCOMPARE(r.stillWindows, g.at("npoints").get<std::size_t>());
         QCOMPARE(r.iterations, g.at("iterations").get<int>());
         QVERIFY(r.temperatureUsed);
-        QVERIFY(std::fabs(r.coefficients.referenceTemperatureC - g.at("meantempcal").get<double>()) < 1e-9);
+        QVERIFY(std::fabs(r.coefficients.referenceTemperatureC -
+                          g.at("meantempcal").get<double>()) < 1e-9);
         compareTriple(r.coefficients.offsetG, g.at("offset"), 1e-6, "offset");
         compareTriple(r.coefficients.scale, g.at("scale"), 1e-6, "scale");
-        compareTriple(r.coefficients.temperatureCoefficientGPerC, g.at("tempoffset"), 1e-6, "tempoffset");
+        compareTriple(r.coefficients.temperatureCoefficientGPerC, g.at("tempoffset"), 1e-6,
+                      "tempoffset");
         QCOMPARE(round5(r.errorBeforeMg / 1000), g.at("cal.error.start").get<double>());
         QCOMPARE(round5(r.errorAfterMg / 1000), g.at("cal.error.end").get<double>());
         QVERIFY(r.accepted);
@@ -135,16 +151,19 @@ private slots:
         // is still, so GGIR's drop of it shows.
         MemoryRecording samples(o.rateHz);
         for (int i = 0; i < 60 * 25; ++i)
-            samples.add(o.startS - 60 + i / o.rateHz, {0.012f + 0.003f * float(i % 7 - 3) / 3, -0.02f, -1.01f});
+            samples.add(o.startS - 60 + i / o.rateHz,
+                        {0.012f + 0.003f * float(i % 7 - 3) / 3, -0.02f, -1.01f});
         SimulatedRecording simulated(o);
         for (SampleChunk chunk; simulated.read(chunk);)
-            for (std::size_t i = 0; i < chunk.size(); ++i) samples.add(chunk.timeS[i], {chunk.x[i], chunk.y[i], chunk.z[i]});
+            for (std::size_t i = 0; i < chunk.size(); ++i)
+                samples.add(chunk.timeS[i], {chunk.x[i], chunk.y[i], chunk.z[i]});
         const std::vector<Vec3> ggir = ggirStillMeans(samples.xyz, o.rateHz);
         const FeatureSet features = extractFeatures(samples, {});
         StillnessOptions ours;
         const StillSelection all = selectStill(features, ours);
         QVERIFY(!all.windows.empty() && all.windows.front() == 0);
-        QVERIFY(features.windows[all.windows.back()].startS > features.timeline.firstS + 26 * 3600);  // the part-hour
+        QVERIFY(features.windows[all.windows.back()].startS >
+                features.timeline.firstS + 26 * 3600);  // the part-hour
         ours.ggirWindows = true;
         const StillSelection likeGgir = selectStill(features, ours);
         QCOMPARE(likeGgir.windows.size(), ggir.size());
@@ -153,8 +172,10 @@ private slots:
         double worst = 0;
         for (std::size_t k = 0; k < ggir.size(); ++k)
             for (int a = 0; a < 3; ++a)
-                worst = std::max(worst, std::fabs(features.windows[likeGgir.windows[k]].meanG[a] - ggir[k][a]));
-        qInfo("%zu still windows as GGIR reads them; largest difference of a mean %.3g g", ggir.size(), worst);
+                worst = std::max(
+                    worst, std::fabs(features.windows[likeGgir.windows[k]].meanG[a] - ggir[k][a]));
+        qInfo("%zu still windows as GGIR reads them; largest difference of a mean %.3g g",
+              ggir.size(), worst);
         QVERIFY(worst < 1e-9);
     }
 
@@ -167,7 +188,8 @@ private slots:
         QVERIFY(r.accepted);
         compareTriple(r.coefficients.offsetG, g.at("offset"), 1e-5, "offset");
         compareTriple(r.coefficients.scale, g.at("scale"), 1e-5, "scale");
-        compareTriple(r.coefficients.temperatureCoefficientGPerC, g.at("tempoffset"), 1e-5, "tempoffset");
+        compareTriple(r.coefficients.temperatureCoefficientGPerC, g.at("tempoffset"), 1e-5,
+                      "tempoffset");
         QCOMPARE(round5(r.errorAfterMg / 1000), g.at("cal.error.end").get<double>());
 
         // The truth, in GGIR's form (b_truth.json's note): tempcoef is 0 here, so the
@@ -175,7 +197,8 @@ private slots:
         const auto t = readJson(truthFile);
         compareTriple(r.coefficients.offsetG, t.at("offset"), 2e-5, "truth offset");
         compareTriple(r.coefficients.scale, t.at("scale"), 2e-5, "truth scale");
-        compareTriple(r.coefficients.temperatureCoefficientGPerC, t.at("tempcoef"), 5e-6, "truth tempcoef");
+        compareTriple(r.coefficients.temperatureCoefficientGPerC, t.at("tempcoef"), 5e-6,
+                      "truth tempcoef");
     }
 
     void robustRecoversTruth() {
@@ -186,7 +209,8 @@ private slots:
         const auto t = readJson(truthFile);
         compareTriple(r.coefficients.offsetG, t.at("offset"), 5e-5, "truth offset");
         compareTriple(r.coefficients.scale, t.at("scale"), 5e-5, "truth scale");
-        compareTriple(r.coefficients.temperatureCoefficientGPerC, t.at("tempcoef"), 1e-5, "truth tempcoef");
+        compareTriple(r.coefficients.temperatureCoefficientGPerC, t.at("tempcoef"), 1e-5,
+                      "truth tempcoef");
         QVERIFY(r.standardError.has_value());
         for (int a = 0; a < 3; ++a) {
             // The truth lies within a few standard errors of the estimate.
@@ -216,7 +240,8 @@ private slots:
         QVERIFY(hasFinding(r.findings, finding::kSphereNotCovered));
         bool named = false;
         for (const Finding& f : r.findings)
-            named = named || f.sentence.find("no still data with z below -0.3 g") != std::string::npos;
+            named =
+                named || f.sentence.find("no still data with z below -0.3 g") != std::string::npos;
         QVERIFY2(named, "the QC names the missing side of the sphere");
     }
 };

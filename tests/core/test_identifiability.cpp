@@ -27,7 +27,8 @@ constexpr FitMethod kMethods[] = {FitMethod::Robust, FitMethod::Converged, FitMe
 
 QString codesOf(const CalibrationResult& r) {
     QString s;
-    for (const Finding& f : r.findings) s += QString::fromStdString(f.code) + " ";
+    for (const Finding& f : r.findings)
+        s += QString::fromStdString(f.code) + " ";
     return s;
 }
 
@@ -53,15 +54,18 @@ private slots:
     void fewPosturesAreRefusedAsTooFew() {
         for (std::uint64_t seed = 1; seed <= 8; ++seed)
             for (FitMethod m : kMethods) {
-                const PostureRecording rec = simulatePostures(layoutCase(PostureLayout::FewCoveringTheSphere, 5, seed));
+                const PostureRecording rec =
+                    simulatePostures(layoutCase(PostureLayout::FewCoveringTheSphere, 5, seed));
                 CalibrationOptions o;
                 o.method = m;
                 const CalibrationResult r = calibrate(rec.points, o);
-                QVERIFY2(r.gates.passed(), "the layout passes the sphere gate: only the new rules can refuse it");
+                QVERIFY2(r.gates.passed(),
+                         "the layout passes the sphere gate: only the new rules can refuse it");
                 QVERIFY2(!r.accepted, qPrintable(codesOf(r)));
                 QVERIFY(r.applied().isIdentity());
                 QCOMPARE(r.findings.front().code, std::string(finding::kRefused));
-                QVERIFY2(hasFinding(r.findings, finding::kTooFewOrientations), qPrintable(codesOf(r)));
+                QVERIFY2(hasFinding(r.findings, finding::kTooFewOrientations),
+                         qPrintable(codesOf(r)));
                 QVERIFY(r.distinctOrientations <= 5);  // two may lie within 15° of each other
             }
     }
@@ -82,8 +86,10 @@ private slots:
                 o.method = m;
                 const CalibrationResult r = calibrate(rec.points, o);
                 QCOMPARE(r.distinctOrientations, std::size_t(8));
-                QVERIFY2(!r.accepted, qPrintable(codesOf(r) + QString::number(r.calibrationUncertaintyMg)));
-                QVERIFY2(hasFinding(r.findings, finding::kUncertaintyTooHigh) || hasFinding(r.findings, finding::kUndetermined),
+                QVERIFY2(!r.accepted,
+                         qPrintable(codesOf(r) + QString::number(r.calibrationUncertaintyMg)));
+                QVERIFY2(hasFinding(r.findings, finding::kUncertaintyTooHigh) ||
+                             hasFinding(r.findings, finding::kUndetermined),
                          qPrintable(codesOf(r)));
                 worstMg = std::max(worstMg, wholeSphereError(r.coefficients, rec).maxMg);
             }
@@ -92,21 +98,25 @@ private slots:
     }
 
     void orientationsNearAPlaneOrALineAreRefused() {
-        const PostureRecording plane = simulatePostures(layoutCase(PostureLayout::NearAPlane, 25, 3));
+        const PostureRecording plane =
+            simulatePostures(layoutCase(PostureLayout::NearAPlane, 25, 3));
         const CalibrationResult r = calibrate(plane.points);
-        QVERIFY2(!r.accepted && hasFinding(r.findings, finding::kOrientationsOnAPlane), qPrintable(codesOf(r)));
+        QVERIFY2(!r.accepted && hasFinding(r.findings, finding::kOrientationsOnAPlane),
+                 qPrintable(codesOf(r)));
         QVERIFY(r.orientationSpread[0] < 0.02 && r.orientationSpread[1] > 0.3);
         // Gravity along one axis only, with the sphere gate opened so the fit runs.
         PostureRecording line = simulatePostures(layoutCase(PostureLayout::Random, 12, 4));
         for (Vec3& m : line.points.meanG) {
             const double side = m[2] >= 0 ? 1 : -1;
-            m = {0.01 * m[0], 0.01 * m[1], side * std::sqrt(1 - 1e-4 * (m[0] * m[0] + m[1] * m[1]))};
+            m = {0.01 * m[0], 0.01 * m[1],
+                 side * std::sqrt(1 - 1e-4 * (m[0] * m[0] + m[1] * m[1]))};
         }
         CalibrationOptions open;
         open.gates.sphereCriterionG = -10;
         open.identifiability.minOrientations = 1;
         const CalibrationResult l = calibrate(line.points, open);
-        QVERIFY2(!l.accepted && hasFinding(l.findings, finding::kOrientationsOnALine), qPrintable(codesOf(l)));
+        QVERIFY2(!l.accepted && hasFinding(l.findings, finding::kOrientationsOnALine),
+                 qPrintable(codesOf(l)));
     }
 
     void fullCoverageIsAcceptedWithABoundThatCoversItsTrueError() {
@@ -117,11 +127,13 @@ private slots:
             c.noiseMg = 4;
             const PostureRecording rec = simulatePostures(c);
             const CalibrationResult r = calibrate(rec.points);
-            QVERIFY2(r.accepted, qPrintable(codesOf(r) + QString::number(r.calibrationUncertaintyMg)));
+            QVERIFY2(r.accepted,
+                     qPrintable(codesOf(r) + QString::number(r.calibrationUncertaintyMg)));
             QCOMPARE(r.findings.front().code, std::string(finding::kCalibrated));
             const double truth = wholeSphereError(r.coefficients, rec).maxMg;
             qInfo("seed %llu: %zu orientations, bound %.2f mg, true worst-direction error %.2f mg",
-                  static_cast<unsigned long long>(seed), r.distinctOrientations, r.calibrationUncertaintyMg, truth);
+                  static_cast<unsigned long long>(seed), r.distinctOrientations,
+                  r.calibrationUncertaintyMg, truth);
             QVERIFY(r.distinctOrientations >= 30);
             QVERIFY(truth <= r.calibrationUncertaintyMg);
             QVERIFY(r.calibrationUncertaintyMg < 2);
@@ -140,8 +152,8 @@ private slots:
         // The truth's correction against the fit's, over the temperatures it saw.
         const StillPoints p = gatherStillPoints(f.features, f.still);
         const double truthMg = correctionDistanceMg(r.coefficients, o.truth, p.temperatureSpanC);
-        qInfo("two days: %zu orientations, bound %.2f mg, true worst-direction error %.2f mg", r.distinctOrientations,
-              r.calibrationUncertaintyMg, truthMg);
+        qInfo("two days: %zu orientations, bound %.2f mg, true worst-direction error %.2f mg",
+              r.distinctOrientations, r.calibrationUncertaintyMg, truthMg);
         QVERIFY(truthMg <= r.calibrationUncertaintyMg);
         QVERIFY(r.calibrationUncertaintyMg < 1);
     }
@@ -157,7 +169,10 @@ private slots:
                 fitted += s.fitted;
                 accepted += s.accepted;
                 if (s.accepted) {
-                    QVERIFY2(!s.worse(), qPrintable(QString("case %1 (%2) accepted and worse").arg(k).arg(methodName(m))));
+                    QVERIFY2(
+                        !s.worse(),
+                        qPrintable(
+                            QString("case %1 (%2) accepted and worse").arg(k).arg(methodName(m))));
                     worstAcceptedMg = std::max(worstAcceptedMg, s.after.maxMg);
                 }
                 if (s.fitted && std::isfinite(s.boundMg)) {
@@ -165,8 +180,10 @@ private slots:
                     covered += s.covered();
                 }
             }
-            qInfo("%s: %d of %d fitted, %d accepted, worst accepted %.1f mg; the bound covered %d of %d", methodName(m),
-                  fitted, kCases, accepted, worstAcceptedMg, covered, bounded);
+            qInfo(
+                "%s: %d of %d fitted, %d accepted, worst accepted %.1f mg; the bound covered %d of "
+                "%d",
+                methodName(m), fitted, kCases, accepted, worstAcceptedMg, covered, bounded);
             QVERIFY(accepted > 5);
             QVERIFY(worstAcceptedMg <= 1.5 * CalibrationOptions{}.identifiability.maxUncertaintyMg);
             QVERIFY(covered >= 0.9 * bounded);
@@ -182,10 +199,13 @@ private slots:
         before.identifiability.maxUncertaintyMg = INFINITY;
         double worst = 0;
         for (int k = 1; k <= 120; ++k) {
-            const StudyOutcome s = runPostureCase(randomPostureCase(k), FitMethod::Converged, before);
+            const StudyOutcome s =
+                runPostureCase(randomPostureCase(k), FitMethod::Converged, before);
             if (s.accepted) worst = std::max(worst, s.after.maxMg);
         }
-        qInfo("without the rules, the converged fit accepted one %.1f mg off somewhere on the sphere", worst);
+        qInfo(
+            "without the rules, the converged fit accepted one %.1f mg off somewhere on the sphere",
+            worst);
         QVERIFY(worst > 20);
     }
 
@@ -200,13 +220,16 @@ private slots:
             ++fits;
             const double truth = wholeSphereError(r.coefficients, rec).maxMg;
             const std::vector<double> ones(rec.points.size(), 1.0);
-            const double naive =
-                calibrationUncertainty(rec.points, ones, r.coefficients, clusterOrientations(rec.points.meanG, 0)).boundMg;
+            const double naive = calibrationUncertainty(rec.points, ones, r.coefficients,
+                                                        clusterOrientations(rec.points.meanG, 0))
+                                     .boundMg;
             coveredNaive += truth <= naive;
             coveredClusters += truth <= r.calibrationUncertaintyMg;
         }
-        qInfo("of %d fits, the bound covered the truth: windows independent %d, orientation clusters %d", fits,
-              coveredNaive, coveredClusters);
+        qInfo(
+            "of %d fits, the bound covered the truth: windows independent %d, orientation clusters "
+            "%d",
+            fits, coveredNaive, coveredClusters);
         QVERIFY(fits > 20);
         QVERIFY(coveredNaive < 0.6 * fits);
         QVERIFY(coveredClusters >= 0.9 * fits);
@@ -214,7 +237,8 @@ private slots:
 
     void clustersFollowOrientationNotTime() {
         // Two postures visited twice, and one window between them.
-        const std::vector<Vec3> m = {{0, 0, 1}, {0.01, 0, 1}, {1, 0, 0}, {0, 0.02, 0.99}, {0.99, 0.1, 0}, {0, 1, 0}};
+        const std::vector<Vec3> m = {{0, 0, 1},       {0.01, 0, 1},   {1, 0, 0},
+                                     {0, 0.02, 0.99}, {0.99, 0.1, 0}, {0, 1, 0}};
         const OrientationClusters c = clusterOrientations(m, 15);
         QCOMPARE(c.count(), std::size_t(3));
         QCOMPARE(c.clusterOf, (std::vector<std::uint32_t>{0, 0, 1, 0, 1, 2}));

@@ -32,15 +32,19 @@ class SampleStoreTest : public QObject {
 private slots:
     void timeAxisIsExactForEvenRunsAndFindsTimes() {
         std::vector<double> t;
-        for (int i = 0; i < 100000; ++i) t.push_back(1000.0 + i * 0.01 + (i >= 50000 ? 30.0 : 0.0));  // one gap
+        for (int i = 0; i < 100000; ++i)
+            t.push_back(1000.0 + i * 0.01 + (i >= 50000 ? 30.0 : 0.0));  // one gap
         TimeAxis axis(0.002);
         axis.append(t.data(), 1000);
         axis.append(t.data() + 1000, t.size() - 1000);
         QCOMPARE(axis.size(), t.size());
         QCOMPARE(axis.runs(), std::size_t(2));
-        for (std::size_t i = 0; i < t.size(); i += 997) QVERIFY(std::fabs(axis.at(i) - t[i]) < 1e-9);
-        for (double q : {999.0, 1000.0, 1000.005, 1250.0, 1499.995, 1520.0, 1530.0, 1530.004, 2000.0}) {
-            const std::size_t brute = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), q) - t.begin());
+        for (std::size_t i = 0; i < t.size(); i += 997)
+            QVERIFY(std::fabs(axis.at(i) - t[i]) < 1e-9);
+        for (double q :
+             {999.0, 1000.0, 1000.005, 1250.0, 1499.995, 1520.0, 1530.0, 1530.004, 2000.0}) {
+            const std::size_t brute =
+                static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), q) - t.begin());
             QCOMPARE(axis.lowerBound(q), brute);
         }
     }
@@ -48,12 +52,15 @@ private slots:
     void timeAxisHoldsRoundedTimesWithinTolerance() {
         // 30 Hz written to the millisecond: the jitter stays within the tolerance in few runs.
         std::vector<double> t;
-        for (int i = 0; i < 300000; ++i) t.push_back(std::round((5000.0 + i / 30.0) * 1000) / 1000);
+        for (int i = 0; i < 300000; ++i)
+            t.push_back(std::round((5000.0 + i / 30.0) * 1000) / 1000);
         TimeAxis axis(0.002);
         axis.append(t.data(), t.size());
         double worst = 0;
-        for (std::size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::fabs(axis.at(i) - t[i]));
-        qInfo("300k samples at 30 Hz rounded to 1 ms: %zu runs, worst time error %.2g s", axis.runs(), worst);
+        for (std::size_t i = 0; i < t.size(); ++i)
+            worst = std::max(worst, std::fabs(axis.at(i) - t[i]));
+        qInfo("300k samples at 30 Hz rounded to 1 ms: %zu runs, worst time error %.2g s",
+              axis.runs(), worst);
         QVERIFY(worst <= 0.002);
         QVERIFY(axis.runs() < 100);
     }
@@ -66,7 +73,10 @@ private slots:
         const std::uint64_t needs = bytesToHold(86400 * 25, true);
         for (const std::string& file : {path, path + ".gz"}) {
             if (file != path)
-                QVERIFY(QProcess::execute("sh", {"-c", QString("gzip -kf '%1'").arg(QString::fromStdString(path))}) == 0);
+                QVERIFY(
+                    QProcess::execute(
+                        "sh", {"-c", QString("gzip -kf '%1'").arg(QString::fromStdString(path))}) ==
+                    0);
             try {
                 loadRecording(file, ReadOptions{}, FeatureOptions{}, {}, needs / 3);
                 QFAIL("loaded although larger than the budget");
@@ -75,7 +85,8 @@ private slots:
                 // (From gzip, the size is extrapolated from the part read.)
                 const char* count = file == path ? "its 2 million samples" : "million samples";
                 QVERIFY2(m.find(file) == 0 && m.find("too large to show") != std::string::npos &&
-                             m.find(count) != std::string::npos && m.find("accelcal-cli") != std::string::npos,
+                             m.find(count) != std::string::npos &&
+                             m.find("accelcal-cli") != std::string::npos,
                          m.c_str());
             }
             QVERIFY(loadRecording(file, ReadOptions{}, FeatureOptions{}, {}, needs * 2) != nullptr);
@@ -97,14 +108,20 @@ private slots:
         QCOMPARE(again.windows.size(), loaded->features.windows.size());
         for (std::size_t w = 0; w < again.windows.size(); ++w) {
             QCOMPARE(again.windows[w].samples, loaded->features.windows[w].samples);
-            for (int a = 0; a < 3; ++a) QVERIFY(std::fabs(again.windows[w].sdG[a] - loaded->features.windows[w].sdG[a]) < 1e-9);
-            QVERIFY(std::fabs(again.windows[w].meanTemperatureC - loaded->features.windows[w].meanTemperatureC) < 0.006);
+            for (int a = 0; a < 3; ++a)
+                QVERIFY(std::fabs(again.windows[w].sdG[a] - loaded->features.windows[w].sdG[a]) <
+                        1e-9);
+            QVERIFY(std::fabs(again.windows[w].meanTemperatureC -
+                              loaded->features.windows[w].meanTemperatureC) < 0.006);
         }
         FeatureOptions five;
         five.windowS = 5;
-        QCOMPARE(recomputeFeatures(*loaded, five).windows.size(), 2 * loaded->features.windows.size());
-        qInfo("12 h at 25 Hz: %.1f MB in memory (%zu time runs)", loaded->bytes() / 1e6, loaded->store.time().runs());
-        QVERIFY(loaded->bytes() < 16 * loaded->store.size() + 1000000);  // 12 B of samples, 2 of temperature
+        QCOMPARE(recomputeFeatures(*loaded, five).windows.size(),
+                 2 * loaded->features.windows.size());
+        qInfo("12 h at 25 Hz: %.1f MB in memory (%zu time runs)", loaded->bytes() / 1e6,
+              loaded->store.time().runs());
+        QVERIFY(loaded->bytes() <
+                16 * loaded->store.size() + 1000000);  // 12 B of samples, 2 of temperature
     }
 
     void overviewKeepsEverySpike() {

@@ -18,7 +18,8 @@ std::vector<float> firstSamples(const SimulationOptions& o, std::size_t n) {
     SimulatedRecording rec(o, 4096);
     SampleChunk c;
     std::vector<float> out;
-    while (out.size() < n && rec.read(c)) out.insert(out.end(), c.x.begin(), c.x.end());
+    while (out.size() < n && rec.read(c))
+        out.insert(out.end(), c.x.begin(), c.x.end());
     out.resize(n);
     return out;
 }
@@ -51,17 +52,21 @@ private slots:
         QVERIFY(s.minTemperatureC < 23 && s.maxTemperatureC > 32);
         const StillSelection still = selectStill(f, StillnessOptions{});
         const double fraction = double(still.windows.size()) / double(f.windows.size());
-        qInfo("2 days: %zu windows, %zu still (%.0f%%), %d still segments, %d moving, "
-              "temperature %.1f-%.1f °C", f.windows.size(), still.windows.size(), fraction * 100,
-              s.stillSegments, s.movingSegments, s.minTemperatureC, s.maxTemperatureC);
+        qInfo(
+            "2 days: %zu windows, %zu still (%.0f%%), %d still segments, %d moving, "
+            "temperature %.1f-%.1f °C",
+            f.windows.size(), still.windows.size(), fraction * 100, s.stillSegments,
+            s.movingSegments, s.minTemperatureC, s.maxTemperatureC);
         QVERIFY(fraction > 0.2 && fraction < 0.8);
         // Some windows move a lot: walking swings the arm by more than 0.2 g.
         double largest = 0;
-        for (const Window& w : f.windows) largest = std::max(largest, w.sdG[0]);
+        for (const Window& w : f.windows)
+            largest = std::max(largest, w.sdG[0]);
         QVERIFY(largest > 0.2);
         // Still windows sit at the noise floor (4 mg per axis).
         double sd = 0;
-        for (std::uint32_t i : still.windows) sd += f.windows[i].sdG[2];
+        for (std::uint32_t i : still.windows)
+            sd += f.windows[i].sdG[2];
         sd /= double(still.windows.size());
         QVERIFY2(std::fabs(sd - 0.004 * 1.012) < 0.001, qPrintable(QString::number(sd)));
     }
@@ -83,8 +88,14 @@ private slots:
         std::size_t ai = 0, bi = 0;
         bool moreA = true, moreB = true;
         while (true) {
-            if (ai == a.size()) { moreA = reader->read(a); ai = 0; }
-            if (bi == b.size()) { moreB = rec.read(b); bi = 0; }
+            if (ai == a.size()) {
+                moreA = reader->read(a);
+                ai = 0;
+            }
+            if (bi == b.size()) {
+                moreB = rec.read(b);
+                bi = 0;
+            }
             if (!moreA || !moreB) break;
             QVERIFY(std::fabs(a.timeS[ai] - b.timeS[bi]) < 6e-5);
             QVERIFY(std::fabs(a.x[ai] - b.x[bi]) < 5.1e-5);

@@ -25,7 +25,7 @@ private slots:
     void thresholdsAreStrict() {
         StillnessOptions o;
         QVERIFY(isStill(window({0, 0, 1}, {0.012, 0.012, 0.012}), o));
-        QVERIFY(!isStill(window({0, 0, 1}, {0.013, 0.001, 0.001}), o));  // strictly below 13 mg
+        QVERIFY(!isStill(window({0, 0, 1}, {0.013, 0.001, 0.001}), o));    // strictly below 13 mg
         QVERIFY(!isStill(window({0, 0, 2.0}, {0.001, 0.001, 0.001}), o));  // |mean| < 2 g
         Window incomplete = window({0, 0, 1}, {0.001, 0.001, 0.001});
         incomplete.complete = false;
@@ -38,9 +38,12 @@ private slots:
     void repeatedWindowsAreDropped() {
         FeatureSet f;
         // A stuck sensor repeats a window; a device's fill is flat (SD 0 on all axes).
-        f.windows = {window({0, 0, 1}, {0.003, 0.003, 0.003}), window({0.5, 0, 0.8}, {0.002, 0.001, 0.002}),
-                     window({0.5, 0, 0.8}, {0.002, 0.001, 0.002}), window({0.5, 0, 0.8}, {0.002, 0.001, 0.002}),
-                     window({0, 1, 0}, {0.2, 0.2, 0.2}), window({0.6, 0, 0.8}, {0, 0, 0}),
+        f.windows = {window({0, 0, 1}, {0.003, 0.003, 0.003}),
+                     window({0.5, 0, 0.8}, {0.002, 0.001, 0.002}),
+                     window({0.5, 0, 0.8}, {0.002, 0.001, 0.002}),
+                     window({0.5, 0, 0.8}, {0.002, 0.001, 0.002}),
+                     window({0, 1, 0}, {0.2, 0.2, 0.2}),
+                     window({0.6, 0, 0.8}, {0, 0, 0}),
                      window({0, 0, -1}, {0, 0.001, 0})};
         StillSelection s = selectStill(f, StillnessOptions{});
         QCOMPARE(s.windows, (std::vector<std::uint32_t>{0, 1, 6}));
@@ -56,7 +59,8 @@ private slots:
         FeatureSet f;
         f.hasTemperature = true;
         f.windowS = 10;
-        f.windows = {window({0, 0, 1}, {0.003, 0.003, 0.003}, 21), window({0, 1, 0}, {0.003, 0.003, 0.003}, 22)};
+        f.windows = {window({0, 0, 1}, {0.003, 0.003, 0.003}, 21),
+                     window({0, 1, 0}, {0.003, 0.003, 0.003}, 22)};
         const StillPoints p = gatherStillPoints(f, selectStill(f, StillnessOptions{}));
         QCOMPARE(p.size(), std::size_t(2));
         QCOMPARE(p.temperatureC[1], 22.0);

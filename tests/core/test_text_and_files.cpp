@@ -52,7 +52,7 @@ private slots:
             text::appendFixed(s, v, d);
             return s;
         };
-        QCOMPARE(f(0.98765, 4), std::string("0.9877"));  // rounds
+        QCOMPARE(f(0.98765, 4), std::string("0.9877"));   // rounds
         QCOMPARE(f(-0.00004, 4), std::string("0.0000"));  // no "-0"
         QCOMPARE(f(-1.5, 0), std::string("-2"));
         QCOMPARE(f(1767571200.04, 2), std::string("1767571200.04"));
@@ -68,9 +68,11 @@ private slots:
             std::string s;
             if (rng() % 2) s += '-';
             const int intDigits = int(rng() % 12), fracDigits = int(rng() % 10);
-            for (int d = 0; d < intDigits; ++d) s += char('0' + rng() % 10);
+            for (int d = 0; d < intDigits; ++d)
+                s += char('0' + rng() % 10);
             if (fracDigits || rng() % 2) s += '.';
-            for (int d = 0; d < fracDigits; ++d) s += char('0' + rng() % 10);
+            for (int d = 0; d < fracDigits; ++d)
+                s += char('0' + rng() % 10);
             s += (rng() % 2) ? ",0.5,1\n" : "\n";
             // Also near the end of the buffer (no slack after the number).
             for (bool padded : {true, false}) {
@@ -103,8 +105,8 @@ private slots:
         for (int a = 0; a < 3; ++a) {
             for (double raw : {-1.0, 0.3, 1.0})
                 for (double t : {20.0, 35.0})
-                    QVERIFY(std::fabs(c.apply(a, raw, t) -
-                                      (f.interceptG[a] + f.slope[a] * raw + f.slopeTGPerC[a] * t)) < 1e-12);
+                    QVERIFY(std::fabs(c.apply(a, raw, t) - (f.interceptG[a] + f.slope[a] * raw +
+                                                            f.slopeTGPerC[a] * t)) < 1e-12);
         }
         QVERIFY(Coefficients{}.isIdentity());
         QVERIFY(!c.isIdentity());

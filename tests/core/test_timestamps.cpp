@@ -34,7 +34,8 @@ bool hasNote(const FileCalibration& f, const std::string& text) {
 
 QString notesOf(const FileCalibration& f) {
     QString s;
-    for (const std::string& n : recordingNotes(f.info, f.features.timeline)) s += QString::fromStdString(n) + " | ";
+    for (const std::string& n : recordingNotes(f.info, f.features.timeline))
+        s += QString::fromStdString(n) + " | ";
     return s;
 }
 
@@ -91,10 +92,14 @@ class TimestampsTest : public QObject {
         QCOMPARE(a.result.accepted, b.result.accepted);
         const double still = static_cast<double>(b.still.windows.size());
         QVERIFY2(std::fabs(static_cast<double>(a.still.windows.size()) - still) <= 0.02 * still + 2,
-                 qPrintable(QString("%1 vs %2 still windows").arg(a.still.windows.size()).arg(b.still.windows.size())));
+                 qPrintable(QString("%1 vs %2 still windows")
+                                .arg(a.still.windows.size())
+                                .arg(b.still.windows.size())));
         for (int k = 0; k < 3; ++k) {
-            QVERIFY(std::fabs(a.result.coefficients.offsetG[k] - b.result.coefficients.offsetG[k]) < 5e-4);
-            QVERIFY(std::fabs(a.result.coefficients.scale[k] - b.result.coefficients.scale[k]) < 5e-4);
+            QVERIFY(std::fabs(a.result.coefficients.offsetG[k] - b.result.coefficients.offsetG[k]) <
+                    5e-4);
+            QVERIFY(std::fabs(a.result.coefficients.scale[k] - b.result.coefficients.scale[k]) <
+                    5e-4);
         }
     }
 
@@ -103,7 +108,8 @@ private slots:
     // the nominal rate, 976 samples in 10 s fell short of 98 % of 1,000.
     void cwaClocksFrom94To106HzCalibrateAsTheirCsvTwins_data() {
         QTest::addColumn<double>("trueRateHz");
-        for (double r : {94.0, 97.6, 100.0, 103.0, 106.0}) QTest::newRow(qPrintable(QString::number(r))) << r;
+        for (double r : {94.0, 97.6, 100.0, 103.0, 106.0})
+            QTest::newRow(qPrintable(QString::number(r))) << r;
     }
     void cwaClocksFrom94To106HzCalibrateAsTheirCsvTwins() {
         QFETCH(double, trueRateHz);
@@ -114,14 +120,17 @@ private slots:
         }
         const FileCalibration cwa = calibrateFile(file("clock.cwa"), PipelineOptions{});
         const FileCalibration csv = csvTwin(o, "clock.csv");
-        qInfo("%.1f Hz (header 100 Hz): %zu of %zu windows complete (CSV %zu), %zu still, %s", trueRateHz,
-              cwa.still.completeWindows, cwa.features.windows.size(), csv.still.completeWindows, cwa.still.windows.size(),
+        qInfo("%.1f Hz (header 100 Hz): %zu of %zu windows complete (CSV %zu), %zu still, %s",
+              trueRateHz, cwa.still.completeWindows, cwa.features.windows.size(),
+              csv.still.completeWindows, cwa.still.windows.size(),
               cwa.result.briefReport().c_str());
         QVERIFY(std::fabs(cwa.features.timeline.measuredRateHz - trueRateHz) < 0.01 * trueRateHz);
         QVERIFY(cwa.still.completeWindows > 0.95 * static_cast<double>(csv.still.completeWindows));
         QVERIFY(cwa.result.accepted);
         sameCalibration(cwa, csv);
-        if (std::fabs(trueRateHz - 100) > 1) QVERIFY2(hasNote(cwa, "windows were judged against the measured rate"), qPrintable(notesOf(cwa)));
+        if (std::fabs(trueRateHz - 100) > 1)
+            QVERIFY2(hasNote(cwa, "windows were judged against the measured rate"),
+                     qPrintable(notesOf(cwa)));
     }
 
     // A GENEActiv header rate 10x too low stretched the times tenfold: an 8.8-minute
@@ -146,7 +155,8 @@ private slots:
             SimulatedRecording source(o);
             test::writeGeneactivBin(source, file("day-wrong-header.bin"), {.headerRateHz = 5});
         }
-        sameCalibration(calibrateFile(file("day-wrong-header.bin"), PipelineOptions{}), csvTwin(o, "day-50.csv"));
+        sameCalibration(calibrateFile(file("day-wrong-header.bin"), PipelineOptions{}),
+                        csvTwin(o, "day-50.csv"));
     }
 
     // info.txt's rate below the records' dropped two thirds of the samples silently. (The
@@ -174,7 +184,8 @@ private slots:
         const FileCalibration twin = calibrateFile(file("rate-right.gt3x"), PipelineOptions{});
         QCOMPARE(f.info.nominalRateHz, recordsHz);
         QCOMPARE(f.info.headerRateHz, infoHz);
-        QCOMPARE(f.features.timeline.samples, static_cast<std::uint64_t>(o.days * 86400 * recordsHz));
+        QCOMPARE(f.features.timeline.samples,
+                 static_cast<std::uint64_t>(o.days * 86400 * recordsHz));
         QVERIFY2(hasNote(f, "the records hold"), qPrintable(notesOf(f)));
         QVERIFY(f.result.accepted);
         sameCalibration(f, twin);
@@ -192,13 +203,15 @@ private slots:
         const SimulationOptions o = simulation(0.5, 100);
         {
             SimulatedRecording source(o);
-            test::writeCwa(source, file("glitch.cwa"), true, {.glitchBlock = 1500, .glitchS = glitchS});
+            test::writeCwa(source, file("glitch.cwa"), true,
+                           {.glitchBlock = 1500, .glitchS = glitchS});
         }
         const FileCalibration f = calibrateFile(file("glitch.cwa"), PipelineOptions{});
         const FileCalibration csv = csvTwin(o, "glitch.csv");
         QVERIFY2(hasNote(f, "1 blocks whose time was out of line"), qPrintable(notesOf(f)));
         QVERIFY(std::fabs(f.features.timeline.durationS() - csv.features.timeline.durationS()) < 2);
-        QCOMPARE(f.features.timeline.samples, csv.features.timeline.samples - 120);  // one block of 120
+        QCOMPARE(f.features.timeline.samples,
+                 csv.features.timeline.samples - 120);  // one block of 120
         sameCalibration(f, csv);
     }
 
@@ -222,10 +235,12 @@ private slots:
         // And one 40 days ahead: dropped too (back in line with the records after it).
         {
             SimulatedRecording source(o);
-            test::writeGt3x(source, file("ahead.gt3x"), {.glitchBlock = 5000, .glitchS = 40 * 86400.0});
+            test::writeGt3x(source, file("ahead.gt3x"),
+                            {.glitchBlock = 5000, .glitchS = 40 * 86400.0});
         }
         const FileCalibration g = calibrateFile(file("ahead.gt3x"), PipelineOptions{});
-        QVERIFY2(hasNote(g, "records whose time jumped more than a day ahead"), qPrintable(notesOf(g)));
+        QVERIFY2(hasNote(g, "records whose time jumped more than a day ahead"),
+                 qPrintable(notesOf(g)));
         QVERIFY(std::fabs(g.features.timeline.durationS() - o.days * 86400) < 2);
     }
 
@@ -235,19 +250,23 @@ private slots:
         const SimulationOptions o = simulation(0.25, 30);
         {
             SimulatedRecording source(o);
-            test::writeGt3x(source, file("gap60.gt3x"), {.gapFromBlock = 3600, .gapS = 60 * 86400.0});
+            test::writeGt3x(source, file("gap60.gt3x"),
+                            {.gapFromBlock = 3600, .gapS = 60 * 86400.0});
         }
         const double before = peakMb();
         const FileCalibration f = calibrateFile(file("gap60.gt3x"), PipelineOptions{});
-        qInfo("60-day gap: %.1f h, %llu samples; peak memory %.0f MB before, %.0f MB after", f.features.timeline.durationS() / 3600,
+        qInfo("60-day gap: %.1f h, %llu samples; peak memory %.0f MB before, %.0f MB after",
+              f.features.timeline.durationS() / 3600,
               static_cast<unsigned long long>(f.features.timeline.samples), before, peakMb());
         QVERIFY2(hasNote(f, "left as gaps, not filled"), qPrintable(notesOf(f)));
-        QCOMPARE(f.features.timeline.samples, static_cast<std::uint64_t>(o.days * 86400 * 30));  // no fill
+        QCOMPARE(f.features.timeline.samples,
+                 static_cast<std::uint64_t>(o.days * 86400 * 30));  // no fill
         QVERIFY(peakMb() < before + 200);
         // A gap of 20 h is filled as ActiLife fills idle sleep, but chunk by chunk.
         {
             SimulatedRecording source(o);
-            test::writeGt3x(source, file("gap20h.gt3x"), {.gapFromBlock = 3600, .gapS = 20 * 3600.0});
+            test::writeGt3x(source, file("gap20h.gt3x"),
+                            {.gapFromBlock = 3600, .gapS = 20 * 3600.0});
         }
         std::unique_ptr<SampleReader> reader = openRecording(file("gap20h.gt3x"), {});
         SampleChunk chunk;
@@ -266,12 +285,16 @@ private slots:
         const SimulationOptions o = simulation(0.1, 30);
         {
             SimulatedRecording source(o);
-            test::writeGt3x(source, file("bomb.gt3x"), {.infoPaddingBytes = std::size_t(512) << 20});
+            test::writeGt3x(source, file("bomb.gt3x"),
+                            {.infoPaddingBytes = std::size_t(512) << 20});
         }
         const double before = peakMb();
         const FileCalibration f = calibrateFile(file("bomb.gt3x"), PipelineOptions{});
-        qInfo("info.txt of 512 MB inflated, %lld bytes on disk: peak memory %.0f MB before, %.0f MB after",
-              static_cast<long long>(QFileInfo(QString::fromStdString(file("bomb.gt3x"))).size()), before, peakMb());
+        qInfo(
+            "info.txt of 512 MB inflated, %lld bytes on disk: peak memory %.0f MB before, %.0f MB "
+            "after",
+            static_cast<long long>(QFileInfo(QString::fromStdString(file("bomb.gt3x"))).size()),
+            before, peakMb());
         QVERIFY2(hasNote(f, "info.txt holds more than 1 MiB"), qPrintable(notesOf(f)));
         QCOMPARE(f.info.nominalRateHz, 30.0);
         QVERIFY(peakMb() < before + 100);
@@ -288,14 +311,18 @@ private slots:
         {
             // A CSV whose header names a column in CP1252 (an en dash, a degree sign).
             std::ifstream in(file("cp1252.csv"));
-            std::string header, rest((std::istreambuf_iterator<char>(in.ignore(1 << 20, '\n'))), std::istreambuf_iterator<char>());
+            std::string header, rest((std::istreambuf_iterator<char>(in.ignore(1 << 20, '\n'))),
+                                     std::istreambuf_iterator<char>());
             std::ofstream out(file("cp1252-header.csv"), std::ios::binary);
-            out << "time,x,y,z,temperature \xb0""C \x96 skin\n" << rest;
+            out << "time,x,y,z,temperature \xb0"
+                   "C \x96 skin\n"
+                << rest;
         }
-        const std::pair<const char*, const char*> cases[] = {{"latin1.cwa", "Jos\xc3\xa9"},
-                                                             {"latin1.bin", "M\xc3\xbcller"},
-                                                             {"cp1252.gt3x", "Zo\xc3\xab \xe2\x80\x93 test"},
-                                                             {"cp1252-header.csv", ""}};
+        const std::pair<const char*, const char*> cases[] = {
+            {"latin1.cwa", "Jos\xc3\xa9"},
+            {"latin1.bin", "M\xc3\xbcller"},
+            {"cp1252.gt3x", "Zo\xc3\xab \xe2\x80\x93 test"},
+            {"cp1252-header.csv", ""}};
         for (const auto& [name, decoded] : cases) {
             const FileCalibration f = calibrateFile(file(name), PipelineOptions{});
             std::string json;
@@ -321,10 +348,12 @@ private slots:
         }
         const FileCalibration f = calibrateFile(file("sentinel.csv"), PipelineOptions{});
         const FileCalibration clean = csvTwin(o, "clean.csv");
-        qInfo("sentinels: reference %.2f °C (clean %.2f °C), %s", f.result.coefficients.referenceTemperatureC,
+        qInfo("sentinels: reference %.2f °C (clean %.2f °C), %s",
+              f.result.coefficients.referenceTemperatureC,
               clean.result.coefficients.referenceTemperatureC, f.result.briefReport().c_str());
         QVERIFY2(hasNote(f, "temperature readings"), qPrintable(notesOf(f)));
-        QVERIFY(std::fabs(f.result.coefficients.referenceTemperatureC - clean.result.coefficients.referenceTemperatureC) < 0.05);
+        QVERIFY(std::fabs(f.result.coefficients.referenceTemperatureC -
+                          clean.result.coefficients.referenceTemperatureC) < 0.05);
         QVERIFY(f.result.temperatureUsed);
         sameCalibration(f, clean);
     }

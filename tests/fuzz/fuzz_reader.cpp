@@ -14,12 +14,12 @@
 
 #include "accelcal/error.h"
 #include "accelcal/readers.h"
+#include "reader_promises.h"
 #include "readers/actilife_csv.h"
 #include "readers/csv_reader.h"
 #include "readers/cwa_reader.h"
 #include "readers/geneactiv_reader.h"
 #include "readers/gt3x_reader.h"
-#include "reader_promises.h"
 
 namespace {
 

@@ -19,8 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::size_t kHeadBytes = 6 * 1024;       // cwa: header + 9 blocks; text: ~100 lines
-constexpr std::size_t kGt3xLogBytes = 4 * 1024;    // a few hundred records
+constexpr std::size_t kHeadBytes = 6 * 1024;     // cwa: header + 9 blocks; text: ~100 lines
+constexpr std::size_t kGt3xLogBytes = 4 * 1024;  // a few hundred records
 
 std::string readHead(const fs::path& path, std::size_t count) {
     std::ifstream in(path, std::ios::binary);
@@ -31,7 +31,8 @@ std::string readHead(const fs::path& path, std::size_t count) {
 }
 
 void write(const fs::path& path, const std::string& bytes) {
-    std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 bool shortGt3x(const fs::path& from, const fs::path& to) {
@@ -78,8 +79,11 @@ int main(int argc, char** argv) {
     }
     const fs::path data = fs::path(argv[1]) / "data", out = argv[2];
     // Which seeds each target starts from: its own format's files (detect: all of them).
-    const std::map<std::string, std::string> folderOf = {
-        {"csv", "csv"}, {"cwa", "cwa"}, {"bin", "geneactiv"}, {"gt3x", "gt3x"}, {"actilife", "actigraph_csv"}};
+    const std::map<std::string, std::string> folderOf = {{"csv", "csv"},
+                                                         {"cwa", "cwa"},
+                                                         {"bin", "geneactiv"},
+                                                         {"gt3x", "gt3x"},
+                                                         {"actilife", "actigraph_csv"}};
     std::size_t made = 0;
     for (const auto& [target, folder] : folderOf) {
         fs::create_directories(out / target);
@@ -97,7 +101,8 @@ int main(int argc, char** argv) {
             made += 1;
         }
     }
-    if (made == 0) {  // like the tests that need ../shared, go on without: fuzzing starts from nothing
+    if (made ==
+        0) {  // like the tests that need ../shared, go on without: fuzzing starts from nothing
         std::printf("no recordings in %s: the fuzz targets start without seeds\n", data.c_str());
         return 0;
     }

@@ -45,7 +45,8 @@ private slots:
                             dir_.filePath("share/mime/packages/accelcal.xml")));
         QProcess p;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.insert("XDG_DATA_DIRS", dir_.filePath("share"));  // else it notes the folder is not searched
+        env.insert("XDG_DATA_DIRS",
+                   dir_.filePath("share"));  // else it notes the folder is not searched
         p.setProcessEnvironment(env);
         p.start(update, {dir_.filePath("share/mime")});
         QVERIFY(p.waitForFinished(60000));
@@ -59,15 +60,23 @@ private slots:
     void devicesByContent_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("type");
-        QTest::newRow("AX3") << "data/cwa/ax3_testfile.cwa" << "application/x-axivity-cwa";
-        QTest::newRow("AX6") << "data/cwa/skdh_ax6_sample.cwa" << "application/x-axivity-cwa";
-        QTest::newRow("GENEActiv CRLF") << "data/geneactiv/GENEActiv_testfile.bin" << "application/x-geneactiv-bin";
-        QTest::newRow("GENEActiv LF") << "data/geneactiv/skdh_gnactv_sample.bin" << "application/x-geneactiv-bin";
+        QTest::newRow("AX3") << "data/cwa/ax3_testfile.cwa"
+                             << "application/x-axivity-cwa";
+        QTest::newRow("AX6") << "data/cwa/skdh_ax6_sample.cwa"
+                             << "application/x-axivity-cwa";
+        QTest::newRow("GENEActiv CRLF") << "data/geneactiv/GENEActiv_testfile.bin"
+                                        << "application/x-geneactiv-bin";
+        QTest::newRow("GENEActiv LF") << "data/geneactiv/skdh_gnactv_sample.bin"
+                                      << "application/x-geneactiv-bin";
         // .gt3x archives begin with different entries.
-        QTest::newRow("gt3x log.bin") << "data/gt3x/GGIR_actigraph_testfile.gt3x" << "application/x-actigraph-gt3x";
-        QTest::newRow("gt3x activity.bin") << "data/gt3x/nhanes_sample_v1.gt3x" << "application/x-actigraph-gt3x";
-        QTest::newRow("gt3x epoch.bin") << "data/gt3x/skdh_gt3x_sample.gt3x" << "application/x-actigraph-gt3x";
-        QTest::newRow("gt3x autorun.inf") << "data/gt3x/pygt3x_neo_v1.gt3x" << "application/x-actigraph-gt3x";
+        QTest::newRow("gt3x log.bin") << "data/gt3x/GGIR_actigraph_testfile.gt3x"
+                                      << "application/x-actigraph-gt3x";
+        QTest::newRow("gt3x activity.bin") << "data/gt3x/nhanes_sample_v1.gt3x"
+                                           << "application/x-actigraph-gt3x";
+        QTest::newRow("gt3x epoch.bin") << "data/gt3x/skdh_gt3x_sample.gt3x"
+                                        << "application/x-actigraph-gt3x";
+        QTest::newRow("gt3x autorun.inf") << "data/gt3x/pygt3x_neo_v1.gt3x"
+                                          << "application/x-actigraph-gt3x";
     }
     void devicesByContent() {
         QFETCH(QString, file);
@@ -96,21 +105,26 @@ private slots:
                 bool ownExtension = false;
                 for (const accelcal::RecordingFormat& f : accelcal::recordingFormats())
                     for (const std::string& e : f.extensions)
-                        ownExtension |= f.mimeType == type.toStdString() && pattern == "*." + QString::fromStdString(e);
-                QVERIFY2(ownExtension, qPrintable(type + " declares " + pattern + ", not an extension of its format"));
+                        ownExtension |= f.mimeType == type.toStdString() &&
+                                        pattern == "*." + QString::fromStdString(e);
+                QVERIFY2(ownExtension, qPrintable(type + " declares " + pattern +
+                                                  ", not an extension of its format"));
             }
         }
         QVERIFY2(!r.hasError(), qPrintable(r.errorString()));
         QVERIFY(declaredTypes == tableTypes);
         // The desktop entry offers accelcal for every format's type, CSV included.
         std::set<QString> offered, all;
-        for (const accelcal::RecordingFormat& f : accelcal::recordingFormats()) all.insert(QString::fromStdString(f.mimeType));
-        QFile desktop(QStringLiteral(ACCELCAL_SOURCE_DIR "/packaging/org.accelcal.accelcal.desktop"));
+        for (const accelcal::RecordingFormat& f : accelcal::recordingFormats())
+            all.insert(QString::fromStdString(f.mimeType));
+        QFile desktop(
+            QStringLiteral(ACCELCAL_SOURCE_DIR "/packaging/org.accelcal.accelcal.desktop"));
         QVERIFY(desktop.open(QIODevice::ReadOnly | QIODevice::Text));
         while (!desktop.atEnd()) {
             const QString line = QString::fromUtf8(desktop.readLine()).trimmed();
             if (line.startsWith("MimeType="))
-                for (const QString& t : line.mid(9).split(';', Qt::SkipEmptyParts)) offered.insert(t);
+                for (const QString& t : line.mid(9).split(';', Qt::SkipEmptyParts))
+                    offered.insert(t);
         }
         QVERIFY(offered == all);
     }
@@ -125,16 +139,21 @@ private slots:
     void otherFilesAreNotRecordings_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("asName");
-        QTest::newRow("old GENEA") << "data/geneactiv/NOT_GENEActiv_old_genea_testfile.bin" << "old.bin";
-        QTest::newRow("Activinsights Band") << "data/geneactiv/GENEAcore_Not_a_GENEActiv_bin_file.bin" << "band.bin";
-        QTest::newRow("CSV") << "data/csv/GGIR_ax3_testfile_unix_timestamps.csv" << "data.dat";
+        QTest::newRow("old GENEA") << "data/geneactiv/NOT_GENEActiv_old_genea_testfile.bin"
+                                   << "old.bin";
+        QTest::newRow("Activinsights Band")
+            << "data/geneactiv/GENEAcore_Not_a_GENEActiv_bin_file.bin"
+            << "band.bin";
+        QTest::newRow("CSV") << "data/csv/GGIR_ax3_testfile_unix_timestamps.csv"
+                             << "data.dat";
     }
     void otherFilesAreNotRecordings() {
         QFETCH(QString, file);
         QFETCH(QString, asName);
         ACCELCAL_SHARED_FILE(path, file.toStdString());
         const QString type = typeOf(path, asName);
-        QVERIFY2(!type.startsWith("application/x-axivity") && !type.startsWith("application/x-geneactiv") &&
+        QVERIFY2(!type.startsWith("application/x-axivity") &&
+                     !type.startsWith("application/x-geneactiv") &&
                      !type.startsWith("application/x-actigraph"),
                  qPrintable(type));
     }

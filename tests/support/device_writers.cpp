@@ -21,7 +21,8 @@ void put16(unsigned char* p, unsigned v) {
     p[1] = static_cast<unsigned char>((v >> 8) & 0xFF);
 }
 void put32(unsigned char* p, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>((v >> (8 * i)) & 0xFF);
+    for (int i = 0; i < 4; ++i)
+        p[i] = static_cast<unsigned char>((v >> (8 * i)) & 0xFF);
 }
 
 // Seconds (naive) -> the .cwa packed RTC time.
@@ -29,7 +30,8 @@ std::uint32_t packTime(double seconds) {
     const std::int64_t whole = static_cast<std::int64_t>(std::floor(seconds));
     const std::int64_t days = whole / 86400, sod = whole % 86400;
     const std::string iso = formatIsoDateTime(static_cast<double>(days * 86400), 0);
-    const int year = std::stoi(iso.substr(0, 4)), month = std::stoi(iso.substr(5, 2)), day = std::stoi(iso.substr(8, 2));
+    const int year = std::stoi(iso.substr(0, 4)), month = std::stoi(iso.substr(5, 2)),
+              day = std::stoi(iso.substr(8, 2));
     return static_cast<std::uint32_t>(year - 2000) << 26 | static_cast<std::uint32_t>(month) << 22 |
            static_cast<std::uint32_t>(day) << 17 | static_cast<std::uint32_t>(sod / 3600) << 12 |
            static_cast<std::uint32_t>(sod / 60 % 60) << 6 | static_cast<std::uint32_t>(sod % 60);
@@ -74,7 +76,8 @@ double faultShiftS(const DeviceFileFaults& f, long block) {
     return shift;
 }
 
-void writeCwa(SampleReader& source, const std::string& path, bool packed, const DeviceFileFaults& faults) {
+void writeCwa(SampleReader& source, const std::string& path, bool packed,
+              const DeviceFileFaults& faults) {
     const double fs = faults.headerRateHz > 0 ? faults.headerRateHz : source.info().nominalRateHz;
     const int code = rateCode(fs) | 0x40;  // ±8 g
     std::ofstream out(path, std::ios::binary);
@@ -90,7 +93,8 @@ void writeCwa(SampleReader& source, const std::string& path, bool packed, const 
     put16(header + 11, 0);
     header[36] = static_cast<unsigned char>(code);
     header[41] = 45;
-    const std::string annotation = faults.headerText.empty() ? "_sc=77&_p=left+wrist" : faults.headerText;
+    const std::string annotation =
+        faults.headerText.empty() ? "_sc=77&_p=left+wrist" : faults.headerText;
     std::memset(header + 64, ' ', 448);
     std::memcpy(header + 64, annotation.data(), std::min<std::size_t>(annotation.size(), 448));
     Samples samples(source);
@@ -121,14 +125,17 @@ void writeCwa(SampleReader& source, const std::string& path, bool packed, const 
         b[23] = 190;
         b[24] = static_cast<unsigned char>(code);
         b[25] = packed ? 0x30 : 0x32;  // 3 axes, packed or int16
-        put16(b + 26, static_cast<unsigned>(static_cast<std::uint16_t>(-(((frac15 << 1) * static_cast<int>(fs)) >> 16))));
+        put16(b + 26, static_cast<unsigned>(static_cast<std::uint16_t>(
+                          -(((frac15 << 1) * static_cast<int>(fs)) >> 16))));
         int count = 0;
         for (; count < (packed ? 120 : 80) && more; ++count) {
             if (packed) {
                 // A shared exponent e so that every axis fits 10 signed bits at 1/256 g * 2^e.
                 int e = 0;
                 while (e < 3 && std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])},
-                                         [](float a, float b) { return a < b; }) * 256 / (1 << e) > 511)
+                                         [](float a, float b) { return a < b; }) *
+                                        256 / (1 << e) >
+                                    511)
                     ++e;
                 std::uint32_t word = static_cast<std::uint32_t>(e) << 30;
                 for (int a = 0; a < 3; ++a) {
@@ -140,20 +147,23 @@ void writeCwa(SampleReader& source, const std::string& path, bool packed, const 
             } else {
                 for (int a = 0; a < 3; ++a)
                     put16(b + 30 + 6 * count + 2 * a,
-                          static_cast<std::uint16_t>(std::clamp(std::lround(v[a] * 256), -32768L, 32767L)));
+                          static_cast<std::uint16_t>(
+                              std::clamp(std::lround(v[a] * 256), -32768L, 32767L)));
             }
             more = samples.next(t, v, temperature);
         }
         put16(b + 28, static_cast<unsigned>(count));
         std::uint16_t sum = 0;
-        for (int i = 0; i < 510; i += 2) sum = static_cast<std::uint16_t>(sum + (b[i] | b[i + 1] << 8));
+        for (int i = 0; i < 510; i += 2)
+            sum = static_cast<std::uint16_t>(sum + (b[i] | b[i + 1] << 8));
         put16(b + 510, static_cast<std::uint16_t>(-sum));
         out.write(reinterpret_cast<char*>(b), sizeof b);
     }
     if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-void writeGeneactivBin(SampleReader& source, const std::string& path, const DeviceFileFaults& faults) {
+void writeGeneactivBin(SampleReader& source, const std::string& path,
+                       const DeviceFileFaults& faults) {
     const double fs = faults.headerRateHz > 0 ? faults.headerRateHz : source.info().nominalRateHz;
     std::ofstream out(path, std::ios::binary);
     Samples samples(source);
@@ -167,28 +177,36 @@ void writeGeneactivBin(SampleReader& source, const std::string& path, const Devi
     };
     char rate[32];
     std::snprintf(rate, sizeof rate, "%g", fs);
-    out << "Device Identity\r\nDevice Unique Serial Code:012345\r\nDevice Type:GENEActiv\r\nDevice Model:1.1\r\n"
-           "Device Firmware Version:Ver06.17 test\r\nCalibration Date:2020-01-01 00:00:00:000\r\n\r\n"
-           "Device Capabilities\r\nAccelerometer Range:-8 to 8\r\nAccelerometer Resolution:0.0039\r\n"
+    out << "Device Identity\r\nDevice Unique Serial Code:012345\r\nDevice Type:GENEActiv\r\nDevice "
+           "Model:1.1\r\n"
+           "Device Firmware Version:Ver06.17 test\r\nCalibration Date:2020-01-01 "
+           "00:00:00:000\r\n\r\n"
+           "Device Capabilities\r\nAccelerometer Range:-8 to 8\r\nAccelerometer "
+           "Resolution:0.0039\r\n"
            "Accelerometer Units:g\r\n\r\nConfiguration Info\r\nMeasurement Frequency:"
         << rate << " Hz\r\nMeasurement Period:168 Hours\r\nStart Time:" << msTime(t)
         << "\r\nTime Zone:GMT +00:00\r\n\r\nTrial Info\r\nStudy Centre:test\r\n\r\nSubject Info\r\n"
            "Device Location Code:left wrist\r\n"
-        << (faults.headerText.empty() ? std::string() : "Subject Code:" + faults.headerText + "\r\n")
+        << (faults.headerText.empty() ? std::string()
+                                      : "Subject Code:" + faults.headerText + "\r\n")
         << "\r\nCalibration Data\r\nx gain:25600\r\nx offset:0\r\ny gain:25600\r\n"
-           "y offset:0\r\nz gain:25600\r\nz offset:0\r\nVolts:300\r\nLux:800\r\n\r\nMemory Status\r\n"
+           "y offset:0\r\nz gain:25600\r\nz offset:0\r\nVolts:300\r\nLux:800\r\n\r\nMemory "
+           "Status\r\n"
            "Number of Pages:0\r\n\r\n";
     static const char hex[] = "0123456789ABCDEF";
     for (int page = 0; more; ++page) {
         char temperatureText[16];
         std::snprintf(temperatureText, sizeof temperatureText, "%.1f", temperature);
-        out << "Recorded Data\r\nDevice Unique Serial Code:012345\r\nSequence Number:" << page << "\r\nPage Time:"
-            << msTime(t + faultShiftS(faults, page)) << "\r\nUnassigned:\r\nTemperature:" << temperatureText
-            << "\r\nBattery voltage:4.1\r\nDevice Status:Recording\r\nMeasurement Frequency:" << rate << "\r\n";
+        out << "Recorded Data\r\nDevice Unique Serial Code:012345\r\nSequence Number:" << page
+            << "\r\nPage Time:" << msTime(t + faultShiftS(faults, page))
+            << "\r\nUnassigned:\r\nTemperature:" << temperatureText
+            << "\r\nBattery voltage:4.1\r\nDevice Status:Recording\r\nMeasurement Frequency:"
+            << rate << "\r\n";
         std::string line;
         for (int i = 0; i < 300 && more; ++i) {
             for (int a = 0; a < 3; ++a) {
-                const int raw = static_cast<int>(std::clamp(std::lround(v[a] * 256), -2048L, 2047L)) & 0xFFF;
+                const int raw =
+                    static_cast<int>(std::clamp(std::lround(v[a] * 256), -2048L, 2047L)) & 0xFFF;
                 line += hex[raw >> 8];
                 line += hex[(raw >> 4) & 0xF];
                 line += hex[raw & 0xF];
@@ -211,7 +229,8 @@ struct Spaces {
 zip_int64_t spaces(void* state, void* data, zip_uint64_t length, zip_source_cmd_t command) {
     auto* s = static_cast<Spaces*>(state);
     switch (command) {
-        case ZIP_SOURCE_OPEN: return 0;
+        case ZIP_SOURCE_OPEN:
+            return 0;
         case ZIP_SOURCE_READ: {
             if (s->sent < s->text.size()) {
                 const std::size_t n = std::min<std::size_t>(s->text.size() - s->sent, length);
@@ -224,18 +243,24 @@ zip_int64_t spaces(void* state, void* data, zip_uint64_t length, zip_source_cmd_
             s->left -= n;
             return static_cast<zip_int64_t>(n);
         }
-        case ZIP_SOURCE_CLOSE: return 0;
+        case ZIP_SOURCE_CLOSE:
+            return 0;
         case ZIP_SOURCE_STAT: {
             auto* st = static_cast<zip_stat_t*>(data);
             zip_stat_init(st);
             return sizeof(*st);
         }
-        case ZIP_SOURCE_ERROR: return 0;
-        case ZIP_SOURCE_FREE: delete s; return 0;
+        case ZIP_SOURCE_ERROR:
+            return 0;
+        case ZIP_SOURCE_FREE:
+            delete s;
+            return 0;
         case ZIP_SOURCE_SUPPORTS:
-            return zip_source_make_command_bitmap(ZIP_SOURCE_OPEN, ZIP_SOURCE_READ, ZIP_SOURCE_CLOSE, ZIP_SOURCE_STAT,
+            return zip_source_make_command_bitmap(ZIP_SOURCE_OPEN, ZIP_SOURCE_READ,
+                                                  ZIP_SOURCE_CLOSE, ZIP_SOURCE_STAT,
                                                   ZIP_SOURCE_ERROR, ZIP_SOURCE_FREE, -1);
-        default: return -1;
+        default:
+            return -1;
     }
 }
 }  // namespace
@@ -261,31 +286,43 @@ void writeGt3x(SampleReader& source, const std::string& path, const DeviceFileFa
             while (more && std::floor(t + 1e-6) == second && n < perSecond) {
                 for (int a = 0; a < 3; ++a) {
                     const long raw = std::clamp(std::lround(v[a] * 256), -32768L, 32767L);
-                    put16(record.data() + 8 + 6 * n + 2 * a, static_cast<unsigned>(static_cast<std::uint16_t>(raw)));
+                    put16(record.data() + 8 + 6 * n + 2 * a,
+                          static_cast<unsigned>(static_cast<std::uint16_t>(raw)));
                 }
                 ++n;
                 more = samples.next(t, v, temperature);
             }
             record[0] = 0x1E;
             record[1] = 0x1A;
-            put32(record.data() + 2, static_cast<std::uint32_t>(second + faultShiftS(faults, records)));
+            put32(record.data() + 2,
+                  static_cast<std::uint32_t>(second + faultShiftS(faults, records)));
             put16(record.data() + 6, static_cast<unsigned>(6 * n));
             unsigned char x = 0;
-            for (std::size_t i = 0; i < 8 + 6 * n; ++i) x ^= record[i];
-            record[8 + 6 * n] = static_cast<unsigned char>(~x ^ (records++ == badChecksumRecord ? 0x5A : 0));
-            out.write(reinterpret_cast<char*>(record.data()), static_cast<std::streamsize>(9 + 6 * n));
+            for (std::size_t i = 0; i < 8 + 6 * n; ++i)
+                x ^= record[i];
+            record[8 + 6 * n] =
+                static_cast<unsigned char>(~x ^ (records++ == badChecksumRecord ? 0x5A : 0));
+            out.write(reinterpret_cast<char*>(record.data()),
+                      static_cast<std::streamsize>(9 + 6 * n));
             last = second + faultShiftS(faults, records - 1);
         }
     }
-    auto ticks = [](double s) { return std::to_string(static_cast<long long>(s * 1e7 + 621355968000000000.0)); };
+    auto ticks = [](double s) {
+        return std::to_string(static_cast<long long>(s * 1e7 + 621355968000000000.0));
+    };
     const std::string claimedRate =
-        faults.headerRateHz > 0 ? std::to_string(static_cast<long>(std::lround(faults.headerRateHz))) : std::to_string(perSecond);
-    const std::string info = "Serial Number: TAS1E99999999\r\nDevice Type: Link\r\nFirmware: 1.7.2\r\nBattery Voltage: 4.15\r\n"
-                             "Sample Rate: " + claimedRate + "\r\nStart Date: " + ticks(first) +
-                             "\r\nStop Date: 0\r\nLast Sample Time: " + ticks(last + 1) +
-                             "\r\nTimeZone: 00:00:00\r\nDownload Date: " + ticks(last + 1) +
-                             "\r\nAcceleration Scale: 256.0\r\nAcceleration Min: -8.0\r\nAcceleration Max: 8.0\r\n" +
-                             (faults.headerText.empty() ? std::string() : "Subject Name: " + faults.headerText + "\r\n");
+        faults.headerRateHz > 0
+            ? std::to_string(static_cast<long>(std::lround(faults.headerRateHz)))
+            : std::to_string(perSecond);
+    const std::string info =
+        "Serial Number: TAS1E99999999\r\nDevice Type: Link\r\nFirmware: 1.7.2\r\nBattery Voltage: "
+        "4.15\r\n"
+        "Sample Rate: " +
+        claimedRate + "\r\nStart Date: " + ticks(first) +
+        "\r\nStop Date: 0\r\nLast Sample Time: " + ticks(last + 1) +
+        "\r\nTimeZone: 00:00:00\r\nDownload Date: " + ticks(last + 1) +
+        "\r\nAcceleration Scale: 256.0\r\nAcceleration Min: -8.0\r\nAcceleration Max: 8.0\r\n" +
+        (faults.headerText.empty() ? std::string() : "Subject Name: " + faults.headerText + "\r\n");
     int error = 0;
     zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error);
     if (!z) throw std::runtime_error("cannot create " + path);
@@ -297,7 +334,8 @@ void writeGt3x(SampleReader& source, const std::string& path, const DeviceFileFa
         zip_file_add(z, "info.txt", infoSource, ZIP_FL_OVERWRITE);
     } else {
         // info.txt as its keys, then spaces: a few KB deflated, any size inflated.
-        zip_source_t* padded = zip_source_function(z, spaces, new Spaces{info, 0, faults.infoPaddingBytes});
+        zip_source_t* padded =
+            zip_source_function(z, spaces, new Spaces{info, 0, faults.infoPaddingBytes});
         const zip_int64_t index = zip_file_add(z, "info.txt", padded, ZIP_FL_OVERWRITE);
         zip_set_file_compression(z, static_cast<zip_uint64_t>(index), ZIP_CM_DEFLATE, 9);
     }

@@ -35,10 +35,12 @@ struct DeviceFileFaults {
 
 /// AX3 packed (120 samples a block) or unpacked (80, int16), 1/256 g, ±8 g. The header
 /// rate must be a .cwa rate code's (6.25 · 2^k Hz).
-void writeCwa(SampleReader& source, const std::string& path, bool packed = true, const DeviceFileFaults& faults = {});
+void writeCwa(SampleReader& source, const std::string& path, bool packed = true,
+              const DeviceFileFaults& faults = {});
 
 /// GENEActiv, 300 samples a page, gains 25600 and offsets 0 (so raw/256 g).
-void writeGeneactivBin(SampleReader& source, const std::string& path, const DeviceFileFaults& faults = {});
+void writeGeneactivBin(SampleReader& source, const std::string& path,
+                       const DeviceFileFaults& faults = {});
 
 /// ActiGraph wGT3X-style log.bin with ACTIVITY2 records of one second, 256 LSB/g, in a
 /// stored (uncompressed) zip. The source must start on a whole second at a whole rate.

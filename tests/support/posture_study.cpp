@@ -31,7 +31,9 @@ Vec3 unit(Vec3 v) {
     return {v[0] / n, v[1] / n, v[2] / n};
 }
 
-Vec3 randomDirection(Draw& d) { return unit({d.normal(), d.normal(), d.normal()}); }
+Vec3 randomDirection(Draw& d) {
+    return unit({d.normal(), d.normal(), d.normal()});
+}
 
 Vec3 perturbed(Draw& d, const Vec3& v, double sdRad) {
     return unit({v[0] + sdRad * d.normal(), v[1] + sdRad * d.normal(), v[2] + sdRad * d.normal()});
@@ -41,14 +43,16 @@ std::vector<Vec3> layoutDirections(Draw& d, PostureLayout layout, int n) {
     std::vector<Vec3> out;
     switch (layout) {
         case PostureLayout::Random:
-            for (int i = 0; i < n; ++i) out.push_back(randomDirection(d));
+            for (int i = 0; i < n; ++i)
+                out.push_back(randomDirection(d));
             break;
         case PostureLayout::FewCoveringTheSphere:
             // A few postures that still pass the sphere gate: every axis seen below
             // -0.35 g and above +0.35 g.
             for (;;) {
                 out.clear();
-                for (int i = 0; i < n; ++i) out.push_back(randomDirection(d));
+                for (int i = 0; i < n; ++i)
+                    out.push_back(randomDirection(d));
                 bool covered = true;
                 for (int a = 0; a < 3; ++a) {
                     bool below = false, above = false;
@@ -67,10 +71,12 @@ std::vector<Vec3> layoutDirections(Draw& d, PostureLayout layout, int n) {
             for (int i = 0; i < n; ++i) {
                 Vec3 v = randomDirection(d);
                 const double along = v[0] * normal[0] + v[1] * normal[1] + v[2] * normal[2];
-                for (int a = 0; a < 3; ++a) v[a] -= along * normal[a];
+                for (int a = 0; a < 3; ++a)
+                    v[a] -= along * normal[a];
                 const double tilt = 0.09 * d.normal();
                 v = unit(v);
-                for (int a = 0; a < 3; ++a) v[a] += tilt * normal[a];
+                for (int a = 0; a < 3; ++a)
+                    v[a] += tilt * normal[a];
                 out.push_back(unit(v));
             }
             break;
@@ -97,7 +103,8 @@ Vec3 rawReading(const Coefficients& truth, const Vec3& g, double temperatureC) {
     Vec3 raw;
     const double tc = truth.usesTemperature() ? temperatureC - truth.referenceTemperatureC : 0.0;
     for (int a = 0; a < 3; ++a)
-        raw[a] = (g[a] - tc * truth.temperatureCoefficientGPerC[a]) / truth.scale[a] - truth.offsetG[a];
+        raw[a] =
+            (g[a] - tc * truth.temperatureCoefficientGPerC[a]) / truth.scale[a] - truth.offsetG[a];
     return raw;
 }
 
@@ -111,11 +118,16 @@ const std::vector<Vec3>& denseDirections() {
 
 const char* layoutName(PostureLayout layout) {
     switch (layout) {
-        case PostureLayout::Random: return "random";
-        case PostureLayout::FewCoveringTheSphere: return "few, covering";
-        case PostureLayout::NearAPlane: return "near a plane";
-        case PostureLayout::CubeCorners: return "cube corners";
-        case PostureLayout::CubeFaces: return "cube faces";
+        case PostureLayout::Random:
+            return "random";
+        case PostureLayout::FewCoveringTheSphere:
+            return "few, covering";
+        case PostureLayout::NearAPlane:
+            return "near a plane";
+        case PostureLayout::CubeCorners:
+            return "cube corners";
+        case PostureLayout::CubeFaces:
+            return "cube faces";
     }
     return "?";
 }
@@ -125,13 +137,13 @@ PostureCase randomPostureCase(std::uint64_t seed) {
     PostureCase c;
     c.seed = seed;
     const double kind = d.uniform();
-    c.layout = kind < 0.6 ? PostureLayout::Random
+    c.layout = kind < 0.6   ? PostureLayout::Random
                : kind < 0.7 ? PostureLayout::FewCoveringTheSphere
                : kind < 0.8 ? PostureLayout::NearAPlane
                : kind < 0.9 ? PostureLayout::CubeCorners
                             : PostureLayout::CubeFaces;
-    c.postures = c.layout == PostureLayout::CubeCorners     ? 8
-                 : c.layout == PostureLayout::CubeFaces      ? 6
+    c.postures = c.layout == PostureLayout::CubeCorners            ? 8
+                 : c.layout == PostureLayout::CubeFaces            ? 6
                  : c.layout == PostureLayout::FewCoveringTheSphere ? d.integer(4, 7)
                                                                    : d.integer(2, 40);
     c.maxWindowsPerPosture = d.integer(2, 200);
@@ -165,7 +177,8 @@ PostureRecording simulatePostures(const PostureCase& c) {
             const Vec3 u = perturbed(d, posture, c.wanderDeg * M_PI / 180);
             const double temperatureC = postureC + 0.5 * d.normal();
             Vec3 g;
-            for (int a = 0; a < 3; ++a) g[a] = u[a] * (1 + shared) + windowNoiseG * d.normal();
+            for (int a = 0; a < 3; ++a)
+                g[a] = u[a] * (1 + shared) + windowNoiseG * d.normal();
             r.points.meanG.push_back(rawReading(truth, g, temperatureC));
             if (c.temperatureChannel) r.points.temperatureC.push_back(temperatureC);
             lowC = std::min(lowC, temperatureC);
@@ -178,20 +191,24 @@ PostureRecording simulatePostures(const PostureCase& c) {
     return r;
 }
 
-double correctionDistanceMg(const Coefficients& a, const Coefficients& b, std::array<double, 2> temperaturesC) {
+double correctionDistanceMg(const Coefficients& a, const Coefficients& b,
+                            std::array<double, 2> temperaturesC) {
     double worst = 0;
     for (double t : temperaturesC)
         for (const Vec3& u : denseDirections()) {
             const Vec3 raw = rawReading(b, u, t);
             double n2 = 0;
-            for (int k = 0; k < 3; ++k) n2 += a.apply(k, raw[k], t) * a.apply(k, raw[k], t);
+            for (int k = 0; k < 3; ++k)
+                n2 += a.apply(k, raw[k], t) * a.apply(k, raw[k], t);
             worst = std::max(worst, std::fabs(std::sqrt(n2) - 1));
         }
     return worst * 1000;
 }
 
-double leaveOneOrientationOutMg(const StillPoints& p, const CalibrationResult& fit, const CalibrationOptions& options) {
-    const OrientationClusters clusters = clusterOrientations(p.meanG, options.identifiability.orientationRadiusDeg);
+double leaveOneOrientationOutMg(const StillPoints& p, const CalibrationResult& fit,
+                                const CalibrationOptions& options) {
+    const OrientationClusters clusters =
+        clusterOrientations(p.meanG, options.identifiability.orientationRadiusDeg);
     CalibrationOptions open = options;
     open.gates.sphereCriterionG = -10;
     open.gates.minStillWindows = 0;
@@ -208,8 +225,9 @@ double leaveOneOrientationOutMg(const StillPoints& p, const CalibrationResult& f
             if (p.hasTemperature()) rest.temperatureC.push_back(p.temperatureC[i]);
         }
         const CalibrationResult r = calibrate(rest, open);
-        farthest = std::max(farthest, r.fitted ? correctionDistanceMg(r.coefficients, fit.coefficients, span)
-                                               : std::numeric_limits<double>::infinity());
+        farthest = std::max(farthest,
+                            r.fitted ? correctionDistanceMg(r.coefficients, fit.coefficients, span)
+                                     : std::numeric_limits<double>::infinity());
     }
     return farthest;
 }
@@ -239,7 +257,8 @@ WholeSphereError wholeSphereError(const Coefficients& applied, const PostureReco
     return e;
 }
 
-StudyOutcome runPostureCase(const PostureCase& c, FitMethod method, const CalibrationOptions& options) {
+StudyOutcome runPostureCase(const PostureCase& c, FitMethod method,
+                            const CalibrationOptions& options) {
     const PostureRecording rec = simulatePostures(c);
     CalibrationOptions o = options;
     o.method = method;

@@ -61,7 +61,8 @@ WholeSphereError wholeSphereError(const Coefficients& applied, const PostureReco
 
 /// How far correction a is from correction b: the largest | ||a(raw)|| - 1 | over
 /// 2,000 directions u and the two temperatures, where raw is what b maps onto u; in mg.
-double correctionDistanceMg(const Coefficients& a, const Coefficients& b, std::array<double, 2> temperaturesC);
+double correctionDistanceMg(const Coefficients& a, const Coefficients& b,
+                            std::array<double, 2> temperaturesC);
 
 /// Each orientation cluster left out in turn and the rest refitted for real (no
 /// linearisation, the gates opened): the farthest any refit moves the correction from
@@ -75,17 +76,20 @@ struct StudyOutcome {
     FitMethod method = FitMethod::Robust;
     std::size_t distinctOrientations = 0;
     bool fitted = false, accepted = false;
-    double boundMg = 0;                 // the calibration uncertainty reported
-    WholeSphereError before, after;     // identity, and the fitted coefficients
-    std::string verdict;                // the first refusal's code, or "calibrated"
+    double boundMg = 0;              // the calibration uncertainty reported
+    WholeSphereError before, after;  // identity, and the fitted coefficients
+    std::string verdict;             // the first refusal's code, or "calibrated"
     /// The fit made the whole sphere worse (mean error up).
     bool worse() const { return fitted && after.meanMg > before.meanMg; }
     /// A fit worth applying: the whole sphere better, and within the limit everywhere.
-    bool good(double limitMg) const { return fitted && after.meanMg < before.meanMg && after.maxMg <= limitMg; }
+    bool good(double limitMg) const {
+        return fitted && after.meanMg < before.meanMg && after.maxMg <= limitMg;
+    }
     /// The reported bound covers the true error of the fitted correction.
     bool covered() const { return after.maxMg <= boundMg; }
 };
 
-StudyOutcome runPostureCase(const PostureCase& c, FitMethod method, const CalibrationOptions& options = {});
+StudyOutcome runPostureCase(const PostureCase& c, FitMethod method,
+                            const CalibrationOptions& options = {});
 
 }  // namespace accelcal::test

@@ -30,14 +30,16 @@ inline ReadToTheEnd readToTheEnd(SampleReader& reader) {
     while (reader.read(chunk)) {
         const std::size_t n = chunk.size();
         if (n == 0) return broken("read() returned true with an empty chunk");
-        if (chunk.x.size() != n || chunk.y.size() != n || chunk.z.size() != n) return broken("axes of different lengths");
+        if (chunk.x.size() != n || chunk.y.size() != n || chunk.z.size() != n)
+            return broken("axes of different lengths");
         if (chunk.temperatureC.size() != (reader.info().hasTemperature ? n : 0))
             return broken("temperature of the wrong length");
         for (std::size_t i = 0; i < n; ++i) {
             if (!std::isfinite(chunk.timeS[i])) return broken("a time that is not finite");
             if (chunk.timeS[i] < lastTimeS) return broken("times out of order");
             lastTimeS = chunk.timeS[i];
-            if (!std::isfinite(chunk.x[i]) || !std::isfinite(chunk.y[i]) || !std::isfinite(chunk.z[i]))
+            if (!std::isfinite(chunk.x[i]) || !std::isfinite(chunk.y[i]) ||
+                !std::isfinite(chunk.z[i]))
                 return broken("an acceleration that is not finite");
         }
         const double fraction = reader.fractionRead();

@@ -40,7 +40,8 @@ StillPoints readGgirStillWindows(const std::string& path) {
         std::stringstream fields(line);
         std::string cell;
         std::vector<double> v;
-        while (std::getline(fields, cell, ',')) v.push_back(std::stod(cell));
+        while (std::getline(fields, cell, ','))
+            v.push_back(std::stod(cell));
         p.meanG.push_back({v.at(1), v.at(2), v.at(3)});
         if (withTemperature) p.temperatureC.push_back(v.at(7));
     }
@@ -57,7 +58,8 @@ Recording readAllSamples(const std::string& path, const ReadOptions& options) {
         all.x.insert(all.x.end(), chunk.x.begin(), chunk.x.end());
         all.y.insert(all.y.end(), chunk.y.begin(), chunk.y.end());
         all.z.insert(all.z.end(), chunk.z.begin(), chunk.z.end());
-        all.temperatureC.insert(all.temperatureC.end(), chunk.temperatureC.begin(), chunk.temperatureC.end());
+        all.temperatureC.insert(all.temperatureC.end(), chunk.temperatureC.begin(),
+                                chunk.temperatureC.end());
     }
     r.info = reader->info();
     return r;
@@ -92,7 +94,8 @@ double calibrationFunctionDistanceG(const Coefficients& fitted, const Coefficien
     for (int a = 0; a < 3; ++a)
         for (double raw : {-1.0, 1.0})
             for (double t : {t0, t1})
-                worst = std::max(worst, std::fabs(fitted.apply(a, raw, t) - truth.apply(a, raw, t)));
+                worst =
+                    std::max(worst, std::fabs(fitted.apply(a, raw, t) - truth.apply(a, raw, t)));
     return worst;
 }
 

@@ -18,10 +18,11 @@ namespace accelcal::test {
 /// The shared folder (real recordings, GGIR golden cases); "" when absent.
 std::string sharedDir();
 /// sharedDir() + "/" + relative, or QSKIP with a clear message when it is missing.
-#define ACCELCAL_SHARED_FILE(var, relative)                                               \
-    const std::string var = accelcal::test::sharedPath(relative);                         \
-    if (var.empty()) QSKIP(qPrintable(QString("needs ../shared/%1 (set ACCELCAL_SHARED_DIR)") \
-                                          .arg(QString::fromStdString(std::string(relative)))));
+#define ACCELCAL_SHARED_FILE(var, relative)                                      \
+    const std::string var = accelcal::test::sharedPath(relative);                \
+    if (var.empty())                                                             \
+        QSKIP(qPrintable(QString("needs ../shared/%1 (set ACCELCAL_SHARED_DIR)") \
+                             .arg(QString::fromStdString(std::string(relative)))));
 std::string sharedPath(const std::string& relative);
 
 /// Reads a GGIR spheredata table (Euclidean Norm, meanx..z, sdx..z[, temperature]).

@@ -43,7 +43,9 @@ int countColour(const QImage& image, QColor colour, int tolerance = 60) {
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x) {
             const QColor p = image.pixelColor(x, y);
-            if (std::abs(p.red() - colour.red()) + std::abs(p.green() - colour.green()) + std::abs(p.blue() - colour.blue()) < tolerance)
+            if (std::abs(p.red() - colour.red()) + std::abs(p.green() - colour.green()) +
+                    std::abs(p.blue() - colour.blue()) <
+                tolerance)
                 ++n;
         }
     return n;
@@ -61,7 +63,8 @@ class CalibrationGuiTest : public QObject {
     bool waitIdle(int ms = 60000) {
         QElapsedTimer t;
         t.start();
-        while (session()->busy() && t.elapsed() < ms) QTest::qWait(10);
+        while (session()->busy() && t.elapsed() < ms)
+            QTest::qWait(10);
         QTest::qWait(50);
         return !session()->busy();
     }
@@ -94,7 +97,8 @@ private slots:
         QVERIFY(session()->busy());
         QVERIFY(waitIdle());
         QVERIFY(session()->result().has_value());
-        const CalibrationResult core = calibrate(session()->stillPoints(), session()->calibrationOptions());
+        const CalibrationResult core =
+            calibrate(session()->stillPoints(), session()->calibrationOptions());
         const CalibrationResult& gui = *session()->result();
         QCOMPARE(gui.method, FitMethod::Robust);
         QCOMPARE(gui.stillWindows, core.stillWindows);
@@ -102,18 +106,22 @@ private slots:
         for (int a = 0; a < 3; ++a) {
             QCOMPARE(gui.coefficients.offsetG[a], core.coefficients.offsetG[a]);
             QCOMPARE(gui.coefficients.scale[a], core.coefficients.scale[a]);
-            QCOMPARE(gui.coefficients.temperatureCoefficientGPerC[a], core.coefficients.temperatureCoefficientGPerC[a]);
+            QCOMPARE(gui.coefficients.temperatureCoefficientGPerC[a],
+                     core.coefficients.temperatureCoefficientGPerC[a]);
         }
         QCOMPARE(gui.errorAfterMg, core.errorAfterMg);
         QVERIFY(gui.accepted);
         QVERIFY(test::calibrationFunctionDistanceG(gui.coefficients, simulation_.truth) < 0.001);
         // The panel shows it: the table, the errors, the verdict in green.
         ResultsPanel* p = window_->results();
-        QVERIFY(p->coefficients()->item(1, 0)->text().startsWith(QString::number(gui.coefficients.scale[0], 'f', 5)));
-        QVERIFY(p->coefficients()->item(1, 0)->text().contains("±"));  // standard errors (jackknife over orientations)
+        QVERIFY(p->coefficients()->item(1, 0)->text().startsWith(
+            QString::number(gui.coefficients.scale[0], 'f', 5)));
+        QVERIFY(p->coefficients()->item(1, 0)->text().contains(
+            "±"));  // standard errors (jackknife over orientations)
         QVERIFY(p->summary().contains(QString::number(gui.errorAfterMg, 'f', 2) + " mg after"));
         QVERIFY(p->verdict().contains("<b>Accepted:") && p->verdict().contains("#1a7f37"));
-        for (int a = 0; a < 3; ++a) QCOMPARE(session()->applied().scale[a], gui.coefficients.scale[a]);
+        for (int a = 0; a < 3; ++a)
+            QCOMPARE(session()->applied().scale[a], gui.coefficients.scale[a]);
     }
 
     // The screenshot the AppStream metadata shows (packaging/screenshots/): the window on
@@ -124,13 +132,16 @@ private slots:
         QTest::qWait(800);  // the plots and the sphere repaint at the new size
         const QImage shot = window_->grab().toImage();
         QVERIFY(!shot.isNull());
-        QVERIFY(countColour(shot, QColor(255, 255, 255), 30) < shot.width() * shot.height());  // not blank
+        QVERIFY(countColour(shot, QColor(255, 255, 255), 30) <
+                shot.width() * shot.height());  // not blank
         const QString built = QStringLiteral(ACCELCAL_SCREENSHOT_DIR "/main-window.png");
         QVERIFY(QDir().mkpath(QFileInfo(built).path()));
         QVERIFY(shot.save(built));
-        const QString kept = QStringLiteral(ACCELCAL_SOURCE_DIR "/packaging/screenshots/main-window.png");
+        const QString kept =
+            QStringLiteral(ACCELCAL_SOURCE_DIR "/packaging/screenshots/main-window.png");
         if (qEnvironmentVariableIsSet("ACCELCAL_UPDATE_BASELINES")) QVERIFY(shot.save(kept));
-        QVERIFY2(QFile::exists(kept), qPrintable("no " + kept + " (ACCELCAL_UPDATE_BASELINES=1 writes it)"));
+        QVERIFY2(QFile::exists(kept),
+                 qPrintable("no " + kept + " (ACCELCAL_UPDATE_BASELINES=1 writes it)"));
         window_->resize(1600, 1000);
         QTest::qWait(200);
     }
@@ -170,14 +181,16 @@ private slots:
             QTest::qWait(1);
             ticksWhileBusy = ticks - ticksAtStart;
         }
-        qInfo("comparison of three fits on %zu windows: %lld ms, %d timer ticks meanwhile", session()->still().windows.size(),
-              static_cast<long long>(t.elapsed()), ticksWhileBusy);
+        qInfo("comparison of three fits on %zu windows: %lld ms, %d timer ticks meanwhile",
+              session()->still().windows.size(), static_cast<long long>(t.elapsed()),
+              ticksWhileBusy);
         QVERIFY(ticksWhileBusy > 3);
         QCOMPARE(session()->comparison().size(), std::size_t(3));
         QVERIFY(window_->results()->comparison()->isVisible());
         QTableWidget* table = window_->results()->comparison();
         QCOMPARE(table->rowCount(), 14);
-        for (int col = 0; col < 3; ++col) QVERIFY(table->item(13, col) && !table->item(13, col)->text().isEmpty());
+        for (int col = 0; col < 3; ++col)
+            QVERIFY(table->item(13, col) && !table->item(13, col)->text().isEmpty());
         window_->thresholdBox()->setValue(13);
         window_->methodBox()->setCurrentText("robust");
     }
@@ -218,24 +231,31 @@ private slots:
         sphere->setLayerVisible(2, false);
         const QImage empty = sphere->view()->frame();
         const int whiteEmpty = countColour(empty, QColor(255, 255, 255), 6);
-        qInfo("sphere view %dx%d: %d raw (orange) and %d corrected (blue) pixels; sphere %d grey pixels; white %d -> %d "
-              "without the sphere; frame %.1f ms", all.width(), all.height(), raw, corrected, grey, white, whiteEmpty,
-              sphere->view()->lastRenderMs());
+        qInfo(
+            "sphere view %dx%d: %d raw (orange) and %d corrected (blue) pixels; sphere %d grey "
+            "pixels; white %d -> %d "
+            "without the sphere; frame %.1f ms",
+            all.width(), all.height(), raw, corrected, grey, white, whiteEmpty,
+            sphere->view()->lastRenderMs());
         QVERIFY(raw > 60);  // a few dozen distinct orientations, 4-pixel points
         QVERIFY(corrected > 60);
         QVERIFY(whiteEmpty > white + 5000);  // the sphere covered that much
-        for (int layer = 0; layer < 3; ++layer) sphere->setLayerVisible(layer, true);
+        for (int layer = 0; layer < 3; ++layer)
+            sphere->setLayerVisible(layer, true);
         sphere->setColouring(SphereView::Colouring::Residual);
         QCOMPARE(sphere->legendTitle(), QString("||v|| - 1 (mg)"));
         // The points change colour: count the pixels that differ from the layer colouring.
         const QImage residual = sphere->view()->frame();
         int recoloured = 0;
         for (int y = 0; y < all.height(); ++y)
-            for (int x = 0; x < all.width(); ++x) recoloured += residual.pixel(x, y) != all.pixel(x, y);
-        QVERIFY2(recoloured > corrected, qPrintable(QString("%1 pixels recoloured").arg(recoloured)));
+            for (int x = 0; x < all.width(); ++x)
+                recoloured += residual.pixel(x, y) != all.pixel(x, y);
+        QVERIFY2(recoloured > corrected,
+                 qPrintable(QString("%1 pixels recoloured").arg(recoloured)));
         sphere->setColouring(SphereView::Colouring::Temperature);
         sphere->view()->frame();  // the pending render, before the grab
-        window_->grab().save(QDir(QCoreApplication::applicationDirPath()).filePath("calibrated_window.png"));
+        window_->grab().save(
+            QDir(QCoreApplication::applicationDirPath()).filePath("calibrated_window.png"));
         sphere->setColouring(SphereView::Colouring::Layer);
     }
 
@@ -250,11 +270,13 @@ private slots:
         // Before: tens of mg; after: within a few mg (the fit's error after is 0.2 mg).
         const auto spread = [](const QScatterSeries* s) {
             double sum = 0;
-            for (const QPointF& p : s->points()) sum += std::fabs(p.y());
+            for (const QPointF& p : s->points())
+                sum += std::fabs(p.y());
             return sum / s->count();
         };
         const auto series = r->chartView()->chart()->series();
-        const double before = spread(static_cast<QScatterSeries*>(series[0])), after = spread(static_cast<QScatterSeries*>(series[1]));
+        const double before = spread(static_cast<QScatterSeries*>(series[0])),
+                     after = spread(static_cast<QScatterSeries*>(series[1]));
         qInfo("residuals: mean |.| %.2f mg before, %.2f mg after", before, after);
         QVERIFY(before > 10 && after < 1);
         QVERIFY(series[1]->name().contains("corrected"));
@@ -274,7 +296,8 @@ private slots:
         QVERIFY(sphere->layerLegend().contains("×20"));
         int moved = 0;
         for (int y = 0; y < plain.height(); ++y)
-            for (int x = 0; x < plain.width(); ++x) moved += plain.pixel(x, y) != exaggerated.pixel(x, y);
+            for (int x = 0; x < plain.width(); ++x)
+                moved += plain.pixel(x, y) != exaggerated.pixel(x, y);
         qInfo("residuals x20: %d pixels changed", moved);
         QVERIFY(moved > 200);
         sphere->setResidualScale(1);
@@ -290,8 +313,9 @@ private slots:
         const QPoint from = view->rect().center();
         QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, from);
         for (int step = 1; step <= 5; ++step) {
-            QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(12 * step, 4 * step)), view->mapToGlobal(QPointF(from)),
-                             Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+            QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(12 * step, 4 * step)),
+                             view->mapToGlobal(QPointF(from)), Qt::NoButton, Qt::LeftButton,
+                             Qt::NoModifier);
             QCoreApplication::sendEvent(view, &move);
         }
         QVERIFY(view->interacting());
@@ -303,9 +327,11 @@ private slots:
         const QImage after = view->frame();
         int changed = 0;
         for (int y = 0; y < before.height(); ++y)
-            for (int x = 0; x < before.width(); ++x) changed += before.pixel(x, y) != after.pixel(x, y);
+            for (int x = 0; x < before.width(); ++x)
+                changed += before.pixel(x, y) != after.pixel(x, y);
         const int fullBlue = countColour(after, QColor(31, 102, 204));
-        qInfo("drag: %d pixels changed; %d blue pixels while moving, %d after", changed, previewBlue, fullBlue);
+        qInfo("drag: %d pixels changed; %d blue pixels while moving, %d after", changed,
+              previewBlue, fullBlue);
         QVERIFY(changed > 2000);  // the camera turned
         QVERIFY(previewBlue > 20);
         QVERIFY(previewBlue <= fullBlue);
@@ -318,7 +344,8 @@ private slots:
         sphere->view()->frame();
         // Find a raw point that is not hidden behind others: try a few.
         bool picked = false;
-        for (int i = 0; i < sphere->pointCount(0) && !picked; i += std::max(1, sphere->pointCount(0) / 40)) {
+        for (int i = 0; i < sphere->pointCount(0) && !picked;
+             i += std::max(1, sphere->pointCount(0) / 40)) {
             const QPoint at = sphere->screenPosition(0, i);
             if (!sphere->view()->rect().contains(at)) continue;
             session()->selectWindow(-1);
@@ -328,7 +355,8 @@ private slots:
             picked = true;
             // Its window is now in view in the time plots.
             const Window& win = session()->features().windows[static_cast<std::size_t>(w)];
-            QVERIFY(window_->viewRange()->startS() <= win.startS && win.startS < window_->viewRange()->endS());
+            QVERIFY(window_->viewRange()->startS() <= win.startS &&
+                    win.startS < window_->viewRange()->endS());
             QVERIFY(window_->viewRange()->spanS() < 3600);
         }
         QVERIFY2(picked, "no point could be picked");
@@ -336,16 +364,19 @@ private slots:
         // The other way: a click on a still window in the time plot marks it on the sphere.
         window_->viewRange()->reset();
         TimePlot* plot = window_->timePlot();
-        const int still = static_cast<int>(session()->still().windows[session()->still().windows.size() / 2]);
+        const int still =
+            static_cast<int>(session()->still().windows[session()->still().windows.size() / 2]);
         const Window& target = session()->features().windows[static_cast<std::size_t>(still)];
         window_->viewRange()->show(target.startS - 60, target.startS + 70);
         const int x = static_cast<int>(plot->xAt(target.startS + 5));
-        QTest::mouseClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(x, static_cast<int>(plot->plotArea().center().y())));
+        QTest::mouseClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier,
+                          QPoint(x, static_cast<int>(plot->plotArea().center().y())));
         QCOMPARE(session()->selectedWindow(), still);
     }
 
     void coefficientsSaveAndLoad() {
-        const QString json = dir_.filePath("coefficients.json"), csv = dir_.filePath("coefficients.csv");
+        const QString json = dir_.filePath("coefficients.json"),
+                      csv = dir_.filePath("coefficients.csv");
         QVERIFY(window_->saveCoefficients(json));
         QVERIFY(window_->saveCoefficients(csv));
         const CoefficientRecord fromJson = readCoefficients(json.toStdString());
@@ -360,8 +391,10 @@ private slots:
         QCOMPARE(session()->source(), Session::Source::File);
         QVERIFY(session()->effective().accepted);
         QVERIFY(window_->results()->verdict().contains("<b>Applied: coefficients from"));
-        QVERIFY(std::fabs(session()->effective().errorAfterMg - session()->result()->errorAfterMg) < 1e-3);
-        // The same coefficients said to be of another device: refused, as the command line refuses them.
+        QVERIFY(std::fabs(session()->effective().errorAfterMg - session()->result()->errorAfterMg) <
+                1e-3);
+        // The same coefficients said to be of another device: refused, as the command line refuses
+        // them.
         std::ifstream saved(json.toStdString());
         nlohmann::json other = nlohmann::json::parse(saved);
         QVERIFY(!other["serial"].get<std::string>().empty());
@@ -372,7 +405,8 @@ private slots:
         QVERIFY(!session()->effective().accepted);
         QVERIFY(hasFinding(session()->effective().findings, finding::kOtherDevice));
         QVERIFY(session()->applied().isIdentity());
-        QVERIFY2(window_->results()->verdict().contains("another device"), qPrintable(window_->results()->verdict()));
+        QVERIFY2(window_->results()->verdict().contains("another device"),
+                 qPrintable(window_->results()->verdict()));
         session()->clearFileCoefficients();
         QCOMPARE(session()->source(), Session::Source::Fit);
         // Rejecting an accepted fit applies identity.
@@ -412,17 +446,21 @@ private slots:
         double worstG = 0, worstS = 0;
         std::size_t lines = 0;
         while (!a.atEnd() && !b.atEnd()) {
-            const QList<QByteArray> x = a.readLine().trimmed().split(','), y = b.readLine().trimmed().split(',');
+            const QList<QByteArray> x = a.readLine().trimmed().split(','),
+                                    y = b.readLine().trimmed().split(',');
             QCOMPARE(x.size(), 5);
             worstS = std::max(worstS, std::fabs(parseIsoDateTime(x[0].toStdString())->seconds -
                                                 parseIsoDateTime(y[0].toStdString())->seconds));
             QCOMPARE(x[4], y[4]);  // temperature
-            for (int axis = 1; axis <= 3; ++axis) worstG = std::max(worstG, std::fabs(x[axis].toDouble() - y[axis].toDouble()));
+            for (int axis = 1; axis <= 3; ++axis)
+                worstG = std::max(worstG, std::fabs(x[axis].toDouble() - y[axis].toDouble()));
             ++lines;
         }
         QVERIFY(a.atEnd() && b.atEnd());
-        qInfo("GUI export: %zu samples; worst difference from the core's export of the file: %.1g g, %.1g s", lines,
-              worstG, worstS);
+        qInfo(
+            "GUI export: %zu samples; worst difference from the core's export of the file: %.1g g, "
+            "%.1g s",
+            lines, worstG, worstS);
         QVERIFY(worstS <= 2.01e-5);  // the tolerance, and half a last decimal of rounding each
         QCOMPARE(lines, std::size_t(simulation_.days * 86400 * simulation_.rateHz));
         QVERIFY(worstG <= 2.01e-5);
@@ -486,7 +524,8 @@ private slots:
         QCOMPARE(image.text("verdict"), QString("accepted"));
         QCOMPARE(image.text("still_windows"), QString::number(shown.still.windows.size()));
         QCOMPARE(image.text("error_after_mg"), QString::number(shown.result.errorAfterMg, 'f', 2));
-        QVERIFY(image.text("scale_x").startsWith(QString::number(shown.result.coefficients.scale[0], 'f', 5)));
+        QVERIFY(image.text("scale_x").startsWith(
+            QString::number(shown.result.coefficients.scale[0], 'f', 5)));
     }
 
     // After a threshold change without a new fit, a report would mix two states (the
@@ -499,7 +538,8 @@ private slots:
         QVERIFY(!window_->exportReport(path));
         QVERIFY(!QFileInfo::exists(path));
         QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
-        QVERIFY2(window_->errorBox()->text().contains("not written") && window_->errorBox()->text().contains("Calibrate again"),
+        QVERIFY2(window_->errorBox()->text().contains("not written") &&
+                     window_->errorBox()->text().contains("Calibrate again"),
                  qPrintable(window_->errorBox()->text()));
         window_->errorBox()->close();
         window_->calibrateThenExportReport(path);
@@ -509,7 +549,8 @@ private slots:
         const QImage image(path);
         QCOMPARE(image.text("threshold_mg"), QString("14"));
         QCOMPARE(image.text("still_windows"), QString::number(session()->still().windows.size()));
-        QCOMPARE(image.text("error_after_mg"), QString::number(session()->result()->errorAfterMg, 'f', 2));
+        QCOMPARE(image.text("error_after_mg"),
+                 QString::number(session()->result()->errorAfterMg, 'f', 2));
         window_->thresholdBox()->setValue(13);
         QTest::keyClick(window_.get(), Qt::Key_F5);
         QVERIFY(waitIdle());

@@ -4,12 +4,12 @@
 // window length; the counters and the shading are checked against the core.
 #include <QtTest>
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QComboBox>
 #include <QTableWidget>
 #include <QWheelEvent>
 
@@ -19,9 +19,9 @@
 
 #include "accelcal/error.h"
 #include "accelcal/exclusions.h"
-#include "background_task.h"
 #include "accelcal/gates.h"
 #include "accelcal/simulate.h"
+#include "background_task.h"
 #include "coverage_panel.h"
 #include "csv_import_dialog.h"
 #include "device_writers.h"
@@ -43,8 +43,8 @@ using namespace accelcal::ui;
 namespace {
 
 void wheel(QWidget* w, QPoint at, int clicks) {
-    QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, 120 * clicks), Qt::NoButton, Qt::NoModifier,
-                  Qt::NoScrollPhase, false);
+    QWheelEvent e(at, w->mapToGlobal(at), QPoint(), QPoint(0, 120 * clicks), Qt::NoButton,
+                  Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(w, &e);
 }
 
@@ -66,7 +66,8 @@ class MainWindowTest : public QObject {
     bool waitIdle(int ms = 30000) {
         QElapsedTimer t;
         t.start();
-        while (window_->session()->busy() && t.elapsed() < ms) QTest::qWait(20);
+        while (window_->session()->busy() && t.elapsed() < ms)
+            QTest::qWait(20);
         QTest::qWait(50);
         return !window_->session()->busy();
     }
@@ -112,12 +113,15 @@ private slots:
         QVERIFY(std::abs(window_->viewRange()->spanS() - 86400) < 1e-6);
         const int points = window_->timePlot()->series(kX)->count();
         QVERIFY2(points > 500 && points <= 2 * 1400, qPrintable(QString::number(points)));
-        QCOMPARE(window_->coverage()->stillText(),
-                 QString("%1 of %2 complete windows").arg(coreStillCount(*s, 13)).arg(s->still().completeWindows));
+        QCOMPARE(window_->coverage()->stillText(), QString("%1 of %2 complete windows")
+                                                       .arg(coreStillCount(*s, 13))
+                                                       .arg(s->still().completeWindows));
         QVERIFY(window_->coverage()->covered());
         // The two time plots line up (to the pixel: margins are whole pixels).
-        QTRY_VERIFY(std::abs(window_->timePlot()->plotArea().left() - window_->sdPlot()->plotArea().left()) < 1);
-        QTRY_VERIFY(std::abs(window_->timePlot()->plotArea().right() - window_->sdPlot()->plotArea().right()) < 1);
+        QTRY_VERIFY(std::abs(window_->timePlot()->plotArea().left() -
+                             window_->sdPlot()->plotArea().left()) < 1);
+        QTRY_VERIFY(std::abs(window_->timePlot()->plotArea().right() -
+                             window_->sdPlot()->plotArea().right()) < 1);
     }
 
     void draggingTheThresholdLineUpdatesCountersAndShading() {
@@ -136,8 +140,9 @@ private slots:
         QCOMPARE(window_->thresholdBox()->value(), mg);  // the spin box follows the line
         QCOMPARE(s->still().windows.size(), coreStillCount(*s, mg));
         QVERIFY(s->still().windows.size() > before);
-        QCOMPARE(window_->coverage()->stillText(),
-                 QString("%1 of %2 complete windows").arg(coreStillCount(*s, mg)).arg(s->still().completeWindows));
+        QCOMPARE(window_->coverage()->stillText(), QString("%1 of %2 complete windows")
+                                                       .arg(coreStillCount(*s, mg))
+                                                       .arg(s->still().completeWindows));
         QVERIFY(!window_->timePlot()->shading()->bands().empty());
         // Down to 3 mg, below the noise floor: few still windows, the sphere no longer covered.
         window_->thresholdBox()->setValue(3.0);
@@ -185,21 +190,25 @@ private slots:
         const double start = r->startS();
         QTest::mousePress(plot->viewport(), Qt::LeftButton, Qt::NoModifier, centre);
         QTest::mouseMove(plot->viewport(), centre + QPoint(200, 0));
-        QTest::mouseRelease(plot->viewport(), Qt::LeftButton, Qt::NoModifier, centre + QPoint(200, 0));
+        QTest::mouseRelease(plot->viewport(), Qt::LeftButton, Qt::NoModifier,
+                            centre + QPoint(200, 0));
         QVERIFY(r->startS() < start);  // dragged right: earlier times
         // Rubber band (Shift+drag) to a few seconds: the samples themselves.
         const double t0 = r->startS();
         QTest::mousePress(plot->viewport(), Qt::LeftButton, Qt::ShiftModifier, centre);
         QTest::mouseMove(plot->viewport(), centre + QPoint(5, 0));
-        QTest::mouseRelease(plot->viewport(), Qt::LeftButton, Qt::ShiftModifier, centre + QPoint(5, 0));
+        QTest::mouseRelease(plot->viewport(), Qt::LeftButton, Qt::ShiftModifier,
+                            centre + QPoint(5, 0));
         QVERIFY(r->spanS() < span / 50);
         QVERIFY(r->startS() > t0);
-        for (int i = 0; i < 12; ++i) wheel(plot->viewport(), centre, 3);
+        for (int i = 0; i < 12; ++i)
+            wheel(plot->viewport(), centre, 3);
         QVERIFY(r->spanS() < 10);
         QVERIFY(window_->timePlot()->series(kY)->count() < 400);  // single samples
         // The tracker names the time and the values under the mouse.
         QTest::mouseMove(plot->viewport(), centre);
-        QVERIFY2(window_->timePlot()->trackerText().contains(" g"), qPrintable(window_->timePlot()->trackerText()));
+        QVERIFY2(window_->timePlot()->trackerText().contains(" g"),
+                 qPrintable(window_->timePlot()->trackerText()));
         // Double-click: the whole recording again.
         QTest::mouseDClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier, centre);
         QCOMPARE(r->spanS(), r->fullEndS() - r->fullStartS());
@@ -215,14 +224,16 @@ private slots:
         const QRectF a = plot->plotArea();
         const std::size_t before = s->still().windows.size();
         const int y = static_cast<int>(a.center().y());
-        const QPoint from(static_cast<int>(a.left() + 0.1 * a.width()), y), to(static_cast<int>(a.left() + 0.4 * a.width()), y);
+        const QPoint from(static_cast<int>(a.left() + 0.1 * a.width()), y),
+            to(static_cast<int>(a.left() + 0.4 * a.width()), y);
         QTest::mousePress(plot->viewport(), Qt::LeftButton, Qt::ControlModifier, from);
         QTest::mouseMove(plot->viewport(), (from + to) / 2);
         QTest::mouseMove(plot->viewport(), to);
         QTest::mouseRelease(plot->viewport(), Qt::LeftButton, Qt::ControlModifier, to);
         QCOMPARE(s->exclusions().size(), std::size_t(1));
         const Exclusion e = s->exclusions().front();
-        QVERIFY(std::fabs(e.startS - plot->timeAt(from.x())) < 1 && std::fabs(e.endS - plot->timeAt(to.x())) < 1);
+        QVERIFY(std::fabs(e.startS - plot->timeAt(from.x())) < 1 &&
+                std::fabs(e.endS - plot->timeAt(to.x())) < 1);
         QVERIFY(s->still().windows.size() < before);
         QVERIFY(s->still().excludedWindows > 0);
         for (std::uint32_t i : s->still().windows) {
@@ -256,7 +267,8 @@ private slots:
     // and are remembered for files named alike (P01.csv, P02.csv).
     void aCsvCanBeReadWithChosenOptions() {
         std::string rows;
-        for (int i = 0; i < 25 * 600; ++i) rows += i % 2 ? "0.012,-0.020,0.998\n" : "0.010,-0.022,1.001\n";
+        for (int i = 0; i < 25 * 600; ++i)
+            rows += i % 2 ? "0.012,-0.020,0.998\n" : "0.010,-0.022,1.001\n";
         const QString first = dir_.filePath("P01.csv"), second = dir_.filePath("P02.csv");
         test::writeText(first.toStdString(), rows);
         test::writeText(second.toStdString(), rows);
@@ -264,7 +276,8 @@ private slots:
         QVERIFY(waitIdle());
         QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
         bool offered = false;
-        for (QAbstractButton* b : window_->errorBox()->buttons()) offered = offered || b->text().startsWith("Choose how to read it");
+        for (QAbstractButton* b : window_->errorBox()->buttons())
+            offered = offered || b->text().startsWith("Choose how to read it");
         QVERIFY2(offered, qPrintable(window_->errorBox()->text()));
         const QString problem = window_->errorBox()->text();
         window_->errorBox()->close();
@@ -296,7 +309,8 @@ private slots:
         window_->open(bad);
         QVERIFY(waitIdle());
         QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
-        QVERIFY2(window_->errorBox()->text().contains("broken.csv"), qPrintable(window_->errorBox()->text()));
+        QVERIFY2(window_->errorBox()->text().contains("broken.csv"),
+                 qPrintable(window_->errorBox()->text()));
         QCOMPARE(window_->session()->recording(), before);
         QCOMPARE(window_->session()->path(), recording_);
         window_->errorBox()->close();
@@ -307,7 +321,8 @@ private slots:
     // the window and the recording it shows stay.
     void aRecordingTooLargeForMemoryIsRefused() {
         const auto before = window_->session()->recording();
-        const std::uint64_t needs = bytesToHold(3 * 86400 * 50, true);  // morning.cwa: 3 days at 50 Hz
+        const std::uint64_t needs =
+            bytesToHold(3 * 86400 * 50, true);  // morning.cwa: 3 days at 50 Hz
         window_->session()->setMemoryBudget(needs / 4);
         QElapsedTimer t;
         t.start();
@@ -316,8 +331,8 @@ private slots:
         qInfo("refused in %lld ms", static_cast<long long>(t.elapsed()));
         QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
         const QString text = window_->errorBox()->text();
-        QVERIFY2(text.contains("morning.cwa") && text.contains("too large to show") && text.contains("13 million samples") &&
-                     text.contains("accelcal-cli"),
+        QVERIFY2(text.contains("morning.cwa") && text.contains("too large to show") &&
+                     text.contains("13 million samples") && text.contains("accelcal-cli"),
                  qPrintable(text));
         QCOMPARE(window_->session()->recording(), before);
         window_->errorBox()->close();
@@ -404,12 +419,14 @@ private slots:
             for (int x = 0; x < shot.width(); x += 3) {
                 const QRgb p = shot.pixel(x, y);
                 colours.insert(p);
-                if (qAbs(qRed(p) - qRed(background)) + qAbs(qGreen(p) - qGreen(background)) + qAbs(qBlue(p) - qBlue(background)) > 60)
+                if (qAbs(qRed(p) - qRed(background)) + qAbs(qGreen(p) - qGreen(background)) +
+                        qAbs(qBlue(p) - qBlue(background)) >
+                    60)
                     ++differing;
             }
         const double fraction = double(differing) / ((shot.width() / 3) * (shot.height() / 3));
-        qInfo("screenshot %dx%d: %.0f%% of pixels differ from the background, %lld colours", shot.width(), shot.height(),
-              fraction * 100, static_cast<long long>(colours.size()));
+        qInfo("screenshot %dx%d: %.0f%% of pixels differ from the background, %lld colours",
+              shot.width(), shot.height(), fraction * 100, static_cast<long long>(colours.size()));
         QVERIFY(fraction > 0.03);
         QVERIFY(colours.size() > 50);
         shot.save(QDir(QCoreApplication::applicationDirPath()).filePath("main_window.png"));

@@ -12,8 +12,8 @@
 
 #include "accelcal/simulate.h"
 #include "device_writers.h"
-#include "overlay_bands.h"
 #include "main_window.h"
+#include "overlay_bands.h"
 #include "sd_plot.h"
 #include "session.h"
 #include "still_shading.h"
@@ -36,7 +36,8 @@ public:
 
 protected:
     bool eventFilter(QObject* o, QEvent* e) override {
-        if (e->type() == QEvent::Resize && o->isWidgetType() && static_cast<QWidget*>(o)->window() == window_) {
+        if (e->type() == QEvent::Resize && o->isWidgetType() &&
+            static_cast<QWidget*>(o)->window() == window_) {
             ++count;
             if (who.size() < 5) who << o->metaObject()->className();
         }
@@ -48,13 +49,16 @@ private:
 };
 
 // Pixels within [x0, x1) of the image close to one of the colours.
-int pixelsLike(const QImage& image, int x0, int x1, int y0, int y1, const std::vector<QColor>& colours, int tolerance = 70) {
+int pixelsLike(const QImage& image, int x0, int x1, int y0, int y1,
+               const std::vector<QColor>& colours, int tolerance = 70) {
     int n = 0;
     for (int y = std::max(0, y0); y < std::min(image.height(), y1); ++y)
         for (int x = std::max(0, x0); x < std::min(image.width(), x1); ++x) {
             const QColor p = image.pixelColor(x, y);
             for (const QColor& c : colours)
-                if (std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) + std::abs(p.blue() - c.blue()) < tolerance) {
+                if (std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) +
+                        std::abs(p.blue() - c.blue()) <
+                    tolerance) {
                     ++n;
                     break;
                 }
@@ -62,7 +66,8 @@ int pixelsLike(const QImage& image, int x0, int x1, int y0, int y1, const std::v
     return n;
 }
 
-const std::vector<QColor> kTraceColours = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(31, 119, 180)};
+const std::vector<QColor> kTraceColours = {QColor(214, 39, 40), QColor(44, 160, 44),
+                                           QColor(31, 119, 180)};
 const std::vector<QColor> kSdColour = {QColor(70, 70, 70)};
 
 }  // namespace
@@ -76,7 +81,8 @@ class RealFilesTest : public QObject {
     bool waitIdle(int ms = 60000) {
         QElapsedTimer t;
         t.start();
-        while (window_->session()->busy() && t.elapsed() < ms) QTest::qWait(20);
+        while (window_->session()->busy() && t.elapsed() < ms)
+            QTest::qWait(20);
         return !window_->session()->busy();
     }
 
@@ -88,37 +94,52 @@ class RealFilesTest : public QObject {
             ResizeCounter resizes(window_.get());
             QTest::qWait(1500);
             QVERIFY2(resizes.count == 0, qPrintable(QString("%1: %2 resizes while idle (%3)")
-                                                        .arg(name).arg(resizes.count).arg(resizes.who.join(", "))));
+                                                        .arg(name)
+                                                        .arg(resizes.count)
+                                                        .arg(resizes.who.join(", "))));
         }
         TimePlot* time = window_->timePlot();
         SdPlot* sd = window_->sdPlot();
         QCOMPARE(time->plotArea().left(), sd->plotArea().left());
         QCOMPARE(time->plotArea().right(), sd->plotArea().right());
         QVERIFY2(time->plotArea().height() > 80 && sd->plotArea().height() > 60,
-                 qPrintable(QString("%1: plots %2 and %3 px high").arg(name).arg(time->plotArea().height()).arg(sd->plotArea().height())));
+                 qPrintable(QString("%1: plots %2 and %3 px high")
+                                .arg(name)
+                                .arg(time->plotArea().height())
+                                .arg(sd->plotArea().height())));
         const int minimum = window_->minimumSizeHint().width();
         if (minimum > 1280)
             for (QDockWidget* d : window_->findChildren<QDockWidget*>())
-                qInfo("  %s needs %d px", qPrintable(d->objectName()), d->minimumSizeHint().width());
+                qInfo("  %s needs %d px", qPrintable(d->objectName()),
+                      d->minimumSizeHint().width());
         widest_ = std::max(widest_, minimum);
-        QVERIFY2(minimum <= 1280, qPrintable(QString("%1: the window needs %2 px").arg(name).arg(minimum)));
-        QVERIFY2(window_->width() <= 1366, qPrintable(QString("%1: the window is %2 px wide").arg(name).arg(window_->width())));
+        QVERIFY2(minimum <= 1280,
+                 qPrintable(QString("%1: the window needs %2 px").arg(name).arg(minimum)));
+        QVERIFY2(
+            window_->width() <= 1366,
+            qPrintable(QString("%1: the window is %2 px wide").arg(name).arg(window_->width())));
         // Inside still stretches the traces are painted, in both plots.
-        for (TimeChartView* plot : {static_cast<TimeChartView*>(time), static_cast<TimeChartView*>(sd)}) {
+        for (TimeChartView* plot :
+             {static_cast<TimeChartView*>(time), static_cast<TimeChartView*>(sd)}) {
             const auto bands = plot->shading()->bands();
             if (bands.empty()) continue;
-            const auto widest = *std::max_element(bands.begin(), bands.end(), [](const auto& a, const auto& b) {
-                return a.second - a.first < b.second - b.first;
-            });
+            const auto widest =
+                *std::max_element(bands.begin(), bands.end(), [](const auto& a, const auto& b) {
+                    return a.second - a.first < b.second - b.first;
+                });
             if (widest.second - widest.first < 3) continue;
             const QImage image = plot->grab().toImage();
             const QRectF a = plot->plotArea();
-            const int traced = pixelsLike(image, static_cast<int>(widest.first) + 1, static_cast<int>(widest.second),
-                                          static_cast<int>(a.top()), static_cast<int>(a.bottom()),
-                                          plot == time ? kTraceColours : kSdColour);
-            QVERIFY2(traced > 0, qPrintable(QString("%1: no trace inside the still band at x %2-%3 of the %4")
-                                                .arg(name).arg(widest.first).arg(widest.second)
-                                                .arg(plot == time ? "time plot" : "SD plot")));
+            const int traced =
+                pixelsLike(image, static_cast<int>(widest.first) + 1,
+                           static_cast<int>(widest.second), static_cast<int>(a.top()),
+                           static_cast<int>(a.bottom()), plot == time ? kTraceColours : kSdColour);
+            QVERIFY2(traced > 0,
+                     qPrintable(QString("%1: no trace inside the still band at x %2-%3 of the %4")
+                                    .arg(name)
+                                    .arg(widest.first)
+                                    .arg(widest.second)
+                                    .arg(plot == time ? "time plot" : "SD plot")));
         }
     }
 
@@ -139,11 +160,14 @@ private slots:
         const std::string shared = test::sharedDir();
         if (shared.empty()) QSKIP("needs ../shared (set ACCELCAL_SHARED_DIR)");
         QStringList paths;
-        QDirIterator it(QString::fromStdString(shared + "/data"), {"*.cwa", "*.bin", "*.gt3x", "*.csv", "*.csv.gz"},
-                        QDir::Files, QDirIterator::Subdirectories);
-        while (it.hasNext()) paths << it.next();
+        QDirIterator it(QString::fromStdString(shared + "/data"),
+                        {"*.cwa", "*.bin", "*.gt3x", "*.csv", "*.csv.gz"}, QDir::Files,
+                        QDirIterator::Subdirectories);
+        while (it.hasNext())
+            paths << it.next();
         paths.sort();
-        for (const QString& p : paths) QTest::newRow(qPrintable(QFileInfo(p).fileName())) << p;
+        for (const QString& p : paths)
+            QTest::newRow(qPrintable(QFileInfo(p).fileName())) << p;
     }
     void everyRealRecording() {
         QFETCH(QString, path);
@@ -155,7 +179,8 @@ private slots:
         if (window_->session()->path() != path) {
             // Refused: a message naming the file, and the window goes on.
             QTRY_VERIFY(window_->errorBox() && window_->errorBox()->isVisible());
-            QVERIFY2(window_->errorBox()->text().contains(name), qPrintable(window_->errorBox()->text()));
+            QVERIFY2(window_->errorBox()->text().contains(name),
+                     qPrintable(window_->errorBox()->text()));
             window_->errorBox()->close();
             return;
         }
@@ -170,12 +195,14 @@ private slots:
         o.seed = 5;
         SimulatedRecording source(o);
         const QString path = dir_.filePath("gap.cwa");
-        test::writeCwa(source, path.toStdString(), true, {.gapFromBlock = 5000, .gapS = 2 * 3600.0});
+        test::writeCwa(source, path.toStdString(), true,
+                       {.gapFromBlock = 5000, .gapS = 2 * 3600.0});
         window_->open(path);
         QVERIFY(waitIdle());
         QCOMPARE(window_->session()->path(), path);
         checkShown("gap.cwa");
-        for (TimeChartView* plot : {static_cast<TimeChartView*>(window_->timePlot()), static_cast<TimeChartView*>(window_->sdPlot())}) {
+        for (TimeChartView* plot : {static_cast<TimeChartView*>(window_->timePlot()),
+                                    static_cast<TimeChartView*>(window_->sdPlot())}) {
             const auto gaps = plot->gapBands()->bands();
             QCOMPARE(gaps.size(), std::size_t(1));
             const auto [x0, x1] = gaps.front();
@@ -183,11 +210,13 @@ private slots:
             QVERIFY(x1 - x0 > 20);
             const QImage image = plot->grab().toImage();
             const QRectF a = plot->plotArea();
-            QCOMPARE(pixelsLike(image, static_cast<int>(x0) + 2, static_cast<int>(x1) - 2, static_cast<int>(a.top()) + 2,
-                                static_cast<int>(a.bottom()) - 2, plot == window_->timePlot() ? kTraceColours : kSdColour, 40),
+            QCOMPARE(pixelsLike(image, static_cast<int>(x0) + 2, static_cast<int>(x1) - 2,
+                                static_cast<int>(a.top()) + 2, static_cast<int>(a.bottom()) - 2,
+                                plot == window_->timePlot() ? kTraceColours : kSdColour, 40),
                      0);
-            QVERIFY(pixelsLike(image, static_cast<int>(x0) + 2, static_cast<int>(x1) - 2, static_cast<int>(a.top()) + 2,
-                               static_cast<int>(a.bottom()) - 2, {OverlayBands::gapColour()}, 10) > 100);
+            QVERIFY(pixelsLike(image, static_cast<int>(x0) + 2, static_cast<int>(x1) - 2,
+                               static_cast<int>(a.top()) + 2, static_cast<int>(a.bottom()) - 2,
+                               {OverlayBands::gapColour()}, 10) > 100);
         }
     }
 
@@ -204,13 +233,15 @@ private slots:
             const QImage image = plot->grab().toImage();
             const QRectF a = plot->plotArea();
             int last = -1;
-            for (int y = static_cast<int>(a.bottom()) + 4; y < std::min(image.height(), static_cast<int>(a.bottom()) + 24); ++y)
+            for (int y = static_cast<int>(a.bottom()) + 4;
+                 y < std::min(image.height(), static_cast<int>(a.bottom()) + 24); ++y)
                 for (int x = 0; x < image.width(); ++x)
                     if (qGray(image.pixel(x, y)) < 110) last = std::max(last, x);
             return last;
         };
         const int time = lastLabelX(window_->timePlot()), sd = lastLabelX(window_->sdPlot());
-        qInfo("the last time label ends at %d px over the acceleration, %d px over the SDs", time, sd);
+        qInfo("the last time label ends at %d px over the acceleration, %d px over the SDs", time,
+              sd);
         QVERIFY(time > 0 && sd > 0);
         QVERIFY(std::abs(time - sd) < 25);
     }

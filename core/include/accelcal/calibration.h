@@ -18,9 +18,9 @@
 
 #include "accelcal/coefficients.h"
 #include "accelcal/findings.h"
-#include "accelcal/progress.h"
 #include "accelcal/gates.h"
 #include "accelcal/identifiability.h"
+#include "accelcal/progress.h"
 #include "accelcal/stillness.h"
 
 namespace accelcal {
@@ -47,17 +47,17 @@ struct CalibrationOptions {
     /// spread, the calibration uncertainty (identifiability.h).
     IdentifiabilityOptions identifiability;
     // Acceptance (QC).
-    double acceptErrorMg = 10;       // the error after must be below this
-    double maxScaleDeviation = 0.2;  // |scale - 1| below this (omconvert's check)
-    double maxOffsetG = 0.41;        // |offset| below this (omconvert's check)
+    double acceptErrorMg = 10;                     // the error after must be below this
+    double maxScaleDeviation = 0.2;                // |scale - 1| below this (omconvert's check)
+    double maxOffsetG = 0.41;                      // |offset| below this (omconvert's check)
     double maxTemperatureCoefficientGPerC = 0.02;  // |slope| below this (omconvert's check)
     // Iteration (ggir, converged).
     int maxIterations = 1000;
-    double ggirTolerance = 1e-10;        // GGIR's tol on the change of its res
-    double convergedStepG = 1e-10;       // converged: stop when no coefficient moves more
+    double ggirTolerance = 1e-10;   // GGIR's tol on the change of its res
+    double convergedStepG = 1e-10;  // converged: stop when no coefficient moves more
     // Robust.
-    double robustLossScaleG = 0.005;     // Huber loss: quadratic below, linear above
-    double robustScaleBound = 0.5;       // gains kept within 1 ± this while solving
+    double robustLossScaleG = 0.005;  // Huber loss: quadratic below, linear above
+    double robustScaleBound = 0.5;    // gains kept within 1 ± this while solving
 };
 
 /// Standard errors of the coefficients, from the jackknife over orientation clusters
@@ -75,8 +75,8 @@ NormStatistics normStatistics(const StillPoints& points, const Coefficients& coe
 
 struct CalibrationResult {
     FitMethod method = FitMethod::Robust;
-    bool fitted = false;    // a fit ran (the gates passed)
-    bool accepted = false;  // the QC accepted it: only then is it applied
+    bool fitted = false;        // a fit ran (the gates passed)
+    bool accepted = false;      // the QC accepted it: only then is it applied
     Coefficients coefficients;  // what the fit found; identity when it did not run
     std::optional<CoefficientErrors> standardError;
     bool temperatureAvailable = false;  // the points carried temperature
@@ -93,7 +93,7 @@ struct CalibrationResult {
     /// (infinite: undetermined; NaN: not known, as for coefficients from GGIR's CSV).
     double calibrationUncertaintyMg = std::numeric_limits<double>::quiet_NaN();
     int iterations = 0;
-    std::string stopReason;    // why the solver stopped
+    std::string stopReason;  // why the solver stopped
     GateReport gates;
     /// The verdict first, then refusals, warnings and notes: codes with sentences.
     std::vector<Finding> findings;
@@ -145,8 +145,10 @@ struct GivenCoefficients {
 /// there are still points to check them on, they do not raise the error by more than
 /// kGivenCoefficientsToleranceMg. Temperature terms are dropped, with a note, when the
 /// recording has no temperature.
-CalibrationResult evaluateGivenCoefficients(const StillPoints& points, const GivenCoefficients& given,
-                                            bool recordingHasTemperature, const CalibrationOptions& options);
+CalibrationResult evaluateGivenCoefficients(const StillPoints& points,
+                                            const GivenCoefficients& given,
+                                            bool recordingHasTemperature,
+                                            const CalibrationOptions& options);
 /// The error given coefficients may add before they are refused: a few windows' noise.
 constexpr double kGivenCoefficientsToleranceMg = 1.0;
 

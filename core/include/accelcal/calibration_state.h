@@ -65,7 +65,8 @@ public:
     /// The fit of the still windows selected now, as a job holding copies of what it
     /// needs, so that it can run on a worker while the state changes; its result goes
     /// to setFit(). method: another than the options' (the desktop's comparison).
-    std::function<CalibrationResult(const Progress&)> fitJob(std::optional<FitMethod> method = {}) const;
+    std::function<CalibrationResult(const Progress&)> fitJob(
+        std::optional<FitMethod> method = {}) const;
 
     // --- The decision.
     /// The result as it stands, what every output shows and applies (its applied()):

@@ -25,7 +25,8 @@ struct CoefficientTarget {
 /// recording): its coefficients, with a refusal (other_device) when both serials are
 /// known and differ, unless anyDevice (other_device_allowed, a warning, then); a
 /// warning (device_not_checked) when either serial is unknown.
-GivenCoefficients givenFromRecord(const CoefficientRecord& record, const CoefficientTarget& target, bool anyDevice);
+GivenCoefficients givenFromRecord(const CoefficientRecord& record, const CoefficientTarget& target,
+                                  bool anyDevice);
 
 /// The accepted result in folder, fitted on its own recording's data, of the target's
 /// serial, nearest in time (the gap between the two recordings; then by file name).
@@ -35,7 +36,7 @@ CoefficientRecord nearestOfSameDevice(const std::string& folder, const Coefficie
 /// The coefficients given to the target from fileOrFolder: a coefficient file as
 /// givenFromRecord reads it, or a folder of accelcal results as nearestOfSameDevice
 /// chooses in it (noted from_same_device). Throws Error naming the file or folder.
-GivenCoefficients givenCoefficientsFor(const std::string& fileOrFolder, const CoefficientTarget& target,
-                                       bool anyDevice);
+GivenCoefficients givenCoefficientsFor(const std::string& fileOrFolder,
+                                       const CoefficientTarget& target, bool anyDevice);
 
 }  // namespace accelcal

@@ -18,21 +18,22 @@ namespace accelcal {
 struct CoefficientRecord {
     std::string source;     // the file read, and the row or key used
     std::string recording;  // the recording they were fitted on ("" when the file does not say)
-    std::string inputPath;  // an accelcal result's recording, its absolute path ("" when it has none)
+    std::string
+        inputPath;  // an accelcal result's recording, its absolute path ("" when it has none)
     Coefficients coefficients;  // the ones to apply (identity for a refused calibration)
     double errorBeforeMg = std::numeric_limits<double>::quiet_NaN();
     double errorAfterMg = std::numeric_limits<double>::quiet_NaN();
     std::size_t stillWindows = 0;
     double consideredHours = std::numeric_limits<double>::quiet_NaN();
-    bool accepted = true;   // false: the calibration was refused (coefficients are identity)
-    std::string method;     // "robust", ..., "given"; "" when the file does not say
+    bool accepted = true;          // false: the calibration was refused (coefficients are identity)
+    std::string method;            // "robust", ..., "given"; "" when the file does not say
     std::string coefficientsFrom;  // for a result that applied given coefficients
     std::string serial;
     /// The recording's first and last sample (UTC when its clock had a zone; NaN when
     /// the file does not say: GGIR's CSV, elapsed-time recordings).
     double startS = std::numeric_limits<double>::quiet_NaN();
     double endS = std::numeric_limits<double>::quiet_NaN();
-    std::string qc;         // the QC sentences, in one line
+    std::string qc;                         // the QC sentences, in one line
     std::vector<std::string> findingCodes;  // the findings' codes ("" for GGIR's CSV)
     /// What reading them changed, to pass on to the result (temperature terms left out).
     std::vector<Finding> notes;
@@ -46,7 +47,8 @@ struct CoefficientRecord {
 /// Fitted on the recording's own still windows (not given from elsewhere).
 bool fittedOnOwnData(const CoefficientRecord& record);
 
-CoefficientRecord recordOf(const CalibrationResult& result, const std::string& recording, double consideredHours);
+CoefficientRecord recordOf(const CalibrationResult& result, const std::string& recording,
+                           double consideredHours);
 
 /// Reads accelcal's JSON (the coefficients it applied) or a GGIR CSV (',' or, as GGIR's
 /// sep_reports/dec_reports may write it, ';' with decimal commas). From a CSV with

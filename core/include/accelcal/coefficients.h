@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The calibration model, in GGIR's convention (docs/method.md 4; other forms: docs/coefficients.md):
+// The calibration model, in GGIR's convention (docs/method.md 4; other forms:
+// docs/coefficients.md):
 //     cal = (raw + offset) * scale + (T - Tref) * temperatureCoefficient
 // per axis, with T the temperature in °C and Tref the mean temperature of the still
 // windows the fit used.

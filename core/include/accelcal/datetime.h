@@ -14,10 +14,10 @@ namespace accelcal {
 std::int64_t daysFromCivil(int year, unsigned month, unsigned day);
 
 struct ParsedDateTime {
-    double seconds = 0;            // seconds since 1970-01-01 00:00:00 of the written clock
+    double seconds = 0;              // seconds since 1970-01-01 00:00:00 of the written clock
     std::optional<int> zoneOffsetS;  // set when the text carries Z or ±hh:mm
-    int decimals = 0;              // digits after the seconds' decimal point
-    std::string_view zoneName;     // "Europe/London" of a "[Europe/London]" suffix (into the text)
+    int decimals = 0;                // digits after the seconds' decimal point
+    std::string_view zoneName;  // "Europe/London" of a "[Europe/London]" suffix (into the text)
 };
 
 /// Parses "YYYY-MM-DD[T ]hh:mm[:ss[.fff…]][Z|±hh[:]mm][ ][[Zone/Name]]" (the bracketed

@@ -31,12 +31,13 @@ struct FeatureOptions {
 };
 
 struct Window {
-    double startS = 0;              // start of the window on the file's clock
-    Vec3 meanG{};                   // mean of x, y, z
-    Vec3 sdG{};                     // sample SD (n - 1) of x, y, z
+    double startS = 0;                    // start of the window on the file's clock
+    Vec3 meanG{};                         // mean of x, y, z
+    Vec3 sdG{};                           // sample SD (n - 1) of x, y, z
     std::array<float, 3> minG{}, maxG{};  // extremes of x, y, z (plots of a whole recording)
-    double meanMagnitudeG = 0;      // mean of sqrt(x² + y² + z²) (GGIR's "Euclidean Norm")
-    double meanTemperatureC = std::numeric_limits<double>::quiet_NaN();  // of its plausible readings
+    double meanMagnitudeG = 0;            // mean of sqrt(x² + y² + z²) (GGIR's "Euclidean Norm")
+    double meanTemperatureC =
+        std::numeric_limits<double>::quiet_NaN();  // of its plausible readings
     std::uint32_t samples = 0;
     /// Holds the samples its length implies (at the measured rate) and no gap touches
     /// it; only complete windows can be still.
@@ -53,8 +54,9 @@ struct Timeline {
     std::uint64_t samples = 0;
     double firstS = std::numeric_limits<double>::quiet_NaN();
     double lastS = std::numeric_limits<double>::quiet_NaN();
-    double nominalRateHz = 0;   // the reader's (gaps are steps longer than 2 of its periods)
-    double measuredRateHz = 0;  // samples per second outside gaps: what the windows were judged against
+    double nominalRateHz = 0;  // the reader's (gaps are steps longer than 2 of its periods)
+    double measuredRateHz =
+        0;  // samples per second outside gaps: what the windows were judged against
     std::vector<Gap> gaps;
     double gapTotalS = 0;
     std::uint64_t implausibleTemperatures = 0;  // samples whose temperature was left out
@@ -93,11 +95,11 @@ private:
     FeatureSet set_;
     double periodS_;
     double gapS_;
-    double gridStartS_ = 0;   // the first sample's time: windows are [grid + kW, grid + (k+1)W)
+    double gridStartS_ = 0;  // the first sample's time: windows are [grid + kW, grid + (k+1)W)
     std::int64_t windowIndex_ = -1;
     double previousS_ = 0;
     bool windowTouchedByGap_ = false;
-    double measuredSpanS_ = 0;       // time covered outside gaps
+    double measuredSpanS_ = 0;  // time covered outside gaps
     std::uint64_t measuredSteps_ = 0;
     // Sums for the open window, shifted by its first sample for accuracy.
     double shift_[3] = {0, 0, 0};

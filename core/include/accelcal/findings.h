@@ -30,13 +30,14 @@ struct Finding {
 
 namespace finding {
 // Verdicts.
-inline constexpr std::string_view kCalibrated = "calibrated";              // fitted and applied
-inline constexpr std::string_view kRefused = "refused";                    // fitted, not applied
-inline constexpr std::string_view kNotCalibrated = "not_calibrated";        // the gates stopped the fit
-inline constexpr std::string_view kGivenApplied = "given_applied";          // given coefficients applied
-inline constexpr std::string_view kGivenRefused = "given_refused";          // given coefficients not applied
-inline constexpr std::string_view kRejectedByUser = "rejected_by_user";    // the GUI's Reject
-inline constexpr std::string_view kNotFittedYet = "not_fitted_yet";         // the GUI before Calibrate
+inline constexpr std::string_view kCalibrated = "calibrated";         // fitted and applied
+inline constexpr std::string_view kRefused = "refused";               // fitted, not applied
+inline constexpr std::string_view kNotCalibrated = "not_calibrated";  // the gates stopped the fit
+inline constexpr std::string_view kGivenApplied = "given_applied";    // given coefficients applied
+inline constexpr std::string_view kGivenRefused =
+    "given_refused";  // given coefficients not applied
+inline constexpr std::string_view kRejectedByUser = "rejected_by_user";  // the GUI's Reject
+inline constexpr std::string_view kNotFittedYet = "not_fitted_yet";      // the GUI before Calibrate
 // Gates.
 inline constexpr std::string_view kTooShort = "too_short";
 inline constexpr std::string_view kTooFewStillWindows = "too_few_still_windows";
@@ -57,7 +58,8 @@ inline constexpr std::string_view kScaleImplausible = "scale_implausible";
 inline constexpr std::string_view kOffsetImplausible = "offset_implausible";
 inline constexpr std::string_view kTemperatureSlopeImplausible = "temperature_slope_implausible";
 inline constexpr std::string_view kGivenWorse = "given_worse";
-inline constexpr std::string_view kGivenUnchecked = "given_unchecked";  // a warning: no still windows
+inline constexpr std::string_view kGivenUnchecked =
+    "given_unchecked";  // a warning: no still windows
 // Temperature.
 inline constexpr std::string_view kTemperatureOff = "temperature_off";
 inline constexpr std::string_view kTemperatureConstant = "temperature_constant";
@@ -65,25 +67,52 @@ inline constexpr std::string_view kTemperatureImplausible = "temperature_implaus
 inline constexpr std::string_view kTemperatureMissing = "temperature_missing";
 inline constexpr std::string_view kTemperatureTermsDropped = "temperature_terms_dropped";
 // The device given coefficients are of.
-inline constexpr std::string_view kOtherDevice = "other_device";                  // a refusal
-inline constexpr std::string_view kOtherDeviceAllowed = "other_device_allowed";   // --any-device: a warning
-inline constexpr std::string_view kDeviceNotChecked = "device_not_checked";       // a serial unknown: a warning
-inline constexpr std::string_view kFromSameDevice = "from_same_device";           // chosen by serial: a note
-inline constexpr std::string_view kPooled = "pooled";                              // other recordings' still windows: a note
+inline constexpr std::string_view kOtherDevice = "other_device";  // a refusal
+inline constexpr std::string_view kOtherDeviceAllowed =
+    "other_device_allowed";  // --any-device: a warning
+inline constexpr std::string_view kDeviceNotChecked =
+    "device_not_checked";  // a serial unknown: a warning
+inline constexpr std::string_view kFromSameDevice = "from_same_device";  // chosen by serial: a note
+inline constexpr std::string_view kPooled = "pooled";  // other recordings' still windows: a note
 }  // namespace finding
 
 /// Every code there is, in the order of the table in docs/method.md.
 inline constexpr std::string_view kAllFindingCodes[] = {
-    finding::kCalibrated, finding::kRefused, finding::kNotCalibrated, finding::kGivenApplied,
-    finding::kGivenRefused, finding::kRejectedByUser, finding::kNotFittedYet, finding::kTooShort,
-    finding::kTooFewStillWindows, finding::kSphereNotCovered, finding::kFewStillWindows,
-    finding::kTooFewOrientations, finding::kOrientationsOnAPlane, finding::kOrientationsOnALine,
-    finding::kUndetermined, finding::kUncertaintyTooHigh, finding::kUncertaintyUnknown, finding::kNotFinite,
-    finding::kErrorIncreased, finding::kErrorTooHigh, finding::kScaleImplausible, finding::kOffsetImplausible,
-    finding::kTemperatureSlopeImplausible, finding::kGivenWorse, finding::kGivenUnchecked,
-    finding::kTemperatureOff, finding::kTemperatureConstant, finding::kTemperatureImplausible,
-    finding::kTemperatureMissing, finding::kTemperatureTermsDropped, finding::kOtherDevice,
-    finding::kOtherDeviceAllowed, finding::kDeviceNotChecked, finding::kFromSameDevice, finding::kPooled,
+    finding::kCalibrated,
+    finding::kRefused,
+    finding::kNotCalibrated,
+    finding::kGivenApplied,
+    finding::kGivenRefused,
+    finding::kRejectedByUser,
+    finding::kNotFittedYet,
+    finding::kTooShort,
+    finding::kTooFewStillWindows,
+    finding::kSphereNotCovered,
+    finding::kFewStillWindows,
+    finding::kTooFewOrientations,
+    finding::kOrientationsOnAPlane,
+    finding::kOrientationsOnALine,
+    finding::kUndetermined,
+    finding::kUncertaintyTooHigh,
+    finding::kUncertaintyUnknown,
+    finding::kNotFinite,
+    finding::kErrorIncreased,
+    finding::kErrorTooHigh,
+    finding::kScaleImplausible,
+    finding::kOffsetImplausible,
+    finding::kTemperatureSlopeImplausible,
+    finding::kGivenWorse,
+    finding::kGivenUnchecked,
+    finding::kTemperatureOff,
+    finding::kTemperatureConstant,
+    finding::kTemperatureImplausible,
+    finding::kTemperatureMissing,
+    finding::kTemperatureTermsDropped,
+    finding::kOtherDevice,
+    finding::kOtherDeviceAllowed,
+    finding::kDeviceNotChecked,
+    finding::kFromSameDevice,
+    finding::kPooled,
 };
 
 /// A finding whose sentence is formatted like printf.

@@ -69,7 +69,7 @@ struct CalibrationUncertainty {
     /// 95 % bound on the corrected norm's error, worst direction and temperature, in mg;
     /// infinite when the clusters cannot determine the coefficients.
     double boundMg = std::numeric_limits<double>::infinity();
-    bool determined = false;    // every cluster can be left out and the rest still fit
+    bool determined = false;  // every cluster can be left out and the rest still fit
     Vec3 worstDirection{0, 0, 1};
     double worstTemperatureC = std::numeric_limits<double>::quiet_NaN();
     /// The coefficients' covariance (offset x y z, scale x y z[, slope x y z]), row by row.
@@ -80,7 +80,9 @@ struct CalibrationUncertainty {
 /// The calibration uncertainty of coefficients fitted to points with these weights
 /// (the weights the fit gave each point at its solution; 1 for plain least squares),
 /// over points.temperatureSpanC when the coefficients have temperature terms.
-CalibrationUncertainty calibrationUncertainty(const StillPoints& points, const std::vector<double>& weights,
-                                              const Coefficients& fitted, const OrientationClusters& clusters);
+CalibrationUncertainty calibrationUncertainty(const StillPoints& points,
+                                              const std::vector<double>& weights,
+                                              const Coefficients& fitted,
+                                              const OrientationClusters& clusters);
 
 }  // namespace accelcal

@@ -14,10 +14,10 @@
 namespace accelcal {
 
 struct InputIdentity {
-    std::string path;               // absolute, symlinks resolved
+    std::string path;  // absolute, symlinks resolved
     std::uint64_t sizeBytes = 0;
-    std::int64_t modifiedNs = 0;    // since the file system's epoch, as stat gives it
-    std::string headTailHash;       // 16 hex digits: FNV-1a 64 of the first and last 64 KiB
+    std::int64_t modifiedNs = 0;  // since the file system's epoch, as stat gives it
+    std::string headTailHash;     // 16 hex digits: FNV-1a 64 of the first and last 64 KiB
 
     bool operator==(const InputIdentity& other) const = default;
 };

@@ -8,8 +8,8 @@
 #include <optional>
 #include <string>
 
-#include "accelcal/input_identity.h"
 #include "accelcal/features.h"
+#include "accelcal/input_identity.h"
 #include "accelcal/overview.h"
 #include "accelcal/progress.h"
 #include "accelcal/readers.h"
@@ -19,12 +19,15 @@ namespace accelcal {
 
 struct LoadedRecording {
     RecordingInfo info;
-    std::optional<InputIdentity> identity;  // the file as it was when read (a saved result names it)
+    std::optional<InputIdentity>
+        identity;  // the file as it was when read (a saved result names it)
     SampleStore store;
     MinMaxPyramid overview;
     FeatureSet features;
 
-    std::size_t bytes() const { return store.bytes() + overview.bytes() + features.windows.capacity() * sizeof(Window); }
+    std::size_t bytes() const {
+        return store.bytes() + overview.bytes() + features.windows.capacity() * sizeof(Window);
+    }
 };
 
 /// Reads path into memory. Throws Error (file problems) or Cancelled. A recording that
@@ -32,7 +35,8 @@ struct LoadedRecording {
 /// refused with an Error that says so and points to the command line, which streams:
 /// before reading when its size tells, or as soon as the samples read pass the budget.
 std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const ReadOptions& read,
-                                               const FeatureOptions& features, const Progress& progress = {},
+                                               const FeatureOptions& features,
+                                               const Progress& progress = {},
                                                std::uint64_t memoryBudgetBytes = 0);
 
 /// What holding n samples takes, with the overview and the features (bytes).

@@ -15,14 +15,14 @@
 namespace accelcal {
 
 struct NumberOption {
-    std::string_view name;     // the command line's --name
-    std::string_view jsonKey;  // the key in the result's "options"
-    std::string_view metavar;  // what the value is, in the help: MG, S, G, N
-    std::string_view unit;     // as shown after a value: "mg", "s", "g", "" (a count)
-    std::string_view group;    // the help's section
-    double min, max;           // the range, inclusive, in the unit shown
-    int decimals;              // 0: a whole number
-    std::string_view help;     // one sentence, for the help and the tooltip
+    std::string_view name;                  // the command line's --name
+    std::string_view jsonKey;               // the key in the result's "options"
+    std::string_view metavar;               // what the value is, in the help: MG, S, G, N
+    std::string_view unit;                  // as shown after a value: "mg", "s", "g", "" (a count)
+    std::string_view group;                 // the help's section
+    double min, max;                        // the range, inclusive, in the unit shown
+    int decimals;                           // 0: a whole number
+    std::string_view help;                  // one sentence, for the help and the tooltip
     double (*get)(const PipelineOptions&);  // in the unit shown
     void (*set)(PipelineOptions&, double);
 

@@ -15,8 +15,8 @@ namespace accelcal {
 enum Channel { kX = 0, kY = 1, kZ = 2, kMagnitude = 3 };
 
 struct Envelope {
-    bool raw = false;              // true: the samples themselves (lo == hi)
-    std::vector<double> timeS;     // one time per column (or per sample)
+    bool raw = false;           // true: the samples themselves (lo == hi)
+    std::vector<double> timeS;  // one time per column (or per sample)
     std::array<std::vector<float>, 4> lo, hi;
 };
 

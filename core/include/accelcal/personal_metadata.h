@@ -15,7 +15,7 @@ namespace accelcal {
 bool isPersonalMetadata(const std::string& key);
 
 /// metadata without its personal fields (all of it when keepPersonal is true).
-std::map<std::string, std::string> metadataToWrite(const std::map<std::string, std::string>& metadata,
-                                                   bool keepPersonal);
+std::map<std::string, std::string> metadataToWrite(
+    const std::map<std::string, std::string>& metadata, bool keepPersonal);
 
 }  // namespace accelcal

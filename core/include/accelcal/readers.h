@@ -12,7 +12,7 @@
 namespace accelcal {
 
 enum class Units {
-    Auto,                   // from the median vector magnitude (about 1 in g, 9.8 in m/s²)
+    Auto,  // from the median vector magnitude (about 1 in g, 9.8 in m/s²)
     G,
     MetersPerSecondSquared,
 };
@@ -28,15 +28,14 @@ struct CsvColumns {
 struct ReadOptions {
     Units units = Units::Auto;
     CsvColumns columns;
-    char delimiter = 0;        // 0: detect among ',', ';' and tab
-    double rateHz = 0;         // only for files without times
-    double startS = 0;         // start time for files without times (Unix seconds)
+    char delimiter = 0;  // 0: detect among ',', ';' and tab
+    double rateHz = 0;   // only for files without times
+    double startS = 0;   // start time for files without times (Unix seconds)
     /// ActiGraph .gt3x: repeat the last sample over seconds without records between two
     /// records (idle sleep above all), as ActiLife does, so the samples equal ActiLife's
     /// export; flat windows are never taken as still. False leaves gaps.
     bool fillIdleSleep = true;
 };
-
 
 /// For the files of a folder: false, with the reason, when a text file's first lines are
 /// plainly not a recording (a participant sheet: no column named x, y or z, and fewer
@@ -50,6 +49,7 @@ std::string firstBytes(const std::string& path, std::size_t count);
 
 /// Opens path read-only with the reader its content calls for. Throws Error when the
 /// file cannot be read or is not a recording accelcal understands.
-std::unique_ptr<SampleReader> openRecording(const std::string& path, const ReadOptions& options = {});
+std::unique_ptr<SampleReader> openRecording(const std::string& path,
+                                            const ReadOptions& options = {});
 
 }  // namespace accelcal

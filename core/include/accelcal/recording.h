@@ -25,36 +25,38 @@ enum class TimeFormat {
 /// A recording's description: what the file says, and what the reader found.
 struct RecordingInfo {
     std::string path;
-    std::string format;          // "csv", "cwa", "bin", "gt3x", "actilife-csv", "simulated"
-    std::string device;          // "" when the file does not say
-    std::string serial;          // "" when the file does not say
+    std::string format;  // "csv", "cwa", "bin", "gt3x", "actilife-csv", "simulated"
+    std::string device;  // "" when the file does not say
+    std::string serial;  // "" when the file does not say
     /// The rate the reader works at: the header's, unless the file's own timestamps
     /// (blocks, pages, records, the time column) show another; rateSource says which.
     double nominalRateHz = 0;
-    double headerRateHz = std::numeric_limits<double>::quiet_NaN();  // what the header claims (NaN: no header rate)
-    std::string rateSource;      // e.g. "the page times (the header's 8.57 Hz is 90 % off)"
+    double headerRateHz =
+        std::numeric_limits<double>::quiet_NaN();  // what the header claims (NaN: no header rate)
+    std::string rateSource;  // e.g. "the page times (the header's 8.57 Hz is 90 % off)"
     double firstSampleS = std::numeric_limits<double>::quiet_NaN();  // time of the first sample
-    std::string timeZone;        // "UTC", "+01:00", "+01:00 to +00:00 (Europe/London)", or "local time, zone unknown"
+    std::string timeZone;  // "UTC", "+01:00", "+01:00 to +00:00 (Europe/London)", or "local time,
+                           // zone unknown"
     /// Text times with a UTC offset: the offsets of the first and the last sample (they
     /// differ across a clock change; the last one, like the shift below, is known once
     /// the file is read); nullopt for every other clock.
     std::optional<int> firstUtcOffsetS, lastUtcOffsetS;
-    bool zeroOffsetAsZ = true;   // the file writes UTC as "Z" (else "+00:00", as a zone in winter)
+    bool zeroOffsetAsZ = true;  // the file writes UTC as "Z" (else "+00:00", as a zone in winter)
     /// Local text times without a zone whose clock went back (an autumn clock change):
     /// the seconds added to the times after it so that they go on (3600 per change).
     int clockFoldShiftS = 0;
     TimeFormat timeFormat = TimeFormat::UnixSeconds;
-    int timeDecimals = 0;        // decimals of the seconds in the input's times
-    char isoSeparator = ' ';     // 'T' or ' ' between date and time (IsoDateTime)
-    int valueDecimals = 0;       // decimals of the acceleration as the file writes it (0: binary)
+    int timeDecimals = 0;     // decimals of the seconds in the input's times
+    char isoSeparator = ' ';  // 'T' or ' ' between date and time (IsoDateTime)
+    int valueDecimals = 0;    // decimals of the acceleration as the file writes it (0: binary)
     bool hasTemperature = false;
-    std::string units;           // how acceleration was found: "g", "m/s² (converted to g)"
+    std::string units;  // how acceleration was found: "g", "m/s² (converted to g)"
     std::map<std::string, std::string> metadata;  // anything else the header says
-    std::vector<std::string> notes;  // things the reader noticed that did not stop it
+    std::vector<std::string> notes;               // things the reader noticed that did not stop it
 };
 
-/// A run of consecutive samples. Acceleration in g (float32: ample for sensors of 12-16 bits); time in seconds
-/// on the file's clock (Unix seconds; naive local time when the file gives no zone).
+/// A run of consecutive samples. Acceleration in g (float32: ample for sensors of 12-16 bits); time
+/// in seconds on the file's clock (Unix seconds; naive local time when the file gives no zone).
 struct SampleChunk {
     std::vector<double> timeS;
     std::vector<float> x, y, z;

@@ -23,7 +23,7 @@ namespace accelcal {
 /// (null for a fit; method is then "given"), considered_hours, input (the recording's
 /// identity, or null), metadata (without personal fields unless kept).
 struct ResultWriteOptions {
-    bool keepPersonalMetadata = false;  // personal_metadata.h: left out by default
+    bool keepPersonalMetadata = false;   // personal_metadata.h: left out by default
     std::optional<InputIdentity> input;  // the recording as it was read
 };
 std::string resultToJson(const FileCalibration& calibration, const ResultWriteOptions& write = {});
@@ -39,8 +39,8 @@ std::string optionsToJson(const PipelineOptions& options);
 /// identity: path, size, modification time, first and last blocks) made with these
 /// options and the same choice of personal metadata, so a batch can skip it; false when
 /// it is missing, unreadable, older than identities, or of another recording or options.
-bool resultUpToDate(const std::string& resultPath, const InputIdentity& input, const PipelineOptions& options,
-                    const ResultWriteOptions& write);
+bool resultUpToDate(const std::string& resultPath, const InputIdentity& input,
+                    const PipelineOptions& options, const ResultWriteOptions& write);
 /// The identity stored in a result; nullopt when it has none or cannot be read.
 std::optional<InputIdentity> storedIdentity(const std::string& resultPath);
 

@@ -51,7 +51,7 @@ struct CorrectedExport {
 
 /// Reads every sample of reader, applies coefficients and writes the CSV at path.
 /// Throws Error (reading or writing) or Cancelled; either way nothing is left at path.
-CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients, const std::string& path,
-                                  const Progress& progress = {});
+CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients,
+                                  const std::string& path, const Progress& progress = {});
 
 }  // namespace accelcal

@@ -28,17 +28,17 @@ struct SimulationOptions {
     /// The calibration that undoes the simulated sensor's error: applying it to the raw
     /// samples gives the true acceleration.
     Coefficients truth = defaultMiscalibration();
-    double noiseSdG = 0.004;     // white sensor noise per axis
-    bool temperature = true;     // write a temperature channel (the sensor drifts either way)
+    double noiseSdG = 0.004;  // white sensor noise per axis
+    bool temperature = true;  // write a temperature channel (the sensor drifts either way)
     double nonWearHoursPerDay = 1.5;
 };
 
 /// Counts of what the schedule held, for the truth file.
 struct SimulationSummary {
     std::uint64_t samples = 0;
-    int stillSegments = 0;     // rests and sleep postures, each in its own orientation
-    int movingSegments = 0;    // walking, fidgeting, light activity, posture changes
-    int nonWearSegments = 0;   // device off the wrist, lying on a table
+    int stillSegments = 0;    // rests and sleep postures, each in its own orientation
+    int movingSegments = 0;   // walking, fidgeting, light activity, posture changes
+    int nonWearSegments = 0;  // device off the wrist, lying on a table
     double minTemperatureC = 0, maxTemperatureC = 0;
 };
 

@@ -36,9 +36,9 @@ struct StillSelection {
     /// n.hours.considered: without the flat and repeated ones dropped (a device's fill,
     /// such as ActiGraph's idle sleep, is not data).
     std::size_t completeWindows = 0;
-    std::size_t repeatedDropped = 0;     // complete windows dropped as flat or repeated
-    std::size_t excludedWindows = 0;     // complete windows touching a stretch excluded by hand
-    std::size_t unreadWindows = 0;       // complete windows after GGIR's last whole hour (ggirWindows)
+    std::size_t repeatedDropped = 0;  // complete windows dropped as flat or repeated
+    std::size_t excludedWindows = 0;  // complete windows touching a stretch excluded by hand
+    std::size_t unreadWindows = 0;    // complete windows after GGIR's last whole hour (ggirWindows)
     double windowS = 10;
 
     double stillHours() const { return windows.size() * windowS / 3600.0; }

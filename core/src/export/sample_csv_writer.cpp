@@ -34,16 +34,24 @@ struct SampleCsvWriter::TimeFormatter {
         separator = info.isoSeparator;
         switch (info.timeFormat) {
             case TimeFormat::UnixSeconds:
-            case TimeFormat::ElapsedSeconds: form = Form::Seconds; break;
-            case TimeFormat::UnixMilliseconds: form = Form::Milliseconds; break;
-            case TimeFormat::IsoDateTime: form = Form::Iso; break;
+            case TimeFormat::ElapsedSeconds:
+                form = Form::Seconds;
+                break;
+            case TimeFormat::UnixMilliseconds:
+                form = Form::Milliseconds;
+                break;
+            case TimeFormat::IsoDateTime:
+                form = Form::Iso;
+                break;
             case TimeFormat::Generated:
                 // The file had no times: calendar times when it gave a start, else seconds.
-                form = std::isfinite(info.firstSampleS) && info.firstSampleS > 1e8 ? Form::Iso : Form::Seconds;
+                form = std::isfinite(info.firstSampleS) && info.firstSampleS > 1e8 ? Form::Iso
+                                                                                   : Form::Seconds;
                 decimals = std::max(decimals, 3);
                 break;
         }
-        if (form == Form::Iso && info.timeFormat == TimeFormat::IsoDateTime && info.firstUtcOffsetS) {
+        if (form == Form::Iso && info.timeFormat == TimeFormat::IsoDateTime &&
+            info.firstUtcOffsetS) {
             zoned = true;
             zeroAsZ = info.zeroOffsetAsZ;
             setOffset(*info.firstUtcOffsetS);
@@ -86,7 +94,8 @@ struct SampleCsvWriter::TimeFormatter {
     }
 };
 
-SampleCsvWriter::SampleCsvWriter(const std::string& path, const RecordingInfo& info, int valueDecimals)
+SampleCsvWriter::SampleCsvWriter(const std::string& path, const RecordingInfo& info,
+                                 int valueDecimals)
     : out_(path, OutputFile::wantsGzip(path)),
       time_(std::make_unique<TimeFormatter>(info)),
       valueDecimals_(std::clamp(valueDecimals, 0, 9)),
@@ -117,7 +126,8 @@ void SampleCsvWriter::write(const SampleChunk& chunk, const Coefficients& c) {
         const double dT = useTemperature ? chunk.temperatureC[i] - reference : 0;
         for (int a = 0; a < 3; ++a) {
             text_ += ',';
-            text::appendFixed(text_, (axes[a][i] + offset[a]) * scale[a] + dT * slope[a], valueDecimals_);
+            text::appendFixed(text_, (axes[a][i] + offset[a]) * scale[a] + dT * slope[a],
+                              valueDecimals_);
         }
         if (temperature_) {
             text_ += ',';
@@ -140,7 +150,9 @@ void SampleCsvWriter::commit() {
     out_.commit();
 }
 
-int correctedValueDecimals(const RecordingInfo& info) { return std::clamp(info.valueDecimals, 5, 7); }
+int correctedValueDecimals(const RecordingInfo& info) {
+    return std::clamp(info.valueDecimals, 5, 7);
+}
 
 namespace {
 
@@ -199,12 +211,14 @@ private:
 
 }  // namespace
 
-CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients, const std::string& path,
-                                  const Progress& progress) {
+CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients,
+                                  const std::string& path, const Progress& progress) {
     const RecordingInfo info = reader.info();
     if (coefficients.usesTemperature() && !info.hasTemperature)
-        throw Error(path, "", "the coefficients have temperature terms, and " + info.path + " has no temperature",
-                    "use coefficients fitted without temperature");
+        throw Error(
+            path, "",
+            "the coefficients have temperature terms, and " + info.path + " has no temperature",
+            "use coefficients fitted without temperature");
     SampleCsvWriter writer(path, info, correctedValueDecimals(info));
     ChunkPipe pipe(4);
     std::thread producer([&] {

@@ -87,7 +87,8 @@ FitOutcome fitClosestPointIteration(const FitInput& in, bool ggirStoppingRule,
             }
             const double norm = std::sqrt(norm2);
             if (!(norm > 0) || !std::isfinite(norm)) degenerate = true;
-            for (int a = 0; a < 3; ++a) proj[a][i] = cur[a][i] / norm;
+            for (int a = 0; a < 3; ++a)
+                proj[a][i] = cur[a][i] / norm;
         }
         if (degenerate) {
             out.iterations = iter - 1;
@@ -111,7 +112,8 @@ FitOutcome fitClosestPointIteration(const FitInput& in, bool ggirStoppingRule,
         // GGIR's res: 3 * mean(w * (cur - proj)^2 / sum(w)) over the n x 3 matrix, with
         // the weights of this iteration; then the new weights min(1/|r|, 100).
         double sumW = 0, weighted = 0;
-        for (std::size_t i = 0; i < n; ++i) sumW += weights[i];
+        for (std::size_t i = 0; i < n; ++i)
+            sumW += weights[i];
         for (std::size_t i = 0; i < n; ++i) {
             double r2 = 0;
             for (int a = 0; a < 3; ++a) {

@@ -39,6 +39,7 @@ FitOutcome fitClosestPointIteration(const FitInput& input, bool ggirStoppingRule
 
 /// Ceres: minimise sum rho(||cal(m)|| - 1) with a Huber loss and the gains bounded,
 /// from identity.
-FitOutcome fitRobust(const FitInput& input, const CalibrationOptions& options, const Progress& progress);
+FitOutcome fitRobust(const FitInput& input, const CalibrationOptions& options,
+                     const Progress& progress);
 
 }  // namespace accelcal::fit

@@ -53,7 +53,8 @@ class CancelCallback : public ceres::IterationCallback {
 public:
     explicit CancelCallback(const Progress& progress) : progress_(progress) {}
     ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-        return progress_.cancel && progress_.cancel->load() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+        return progress_.cancel && progress_.cancel->load() ? ceres::SOLVER_ABORT
+                                                            : ceres::SOLVER_CONTINUE;
     }
 
 private:
@@ -68,7 +69,8 @@ double residual(const FitInput& in, const Coefficients& c, std::size_t i, double
     const double tc = in.withTemperature() ? in.centredTemperatureC[i] : 0.0;
     double norm2 = 0;
     for (int a = 0; a < 3; ++a) {
-        v[a] = (in.meansG[i][a] + c.offsetG[a]) * c.scale[a] + tc * c.temperatureCoefficientGPerC[a];
+        v[a] =
+            (in.meansG[i][a] + c.offsetG[a]) * c.scale[a] + tc * c.temperatureCoefficientGPerC[a];
         norm2 += v[a] * v[a];
     }
     return std::sqrt(norm2) - 1;
@@ -76,7 +78,8 @@ double residual(const FitInput& in, const Coefficients& c, std::size_t i, double
 
 }  // namespace
 
-FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options, const Progress& progress) {
+FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options,
+                     const Progress& progress) {
     const std::size_t n = in.meansG.size();
     const bool withT = in.withTemperature();
     FitOutcome out;
@@ -125,7 +128,8 @@ FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options, cons
 
     out.weights.resize(n);
     double v[3];
-    for (std::size_t i = 0; i < n; ++i) out.weights[i] = huberWeight(residual(in, c, i, v), options.robustLossScaleG);
+    for (std::size_t i = 0; i < n; ++i)
+        out.weights[i] = huberWeight(residual(in, c, i, v), options.robustLossScaleG);
     return out;
 }
 

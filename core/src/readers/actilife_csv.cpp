@@ -16,8 +16,11 @@ constexpr std::size_t kHeaderLines = 10;
 
 std::string trimmed(std::string_view s) {
     // Excel round trips leave trailing commas on header lines.
-    while (!s.empty() && (s.back() == ',' || s.back() == ' ' || s.back() == '\r' || s.back() == ';')) s.remove_suffix(1);
-    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+    while (!s.empty() &&
+           (s.back() == ',' || s.back() == ' ' || s.back() == '\r' || s.back() == ';'))
+        s.remove_suffix(1);
+    while (!s.empty() && s.front() == ' ')
+        s.remove_prefix(1);
     return std::string(s);
 }
 
@@ -25,7 +28,8 @@ std::string trimmed(std::string_view s) {
 std::string after(const std::string& line, const std::string& label) {
     if (line.rfind(label, 0) != 0) return "";
     std::string v = line.substr(label.size());
-    while (!v.empty() && (v.front() == ' ' || v.front() == ':')) v.erase(0, 1);
+    while (!v.empty() && (v.front() == ' ' || v.front() == ':'))
+        v.erase(0, 1);
     return v;
 }
 
@@ -37,7 +41,9 @@ std::vector<int> numbersIn(const std::string& s) {
     int current = -1;
     for (char c : s) {
         if (c >= '0' && c <= '9') {
-            current = current < 0 ? c - '0' : current >= kSaturated / 10 ? kSaturated : current * 10 + (c - '0');
+            current = current < 0                  ? c - '0'
+                      : current >= kSaturated / 10 ? kSaturated
+                                                   : current * 10 + (c - '0');
         } else if (current >= 0) {
             out.push_back(current);
             current = -1;
@@ -64,7 +70,8 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
         lines.push_back(trimmed(std::string_view(head).substr(start, nl - start)));
         start = nl + 1;
     }
-    if (lines.size() < kHeaderLines) throw Error(path, "header", "the ActiLife header is cut short (10 lines expected)");
+    if (lines.size() < kHeaderLines)
+        throw Error(path, "header", "the ActiLife header is cut short (10 lines expected)");
     const std::string& first = lines[0];
     CsvSetup setup;
     setup.skipLines = kHeaderLines;
@@ -82,12 +89,14 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
         if (auto v = after(l, "Serial Number"); !v.empty()) serial = v;
         if (auto v = after(l, "Start Time"); !v.empty()) startTime = v;
         if (auto v = after(l, "Start Date"); !v.empty()) startDate = v;
-        if (auto v = after(l, "Current Battery Voltage"); !v.empty()) info.metadata["Battery Voltage"] = v.substr(0, v.find(' '));
+        if (auto v = after(l, "Current Battery Voltage"); !v.empty())
+            info.metadata["Battery Voltage"] = v.substr(0, v.find(' '));
         if (auto v = after(l, "Download Date"); !v.empty()) info.metadata["Download Date"] = v;
     }
     if (epoch != "00:00:00")
         throw Error(path, "line 5",
-                    "an ActiLife count (epoch) file, not raw acceleration (epoch period " + (epoch.empty() ? "missing" : epoch) + ")",
+                    "an ActiLife count (epoch) file, not raw acceleration (epoch period " +
+                        (epoch.empty() ? "missing" : epoch) + ")",
                     "export the raw data (ActiLife: Data Scoring > Export raw) to calibrate");
     const std::size_t at = first.find(" at "), hz = first.find(" Hz");
     double rate = 0;
@@ -97,13 +106,16 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
             if (c == ',') c = '.';
         rate = std::atof(r.c_str());
     }
-    if (!(rate > 0)) throw Error(path, "line 1", "the header does not give the sample rate ('at N Hz')");
+    if (!(rate > 0))
+        throw Error(path, "line 1", "the header does not give the sample rate ('at N Hz')");
 
     // Start date in the declared order (M/d/yyyy or dd/MM/yyyy), which can be wrong: a
     // field above 12 cannot be a month and settles it (docs/formats.md 4).
     const std::vector<int> d = numbersIn(startDate), t = numbersIn(startTime);
-    if (d.size() != 3 || t.size() < 2) throw Error(path, "line 3-4", "the start date or time is missing");
-    const bool dayFirst = first.find("date format d") != std::string::npos || first.find("date format D") != std::string::npos;
+    if (d.size() != 3 || t.size() < 2)
+        throw Error(path, "line 3-4", "the start date or time is missing");
+    const bool dayFirst = first.find("date format d") != std::string::npos ||
+                          first.find("date format D") != std::string::npos;
     int month = dayFirst ? d[1] : d[0], day = dayFirst ? d[0] : d[1];
     if (month > 12 && day <= 12) std::swap(month, day);
     if (month < 1 || month > 12 || day < 1 || day > 31 || d[2] < 1900 || d[2] > 9999)
@@ -114,8 +126,9 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
     o.rateHz = rate;
     info.headerRateHz = rate;
     info.rateSource = "the ActiLife header's 'at N Hz'";
-    o.startS = static_cast<double>(daysFromCivil(d[2], static_cast<unsigned>(month), static_cast<unsigned>(day)) * 86400 +
-                                   t[0] * 3600 + t[1] * 60 + (t.size() > 2 ? t[2] : 0));
+    o.startS = static_cast<double>(
+        daysFromCivil(d[2], static_cast<unsigned>(month), static_cast<unsigned>(day)) * 86400 +
+        t[0] * 3600 + t[1] * 60 + (t.size() > 2 ? t[2] : 0));
     // ActiLife writes g; the CSV reader still checks the magnitude (raw counts look alike).
     const std::size_t by = first.find("By ");
     const std::size_t model = first.find(" ActiLife");
@@ -124,9 +137,11 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
                       : "ActiGraph";
     info.serial = serial;
     const std::size_t lv = first.find("ActiLife v");
-    if (lv != std::string::npos) info.metadata["ActiLife"] = first.substr(lv + 9, first.find(' ', lv + 9) - lv - 9);
+    if (lv != std::string::npos)
+        info.metadata["ActiLife"] = first.substr(lv + 9, first.find(' ', lv + 9) - lv - 9);
     const std::size_t fw = first.find("Firmware v");
-    if (fw != std::string::npos) info.metadata["Firmware"] = first.substr(fw + 10, first.find(' ', fw + 10) - fw - 10);
+    if (fw != std::string::npos)
+        info.metadata["Firmware"] = first.substr(fw + 10, first.find(' ', fw + 10) - fw - 10);
     info.metadata["Start Date"] = formatIsoDateTime(o.startS);
     return openCsv(path, o, setup);
 }

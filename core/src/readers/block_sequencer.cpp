@@ -6,7 +6,9 @@
 namespace accelcal::readers {
 
 BlockSequencer::BlockSequencer(double nominalRateHz, bool withTemperature, double tolerance)
-    : nominalPeriodS_(1.0 / nominalRateHz), withTemperature_(withTemperature), tolerance_(tolerance) {}
+    : nominalPeriodS_(1.0 / nominalRateHz),
+      withTemperature_(withTemperature),
+      tolerance_(tolerance) {}
 
 void BlockSequencer::emit(double nextStartS, bool follows, SampleChunk& out) {
     const std::size_t n = current_.x.size();
@@ -34,15 +36,16 @@ bool BlockSequencer::outOfLine(const DeviceBlock& from, const DeviceBlock& next)
     const double blocks = from.sequence >= 0 && next.sequence > from.sequence
                               ? static_cast<double>(next.sequence - from.sequence)
                               : 1.0;
-    const double expected = from.startS + blocks * static_cast<double>(from.x.size()) * nominalPeriodS_;
+    const double expected =
+        from.startS + blocks * static_cast<double>(from.x.size()) * nominalPeriodS_;
     return !(std::fabs(next.startS - expected) <= kOutOfLineS);
 }
 
 // The block that follows current_: current_ goes out with it as its look-ahead.
 void BlockSequencer::accept(DeviceBlock&& block, SampleChunk& out) {
     if (held_) {
-        const bool follows = block.sequence < 0 || current_.sequence < 0 ||
-                             block.sequence == current_.sequence + 1;
+        const bool follows =
+            block.sequence < 0 || current_.sequence < 0 || block.sequence == current_.sequence + 1;
         emit(block.startS, follows, out);
     }
     // A block that starts before the last sample given out would send time backwards:
@@ -60,7 +63,8 @@ void BlockSequencer::accept(DeviceBlock&& block, SampleChunk& out) {
 void BlockSequencer::acceptHeldRun(SampleChunk& out) {
     std::vector<DeviceBlock> run = std::move(suspects_);
     suspects_.clear();
-    for (DeviceBlock& b : run) accept(std::move(b), out);
+    for (DeviceBlock& b : run)
+        accept(std::move(b), out);
 }
 
 void BlockSequencer::push(DeviceBlock&& block, SampleChunk& out) {

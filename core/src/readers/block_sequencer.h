@@ -22,10 +22,10 @@
 namespace accelcal::readers {
 
 struct DeviceBlock {
-    double startS = 0;             // time of the first sample, on the device's clock
-    std::int64_t sequence = -1;    // the device's block counter; -1 when it has none
-    std::vector<float> x, y, z;    // acceleration in g
-    float temperatureC = 0;        // one value for the block
+    double startS = 0;           // time of the first sample, on the device's clock
+    std::int64_t sequence = -1;  // the device's block counter; -1 when it has none
+    std::vector<float> x, y, z;  // acceleration in g
+    float temperatureC = 0;      // one value for the block
 };
 
 class BlockSequencer {

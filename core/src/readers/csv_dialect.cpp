@@ -14,8 +14,10 @@ namespace accelcal::readers {
 namespace {
 
 std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+        s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+        s.remove_suffix(1);
     if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
     return s;
 }
@@ -54,7 +56,8 @@ char findDelimiter(const std::vector<std::string_view>& lines) {
         bool consistent = true;
         // The first line may be a header with a different count; judge the rest.
         for (std::size_t i = lines.size() > 1 ? 1 : 0; i < lines.size(); ++i) {
-            const std::size_t n = static_cast<std::size_t>(std::count(lines[i].begin(), lines[i].end(), d)) + 1;
+            const std::size_t n =
+                static_cast<std::size_t>(std::count(lines[i].begin(), lines[i].end(), d)) + 1;
             if (fields == 0) fields = n;
             // Trailing delimiters may vary; require the same count.
             if (n != fields) consistent = false;
@@ -66,7 +69,8 @@ char findDelimiter(const std::vector<std::string_view>& lines) {
 
 std::string lowercase(std::string_view s) {
     std::string out(s);
-    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : out)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return out;
 }
 
@@ -77,7 +81,8 @@ std::vector<std::string_view> splitFields(std::string_view line, char delimiter)
     std::size_t start = 0;
     for (;;) {
         const std::size_t end = line.find(delimiter, start);
-        fields.push_back(trim(line.substr(start, end == std::string_view::npos ? end : end - start)));
+        fields.push_back(
+            trim(line.substr(start, end == std::string_view::npos ? end : end - start)));
         if (end == std::string_view::npos) break;
         start = end + 1;
     }
@@ -89,15 +94,20 @@ ColumnMeaning classifyColumnName(std::string_view rawName) {
     std::string name;
     int depth = 0;
     for (char c : lowercase(trim(rawName))) {
-        if (c == '(' || c == '[') ++depth;
-        else if (c == ')' || c == ']') depth = std::max(0, depth - 1);
-        else if (depth == 0) name += std::isalnum(static_cast<unsigned char>(c)) ? c : ' ';
+        if (c == '(' || c == '[')
+            ++depth;
+        else if (c == ')' || c == ']')
+            depth = std::max(0, depth - 1);
+        else if (depth == 0)
+            name += std::isalnum(static_cast<unsigned char>(c)) ? c : ' ';
     }
     std::vector<std::string> words;
     for (std::size_t i = 0; i < name.size();) {
-        while (i < name.size() && name[i] == ' ') ++i;
+        while (i < name.size() && name[i] == ' ')
+            ++i;
         std::size_t j = i;
-        while (j < name.size() && name[j] != ' ') ++j;
+        while (j < name.size() && name[j] != ' ')
+            ++j;
         if (j > i) words.push_back(name.substr(i, j - i));
         i = j;
     }
@@ -128,13 +138,15 @@ ColumnMeaning classifyColumnName(std::string_view rawName) {
     return ColumnMeaning::Other;
 }
 
-CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const std::string& path) {
+CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user,
+                           const std::string& path) {
     const std::vector<std::string_view> lines = dataLines(text, 200);
     if (lines.empty()) throw Error(path, "", "the file is empty");
     CsvDialect d;
     d.delimiter = user.delimiter ? user.delimiter : findDelimiter(lines);
     if (!d.delimiter)
-        throw Error(path, "", "not a recording: no line splits into at least 3 columns by ',', ';' or tab",
+        throw Error(path, "",
+                    "not a recording: no line splits into at least 3 columns by ',', ';' or tab",
                     "accelcal reads CSV with columns time, x, y, z");
 
     // A header row is one whose fields are not all numbers or times.
@@ -158,22 +170,33 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
     if (d.hasHeader) {
         for (int c = 0; c < static_cast<int>(first.size()) && c < columns; ++c) {
             switch (classifyColumnName(first[c])) {
-                case ColumnMeaning::Time: if (d.timeColumn < 0) d.timeColumn = c; break;
-                case ColumnMeaning::X: if (d.axisColumn[0] < 0) d.axisColumn[0] = c; break;
-                case ColumnMeaning::Y: if (d.axisColumn[1] < 0) d.axisColumn[1] = c; break;
-                case ColumnMeaning::Z: if (d.axisColumn[2] < 0) d.axisColumn[2] = c; break;
+                case ColumnMeaning::Time:
+                    if (d.timeColumn < 0) d.timeColumn = c;
+                    break;
+                case ColumnMeaning::X:
+                    if (d.axisColumn[0] < 0) d.axisColumn[0] = c;
+                    break;
+                case ColumnMeaning::Y:
+                    if (d.axisColumn[1] < 0) d.axisColumn[1] = c;
+                    break;
+                case ColumnMeaning::Z:
+                    if (d.axisColumn[2] < 0) d.axisColumn[2] = c;
+                    break;
                 case ColumnMeaning::Temperature:
                     if (d.temperatureColumn < 0) d.temperatureColumn = c;
                     break;
-                default: break;
+                default:
+                    break;
             }
         }
         const bool namedAxes = d.axisColumn[0] >= 0 && d.axisColumn[1] >= 0 && d.axisColumn[2] >= 0;
         const bool userAxes = user.columns.x >= 0 && user.columns.y >= 0 && user.columns.z >= 0;
         if (!namedAxes && !userAxes) {
             std::string list;
-            for (std::string_view f : first) list += (list.empty() ? "" : ", ") + std::string(f);
-            throw Error(path, "line 1", "no x, y and z columns among the header's names (" + list + ")",
+            for (std::string_view f : first)
+                list += (list.empty() ? "" : ", ") + std::string(f);
+            throw Error(path, "line 1",
+                        "no x, y and z columns among the header's names (" + list + ")",
                         "name the columns x, y, z, or give their positions");
         }
     } else {
@@ -182,9 +205,11 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
         const bool firstIsTime = columns >= 4 || parseIsoDateTime(row[0]).has_value();
         if (firstIsTime) {
             d.timeColumn = 0;
-            for (int a = 0; a < 3; ++a) d.axisColumn[a] = 1 + a;
+            for (int a = 0; a < 3; ++a)
+                d.axisColumn[a] = 1 + a;
         } else {
-            for (int a = 0; a < 3; ++a) d.axisColumn[a] = a;
+            for (int a = 0; a < 3; ++a)
+                d.axisColumn[a] = a;
         }
     }
     // Positions the user gave win.
@@ -195,11 +220,13 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
     if (user.columns.temperature >= 0) d.temperatureColumn = user.columns.temperature;
     if (user.columns.noTime) d.timeColumn = -1;
     if (user.columns.noTemperature) d.temperatureColumn = -1;
-    for (int c : {d.timeColumn, d.axisColumn[0], d.axisColumn[1], d.axisColumn[2], d.temperatureColumn})
+    for (int c :
+         {d.timeColumn, d.axisColumn[0], d.axisColumn[1], d.axisColumn[2], d.temperatureColumn})
         if (c >= columns)
             throw Error(path, "line " + std::to_string(d.hasHeader ? 2 : 1),
-                        "column " + std::to_string(c + 1) + " was asked for, but the line has only " +
-                            std::to_string(columns) + " columns");
+                        "column " + std::to_string(c + 1) +
+                            " was asked for, but the line has only " + std::to_string(columns) +
+                            " columns");
 
     for (std::size_t l = d.hasHeader ? 1 : 0; l < lines.size(); ++l) {
         const auto fields = splitFields(lines[l], d.delimiter);
@@ -209,7 +236,9 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
             const std::size_t dot = v.find(d.decimalPoint);
             if (dot == std::string_view::npos) continue;
             std::size_t digits = 0;
-            while (dot + 1 + digits < v.size() && v[dot + 1 + digits] >= '0' && v[dot + 1 + digits] <= '9') ++digits;
+            while (dot + 1 + digits < v.size() && v[dot + 1 + digits] >= '0' &&
+                   v[dot + 1 + digits] <= '9')
+                ++digits;
             d.valueDecimals = std::max(d.valueDecimals, static_cast<int>(digits));
         }
     }
@@ -226,8 +255,10 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
         d.timeDecimals = iso->decimals;
         d.isoSeparator = t.size() > 10 && t[10] == 'T' ? 'T' : ' ';
         d.utcOffsetS = iso->zoneOffsetS;
-        if (!iso->zoneOffsetS) d.timeZone = "local time, zone unknown";
-        else d.timeZone = *iso->zoneOffsetS == 0 ? "UTC" : formatUtcOffset(*iso->zoneOffsetS);
+        if (!iso->zoneOffsetS)
+            d.timeZone = "local time, zone unknown";
+        else
+            d.timeZone = *iso->zoneOffsetS == 0 ? "UTC" : formatUtcOffset(*iso->zoneOffsetS);
         d.zoneName = iso->zoneName;
         d.zeroOffsetAsZ = iso->zoneOffsetS == 0 && t.find('Z', 10) != std::string_view::npos;
     } else if (isNumber(t, d.decimalPoint)) {
@@ -247,9 +278,10 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
             d.timeZone = "elapsed time, no calendar";
         }
     } else {
-        throw Error(path, "line " + std::to_string(d.hasHeader ? 2 : 1),
-                    "the time '" + std::string(t) + "' is neither a number nor an ISO-8601 date-time",
-                    "times must look like 1551178506.01 or 2019-12-23 21:04:06.690");
+        throw Error(
+            path, "line " + std::to_string(d.hasHeader ? 2 : 1),
+            "the time '" + std::string(t) + "' is neither a number nor an ISO-8601 date-time",
+            "times must look like 1551178506.01 or 2019-12-23 21:04:06.690");
     }
     return d;
 }

@@ -24,11 +24,11 @@ struct CsvDialect {
     TimeFormat timeFormat = TimeFormat::Generated;
     int timeDecimals = 0;
     char isoSeparator = ' ';
-    int valueDecimals = 0;           // most decimals of an x, y or z value in the first lines
-    std::string timeZone;            // from the first time: "UTC", "+01:00", or unknown
-    std::optional<int> utcOffsetS;   // the first time's offset; nullopt: local time or numbers
-    std::string zoneName;            // "Europe/London" when the times name it
-    bool zeroOffsetAsZ = true;       // UTC written "Z" (not "+00:00")
+    int valueDecimals = 0;          // most decimals of an x, y or z value in the first lines
+    std::string timeZone;           // from the first time: "UTC", "+01:00", or unknown
+    std::optional<int> utcOffsetS;  // the first time's offset; nullopt: local time or numbers
+    std::string zoneName;           // "Europe/London" when the times name it
+    bool zeroOffsetAsZ = true;      // UTC written "Z" (not "+00:00")
 };
 
 /// What a header name says about its column.

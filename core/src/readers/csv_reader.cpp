@@ -20,7 +20,7 @@ namespace {
 
 constexpr std::size_t kBlockBytes = 4 << 20;
 constexpr std::size_t kMaxLineBytes = 1 << 20;
-constexpr std::size_t kSniffRows = 20000;   // rows used to find the rate and the units
+constexpr std::size_t kSniffRows = 20000;  // rows used to find the rate and the units
 constexpr double kStandardGravity = 9.80665;
 // No wearable measures beyond ±400 g; a value above this (in g, or m/s² before they are
 // converted) is a wrong column or a broken export, not a movement.
@@ -39,10 +39,10 @@ enum class Role : unsigned char { Skip, Time, X, Y, Z, Temperature };
 // The clock as read so far, carried from block to block.
 struct Clock {
     double lastTimeS = -std::numeric_limits<double>::infinity();
-    int foldShiftS = 0;          // added to local text times after the clock went back
+    int foldShiftS = 0;  // added to local text times after the clock went back
     int folds = 0;
     double firstFoldS = std::numeric_limits<double>::quiet_NaN();  // the local time it went back to
-    std::optional<int> utcOffsetS;  // of the last zoned time read
+    std::optional<int> utcOffsetS;                                 // of the last zoned time read
     std::optional<int> firstUtcOffsetS;
 };
 
@@ -67,7 +67,8 @@ public:
     std::uint64_t estimatedSamples() const override {
         // The file's size over the bytes a row took in the first block.
         if (source_.isGzip() || sniffRows_ == 0) return 0;
-        return static_cast<std::uint64_t>(static_cast<double>(source_.fileSize()) / sniffBytesPerRow_);
+        return static_cast<std::uint64_t>(static_cast<double>(source_.fileSize()) /
+                                          sniffBytesPerRow_);
     }
 
 private:
@@ -77,7 +78,8 @@ private:
     std::size_t parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const;
     void parseBlock(SampleChunk& chunk);
     bool readUnterminatedLine(SampleChunk& chunk);
-    [[noreturn]] void fail(const Cursor& c, const std::string& what, const std::string& hint = {}) const;
+    [[noreturn]] void fail(const Cursor& c, const std::string& what,
+                           const std::string& hint = {}) const;
     double parseNumberField(Cursor& c, int column) const;
     double parseTimeField(Cursor& c, int column) const;
     void decideRateAndUnits(const ReadOptions& options);
@@ -106,23 +108,32 @@ private:
 };
 
 CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const CsvSetup& setup)
-    : source_(path), buffer_(source_.bufferSize(kBlockBytes)), numberOptions_(fast_float::chars_format::general, '.'),
-      dropZeroRows_(setup.dropZeroRows), info_(setup.base) {
+    : source_(path),
+      buffer_(source_.bufferSize(kBlockBytes)),
+      numberOptions_(fast_float::chars_format::general, '.'),
+      dropZeroRows_(setup.dropZeroRows),
+      info_(setup.base) {
     info_.path = path;
     if (info_.format.empty()) info_.format = "csv";
     if (!fill() || parseEnd_ == begin_) throw Error(path, "", "the file is empty");
     for (std::size_t i = 0; i < setup.skipLines; ++i) {
-        const char* nl = static_cast<const char*>(std::memchr(buffer_.data() + begin_, '\n', parseEnd_ - begin_));
-        if (!nl) throw Error(path, "", "the file ends inside its " + std::to_string(setup.skipLines) + "-line header");
+        const char* nl = static_cast<const char*>(
+            std::memchr(buffer_.data() + begin_, '\n', parseEnd_ - begin_));
+        if (!nl)
+            throw Error(
+                path, "",
+                "the file ends inside its " + std::to_string(setup.skipLines) + "-line header");
         begin_ = static_cast<std::size_t>(nl - buffer_.data()) + 1;
         ++line_;
     }
     // (A whole small file, its last line too even without a line end.)
     const std::size_t sniffEnd = unterminatedLine_ ? end_ : parseEnd_;
-    dialect_ = sniffCsvDialect(std::string_view(buffer_.data() + begin_, sniffEnd - begin_), options, path);
+    dialect_ = sniffCsvDialect(std::string_view(buffer_.data() + begin_, sniffEnd - begin_),
+                               options, path);
     numberOptions_.decimal_point = dialect_.decimalPoint;
     // Skip a byte-order mark, blank lines and the header row.
-    if (end_ - begin_ >= 3 && std::memcmp(buffer_.data() + begin_, "\xEF\xBB\xBF", 3) == 0) begin_ += 3;
+    if (end_ - begin_ >= 3 && std::memcmp(buffer_.data() + begin_, "\xEF\xBB\xBF", 3) == 0)
+        begin_ += 3;
     while (begin_ < parseEnd_ && (buffer_[begin_] == '\n' || buffer_[begin_] == '\r')) {
         line_ += buffer_[begin_] == '\n';
         ++begin_;
@@ -158,15 +169,19 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const 
         // Text times without an offset are a local clock: it may go back at a clock change.
         localTextTimes_ = !dialect_.utcOffsetS.has_value();
     }
-    info_.metadata["delimiter"] = dialect_.delimiter == '\t' ? "tab" : std::string(1, dialect_.delimiter);
+    info_.metadata["delimiter"] =
+        dialect_.delimiter == '\t' ? "tab" : std::string(1, dialect_.delimiter);
     info_.metadata["decimal_mark"] = std::string(1, dialect_.decimalPoint);
     info_.metadata["header"] = dialect_.hasHeader ? "yes" : "no";
-    auto columnName = [&](int c) { return dialect_.names[c] + " (column " + std::to_string(c + 1) + ")"; };
+    auto columnName = [&](int c) {
+        return dialect_.names[c] + " (column " + std::to_string(c + 1) + ")";
+    };
     info_.metadata["column_x"] = columnName(dialect_.axisColumn[0]);
     info_.metadata["column_y"] = columnName(dialect_.axisColumn[1]);
     info_.metadata["column_z"] = columnName(dialect_.axisColumn[2]);
     if (dialect_.timeColumn >= 0) info_.metadata["column_time"] = columnName(dialect_.timeColumn);
-    if (info_.hasTemperature) info_.metadata["column_temperature"] = columnName(dialect_.temperatureColumn);
+    if (info_.hasTemperature)
+        info_.metadata["column_temperature"] = columnName(dialect_.temperatureColumn);
     rateHz_ = options.rateHz;
     startS_ = options.startS;
     decideRateAndUnits(options);
@@ -231,20 +246,25 @@ double CsvReader::parseNumberField(Cursor& c, int column) const {
     }
     // Slow path: spaces, quotes, a '+' sign, or a real problem to name.
     const char* q = p;
-    while (q < end && *q != dialect_.delimiter && *q != '\n' && *q != '\r') ++q;
+    while (q < end && *q != dialect_.delimiter && *q != '\n' && *q != '\r')
+        ++q;
     std::string_view field(p, static_cast<std::size_t>(q - p));
     while (!field.empty() && (field.front() == ' ' || field.front() == '"' || field.front() == '+'))
         field.remove_prefix(1);
-    while (!field.empty() && (field.back() == ' ' || field.back() == '"')) field.remove_suffix(1);
+    while (!field.empty() && (field.back() == ' ' || field.back() == '"'))
+        field.remove_suffix(1);
     const std::string number = "column " + std::to_string(column + 1);
-    const std::string name = dialect_.names[column] == number ? number : dialect_.names[column] + " (" + number + ")";
+    const std::string name =
+        dialect_.names[column] == number ? number : dialect_.names[column] + " (" + number + ")";
     if (field.empty()) fail(c, name + " is empty", "every sample needs a value");
-    r = fast_float::from_chars_advanced(field.data(), field.data() + field.size(), v, numberOptions_);
+    r = fast_float::from_chars_advanced(field.data(), field.data() + field.size(), v,
+                                        numberOptions_);
     if (r.ec != std::errc() || r.ptr != field.data() + field.size())
         fail(c, name + ": '" + std::string(field) + "' is not a number");
     if (!std::isfinite(v))
         fail(c, name + " holds '" + std::string(field) + "', which is not a finite number",
-             std::isnan(v) ? "remove or fill the missing values" : "check how the file was exported");
+             std::isnan(v) ? "remove or fill the missing values"
+                           : "check how the file was exported");
     p = q;
     return v;
 }
@@ -255,17 +275,21 @@ double CsvReader::parseTimeField(Cursor& c, int column) const {
         return dialect_.timeFormat == TimeFormat::UnixMilliseconds ? v / 1000.0 : v;
     }
     const char* q = c.p;
-    while (q < c.end && *q != dialect_.delimiter && *q != '\n' && *q != '\r') ++q;
+    while (q < c.end && *q != dialect_.delimiter && *q != '\n' && *q != '\r')
+        ++q;
     std::string_view field(c.p, static_cast<std::size_t>(q - c.p));
-    while (!field.empty() && (field.front() == ' ' || field.front() == '"')) field.remove_prefix(1);
-    while (!field.empty() && (field.back() == ' ' || field.back() == '"')) field.remove_suffix(1);
+    while (!field.empty() && (field.front() == ' ' || field.front() == '"'))
+        field.remove_prefix(1);
+    while (!field.empty() && (field.back() == ' ' || field.back() == '"'))
+        field.remove_suffix(1);
     const auto t = parseIsoDateTime(field);
     if (!t) fail(c, "the time '" + std::string(field) + "' is not an ISO-8601 date-time");
     // Every time with an offset, or none: a mix cannot be put on one clock.
     if (t->zoneOffsetS.has_value() != dialect_.utcOffsetS.has_value())
-        fail(c, "the time '" + std::string(field) + "' " +
-                    (t->zoneOffsetS ? "has a UTC offset and the first times have none"
-                                    : "has no UTC offset and the first times have one"),
+        fail(c,
+             "the time '" + std::string(field) + "' " +
+                 (t->zoneOffsetS ? "has a UTC offset and the first times have none"
+                                 : "has no UTC offset and the first times have one"),
              "write every time with its offset, or none with one");
     c.rowUtcOffsetS = t->zoneOffsetS;
     c.p = q;
@@ -288,13 +312,24 @@ std::size_t CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxR
         for (int col = 0; col <= lastColumn_; ++col) {
             switch (roles_[col]) {
                 case Role::Skip:
-                    while (c.p < c.end && *c.p != delimiter && *c.p != '\n' && *c.p != '\r') ++c.p;
+                    while (c.p < c.end && *c.p != delimiter && *c.p != '\n' && *c.p != '\r')
+                        ++c.p;
                     break;
-                case Role::Time: time = parseTimeField(c, col); break;
-                case Role::X: value[0] = parseNumberField(c, col); break;
-                case Role::Y: value[1] = parseNumberField(c, col); break;
-                case Role::Z: value[2] = parseNumberField(c, col); break;
-                case Role::Temperature: temperature = parseNumberField(c, col); break;
+                case Role::Time:
+                    time = parseTimeField(c, col);
+                    break;
+                case Role::X:
+                    value[0] = parseNumberField(c, col);
+                    break;
+                case Role::Y:
+                    value[1] = parseNumberField(c, col);
+                    break;
+                case Role::Z:
+                    value[2] = parseNumberField(c, col);
+                    break;
+                case Role::Temperature:
+                    temperature = parseNumberField(c, col);
+                    break;
             }
             if (col < lastColumn_) {
                 if (c.p >= c.end || *c.p != delimiter)
@@ -305,11 +340,13 @@ std::size_t CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxR
         }
         for (double a : value)
             if (std::fabs(a) > kMostPlausibleAcceleration)
-                fail(c, shortNumber(a) + " is not a plausible acceleration (more than " +
-                            shortNumber(kMostPlausibleAcceleration) + " in g or m/s²)",
+                fail(c,
+                     shortNumber(a) + " is not a plausible acceleration (more than " +
+                         shortNumber(kMostPlausibleAcceleration) + " in g or m/s²)",
                      "check the columns and the units");
         // Skip the columns nobody asked for, and the line end.
-        const char* nl = static_cast<const char*>(std::memchr(c.p, '\n', static_cast<std::size_t>(c.end - c.p)));
+        const char* nl =
+            static_cast<const char*>(std::memchr(c.p, '\n', static_cast<std::size_t>(c.end - c.p)));
         c.p = nl ? nl + 1 : c.end;
         Clock& clock = c.clock;
         if (generatedTime) {
@@ -324,7 +361,9 @@ std::size_t CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxR
                 time += clock.foldShiftS;
             }
             if (time < clock.lastTimeS)
-                fail(c, "time goes backwards: " + std::to_string(time) + " after " + std::to_string(clock.lastTimeS),
+                fail(c,
+                     "time goes backwards: " + std::to_string(time) + " after " +
+                         std::to_string(clock.lastTimeS),
                      "sort the file by time");
         }
         clock.lastTimeS = time;
@@ -365,8 +404,9 @@ void CsvReader::parseBlock(SampleChunk& chunk) {
 
 bool CsvReader::read(SampleChunk& chunk) {
     chunk.clear();
-    chunk.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(1 << 17, estimatedSamples() + 1024)),
-                  info_.hasTemperature);
+    chunk.reserve(
+        static_cast<std::size_t>(std::min<std::uint64_t>(1 << 17, estimatedSamples() + 1024)),
+        info_.hasTemperature);
     for (;;) {
         if (begin_ < parseEnd_) {
             parseBlock(chunk);
@@ -380,8 +420,9 @@ bool CsvReader::read(SampleChunk& chunk) {
             if (source_.cutShort()) info_.notes.push_back(text::ByteSource::kCutShortNote);
             noteClock();
             if (zeroRowsDropped_)
-                info_.notes.push_back(std::to_string(zeroRowsDropped_) +
-                                      " rows of exact zeros (the device's fill for gaps) were dropped.");
+                info_.notes.push_back(
+                    std::to_string(zeroRowsDropped_) +
+                    " rows of exact zeros (the device's fill for gaps) were dropped.");
             zeroRowsDropped_ = 0;
             return false;
         }
@@ -416,18 +457,22 @@ void CsvReader::noteClock() {
     info_.lastUtcOffsetS = clock_.utcOffsetS;
     info_.clockFoldShiftS = clock_.foldShiftS;
     const std::string name = dialect_.zoneName.empty() ? "" : " (" + dialect_.zoneName + ")";
-    if (info_.firstUtcOffsetS && info_.lastUtcOffsetS && *info_.firstUtcOffsetS != *info_.lastUtcOffsetS) {
-        info_.timeZone = formatUtcOffset(*info_.firstUtcOffsetS) + " to " + formatUtcOffset(*info_.lastUtcOffsetS) + name;
-        info_.notes.push_back("The UTC offset changes within the file (" + formatUtcOffset(*info_.firstUtcOffsetS) +
-                              " to " + formatUtcOffset(*info_.lastUtcOffsetS) +
-                              "): each time was read with its own offset, and is written back with it.");
+    if (info_.firstUtcOffsetS && info_.lastUtcOffsetS &&
+        *info_.firstUtcOffsetS != *info_.lastUtcOffsetS) {
+        info_.timeZone = formatUtcOffset(*info_.firstUtcOffsetS) + " to " +
+                         formatUtcOffset(*info_.lastUtcOffsetS) + name;
+        info_.notes.push_back(
+            "The UTC offset changes within the file (" + formatUtcOffset(*info_.firstUtcOffsetS) +
+            " to " + formatUtcOffset(*info_.lastUtcOffsetS) +
+            "): each time was read with its own offset, and is written back with it.");
     }
     if (clock_.folds > 0)
-        info_.notes.push_back("The local clock went back an hour " + std::to_string(clock_.folds) +
-                              (clock_.folds == 1 ? " time" : " times") + " (first to " +
-                              formatIsoDateTime(clock_.firstFoldS, 0) +
-                              "; a clock change): the repeated hour was read after the first, so the times go on; "
-                              "the corrected file writes them as the input did.");
+        info_.notes.push_back(
+            "The local clock went back an hour " + std::to_string(clock_.folds) +
+            (clock_.folds == 1 ? " time" : " times") + " (first to " +
+            formatIsoDateTime(clock_.firstFoldS, 0) +
+            "; a clock change): the repeated hour was read after the first, so the times go on; "
+            "the corrected file writes them as the input did.");
 }
 
 double median(std::vector<double> v) {
@@ -451,17 +496,21 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
         cursor = Cursor{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_};
         sniffRows_ = parseRows(cursor, sniff, kSniffRows);
     }
-    if (sniffRows_) sniffBytesPerRow_ = static_cast<double>(cursor.p - sniffStart) / static_cast<double>(sniffRows_);
+    if (sniffRows_)
+        sniffBytesPerRow_ =
+            static_cast<double>(cursor.p - sniffStart) / static_cast<double>(sniffRows_);
     zeroRowsDropped_ = 0;  // counted again when the rows are read for real
     if (sniff.empty()) throw Error(info_.path, "", "the file has no data rows");
 
     if (dialect_.timeColumn >= 0) {
         std::vector<double> steps;
         for (std::size_t i = 1; i < sniff.size(); ++i)
-            if (sniff.timeS[i] > sniff.timeS[i - 1]) steps.push_back(sniff.timeS[i] - sniff.timeS[i - 1]);
+            if (sniff.timeS[i] > sniff.timeS[i - 1])
+                steps.push_back(sniff.timeS[i] - sniff.timeS[i - 1]);
         if (options.rateHz > 0) {
             rateHz_ = options.rateHz;
-            if (info_.rateSource.empty()) info_.rateSource = "--rate (the times are the time column's)";
+            if (info_.rateSource.empty())
+                info_.rateSource = "--rate (the times are the time column's)";
         } else if (steps.empty()) {
             throw Error(info_.path, "", "the times do not advance, so the sample rate is unknown",
                         "check the time column, or give the rate (--rate HZ)");
@@ -491,8 +540,9 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
 
     std::vector<double> magnitudes(sniff.size());
     for (std::size_t i = 0; i < sniff.size(); ++i)
-        magnitudes[i] = std::sqrt(double(sniff.x[i]) * sniff.x[i] + double(sniff.y[i]) * sniff.y[i] +
-                                  double(sniff.z[i]) * sniff.z[i]);
+        magnitudes[i] =
+            std::sqrt(double(sniff.x[i]) * sniff.x[i] + double(sniff.y[i]) * sniff.y[i] +
+                      double(sniff.z[i]) * sniff.z[i]);
     const double m = median(magnitudes);
     char medianText[32];
     std::snprintf(medianText, sizeof medianText, "%.3g", m);
@@ -503,16 +553,18 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
         } else if (m <= 0.3) {
             // Neither unit reads near zero at rest: a start-up artefact or a dead sensor.
             units = Units::G;
-            info_.notes.push_back(std::string("The first samples are near zero (median magnitude ") +
-                                  medianText + "): taken to be in g.");
+            info_.notes.push_back(
+                std::string("The first samples are near zero (median magnitude ") + medianText +
+                "): taken to be in g.");
         } else if (m > 4 && m < 25) {
             units = Units::MetersPerSecondSquared;
         } else {
-            throw Error(info_.path, "",
-                        std::string("cannot tell the units: the median vector magnitude of the first "
-                                    "samples is ") + medianText +
-                            ", while about 1 (g) or 9.8 (m/s²) is expected; raw counts?",
-                        "give the units (--units g or --units m/s2)");
+            throw Error(
+                info_.path, "",
+                std::string("cannot tell the units: the median vector magnitude of the first "
+                            "samples is ") +
+                    medianText + ", while about 1 (g) or 9.8 (m/s²) is expected; raw counts?",
+                "give the units (--units g or --units m/s2)");
         }
     }
     if (units == Units::MetersPerSecondSquared) {

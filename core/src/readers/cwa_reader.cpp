@@ -18,15 +18,21 @@ namespace {
 constexpr std::size_t kBlock = 512;
 constexpr std::size_t kBlocksPerRead = 2048;  // 1 MiB
 
-std::uint16_t u16(const unsigned char* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
-std::int16_t s16(const unsigned char* p) { return static_cast<std::int16_t>(u16(p)); }
+std::uint16_t u16(const unsigned char* p) {
+    return static_cast<std::uint16_t>(p[0] | p[1] << 8);
+}
+std::int16_t s16(const unsigned char* p) {
+    return static_cast<std::int16_t>(u16(p));
+}
 std::uint32_t u32(const unsigned char* p) {
     return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
            static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
 }
 
 // Rate code (header byte 36, block byte 24): fs = 3200 / 2^(15 - low nibble).
-double rateFromCode(unsigned code) { return 3200.0 / static_cast<double>(1u << (15 - (code & 0x0F))); }
+double rateFromCode(unsigned code) {
+    return 3200.0 / static_cast<double>(1u << (15 - (code & 0x0F)));
+}
 
 // Packed RTC time YYYYYYMM MMDDDDDh hhhhmmmm mmssssss, local wall time of the
 // configuring computer. Returns false for an impossible date.
@@ -36,7 +42,8 @@ bool packedTime(std::uint32_t v, double& seconds) {
     const unsigned hour = (v >> 12) & 0x1F, minute = (v >> 6) & 0x3F, second = v & 0x3F;
     if (month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59 || second > 59)
         return false;
-    seconds = static_cast<double>(daysFromCivil(year, month, day) * 86400 + hour * 3600 + minute * 60 + second);
+    seconds = static_cast<double>(daysFromCivil(year, month, day) * 86400 + hour * 3600 +
+                                  minute * 60 + second);
     return true;
 }
 
@@ -52,7 +59,8 @@ std::string urlDecode(std::string_view s) {
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (s[i] == '+') {
             out += ' ';
-        } else if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+        } else if (s[i] == '%' && i + 2 < s.size() &&
+                   std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
                    std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
             out += static_cast<char>(std::stoi(std::string(s.substr(i + 1, 2)), nullptr, 16));
             i += 2;
@@ -84,12 +92,13 @@ private:
     RecordingInfo info_;
     std::vector<unsigned char> buffer_;
     std::size_t position_ = 0, filled_ = 0;
-    std::uint64_t blockIndex_ = 0;    // data block number, from 0
+    std::uint64_t blockIndex_ = 0;  // data block number, from 0
     BlockSequencer sequencer_{100, true};
     bool finished_ = false;
     // What was skipped, for the notes.
     std::size_t checksumFailures_ = 0, badTimestamps_ = 0, otherBlocks_ = 0, badCounts_ = 0;
-    std::size_t blankRun_ = 0, blankInside_ = 0;  // blank blocks: since the last data block, and before one
+    std::size_t blankRun_ = 0,
+                blankInside_ = 0;  // blank blocks: since the last data block, and before one
     std::vector<std::uint64_t> failedBlocks_;
     double batteryFirstV_ = -1, batteryLastV_ = -1;
     std::uint64_t samples_ = 0;
@@ -113,24 +122,30 @@ void CwaReader::readHeader() {
     buffer_.resize(std::max<std::size_t>(4096, source_.bufferSize(kBlock * kBlocksPerRead)));
     auto fillTo = [&](std::size_t bytes) {
         while (filled_ < bytes) {
-            const std::size_t n = source_.read(reinterpret_cast<char*>(buffer_.data()) + filled_, buffer_.size() - filled_);
+            const std::size_t n = source_.read(reinterpret_cast<char*>(buffer_.data()) + filled_,
+                                               buffer_.size() - filled_);
             if (n == 0) break;
             filled_ += n;
         }
     };
     fillTo(1024);
     const unsigned char* h = buffer_.data();
-    if (filled_ < 1024) throw Error(info_.path, "header", "the file is cut short: its 1024-byte header is incomplete");
-    if (h[0] != 'M' || h[1] != 'D') throw Error(info_.path, "header", "not an Axivity .cwa file (no 'MD' header)");
+    if (filled_ < 1024)
+        throw Error(info_.path, "header",
+                    "the file is cut short: its 1024-byte header is incomplete");
+    if (h[0] != 'M' || h[1] != 'D')
+        throw Error(info_.path, "header", "not an Axivity .cwa file (no 'MD' header)");
     const std::size_t packetLength = u16(h + 2);
     const std::size_t dataOffset = (packetLength + 4 + kBlock - 1) / kBlock * kBlock;
     if (packetLength < 64 || dataOffset > 4096)
-        throw Error(info_.path, "header", "the header length " + std::to_string(packetLength) + " is not plausible");
+        throw Error(info_.path, "header",
+                    "the header length " + std::to_string(packetLength) + " is not plausible");
     // The header may claim more than was read so far: the blocks start after it.
     fillTo(dataOffset);
     if (filled_ < dataOffset)
-        throw Error(info_.path, "header", "the file is cut short: it ends inside its " + std::to_string(dataOffset) +
-                                              "-byte header");
+        throw Error(info_.path, "header",
+                    "the file is cut short: it ends inside its " + std::to_string(dataOffset) +
+                        "-byte header");
     const unsigned hardware = h[4];
     const bool ax6 = hardware == 0x64;
     info_.device = ax6 ? "Axivity AX6" : "Axivity AX3";
@@ -151,7 +166,8 @@ void CwaReader::readHeader() {
     samplesPerBlock_ = ax6 && h[35] != 0x00 && h[35] != 0xFF ? 40 : 120;
     if (ax6 && h[35] != 0x00 && h[35] != 0xFF) {
         gyroRangeDps_ = 8000 >> (h[35] & 0x0F);
-        info_.metadata["gyroscope"] = std::to_string(gyroRangeDps_) + " dps, not used for calibration";
+        info_.metadata["gyroscope"] =
+            std::to_string(gyroRangeDps_) + " dps, not used for calibration";
     }
     // The annotation: URL-encoded name=value pairs, padded with spaces, NULs or 0xFF.
     std::string annotation(reinterpret_cast<const char*>(h + 64), 448);
@@ -166,7 +182,8 @@ void CwaReader::readHeader() {
             const std::string pair = annotation.substr(start, amp - start);
             const std::size_t eq = pair.find('=');
             if (eq != std::string::npos && eq > 0)
-                info_.metadata["annotation " + urlDecode(pair.substr(0, eq))] = urlDecode(pair.substr(eq + 1));
+                info_.metadata["annotation " + urlDecode(pair.substr(0, eq))] =
+                    urlDecode(pair.substr(eq + 1));
             start = amp + 1;
         }
     }
@@ -180,12 +197,15 @@ bool CwaReader::nextBlock(const unsigned char*& block) {
         filled_ -= position_;
         position_ = 0;
         while (filled_ < buffer_.size()) {
-            const std::size_t n = source_.read(reinterpret_cast<char*>(buffer_.data()) + filled_, buffer_.size() - filled_);
+            const std::size_t n = source_.read(reinterpret_cast<char*>(buffer_.data()) + filled_,
+                                               buffer_.size() - filled_);
             if (n == 0) break;
             filled_ += n;
         }
         if (filled_ < kBlock) {
-            if (filled_ > 0) info_.notes.push_back("The file ends in a partial block of " + std::to_string(filled_) + " bytes, ignored.");
+            if (filled_ > 0)
+                info_.notes.push_back("The file ends in a partial block of " +
+                                      std::to_string(filled_) + " bytes, ignored.");
             filled_ = 0;
             return false;
         }
@@ -201,7 +221,8 @@ bool CwaReader::decodeBlock(const unsigned char* b, DeviceBlock& block) {
     if (b[0] != 'A' || b[1] != 'X' || u16(b + 2) != 508) {
         // Unused sectors after the data read as 0xFF or 0x00; anything else is noted.
         bool blank = true;
-        for (std::size_t i = 0; i < kBlock && blank; ++i) blank = b[i] == 0xFF || b[i] == 0x00;
+        for (std::size_t i = 0; i < kBlock && blank; ++i)
+            blank = b[i] == 0xFF || b[i] == 0x00;
         blank ? ++blankRun_ : ++otherBlocks_;
         return false;
     }
@@ -209,7 +230,8 @@ bool CwaReader::decodeBlock(const unsigned char* b, DeviceBlock& block) {
     const bool veryOld = rateCode == 0;  // frequency at offset 26, no checksum
     if (!veryOld) {
         std::uint16_t sum = 0;
-        for (std::size_t i = 0; i < kBlock; i += 2) sum = static_cast<std::uint16_t>(sum + u16(b + i));
+        for (std::size_t i = 0; i < kBlock; i += 2)
+            sum = static_cast<std::uint16_t>(sum + u16(b + i));
         if (sum != 0) {
             ++checksumFailures_;
             if (failedBlocks_.size() < 20) failedBlocks_.push_back(index);
@@ -231,7 +253,8 @@ bool CwaReader::decodeBlock(const unsigned char* b, DeviceBlock& block) {
         const int frac = (fractional & 0x7FFF) << 1;  // 1/65536 s
         fraction = frac / 65536.0;
         // 64 bits: a very old block's rate is any 16-bit number, and 65534 * 65535 overflows int.
-        offset += static_cast<double>((static_cast<std::int64_t>(frac) * static_cast<std::int64_t>(fs)) >> 16);
+        offset += static_cast<double>(
+            (static_cast<std::int64_t>(frac) * static_cast<std::int64_t>(fs)) >> 16);
     }
     const double start = t + fraction - offset / fs;
 
@@ -239,8 +262,8 @@ bool CwaReader::decodeBlock(const unsigned char* b, DeviceBlock& block) {
     const std::size_t count = u16(b + 28);
     const bool packed = packing == 0;
     const std::size_t bytesPerSample = packed ? 4 : 2 * channels;
-    if ((packed && channels != 3) || (!packed && packing != 2) || (channels != 3 && channels != 6 && channels != 9) ||
-        count * bytesPerSample > 480) {
+    if ((packed && channels != 3) || (!packed && packing != 2) ||
+        (channels != 3 && channels != 6 && channels != 9) || count * bytesPerSample > 480) {
         ++badCounts_;
         return false;
     }
@@ -288,26 +311,38 @@ void CwaReader::finishNotes() {
     if (source_.cutShort()) info_.notes.push_back(text::ByteSource::kCutShortNote);
     if (checksumFailures_) {
         std::string list;
-        for (std::uint64_t i : failedBlocks_) list += (list.empty() ? "" : ", ") + std::to_string(i);
+        for (std::uint64_t i : failedBlocks_)
+            list += (list.empty() ? "" : ", ") + std::to_string(i);
         if (checksumFailures_ > failedBlocks_.size()) list += ", ...";
         info_.notes.push_back(std::to_string(checksumFailures_) +
-                              " blocks failed their checksum and were skipped (data blocks " + list + ").");
+                              " blocks failed their checksum and were skipped (data blocks " +
+                              list + ").");
     }
-    if (badTimestamps_) info_.notes.push_back(std::to_string(badTimestamps_) + " blocks with an impossible timestamp were skipped.");
-    if (badCounts_) info_.notes.push_back(std::to_string(badCounts_) + " blocks with an impossible sample layout were skipped.");
+    if (badTimestamps_)
+        info_.notes.push_back(std::to_string(badTimestamps_) +
+                              " blocks with an impossible timestamp were skipped.");
+    if (badCounts_)
+        info_.notes.push_back(std::to_string(badCounts_) +
+                              " blocks with an impossible sample layout were skipped.");
     if (blankInside_)
-        info_.notes.push_back(std::to_string(blankInside_) + " blank blocks (all zeros or erased) between data blocks were skipped.");
-    if (otherBlocks_) info_.notes.push_back(std::to_string(otherBlocks_) + " blocks that are not data blocks were skipped.");
+        info_.notes.push_back(
+            std::to_string(blankInside_) +
+            " blank blocks (all zeros or erased) between data blocks were skipped.");
+    if (otherBlocks_)
+        info_.notes.push_back(std::to_string(otherBlocks_) +
+                              " blocks that are not data blocks were skipped.");
     if (sequencer_.overlappingBlocksSkipped())
         info_.notes.push_back(std::to_string(sequencer_.overlappingBlocksSkipped()) +
                               " blocks starting before the previous block ended were skipped.");
     if (sequencer_.outOfLineBlocksDropped())
-        info_.notes.push_back(std::to_string(sequencer_.outOfLineBlocksDropped()) +
-                              " blocks whose time was out of line with the blocks around them (a minute or more "
-                              "off) were dropped, leaving gaps.");
+        info_.notes.push_back(
+            std::to_string(sequencer_.outOfLineBlocksDropped()) +
+            " blocks whose time was out of line with the blocks around them (a minute or more "
+            "off) were dropped, leaving gaps.");
     if (batteryFirstV_ >= 0) {
         char buf[64];
-        std::snprintf(buf, sizeof buf, "%.2f V at the start, %.2f V at the end", batteryFirstV_, batteryLastV_);
+        std::snprintf(buf, sizeof buf, "%.2f V at the start, %.2f V at the end", batteryFirstV_,
+                      batteryLastV_);
         info_.metadata["battery"] = buf;
     }
     info_.metadata["data_blocks"] = std::to_string(blockIndex_);
@@ -316,7 +351,9 @@ void CwaReader::finishNotes() {
 bool CwaReader::read(SampleChunk& chunk) {
     chunk.clear();
     if (finished_) return false;
-    chunk.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(1 << 16, estimatedSamples() + 1024)), true);
+    chunk.reserve(
+        static_cast<std::size_t>(std::min<std::uint64_t>(1 << 16, estimatedSamples() + 1024)),
+        true);
     const unsigned char* b;
     DeviceBlock block;
     while (chunk.size() < 60000) {
@@ -326,7 +363,8 @@ bool CwaReader::read(SampleChunk& chunk) {
             finished_ = true;
             if (samples_ == 0) {
                 std::string why;
-                for (const std::string& n : info_.notes) why += " " + n;
+                for (const std::string& n : info_.notes)
+                    why += " " + n;
                 throw Error(info_.path, "", "no readable data blocks." + why);
             }
             break;
@@ -345,8 +383,8 @@ bool CwaReader::read(SampleChunk& chunk) {
 }  // namespace
 
 bool looksLikeCwa(std::string_view h) {
-    return h.size() >= 4 && h[0] == 'M' && h[1] == 'D' && static_cast<unsigned char>(h[2]) == 0xFC &&
-           static_cast<unsigned char>(h[3]) == 0x03;
+    return h.size() >= 4 && h[0] == 'M' && h[1] == 'D' &&
+           static_cast<unsigned char>(h[2]) == 0xFC && static_cast<unsigned char>(h[3]) == 0x03;
 }
 
 std::unique_ptr<SampleReader> openCwa(const std::string& path, const ReadOptions& options) {

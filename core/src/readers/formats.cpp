@@ -32,21 +32,28 @@ bool looksLikeText(std::string_view s) {
 
 bool isGt3x(const std::string& path, std::string_view head) {
     if (!startsWith(head, "PK\x03\x04")) return false;
-    if (text::isGzip(path)) throw Error(path, "", "a gzip-compressed .gt3x archive", "decompress it first (gunzip)");
+    if (text::isGzip(path))
+        throw Error(path, "", "a gzip-compressed .gt3x archive", "decompress it first (gunzip)");
     return true;
 }
 
-bool isCwa(const std::string&, std::string_view head) { return readers::looksLikeCwa(head); }
+bool isCwa(const std::string&, std::string_view head) {
+    return readers::looksLikeCwa(head);
+}
 
 bool isGeneactivBin(const std::string& path, std::string_view head) {
     const std::string kind = readers::geneactivKind(head);
     if (kind == "genea")
-        throw Error(path, "", "an old Unilever GENEA file (binary, first line 'GENEA/...'), not a GENEActiv .bin",
-                    "this older device's format is not supported");
+        throw Error(
+            path, "",
+            "an old Unilever GENEA file (binary, first line 'GENEA/...'), not a GENEActiv .bin",
+            "this older device's format is not supported");
     return kind == "geneactiv";
 }
 
-bool isActilifeCsv(const std::string&, std::string_view head) { return readers::looksLikeActilifeCsv(head); }
+bool isActilifeCsv(const std::string&, std::string_view head) {
+    return readers::looksLikeActilifeCsv(head);
+}
 
 bool isText(const std::string&, std::string_view head) {
     return looksLikeText(head.substr(0, std::min<std::size_t>(head.size(), 2048)));
@@ -60,10 +67,34 @@ std::unique_ptr<SampleReader> openPlainCsv(const std::string& path, const ReadOp
 
 const std::vector<RecordingFormat>& recordingFormats() {
     static const std::vector<RecordingFormat> formats{
-        {"gt3x", "ActiGraph .gt3x", {"gt3x"}, {}, "application/x-actigraph-gt3x", isGt3x, readers::openGt3x},
-        {"cwa", "Axivity .cwa", {"cwa", "cwa.gz"}, {}, "application/x-axivity-cwa", isCwa, readers::openCwa},
-        {"bin", "GENEActiv .bin", {"bin"}, {}, "application/x-geneactiv-bin", isGeneactivBin, readers::openGeneactiv},
-        {"actilife-csv", "ActiLife CSV", {"csv", "csv.gz"}, {}, "text/csv", isActilifeCsv, readers::openActilifeCsv},
+        {"gt3x",
+         "ActiGraph .gt3x",
+         {"gt3x"},
+         {},
+         "application/x-actigraph-gt3x",
+         isGt3x,
+         readers::openGt3x},
+        {"cwa",
+         "Axivity .cwa",
+         {"cwa", "cwa.gz"},
+         {},
+         "application/x-axivity-cwa",
+         isCwa,
+         readers::openCwa},
+        {"bin",
+         "GENEActiv .bin",
+         {"bin"},
+         {},
+         "application/x-geneactiv-bin",
+         isGeneactivBin,
+         readers::openGeneactiv},
+        {"actilife-csv",
+         "ActiLife CSV",
+         {"csv", "csv.gz"},
+         {},
+         "text/csv",
+         isActilifeCsv,
+         readers::openActilifeCsv},
         {"csv", "plain CSV", {"csv", "csv.gz"}, {"txt"}, "text/csv", isText, openPlainCsv},
     };
     return formats;
@@ -96,7 +127,8 @@ const RecordingFormat& detectFormat(const std::string& path) {
     if (head.empty()) throw Error(path, "", "the file is empty");
     for (const RecordingFormat& f : recordingFormats())
         if (f.matches(path, head)) return f;
-    throw Error(path, "", "not a recording accelcal knows", "accelcal reads " + formatDescriptions());
+    throw Error(path, "", "not a recording accelcal knows",
+                "accelcal reads " + formatDescriptions());
 }
 
 bool looksLikeRecordingFile(const std::string& path, std::string& whyNot) {
@@ -107,7 +139,8 @@ bool looksLikeRecordingFile(const std::string& path, std::string& whyNot) {
     }
     const std::string head = text::peekBytes(path, 4096);
     std::string_view first(head);
-    while (!first.empty() && (first.front() == '\n' || first.front() == '\r')) first.remove_prefix(1);
+    while (!first.empty() && (first.front() == '\n' || first.front() == '\r'))
+        first.remove_prefix(1);
     first = first.substr(0, first.find_first_of("\r\n"));
     for (const char delimiter : {',', ';', '\t'}) {
         const std::vector<std::string_view> fields = readers::splitFields(first, delimiter);
@@ -115,17 +148,22 @@ bool looksLikeRecordingFile(const std::string& path, std::string& whyNot) {
         int axes = 0, numbers = 0;
         for (const std::string_view f : fields) {
             const readers::ColumnMeaning m = readers::classifyColumnName(f);
-            axes += m == readers::ColumnMeaning::X || m == readers::ColumnMeaning::Y || m == readers::ColumnMeaning::Z;
+            axes += m == readers::ColumnMeaning::X || m == readers::ColumnMeaning::Y ||
+                    m == readers::ColumnMeaning::Z;
             double v;
             numbers += std::from_chars(f.data(), f.data() + f.size(), v).ec == std::errc();
         }
         if (axes > 0 || numbers >= 3) return true;
     }
-    whyNot = "its first line names no x, y or z column and holds fewer than three numbers: not a recording";
+    whyNot =
+        "its first line names no x, y or z column and holds fewer than three numbers: not a "
+        "recording";
     return false;
 }
 
-std::string firstBytes(const std::string& path, std::size_t count) { return text::peekBytes(path, count); }
+std::string firstBytes(const std::string& path, std::size_t count) {
+    return text::peekBytes(path, count);
+}
 
 std::unique_ptr<SampleReader> openRecording(const std::string& path, const ReadOptions& options) {
     return detectFormat(path).open(path, options);

@@ -22,8 +22,10 @@ constexpr double kSmallestGain = 100, kLargestOffset = 1e6, kHighestRateHz = 100
 // "Key:Value" with the value's padding (spaces, NULs) removed; key "" when no colon.
 std::pair<std::string_view, std::string_view> keyValue(std::string_view line) {
     auto clean = [](std::string_view s) {
-        while (!s.empty() && (s.front() == ' ' || s.front() == '\0' || s.front() == '\t')) s.remove_prefix(1);
-        while (!s.empty() && (s.back() == ' ' || s.back() == '\0' || s.back() == '\t' || s.back() == '\r'))
+        while (!s.empty() && (s.front() == ' ' || s.front() == '\0' || s.front() == '\t'))
+            s.remove_prefix(1);
+        while (!s.empty() &&
+               (s.back() == ' ' || s.back() == '\0' || s.back() == '\t' || s.back() == '\r'))
             s.remove_suffix(1);
         return s;
     };
@@ -55,10 +57,14 @@ bool pageTime(std::string_view s, double& seconds) {
 
 constexpr std::array<signed char, 256> hexTable() {
     std::array<signed char, 256> t{};
-    for (auto& v : t) v = -1;
-    for (int c = '0'; c <= '9'; ++c) t[c] = static_cast<signed char>(c - '0');
-    for (int c = 'A'; c <= 'F'; ++c) t[c] = static_cast<signed char>(c - 'A' + 10);
-    for (int c = 'a'; c <= 'f'; ++c) t[c] = static_cast<signed char>(c - 'a' + 10);
+    for (auto& v : t)
+        v = -1;
+    for (int c = '0'; c <= '9'; ++c)
+        t[c] = static_cast<signed char>(c - '0');
+    for (int c = 'A'; c <= 'F'; ++c)
+        t[c] = static_cast<signed char>(c - 'A' + 10);
+    for (int c = 'a'; c <= 'f'; ++c)
+        t[c] = static_cast<signed char>(c - 'a' + 10);
     return t;
 }
 constexpr auto kHex = hexTable();
@@ -76,7 +82,9 @@ public:
     const RecordingInfo& info() const override { return info_; }
     bool read(SampleChunk& chunk) override;
     double fractionRead() const override { return lines_.fractionRead(); }
-    std::uint64_t estimatedSamples() const override { return lines_.estimatedLines() / 10 * kSamplesPerPage; }
+    std::uint64_t estimatedSamples() const override {
+        return lines_.estimatedLines() / 10 * kSamplesPerPage;
+    }
 
 private:
     void readHeader();
@@ -126,7 +134,8 @@ void GeneactivReader::checkRateAgainstPageTimes() {
     std::string_view line;
     std::vector<double> times;  // page times, in order
     // Pages take about 10 lines; a damaged file without page times is not read to its end.
-    for (int lines = 0; lines < 100 + 12 * kPages && times.size() < kPages && scan.next(line); ++lines) {
+    for (int lines = 0; lines < 100 + 12 * kPages && times.size() < kPages && scan.next(line);
+         ++lines) {
         const auto [key, value] = keyValue(line);
         double t;
         if (key == "Page Time" && pageTime(value, t)) times.push_back(t);
@@ -136,7 +145,8 @@ void GeneactivReader::checkRateAgainstPageTimes() {
     // The longest run of pages whose times step forward alike (a gap or a glitch ends a run).
     if (times.size() < 3) return;
     std::vector<double> steps;
-    for (std::size_t i = 1; i < times.size(); ++i) steps.push_back(times[i] - times[i - 1]);
+    for (std::size_t i = 1; i < times.size(); ++i)
+        steps.push_back(times[i] - times[i - 1]);
     std::vector<double> sorted = steps;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const double typical = sorted[sorted.size() / 2];
@@ -144,7 +154,8 @@ void GeneactivReader::checkRateAgainstPageTimes() {
     std::size_t bestFrom = 0, bestPages = 0;
     for (std::size_t from = 0; from < steps.size();) {
         std::size_t to = from;
-        while (to < steps.size() && steps[to] > 0.5 * typical && steps[to] < 2 * typical) ++to;
+        while (to < steps.size() && steps[to] > 0.5 * typical && steps[to] < 2 * typical)
+            ++to;
         if (to - from > bestPages) bestFrom = from, bestPages = to - from;
         from = to + 1;
     }
@@ -158,7 +169,8 @@ void GeneactivReader::checkRateAgainstPageTimes() {
         return;
     }
     std::snprintf(buf, sizeof buf,
-                  "The header's Measurement Frequency, %g Hz, is %.0f %% off what the page times show, %.4g Hz: "
+                  "The header's Measurement Frequency, %g Hz, is %.0f %% off what the page times "
+                  "show, %.4g Hz: "
                   "the page times were used.",
                   info_.nominalRateHz, std::fabs(off) * 100, measured);
     info_.notes.push_back(buf);
@@ -174,7 +186,8 @@ void GeneactivReader::readHeader() {
         if (first) {
             first = false;
             if (value != "Device Identity")
-                throw Error(info_.path, "line 1", "not a GENEActiv .bin file (it does not begin with 'Device Identity')");
+                throw Error(info_.path, "line 1",
+                            "not a GENEActiv .bin file (it does not begin with 'Device Identity')");
         }
         if (key.empty() && value == "Recorded Data") {
             pendingPage_ = true;
@@ -188,35 +201,45 @@ void GeneactivReader::readHeader() {
     };
     if (!header_.count("x gain") || !header_.count("Measurement Frequency") ||
         (!pendingPage_ && !header_.count("Number of Pages")))
-        throw Error(info_.path, "header", "the header is cut short: it lacks the calibration data or the rate");
+        throw Error(info_.path, "header",
+                    "the header is cut short: it lacks the calibration data or the rate");
     const std::string type = get("Device Type");
     if (!type.empty() && type.find("GENEActiv") == std::string::npos)
         throw Error(info_.path, "header", "the device type is '" + type + "', not GENEActiv",
-                    "accelcal reads GENEActiv .bin files; this layout from another device is not supported");
+                    "accelcal reads GENEActiv .bin files; this layout from another device is not "
+                    "supported");
     const char* axes[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
         double g = 0, o = 0;
-        if (!number(get(std::string(axes[a]) + " gain"), g) || g == 0 || !number(get(std::string(axes[a]) + " offset"), o))
-            throw Error(info_.path, "header", std::string("the calibration data for ") + axes[a] + " are missing or zero");
+        if (!number(get(std::string(axes[a]) + " gain"), g) || g == 0 ||
+            !number(get(std::string(axes[a]) + " offset"), o))
+            throw Error(
+                info_.path, "header",
+                std::string("the calibration data for ") + axes[a] + " are missing or zero");
         // Devices write gains near 25600 (LSB per 100 g) and offsets of a few hundred; a
         // gain that would turn the 12-bit samples into thousands of g is damage.
         if (!(std::fabs(g) >= kSmallestGain) || !(std::fabs(o) <= kLargestOffset))
-            throw Error(info_.path, "header", std::string("the calibration data for ") + axes[a] + " (gain " +
-                                                  get(std::string(axes[a]) + " gain") + ", offset " +
-                                                  get(std::string(axes[a]) + " offset") + ") are not plausible");
+            throw Error(info_.path, "header",
+                        std::string("the calibration data for ") + axes[a] + " (gain " +
+                            get(std::string(axes[a]) + " gain") + ", offset " +
+                            get(std::string(axes[a]) + " offset") + ") are not plausible");
         gain_[a] = g;
         offset_[a] = o;
     }
     if (!number(get("Measurement Frequency"), info_.nominalRateHz) || !(info_.nominalRateHz > 0) ||
         info_.nominalRateHz > kHighestRateHz)
-        throw Error(info_.path, "header", "the measurement frequency '" + get("Measurement Frequency") + "' is not a rate");
-    info_.device = "GENEActiv" + (get("Device Model").empty() ? std::string() : " " + get("Device Model"));
+        throw Error(
+            info_.path, "header",
+            "the measurement frequency '" + get("Measurement Frequency") + "' is not a rate");
+    info_.device =
+        "GENEActiv" + (get("Device Model").empty() ? std::string() : " " + get("Device Model"));
     info_.serial = get("Device Unique Serial Code");
     const std::string zone = get("Time Zone");
     info_.timeZone = zone.empty() ? "local time, zone unknown" : "local time (" + zone + ")";
-    for (const char* k : {"Device Firmware Version", "Calibration Date", "Accelerometer Range", "Measurement Period",
-                          "Start Time", "Time Zone", "Device Location Code", "Subject Code", "Study Code",
-                          "Study Centre", "Number of Pages", "Extract Notes", "Config Notes", "Handedness Code"})
+    for (const char* k : {"Device Firmware Version", "Calibration Date", "Accelerometer Range",
+                          "Measurement Period", "Start Time", "Time Zone", "Device Location Code",
+                          "Subject Code", "Study Code", "Study Centre", "Number of Pages",
+                          "Extract Notes", "Config Notes", "Handedness Code"})
         if (!get(k).empty()) info_.metadata[k] = get(k);
     if (!pendingPage_) throw Error(info_.path, "", "the file holds no data pages");
 }
@@ -275,7 +298,8 @@ bool GeneactivReader::readPage(SampleChunk& chunk) {
     }
     const float pageTemperature = static_cast<float>(std::isnan(temperature) ? 0 : temperature);
     for (std::size_t i = 0; i < count; ++i) {
-        const unsigned char* s = reinterpret_cast<const unsigned char*>(hex.data()) + i * kHexPerSample;
+        const unsigned char* s =
+            reinterpret_cast<const unsigned char*>(hex.data()) + i * kHexPerSample;
         float g[3];
         for (int a = 0; a < 3; ++a) {
             const int h0 = kHex[s[3 * a]], h1 = kHex[s[3 * a + 1]], h2 = kHex[s[3 * a + 2]];
@@ -299,22 +323,27 @@ bool GeneactivReader::readPage(SampleChunk& chunk) {
 bool GeneactivReader::read(SampleChunk& chunk) {
     chunk.clear();
     if (finished_) return false;
-    chunk.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(1 << 16, estimatedSamples() + 1024)), true);
+    chunk.reserve(
+        static_cast<std::size_t>(std::min<std::uint64_t>(1 << 16, estimatedSamples() + 1024)),
+        true);
     while (chunk.size() < 60000) {
         if (!readPage(chunk)) {
             finished_ = true;
             if (!cutPage_.empty()) info_.notes.push_back(cutPage_);
             if (lines_.cutShort()) info_.notes.push_back(text::ByteSource::kCutShortNote);
             if (skippedPages_)
-                info_.notes.push_back(std::to_string(skippedPages_) + " pages without a readable time or data were skipped.");
+                info_.notes.push_back(std::to_string(skippedPages_) +
+                                      " pages without a readable time or data were skipped.");
             if (gapsFound_)
-                info_.notes.push_back(std::to_string(gapsFound_) + " times a page began more than 3 s after the "
+                info_.notes.push_back(std::to_string(gapsFound_) +
+                                      " times a page began more than 3 s after the "
                                       "samples before it: gaps in the recording.");
             double claimed = 0;
             auto it = info_.metadata.find("Number of Pages");
-            if (it != info_.metadata.end() && number(it->second, claimed) && claimed > static_cast<double>(pages_))
-                info_.notes.push_back("The header claims " + it->second + " pages; the file holds " +
-                                      std::to_string(pages_) + ".");
+            if (it != info_.metadata.end() && number(it->second, claimed) &&
+                claimed > static_cast<double>(pages_))
+                info_.notes.push_back("The header claims " + it->second +
+                                      " pages; the file holds " + std::to_string(pages_) + ".");
             if (samples_ == 0) throw Error(info_.path, "", "the file holds no data pages");
             break;
         }

@@ -32,9 +32,13 @@ class ZipEntry {
 public:
     ZipEntry(zip_t* archive, zip_int64_t index, std::string path) : path_(std::move(path)) {
         file_ = zip_fopen_index(archive, static_cast<zip_uint64_t>(index), 0);
-        if (!file_) throw Error(path_, "", std::string("cannot open an entry of the archive: ") + zip_strerror(archive));
+        if (!file_)
+            throw Error(
+                path_, "",
+                std::string("cannot open an entry of the archive: ") + zip_strerror(archive));
         zip_stat_t st;
-        if (zip_stat_index(archive, static_cast<zip_uint64_t>(index), 0, &st) == 0 && (st.valid & ZIP_STAT_SIZE))
+        if (zip_stat_index(archive, static_cast<zip_uint64_t>(index), 0, &st) == 0 &&
+            (st.valid & ZIP_STAT_SIZE))
             size_ = st.size;
     }
     ~ZipEntry() {
@@ -46,11 +50,14 @@ public:
     std::size_t read(unsigned char* buffer, std::size_t capacity) {
         const zip_int64_t n = zip_fread(file_, buffer, capacity);
         if (n < 0)
-            throw Error(path_, "", std::string("the archive is damaged: ") + zip_file_strerror(file_));
+            throw Error(path_, "",
+                        std::string("the archive is damaged: ") + zip_file_strerror(file_));
         consumed_ += static_cast<std::uint64_t>(n);
         return static_cast<std::size_t>(n);
     }
-    double fraction() const { return size_ ? std::min(1.0, double(consumed_) / double(size_)) : 1.0; }
+    double fraction() const {
+        return size_ ? std::min(1.0, double(consumed_) / double(size_)) : 1.0;
+    }
     std::uint64_t size() const { return size_; }
 
 private:
@@ -61,8 +68,8 @@ private:
 
 // A metadata entry (info.txt is a few hundred bytes) read up to maxBytes: a damaged or
 // hostile archive can inflate it to gigabytes. cut: whether it held more.
-std::string readMetadataEntry(zip_t* archive, zip_int64_t index, const std::string& path, std::size_t maxBytes,
-                              bool& cut) {
+std::string readMetadataEntry(zip_t* archive, zip_int64_t index, const std::string& path,
+                              std::size_t maxBytes, bool& cut) {
     ZipEntry entry(archive, index, path);
     std::string text;
     unsigned char buf[4096];
@@ -89,7 +96,9 @@ constexpr double kMaxFillS = 24 * 3600;
 constexpr double kOutOfLineS = 24 * 3600;
 
 // The samples an ACTIVITY (12-bit, 9 bytes per 2 samples) or ACTIVITY2 (6 bytes) record holds.
-std::size_t activitySamples(std::size_t bytes, bool twelveBit) { return twelveBit ? bytes * 2 / 9 : bytes / 6; }
+std::size_t activitySamples(std::size_t bytes, bool twelveBit) {
+    return twelveBit ? bytes * 2 / 9 : bytes / 6;
+}
 
 // log.bin records one second each, so the samples in its ACTIVITY records are its rate:
 // the most common count among the first full ones (0 when there are none). info.txt can
@@ -97,7 +106,8 @@ std::size_t activitySamples(std::size_t bytes, bool twelveBit) { return twelveBi
 std::size_t recordsRate(ZipEntry& entry) {
     std::vector<unsigned char> data(1 << 18);
     std::size_t filled = 0;
-    for (std::size_t n; filled < data.size() && (n = entry.read(data.data() + filled, data.size() - filled)) > 0;)
+    for (std::size_t n;
+         filled < data.size() && (n = entry.read(data.data() + filled, data.size() - filled)) > 0;)
         filled += n;
     std::map<std::size_t, int> counts;
     int records = 0;
@@ -109,7 +119,8 @@ std::size_t recordsRate(ZipEntry& entry) {
             continue;
         }
         unsigned char x = 0;
-        for (std::size_t k = 0; k < 8 + n; ++k) x ^= r[k];
+        for (std::size_t k = 0; k < 8 + n; ++k)
+            x ^= r[k];
         if (static_cast<unsigned char>(~x) != r[8 + n]) {
             ++i;
             continue;
@@ -135,11 +146,13 @@ std::map<std::string, std::string> parseInfo(std::string text) {
         std::size_t end = text.find('\n', start);
         if (end == std::string::npos) end = text.size();
         std::string line = text.substr(start, end - start);
-        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+            line.pop_back();
         const std::size_t colon = line.find(':');
         if (colon != std::string::npos) {
             std::string value = line.substr(colon + 1);
-            while (!value.empty() && value.front() == ' ') value.erase(0, 1);
+            while (!value.empty() && value.front() == ' ')
+                value.erase(0, 1);
             keys[line.substr(0, colon)] = value;
         }
         start = end + 1;
@@ -165,7 +178,9 @@ bool ticksToSeconds(const std::string& text, double& seconds) {
 
 // ActiLife writes g rounded to 3 decimals, half away from zero; so does read.gt3x, and
 // GGIR's test values depend on it (docs/formats.md 3.3).
-float toG(int raw, double scale) { return static_cast<float>(std::round(raw / scale * 1000.0) / 1000.0); }
+float toG(int raw, double scale) {
+    return static_cast<float>(std::round(raw / scale * 1000.0) / 1000.0);
+}
 
 // The "SSP" float of PARAMETERS: signed 8-bit exponent, signed 24-bit significand.
 double sspFloat(std::uint32_t v) {
@@ -189,10 +204,12 @@ public:
     bool read(SampleChunk& chunk) override;
     double fractionRead() const override { return entry_ ? entry_->fraction() : 1.0; }
     std::uint64_t estimatedSamples() const override {
-        // log.bin: a record of 9 + 6 * rate bytes per second (at most); activity.bin: 4.5 bytes per sample.
+        // log.bin: a record of 9 + 6 * rate bytes per second (at most); activity.bin: 4.5 bytes per
+        // sample.
         if (!entry_) return 0;
         const double bytes = static_cast<double>(entry_->size());
-        return static_cast<std::uint64_t>(logFormat_ ? bytes / (9 + 4.5 * rateHz_) * rateHz_ * 1.5 : bytes / 4.5);
+        return static_cast<std::uint64_t>(logFormat_ ? bytes / (9 + 4.5 * rateHz_) * rateHz_ * 1.5
+                                                     : bytes / 4.5);
     }
 
 private:
@@ -200,8 +217,10 @@ private:
     bool readLogRecords(SampleChunk& chunk);
     bool readActivityBin(SampleChunk& chunk);
     /// false: not consumed, the seconds before it are filled first.
-    bool activity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk);
-    void decodeActivity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk);
+    bool activity(const unsigned char* p, std::size_t n, double second, bool twelveBit,
+                  SampleChunk& chunk);
+    void decodeActivity(const unsigned char* p, std::size_t n, double second, bool twelveBit,
+                        SampleChunk& chunk);
     /// Emits the pending fill while the chunk has room; true when some is left.
     bool emitPendingFill(SampleChunk& chunk);
     void emit(double timeS, Sample s, SampleChunk& chunk);
@@ -215,7 +234,7 @@ private:
     std::string path_;
     std::unique_ptr<zip_t, Discard> archive_;
     std::unique_ptr<ZipEntry> entry_;  // after archive_: closed before it
-    bool logFormat_ = true;  // log.bin (v2) or activity.bin (v1)
+    bool logFormat_ = true;            // log.bin (v2) or activity.bin (v1)
     RecordingInfo info_;
     double rateHz_ = 30, scale_ = 256;
     bool fillIdleSleep_ = true;
@@ -223,13 +242,15 @@ private:
     std::size_t position_ = 0, filled_ = 0;
     bool eof_ = false, finished_ = false;
     // log.bin state
-    double nextSecond_ = std::numeric_limits<double>::quiet_NaN();  // second after the last ACTIVITY
+    double nextSecond_ =
+        std::numeric_limits<double>::quiet_NaN();  // second after the last ACTIVITY
     Sample last_;
     bool haveLast_ = false;
     bool sleptSinceActivity_ = false;
     bool lastIsUsbZero_ = false;
     std::uint64_t awakeFilledSamples_ = 0;
-    std::uint64_t samples_ = 0, filledSamples_ = 0, checksumErrors_ = 0, usbEvents_ = 0, sleepPeriods_ = 0;
+    std::uint64_t samples_ = 0, filledSamples_ = 0, checksumErrors_ = 0, usbEvents_ = 0,
+                  sleepPeriods_ = 0;
     std::uint64_t imuRecords_ = 0, scaleChangedLate_ = 0;
     double fillFromS_ = 0, fillToS_ = 0;  // seconds still to fill with the last sample
     std::uint64_t backwardsRecords_ = 0, outOfLineRecords_ = 0, unfilledGaps_ = 0, longRecords_ = 0;
@@ -244,7 +265,7 @@ private:
     // activity.bin state
     double startS_ = 0;
     std::uint64_t streamIndex_ = 0;
-    std::uint64_t zeroRun_ = 0;  // all-zero samples held back (trailing zeros are padding)
+    std::uint64_t zeroRun_ = 0;       // all-zero samples held back (trailing zeros are padding)
     std::uint64_t zeroRunStart_ = 0;  // the stream index of the first of them
     std::uint64_t zerosDropped_ = 0;  // in runs too long to be data
 };
@@ -266,28 +287,36 @@ Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
         zip_error_fini(&ze);
         throw Error(path, "", "not a readable .gt3x (zip) archive: " + why,
                     error == ZIP_ER_NOZIP || error == ZIP_ER_INCONS
-                        ? "a zip keeps its table of contents at its end, so a file cut short cannot be opened: "
+                        ? "a zip keeps its table of contents at its end, so a file cut short "
+                          "cannot be opened: "
                           "copy it again from the device or the original"
                         : "");
     }
-    const zip_int64_t infoIndex = zip_name_locate(archive_.get(), "info.txt", ZIP_FL_NOCASE | ZIP_FL_NODIR);
-    const zip_int64_t logIndex = zip_name_locate(archive_.get(), "log.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
-    const zip_int64_t activityIndex = zip_name_locate(archive_.get(), "activity.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
+    const zip_int64_t infoIndex =
+        zip_name_locate(archive_.get(), "info.txt", ZIP_FL_NOCASE | ZIP_FL_NODIR);
+    const zip_int64_t logIndex =
+        zip_name_locate(archive_.get(), "log.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
+    const zip_int64_t activityIndex =
+        zip_name_locate(archive_.get(), "activity.bin", ZIP_FL_NOCASE | ZIP_FL_NODIR);
     if (infoIndex < 0) throw Error(path, "", "the .gt3x archive has no info.txt");
     if (logIndex < 0 && activityIndex < 0)
         throw Error(path, "", "the .gt3x archive has neither log.bin nor activity.bin: no samples");
     logFormat_ = logIndex >= 0;
 
     bool infoCut = false;
-    const auto keys = parseInfo(readMetadataEntry(archive_.get(), infoIndex, path, kMaxInfoBytes, infoCut));
+    const auto keys =
+        parseInfo(readMetadataEntry(archive_.get(), infoIndex, path, kMaxInfoBytes, infoCut));
     if (infoCut)
-        info_.notes.push_back("info.txt holds more than 1 MiB (it has a few hundred bytes): only its first MiB was read.");
+        info_.notes.push_back(
+            "info.txt holds more than 1 MiB (it has a few hundred bytes): only its first MiB was "
+            "read.");
     auto get = [&](const char* k) {
         auto it = keys.find(k);
         return it == keys.end() ? std::string() : it->second;
     };
     info_.serial = get("Serial Number");
-    info_.device = "ActiGraph " + (get("Device Type").empty() ? std::string("GT3X") : get("Device Type"));
+    info_.device =
+        "ActiGraph " + (get("Device Type").empty() ? std::string("GT3X") : get("Device Type"));
     if (!number(get("Sample Rate"), rateHz_) || !(rateHz_ > 0) || rateHz_ > 1000)
         throw Error(path, "info.txt", "the sample rate '" + get("Sample Rate") + "' is not a rate");
     info_.headerRateHz = rateHz_;
@@ -295,10 +324,13 @@ Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
     if (logFormat_) {
         ZipEntry probe(archive_.get(), logIndex, path);
         const std::size_t perRecord = recordsRate(probe);
-        if (perRecord > 0 && perRecord <= 1000 && std::fabs(static_cast<double>(perRecord) - rateHz_) > 0.5) {
+        if (perRecord > 0 && perRecord <= 1000 &&
+            std::fabs(static_cast<double>(perRecord) - rateHz_) > 0.5) {
             char buf[200];
-            std::snprintf(buf, sizeof buf, "info.txt says %g Hz, but the records hold %zu samples a second: %zu Hz used.",
-                          rateHz_, perRecord, perRecord);
+            std::snprintf(
+                buf, sizeof buf,
+                "info.txt says %g Hz, but the records hold %zu samples a second: %zu Hz used.",
+                rateHz_, perRecord, perRecord);
             info_.notes.push_back(buf);
             rateHz_ = static_cast<double>(perRecord);
             info_.rateSource = "the records' samples per second (info.txt's Sample Rate disagrees)";
@@ -313,19 +345,25 @@ Gt3xReader::Gt3xReader(const std::string& path, const ReadOptions& options)
     double s;
     if (logFormat_ && number(get("Acceleration Scale"), s) && s > 0) scale_ = s;
     const std::string zone = get("TimeZone");
-    info_.timeZone = zone.empty() ? "local time, zone unknown" : "local time (UTC" + std::string(zone[0] == '-' ? "" : "+") + zone + ")";
-    for (const char* k : {"Device Type", "Firmware", "Battery Voltage", "Board Revision", "Unexpected Resets",
-                          "Acceleration Scale", "Acceleration Min", "Acceleration Max", "TimeZone", "Limb", "Side",
-                          "Dominance", "Subject Name", "Sex", "Height", "Mass", "Age"})
+    info_.timeZone = zone.empty()
+                         ? "local time, zone unknown"
+                         : "local time (UTC" + std::string(zone[0] == '-' ? "" : "+") + zone + ")";
+    for (const char* k :
+         {"Device Type", "Firmware", "Battery Voltage", "Board Revision", "Unexpected Resets",
+          "Acceleration Scale", "Acceleration Min", "Acceleration Max", "TimeZone", "Limb", "Side",
+          "Dominance", "Subject Name", "Sex", "Height", "Mass", "Age"})
         if (!get(k).empty()) info_.metadata[k] = get(k);
     for (const char* k : {"Start Date", "Stop Date", "Last Sample Time", "Download Date"}) {
         double t;
         if (ticksToSeconds(get(k), t)) info_.metadata[k] = formatIsoDateTime(t, 0);
     }
-    info_.metadata["container"] = logFormat_ ? "log.bin (current format)" : "activity.bin (NHANES format)";
+    info_.metadata["container"] =
+        logFormat_ ? "log.bin (current format)" : "activity.bin (NHANES format)";
     if (!logFormat_ && !ticksToSeconds(get("Start Date"), startS_))
-        throw Error(path, "info.txt", "the start date is missing: the samples of activity.bin cannot be timed");
-    entry_ = std::make_unique<ZipEntry>(archive_.get(), logFormat_ ? logIndex : activityIndex, path);
+        throw Error(path, "info.txt",
+                    "the start date is missing: the samples of activity.bin cannot be timed");
+    entry_ =
+        std::make_unique<ZipEntry>(archive_.get(), logFormat_ ? logIndex : activityIndex, path);
     // Room for the largest record (8 + 65535 + 1 bytes), up to 1 MiB for a large log.
     buffer_.resize(std::clamp<std::uint64_t>(entry_->size() + 1, 8 + 65536 + 1, 1 << 20));
 }
@@ -355,7 +393,8 @@ void Gt3xReader::emit(double timeS, Sample s, SampleChunk& chunk) {
 bool Gt3xReader::emitPendingFill(SampleChunk& chunk) {
     const std::size_t perSecond = static_cast<std::size_t>(std::lround(rateHz_));
     while (fillFromS_ < fillToS_ && chunk.size() < 60000) {
-        for (std::size_t i = 0; i < perSecond; ++i) emit(fillFromS_ + static_cast<double>(i) / rateHz_, last_, chunk);
+        for (std::size_t i = 0; i < perSecond; ++i)
+            emit(fillFromS_ + static_cast<double>(i) / rateHz_, last_, chunk);
         filledSamples_ += perSecond;
         if (!sleptSinceActivity_) awakeFilledSamples_ += perSecond;
         fillFromS_ += 1;
@@ -364,7 +403,8 @@ bool Gt3xReader::emitPendingFill(SampleChunk& chunk) {
 }
 
 // One ACTIVITY (12-bit, y x z) or ACTIVITY2 (int16, x y z) record: one second of samples.
-bool Gt3xReader::activity(const unsigned char* p, std::size_t n, double second, bool twelveBit, SampleChunk& chunk) {
+bool Gt3xReader::activity(const unsigned char* p, std::size_t n, double second, bool twelveBit,
+                          SampleChunk& chunk) {
     // A record held for being far after the one before: this one decides. Back in line
     // with the records before it, the held one was the glitch; otherwise the recording
     // really jumped, and the held one goes first.
@@ -405,8 +445,8 @@ bool Gt3xReader::activity(const unsigned char* p, std::size_t n, double second, 
     return true;
 }
 
-void Gt3xReader::decodeActivity(const unsigned char* p, std::size_t n, double second, bool twelveBit,
-                                SampleChunk& chunk) {
+void Gt3xReader::decodeActivity(const unsigned char* p, std::size_t n, double second,
+                                bool twelveBit, SampleChunk& chunk) {
     if (n == 1) {  // a USB connection event: no samples, and a zero "last sample"
         ++usbEvents_;
         lastIsUsbZero_ = true;
@@ -418,21 +458,24 @@ void Gt3xReader::decodeActivity(const unsigned char* p, std::size_t n, double se
     sleptSinceActivity_ = false;
     const std::size_t count = activitySamples(n, twelveBit);
     // A record holds one second: more samples than the rate are kept, spread over it.
-    const double period = count > static_cast<std::size_t>(std::lround(rateHz_)) ? 1.0 / static_cast<double>(count)
-                                                                                 : 1.0 / rateHz_;
+    const double period = count > static_cast<std::size_t>(std::lround(rateHz_))
+                              ? 1.0 / static_cast<double>(count)
+                              : 1.0 / rateHz_;
     if (count > static_cast<std::size_t>(std::lround(rateHz_))) ++longRecords_;
     for (std::size_t k = 0; k < count; ++k) {
         int v[3];
         if (twelveBit) {
             for (int c = 0; c < 3; ++c) {
                 const std::size_t bit = (3 * k + static_cast<std::size_t>(c)) * 12, i = bit / 8;
-                int raw = (bit % 8 == 0) ? (p[i] << 4 | p[i + 1] >> 4) : ((p[i] & 0x0F) << 8 | p[i + 1]);
+                int raw =
+                    (bit % 8 == 0) ? (p[i] << 4 | p[i + 1] >> 4) : ((p[i] & 0x0F) << 8 | p[i + 1]);
                 if (raw & 0x800) raw -= 0x1000;
                 v[c] = raw;
             }
             std::swap(v[0], v[1]);  // stored y, x, z
         } else {
-            for (int c = 0; c < 3; ++c) v[c] = static_cast<std::int16_t>(p[6 * k + 2 * c] | p[6 * k + 2 * c + 1] << 8);
+            for (int c = 0; c < 3; ++c)
+                v[c] = static_cast<std::int16_t>(p[6 * k + 2 * c] | p[6 * k + 2 * c + 1] << 8);
         }
         last_ = {toG(v[0], scale_), toG(v[1], scale_), toG(v[2], scale_)};
         haveLast_ = true;
@@ -459,8 +502,9 @@ bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
             return false;
         }
         const unsigned type = r[1];
-        const double second = static_cast<double>(static_cast<std::uint32_t>(r[2] | r[3] << 8 | r[4] << 16) |
-                                                  static_cast<std::uint32_t>(r[5]) << 24);
+        const double second =
+            static_cast<double>(static_cast<std::uint32_t>(r[2] | r[3] << 8 | r[4] << 16) |
+                                static_cast<std::uint32_t>(r[5]) << 24);
         const std::size_t n = static_cast<std::size_t>(r[6] | r[7] << 8);
         if (available < 9 + n) {
             if (eof_) {
@@ -471,7 +515,8 @@ bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
             continue;
         }
         unsigned char x = 0;
-        for (std::size_t i = 0; i < 8 + n; ++i) x ^= r[i];
+        for (std::size_t i = 0; i < 8 + n; ++i)
+            x ^= r[i];
         if (static_cast<unsigned char>(~x) != r[8 + n]) {
             ++checksumErrors_;
             ++position_;  // resynchronise on the next separator
@@ -481,7 +526,8 @@ bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
         switch (type) {
             case kActivity:
             case kActivity2:
-                if (!activity(payload, n, second, type == kActivity, chunk)) continue;  // fill first
+                if (!activity(payload, n, second, type == kActivity, chunk))
+                    continue;  // fill first
                 break;
             case kEvent:
                 if (n >= 1 && payload[0] == 0x08) {
@@ -491,10 +537,12 @@ bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
                 break;
             case kParameters:
                 for (std::size_t i = 0; i + 8 <= n; i += 8) {
-                    const unsigned space = payload[i] | payload[i + 1] << 8, id = payload[i + 2] | payload[i + 3] << 8;
-                    const std::uint32_t value = static_cast<std::uint32_t>(payload[i + 4] | payload[i + 5] << 8 |
-                                                                           payload[i + 6] << 16) |
-                                                static_cast<std::uint32_t>(payload[i + 7]) << 24;
+                    const unsigned space = payload[i] | payload[i + 1] << 8,
+                                   id = payload[i + 2] | payload[i + 3] << 8;
+                    const std::uint32_t value =
+                        static_cast<std::uint32_t>(payload[i + 4] | payload[i + 5] << 8 |
+                                                   payload[i + 6] << 16) |
+                        static_cast<std::uint32_t>(payload[i + 7]) << 24;
                     if (space == 0 && id == 55) {  // ACCEL_SCALE
                         const double scale = sspFloat(value);
                         if (scale > 0 && scale < 1e5 && scale != scale_) {
@@ -505,8 +553,11 @@ bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
                 }
                 break;
             case kSensorSchema:
-            case kSensorData: ++imuRecords_; break;
-            default: break;
+            case kSensorData:
+                ++imuRecords_;
+                break;
+            default:
+                break;
         }
         position_ += 9 + n;
     }
@@ -527,7 +578,8 @@ bool Gt3xReader::readActivityBin(SampleChunk& chunk) {
             int v[3];
             for (int c = 0; c < 3; ++c) {
                 const std::size_t bit = static_cast<std::size_t>(3 * k + c) * 12, i = bit / 8;
-                int raw = (bit % 8 == 0) ? (p[i] << 4 | p[i + 1] >> 4) : ((p[i] & 0x0F) << 8 | p[i + 1]);
+                int raw =
+                    (bit % 8 == 0) ? (p[i] << 4 | p[i + 1] >> 4) : ((p[i] & 0x0F) << 8 | p[i + 1]);
                 if (raw & 0x800) raw -= 0x1000;
                 v[c] = raw;
             }
@@ -543,7 +595,8 @@ bool Gt3xReader::readActivityBin(SampleChunk& chunk) {
             // hold billions of zeros.
             if (zeroRun_ <= kMaxZeroRunS * rateHz_) {
                 for (std::uint64_t z = 0; z < zeroRun_; ++z)
-                    emit(startS_ + static_cast<double>(zeroRunStart_ + z) / rateHz_, Sample{}, chunk);
+                    emit(startS_ + static_cast<double>(zeroRunStart_ + z) / rateHz_, Sample{},
+                         chunk);
                 samples_ += zeroRun_;
             } else {
                 zerosDropped_ += zeroRun_;
@@ -559,38 +612,56 @@ bool Gt3xReader::readActivityBin(SampleChunk& chunk) {
 }
 
 void Gt3xReader::finishNotes() {
-    if (checksumErrors_) info_.notes.push_back(std::to_string(checksumErrors_) + " log.bin records failed their checksum and were skipped.");
+    if (checksumErrors_)
+        info_.notes.push_back(std::to_string(checksumErrors_) +
+                              " log.bin records failed their checksum and were skipped.");
     if (filledSamples_) {
-        const std::uint64_t perSecond = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(rateHz_)));
-        info_.notes.push_back(std::to_string(filledSamples_ / perSecond) + " s without records (" +
-                              std::to_string((filledSamples_ - awakeFilledSamples_) / perSecond) + " s in " +
-                              std::to_string(sleepPeriods_) +
-                              " idle-sleep periods) were filled with the last sample, as ActiLife does; "
-                              "such flat windows are never taken as still.");
+        const std::uint64_t perSecond =
+            std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(rateHz_)));
+        info_.notes.push_back(
+            std::to_string(filledSamples_ / perSecond) + " s without records (" +
+            std::to_string((filledSamples_ - awakeFilledSamples_) / perSecond) + " s in " +
+            std::to_string(sleepPeriods_) +
+            " idle-sleep periods) were filled with the last sample, as ActiLife does; "
+            "such flat windows are never taken as still.");
     }
-    if (usbEvents_) info_.notes.push_back(std::to_string(usbEvents_) + " USB connection events; the seconds after them hold no samples.");
-    if (imuRecords_) info_.notes.push_back("IMU records (" + std::to_string(imuRecords_) + ") are present and not used.");
-    if (scaleChangedLate_) info_.notes.push_back("The acceleration scale changed after the first samples.");
-    if (zeroRun_) info_.notes.push_back(std::to_string(zeroRun_) + " trailing all-zero samples (padding) were dropped.");
+    if (usbEvents_)
+        info_.notes.push_back(std::to_string(usbEvents_) +
+                              " USB connection events; the seconds after them hold no samples.");
+    if (imuRecords_)
+        info_.notes.push_back("IMU records (" + std::to_string(imuRecords_) +
+                              ") are present and not used.");
+    if (scaleChangedLate_)
+        info_.notes.push_back("The acceleration scale changed after the first samples.");
+    if (zeroRun_)
+        info_.notes.push_back(std::to_string(zeroRun_) +
+                              " trailing all-zero samples (padding) were dropped.");
     if (zerosDropped_)
-        info_.notes.push_back(std::to_string(zerosDropped_) +
-                              " all-zero samples in runs of more than a minute (no sensor reads 0, 0, 0 that long) "
-                              "were dropped: gaps.");
-    if (held_) ++outOfLineRecords_;  // the last record, far after the others: nothing can confirm it
+        info_.notes.push_back(
+            std::to_string(zerosDropped_) +
+            " all-zero samples in runs of more than a minute (no sensor reads 0, 0, 0 that long) "
+            "were dropped: gaps.");
+    if (held_)
+        ++outOfLineRecords_;  // the last record, far after the others: nothing can confirm it
     if (backwardsRecords_)
-        info_.notes.push_back(std::to_string(backwardsRecords_) +
-                              " records whose time went back before the records before them were dropped.");
+        info_.notes.push_back(
+            std::to_string(backwardsRecords_) +
+            " records whose time went back before the records before them were dropped.");
     if (outOfLineRecords_)
-        info_.notes.push_back(std::to_string(outOfLineRecords_) +
-                              " records whose time jumped more than a day ahead of their neighbours were dropped.");
+        info_.notes.push_back(
+            std::to_string(outOfLineRecords_) +
+            " records whose time jumped more than a day ahead of their neighbours were dropped.");
     if (unfilledGaps_) {
         char buf[200];
-        std::snprintf(buf, sizeof buf, "%llu gaps of more than a day without records (%.1f h) were left as gaps, not filled.",
-                      static_cast<unsigned long long>(unfilledGaps_), unfilledS_ / 3600);
+        std::snprintf(
+            buf, sizeof buf,
+            "%llu gaps of more than a day without records (%.1f h) were left as gaps, not filled.",
+            static_cast<unsigned long long>(unfilledGaps_), unfilledS_ / 3600);
         info_.notes.push_back(buf);
     }
     if (longRecords_)
-        info_.notes.push_back(std::to_string(longRecords_) + " records held more samples than the rate; all were kept.");
+        info_.notes.push_back(std::to_string(longRecords_) +
+                              " records held more samples than the rate; all were kept.");
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", scale_);
     info_.metadata["scale_lsb_per_g"] = buf;
@@ -599,7 +670,9 @@ void Gt3xReader::finishNotes() {
 bool Gt3xReader::read(SampleChunk& chunk) {
     chunk.clear();
     if (finished_) return false;
-    chunk.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(1 << 16, estimatedSamples() + 1024)), false);
+    chunk.reserve(
+        static_cast<std::size_t>(std::min<std::uint64_t>(1 << 16, estimatedSamples() + 1024)),
+        false);
     const bool more = logFormat_ ? readLogRecords(chunk) : readActivityBin(chunk);
     if (!more) {
         finished_ = true;

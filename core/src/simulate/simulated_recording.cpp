@@ -29,7 +29,8 @@ V randomDirection(simulate::Random& r) {
 }
 
 V perturb(simulate::Random& r, V v, double spread) {
-    return normalize({v[0] + spread * r.normal(), v[1] + spread * r.normal(), v[2] + spread * r.normal()});
+    return normalize(
+        {v[0] + spread * r.normal(), v[1] + spread * r.normal(), v[2] + spread * r.normal()});
 }
 
 enum class Kind { Still, Moving, NonWear };
@@ -73,7 +74,7 @@ struct SimulatedRecording::State {
     std::uint64_t total = 0, next = 0;
     std::size_t chunkSamples = 65536;
     Segment segment;
-    Segment pending;   // the posture or activity the current movement leads to
+    Segment pending;            // the posture or activity the current movement leads to
     bool pendingReady = false;  // the current segment is the movement towards pending
     V direction{0, 0, -1};
     double temperatureC = 30;
@@ -85,7 +86,9 @@ struct SimulatedRecording::State {
         : o(options), schedule(options.seed), noise(options.seed ^ 0xD1B54A32D192ED03ull) {}
 
     double hourOfDay(double t) const { return std::fmod((t - o.startS) / kHour, 24.0); }
-    double dayStart(double t) const { return o.startS + std::floor((t - o.startS) / (24 * kHour)) * 24 * kHour; }
+    double dayStart(double t) const {
+        return o.startS + std::floor((t - o.startS) / (24 * kHour)) * 24 * kHour;
+    }
 
     void planNonWear(double t) {
         const int day = static_cast<int>(std::floor((t - o.startS) / (24 * kHour)));
@@ -122,7 +125,8 @@ struct SimulatedRecording::State {
         const double boundary = nextBoundary(t);
         if (o.nonWearHoursPerDay > 0 && t >= nonWearStartS && t < nonWearEndS) {
             // Off the wrist, on a table: one of the device's six faces down, slightly tilted.
-            static const V faces[6] = {{0, 0, -1}, {0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+            static const V faces[6] = {{0, 0, -1}, {0, 0, 1}, {1, 0, 0},
+                                       {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
             s.kind = Kind::NonWear;
             s.from = s.to = perturb(schedule, faces[schedule.next() % 6], 0.02);
             s.endS = nonWearEndS;
@@ -201,7 +205,8 @@ struct SimulatedRecording::State {
         m.jitterG = 0.05;
         m.axis1 = randomDirection(schedule);
         m.axis2 = randomDirection(schedule);
-        m.temperatureTargetC = pending.kind == Kind::NonWear ? wornTemperature(t) : pending.temperatureTargetC;
+        m.temperatureTargetC =
+            pending.kind == Kind::NonWear ? wornTemperature(t) : pending.temperatureTargetC;
         pending.startS = m.endS;
         segment = m;
         pendingReady = true;
@@ -214,21 +219,25 @@ struct SimulatedRecording::State {
         const bool withT = o.temperature;
         for (std::size_t k = 0; k < n; ++k, ++next) {
             const double t = o.startS + static_cast<double>(next) * period;
-            while (t >= segment.endS) startSegment(segment.endS);
+            while (t >= segment.endS)
+                startSegment(segment.endS);
             temperatureC += (segment.temperatureTargetC - temperatureC) * temperatureAlpha;
             V g;
             V dynamic{0, 0, 0};
             if (segment.kind == Kind::Moving) {
-                const double u = std::clamp((t - segment.startS) / (segment.endS - segment.startS), 0.0, 1.0);
+                const double u =
+                    std::clamp((t - segment.startS) / (segment.endS - segment.startS), 0.0, 1.0);
                 const double s = u * u * (3 - 2 * u);
                 g = normalize({segment.from[0] * (1 - s) + segment.to[0] * s,
                                segment.from[1] * (1 - s) + segment.to[1] * s,
                                segment.from[2] * (1 - s) + segment.to[2] * s});
-                const double w = 2 * M_PI * segment.frequencyHz * (t - segment.startS) + segment.phase;
+                const double w =
+                    2 * M_PI * segment.frequencyHz * (t - segment.startS) + segment.phase;
                 const double s1 = segment.amplitudeG * std::sin(w);
                 const double s2 = 0.35 * segment.amplitudeG * std::sin(2 * w + segment.phase);
                 for (int a = 0; a < 3; ++a)
-                    dynamic[a] = s1 * segment.axis1[a] + s2 * segment.axis2[a] + segment.jitterG * noise.normal();
+                    dynamic[a] = s1 * segment.axis1[a] + s2 * segment.axis2[a] +
+                                 segment.jitterG * noise.normal();
                 direction = g;
             } else {
                 g = segment.from;
@@ -288,23 +297,31 @@ SimulatedRecording::SimulatedRecording(const SimulationOptions& options, std::si
 
 SimulatedRecording::~SimulatedRecording() = default;
 
-const RecordingInfo& SimulatedRecording::info() const { return state_->info; }
-const SimulationSummary& SimulatedRecording::summary() const { return state_->summary; }
+const RecordingInfo& SimulatedRecording::info() const {
+    return state_->info;
+}
+const SimulationSummary& SimulatedRecording::summary() const {
+    return state_->summary;
+}
 
 bool SimulatedRecording::read(SampleChunk& chunk) {
     State& s = *state_;
     chunk.clear();
     if (s.next >= s.total) return false;
-    const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(s.chunkSamples, s.total - s.next));
+    const std::size_t n =
+        static_cast<std::size_t>(std::min<std::uint64_t>(s.chunkSamples, s.total - s.next));
     chunk.reserve(n, s.o.temperature);
     s.generate(chunk, n);
     return true;
 }
 
-std::uint64_t SimulatedRecording::estimatedSamples() const { return state_->total; }
+std::uint64_t SimulatedRecording::estimatedSamples() const {
+    return state_->total;
+}
 
 double SimulatedRecording::fractionRead() const {
-    return state_->total ? static_cast<double>(state_->next) / static_cast<double>(state_->total) : 1.0;
+    return state_->total ? static_cast<double>(state_->next) / static_cast<double>(state_->total)
+                         : 1.0;
 }
 
 }  // namespace accelcal

@@ -74,11 +74,14 @@ std::size_t ByteSource::read(char* buffer, std::size_t capacity) {
 }
 
 double ByteSource::fractionRead() const {
-    return fileSize_ ? std::min(1.0, static_cast<double>(consumed_) / static_cast<double>(fileSize_))
-                     : 1.0;
+    return fileSize_
+               ? std::min(1.0, static_cast<double>(consumed_) / static_cast<double>(fileSize_))
+               : 1.0;
 }
 
-bool isGzip(const std::string& path) { return ByteSource(path).isGzip(); }
+bool isGzip(const std::string& path) {
+    return ByteSource(path).isGzip();
+}
 
 std::string peekBytes(const std::string& path, std::size_t count) {
     ByteSource source(path);

@@ -26,7 +26,8 @@ public:
     /// returned what was there and 0, and the reader should say so.
     bool cutShort() const { return cutShort_; }
     static constexpr const char* kCutShortNote =
-        "The gzip data end early: the file was cut short, and the samples before the cut were read.";
+        "The gzip data end early: the file was cut short, and the samples before the cut were "
+        "read.";
     std::uint64_t fileSize() const { return fileSize_; }
     /// A read buffer's size: most, or less when the whole (plain) file is smaller, so
     /// that small files do not pay for megabytes of buffer.

@@ -37,7 +37,8 @@ std::vector<std::string> splitCsvLine(const std::string& line, char separator) {
 
 std::string quotedCsvField(const std::string& text) {
     std::string out = "\"";
-    for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    for (char c : text)
+        out += c == '"' ? std::string("\"\"") : std::string(1, c);
     return out + "\"";
 }
 

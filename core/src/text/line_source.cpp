@@ -13,11 +13,14 @@ constexpr std::size_t kBlock = 1 << 20;
 constexpr std::size_t kMaxLine = 16 << 20;
 }  // namespace
 
-LineSource::LineSource(const std::string& path) : source_(path), buffer_(std::max<std::size_t>(64, source_.bufferSize(kBlock))) {}
+LineSource::LineSource(const std::string& path)
+    : source_(path), buffer_(std::max<std::size_t>(64, source_.bufferSize(kBlock))) {}
 
 std::uint64_t LineSource::estimatedLines() const {
     const double read = source_.fractionRead();
-    return read > 0 && !source_.isGzip() ? static_cast<std::uint64_t>(static_cast<double>(line_) / read) : 0;
+    return read > 0 && !source_.isGzip()
+               ? static_cast<std::uint64_t>(static_cast<double>(line_) / read)
+               : 0;
 }
 
 bool LineSource::next(std::string_view& line) {
@@ -40,7 +43,8 @@ bool LineSource::next(std::string_view& line) {
         begin_ = 0;
         if (end_ == buffer_.size()) {
             if (buffer_.size() >= kMaxLine)
-                throw Error(source_.path(), "line " + std::to_string(line_ + 1), "a line is longer than 16 MiB");
+                throw Error(source_.path(), "line " + std::to_string(line_ + 1),
+                            "a line is longer than 16 MiB");
             buffer_.resize(buffer_.size() * 2);
         }
         const std::size_t n = source_.read(buffer_.data() + end_, buffer_.size() - end_);

@@ -39,7 +39,8 @@ inline void appendFixed(std::string& out, double value, int decimals) {
     out.append(p, static_cast<std::size_t>(end - p));
 }
 
-/// 15 significant digits: reads back to the last bit that matters ("inf", "nan" as printf has them).
+/// 15 significant digits: reads back to the last bit that matters ("inf", "nan" as printf has
+/// them).
 inline std::string formatRoundTrip(double value) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.15g", value);

@@ -17,9 +17,9 @@ inline int digitRun8(const char* s, std::uint64_t& value) {
     std::uint64_t v;
     std::memcpy(&v, s, 8);
     // A byte is a digit when its high nibble is 3 and adding 6 keeps it 3.
-    const std::uint64_t notDigit =
-        ((v & 0xF0F0F0F0F0F0F0F0ull) | (((v + 0x0606060606060606ull) & 0xF0F0F0F0F0F0F0F0ull) >> 4)) ^
-        0x3333333333333333ull;
+    const std::uint64_t notDigit = ((v & 0xF0F0F0F0F0F0F0F0ull) |
+                                    (((v + 0x0606060606060606ull) & 0xF0F0F0F0F0F0F0F0ull) >> 4)) ^
+                                   0x3333333333333333ull;
     const int n = notDigit ? __builtin_ctzll(notDigit) >> 3 : 8;
     if (n == 0) {
         value = 0;
@@ -36,10 +36,10 @@ inline int digitRun8(const char* s, std::uint64_t& value) {
 }
 
 inline bool parseSimpleDecimal(const char*& p, const char* end, char decimalPoint, double& out) {
-    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10,
-                                        1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19};
-    static constexpr std::uint64_t kPow10Int[] = {1, 10, 100, 1000, 10000, 100000, 1000000,
-                                                  10000000, 100000000};
+    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
+                                        1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19};
+    static constexpr std::uint64_t kPow10Int[] = {1,      10,      100,      1000,     10000,
+                                                  100000, 1000000, 10000000, 100000000};
     const char* s = p;
     if (end - s < 48) {  // near the end of the data: digit by digit
         const bool negative = s < end && *s == '-';
@@ -54,7 +54,8 @@ inline bool parseSimpleDecimal(const char*& p, const char* end, char decimalPoin
                 mantissa = mantissa * 10 + static_cast<unsigned>(*s++ - '0'), ++digits, ++fraction;
         }
         if (digits == 0 || digits > 19 || mantissa > (std::uint64_t(1) << 53)) return false;
-        if (s < end && (*s == 'e' || *s == 'E' || static_cast<unsigned>(*s - '0') < 10)) return false;
+        if (s < end && (*s == 'e' || *s == 'E' || static_cast<unsigned>(*s - '0') < 10))
+            return false;
         const double v = static_cast<double>(mantissa) / kPow10[fraction];
         out = negative ? -v : v;
         p = s;
