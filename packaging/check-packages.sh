@@ -25,9 +25,10 @@ command -v apt-cache >/dev/null && command -v dpkg-query >/dev/null ||
 # The tools the build and the tests run (beyond the compiler CMake found): CPack's
 # DEB generator needs dpkg-deb, dpkg-shlibdeps and `file`; the man pages come from
 # help2man; the package test runs lintian and the validators; the sanitizers name the
-# functions in their traces with llvm-symbolizer.
+# functions in their traces with llvm-symbolizer; clang-format checks the style; ldd and
+# readelf look at the programs and the library.
 tools=(cmake ninja cpack dpkg-deb dpkg-shlibdeps file help2man lintian appstreamcli
-       desktop-file-validate update-mime-database llvm-symbolizer)
+       desktop-file-validate update-mime-database llvm-symbolizer clang-format ldd readelf)
 
 # dpkg-query -S for many paths at once: "pkg[:arch][, pkg...]: /path" lines.
 query() { xargs -r -d '\n' dpkg-query -S 2>/dev/null | grep -v '^diversion ' || true; }

@@ -26,7 +26,8 @@ action="${1:-build}"
 # to build and check the .deb: dpkg-dev, `file` (CPack's DEB generator runs it), help2man
 # (the man pages), desktop-file-utils, appstream, shared-mime-info, bash-completion and
 # lintian; clang with its sanitizer and libFuzzer runtimes, and `llvm` for the
-# unversioned llvm-symbolizer the sanitizers look for (llvm-14 has only a versioned one).
+# unversioned llvm-symbolizer the sanitizers look for (llvm-14 has only a versioned one);
+# clang-format, whose style every C++ file follows (the test source_format).
 # packaging/check-packages.sh proves after each build that nothing else was used.
 packages=(
     g++ cmake ninja-build
@@ -34,7 +35,7 @@ packages=(
     libeigen3-dev libceres-dev zlib1g-dev libzip-dev libfast-float-dev nlohmann-json3-dev
     libegl-dev libegl-mesa0 libgl1-mesa-dri fonts-dejavu-core
     dpkg-dev file help2man desktop-file-utils appstream shared-mime-info bash-completion lintian
-    clang libclang-rt-14-dev llvm-14 llvm
+    clang libclang-rt-14-dev llvm-14 llvm clang-format
 )
 
 install_packages() {

@@ -51,3 +51,6 @@ target_compile_definitions(test_file_types PRIVATE ACCELCAL_SOURCE_DIR="${CMAKE_
 add_test(NAME library_example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_library_example.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:accelcal-cli>)
+
+# Every C++ file follows .clang-format.
+add_test(NAME source_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_source_format.sh ${CMAKE_SOURCE_DIR})

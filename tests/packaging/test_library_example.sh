@@ -19,17 +19,19 @@ done
 # The development files are headers of the public API only, and the CMake package.
 [ -f "$work/prefix/include/accelcal/pipeline.h" ] || fail "no public headers installed"
 [ -f "$work/prefix/include/accelcal/version.h" ] || fail "the generated version.h is not installed"
-if find "$work/prefix/include" -name "csv_fields.h" -o -name "byte_source.h" | grep -q .; then
+if [ -n "$(find "$work/prefix/include" -name "csv_fields.h" -o -name "byte_source.h")" ]; then
     fail "private helpers' headers are installed"
 fi
-find "$work/prefix" -name "accelcal-config.cmake" | grep -q . || fail "no CMake package"
+[ -n "$(find "$work/prefix" -name "accelcal-config.cmake")" ] || fail "no CMake package"
 
 # The example knows only find_package(accelcal): no -lceres, no include paths.
 cmake -S "$source/docs/example" -B "$work/example" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
     >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; fail "configuring the example"; }
 cmake --build "$work/example" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "building the example"; }
-ldd "$work/example/calibrate_one" | grep -q "libaccelcal.so.* => $work/prefix" ||
-    fail "the example does not use the installed library: $(ldd "$work/example/calibrate_one" | grep accelcal)"
+# (ldd's output in a variable first: grep -q ending a pipe early fails it under pipefail)
+linked="$(ldd "$work/example/calibrate_one")"
+grep -q "libaccelcal.so.* => $work/prefix" <<<"$linked" ||
+    fail "the example does not use the installed library: $(grep accelcal <<<"$linked")"
 
 cd "$work"
 "$cli" simulate --days 2 --rate 10 --quiet day.csv

@@ -145,5 +145,6 @@ report=(out/day.csv.*.report.png)  # <file name>.<tag of its path>.report.png
 # A program of one's own, built against the installed accelcal-dev (docs/library.md).
 cmake -S /usr/share/doc/accelcal-cli/docs/example -B "$work/example" -G Ninja >"$work/example.log" 2>&1 &&
     cmake --build "$work/example" >>"$work/example.log" 2>&1 || { cat "$work/example.log"; fail "the example against accelcal-dev"; }
-"$work/example/calibrate_one" day.csv | grep -q "^day.csv: accepted" || fail "the example built against accelcal-dev"
+"$work/example/calibrate_one" day.csv >"$work/example.txt" || fail "the example built against accelcal-dev: exit $?"
+grep -q "^day.csv: accepted" "$work/example.txt" || fail "the example built against accelcal-dev: $(head -3 "$work/example.txt")"
 echo "installed, ran accelcal-cli (alone, then with accelcal) and accelcal from /usr/bin, drew a report headless, built the example against accelcal-dev: ok"
