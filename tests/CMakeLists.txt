@@ -47,10 +47,17 @@ accelcal_add_test(test_file_types SOURCES packaging/test_file_types.cpp)
 set_target_properties(test_file_types PROPERTIES AUTOMOC ON)
 target_compile_definitions(test_file_types PRIVATE ACCELCAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# libaccelcal installed and used by a program of its own through find_package(accelcal).
+# libaccelcal installed and used by a program of its own through find_package(accelcal),
+# built by the same compiler (and, in the sanitizer build, with the same sanitizers, which
+# the instrumented library needs).
+set(example_cmake_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+if(ACCELCAL_SANITIZE)
+    list(APPEND example_cmake_args -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined
+                                   -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+endif()
 add_test(NAME library_example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_library_example.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
-                 $<TARGET_FILE:accelcal-cli>)
+                 $<TARGET_FILE:accelcal-cli> ${example_cmake_args})
 
 # Every C++ file follows .clang-format.
 add_test(NAME source_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_source_format.sh ${CMAKE_SOURCE_DIR})

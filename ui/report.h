@@ -13,7 +13,7 @@
 #include <map>
 #include <string>
 
-#include "accelcal/pipeline.h"
+#include "accelcal/file_calibration.h"
 
 namespace accelcal::ui {
 

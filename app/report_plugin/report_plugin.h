@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <string>
 
-#include "accelcal/pipeline.h"
+#include "accelcal/file_calibration.h"
 
 namespace accelcal::report_plugin {
 

@@ -11,6 +11,7 @@
 #include "accelcal/calibration_state.h"
 #include "accelcal/coefficient_files.h"
 #include "accelcal/findings.h"
+#include "accelcal/pipeline.h"
 #include "accelcal/result_json.h"
 #include "accelcal/simulate.h"
 

@@ -6,9 +6,11 @@
 # recording, and check it gives the same coefficients as accelcal-cli. The package test
 # (test_package.sh) builds the same example against the installed accelcal-dev.
 #
-#   tests/packaging/test_library_example.sh BUILD_DIR SOURCE_DIR ACCELCAL_CLI
+#   tests/packaging/test_library_example.sh BUILD_DIR SOURCE_DIR ACCELCAL_CLI [CMAKE_ARG...]
+# (CMAKE_ARGs configure the example: the compiler, and the sanitizers of a sanitizer build)
 set -euo pipefail
 build="$1" source="$2" cli="$3"
+shift 3
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -25,7 +27,7 @@ fi
 [ -n "$(find "$work/prefix" -name "accelcal-config.cmake")" ] || fail "no CMake package"
 
 # The example knows only find_package(accelcal): no -lceres, no include paths.
-cmake -S "$source/docs/example" -B "$work/example" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
+cmake -S "$source/docs/example" -B "$work/example" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" "$@" \
     >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; fail "configuring the example"; }
 cmake --build "$work/example" >"$work/build.log" 2>&1 || { cat "$work/build.log"; fail "building the example"; }
 # (ldd's output in a variable first: grep -q ending a pipe early fails it under pipefail)

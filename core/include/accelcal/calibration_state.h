@@ -17,8 +17,8 @@
 #include <optional>
 
 #include "accelcal/calibration.h"
+#include "accelcal/file_calibration.h"
 #include "accelcal/gates.h"
-#include "accelcal/pipeline.h"
 
 namespace accelcal {
 

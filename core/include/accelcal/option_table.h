@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "accelcal/pipeline.h"
+#include "accelcal/file_calibration.h"
 
 namespace accelcal {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "accelcal/file_calibration.h"
 #include "accelcal/input_identity.h"
-#include "accelcal/pipeline.h"
 #include "accelcal/simulate.h"
 
 namespace accelcal {

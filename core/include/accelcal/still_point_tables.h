@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "accelcal/pipeline.h"
+#include "accelcal/file_calibration.h"
 
 namespace accelcal {
 
