@@ -118,7 +118,7 @@ QString ResultsPanel::summary() const {
 }
 
 void ResultsPanel::update() {
-    const bool fromFile = session_->source() == Session::Source::File;
+    const bool fromFile = session_->source() == Session::Source::Given;
     const std::optional<CalibrationResult>& fit = session_->result();
     const CalibrationResult* r = fromFile || fit ? &session_->effective() : nullptr;
     if (!session_->hasRecording())

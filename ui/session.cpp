@@ -59,19 +59,7 @@ void Session::setMethod(FitMethod method) {
 // The state has marked a fit stale and judges file coefficients again: the views follow
 // (once when a fit turns stale, not at every step of a threshold drag).
 void Session::markStale(bool wasStale) {
-    if ((result() && !wasStale) || source() == Source::File) emit calibrationChanged();
-}
-
-Session::Source Session::source() const {
-    switch (state_.source()) {
-        case CalibrationState::Source::Given:
-            return Source::File;
-        case CalibrationState::Source::Fit:
-            return Source::Fit;
-        case CalibrationState::Source::None:
-            break;
-    }
-    return Source::None;
+    if ((result() && !wasStale) || source() == Source::Given) emit calibrationChanged();
 }
 
 void Session::calibrate() {
@@ -142,7 +130,7 @@ bool Session::loadCoefficients(const QString& path) {
 }
 
 void Session::clearFileCoefficients() {
-    if (source() != Source::File) return;
+    if (source() != Source::Given) return;
     state_.clearGiven();
     emit calibrationChanged();
 }
@@ -159,7 +147,7 @@ void Session::judgeFile() {
 
 QString Session::shownLabel() const {
     const CalibrationResult& r = effective();
-    if (source() == Source::File)
+    if (source() == Source::Given)
         return r.accepted ? tr("corrected") : tr("loaded coefficients, not applied");
     if (result() && rejected()) return tr("the fit you rejected, not applied");
     if (result() && result()->fitted && !r.accepted) return tr("the refused fit, not applied");
@@ -229,7 +217,7 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             comparison_.clear();
             selectedWindow_ = -1;
             select();
-            if (source() == Source::File) judgeFile();  // against this recording's serial
+            if (source() == Source::Given) judgeFile();  // against this recording's serial
             emit recordingChanged();
             emit exclusionsChanged();
             emit selectionChanged();

@@ -67,9 +67,9 @@ public:
     const std::vector<CalibrationResult>& comparison() const { return comparison_; }
     /// The options or the data changed since the last fit.
     bool resultStale() const { return state_.fitStale(); }
-    /// Where the coefficients to apply come from.
-    enum class Source { None, Fit, File };
-    Source source() const;
+    /// Where the coefficients to apply come from (Given: loaded from a file).
+    using Source = CalibrationState::Source;
+    Source source() const { return state_.source(); }
     /// Coefficients loaded from a file, as the file describes them.
     const CoefficientRecord& fileCoefficients() const { return file_; }
     /// The user rejected an accepted fit (identity is applied then).

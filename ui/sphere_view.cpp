@@ -155,7 +155,7 @@ void SphereView::rebuild() {
     else if (!c)
         hint_->setText(
             tr("%1 still windows. Calibrate (F5) to see them corrected.").arg(windows_.size()));
-    else if (r && session_->source() != Session::Source::File && session_->resultStale())
+    else if (r && session_->source() != Session::Source::Given && session_->resultStale())
         hint_->setText(
             tr("The corrected points are from a fit with other settings: calibrate again (F5)."));
     else

@@ -388,7 +388,7 @@ private slots:
             QVERIFY(std::fabs(fromCsv.coefficients.offsetG[a] - applied.offsetG[a]) < 1e-9);
         }
         QVERIFY(session()->loadCoefficients(csv));
-        QCOMPARE(session()->source(), Session::Source::File);
+        QCOMPARE(session()->source(), Session::Source::Given);
         QVERIFY(session()->effective().accepted);
         QVERIFY(window_->results()->verdict().contains("<b>Applied: coefficients from"));
         QVERIFY(std::fabs(session()->effective().errorAfterMg - session()->result()->errorAfterMg) <

@@ -37,8 +37,6 @@ struct RecordingFormat {
 const RecordingFormat& detectFormat(const std::string& path);
 /// Every format, in the order detection tries them: plain CSV, which takes any text, last.
 const std::vector<RecordingFormat>& recordingFormats();
-/// The format results call name; nullptr for none.
-const RecordingFormat* formatNamed(std::string_view name);
 /// Every format's extensions, in table order, without repeats (not the dialog-only ones).
 std::vector<std::string> recordingExtensions();
 /// "Axivity .cwa, GENEActiv .bin, ActiGraph .gt3x, ActiLife CSV or plain CSV": for help texts.

@@ -100,12 +100,6 @@ const std::vector<RecordingFormat>& recordingFormats() {
     return formats;
 }
 
-const RecordingFormat* formatNamed(std::string_view name) {
-    for (const RecordingFormat& f : recordingFormats())
-        if (f.name == name) return &f;
-    return nullptr;
-}
-
 std::vector<std::string> recordingExtensions() {
     std::vector<std::string> all;
     for (const RecordingFormat& f : recordingFormats())
