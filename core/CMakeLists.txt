@@ -25,6 +25,7 @@ add_library(accelcal_core SHARED
     src/input_identity.cpp
     src/personal_metadata.cpp
     src/option_table.cpp
+    src/read_option_text.cpp
     src/export/sample_csv_writer.cpp
     src/features.cpp
     src/stillness.cpp

@@ -19,6 +19,7 @@
 #include "accelcal/option_table.h"
 #include "accelcal/output_file.h"
 #include "accelcal/pipeline.h"
+#include "accelcal/read_option_text.h"
 #include "arguments.h"
 #include "batch.h"
 #include "commands.h"
@@ -169,43 +170,15 @@ std::string calibrateHelp() {
 
 namespace {
 
-CsvColumns parseColumns(const std::string& list) {
-    CsvColumns c;
-    std::size_t start = 0;
-    while (start <= list.size()) {
-        const std::size_t comma = std::min(list.find(',', start), list.size());
-        const std::string item = list.substr(start, comma - start);
-        const std::size_t eq = item.find('=');
-        if (eq == std::string::npos)
-            throw UsageError("--columns: '" + item + "' is not name=position");
-        const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
-        int* slot = name == "time"          ? &c.time
-                    : name == "x"           ? &c.x
-                    : name == "y"           ? &c.y
-                    : name == "z"           ? &c.z
-                    : name == "temperature" ? &c.temperature
-                                            : nullptr;
-        if (!slot) throw UsageError("--columns: unknown column '" + name + "'");
-        if (value == "none") {
-            if (name == "time")
-                c.noTime = true;
-            else if (name == "temperature")
-                c.noTemperature = true;
-            else
-                throw UsageError("--columns: " + name + " cannot be none");
-        } else {
-            int position = 0;
-            try {
-                position = std::stoi(value);
-            } catch (...) {
-                position = 0;
-            }
-            if (position < 1) throw UsageError("--columns: " + name + " needs a position from 1");
-            *slot = position - 1;
-        }
-        start = comma + 1;
+// The read options' text forms are the core's (read_option_text.h); their messages get
+// the option's name here.
+template <typename Parse>
+auto readOption(const std::string& option, const std::string& text, Parse parse) {
+    try {
+        return parse(text);
+    } catch (const Error& e) {
+        throw UsageError("--" + option + ": " + e.problem());
     }
-    return c;
 }
 
 PipelineOptions parseOptions(const Arguments& a) {
@@ -237,24 +210,11 @@ PipelineOptions parseOptions(const Arguments& a) {
         throw UsageError("--method: " + e.problem() + " (" + e.hint() + ")");
     }
     o.calibration.useTemperature = !a.has("no-temperature");
-    const std::string units = a.text("units", "auto");
-    if (units == "auto")
-        o.read.units = Units::Auto;
-    else if (units == "g")
-        o.read.units = Units::G;
-    else if (units == "m/s2" || units == "m/s^2" || units == "mps2")
-        o.read.units = Units::MetersPerSecondSquared;
-    else
-        throw UsageError("--units: use auto, g or m/s2");
-    if (a.has("columns")) o.read.columns = parseColumns(a.text("columns", ""));
+    o.read.units = readOption("units", a.text("units", "auto"), parseUnits);
+    if (a.has("columns"))
+        o.read.columns = readOption("columns", a.text("columns", ""), parseCsvColumns);
     o.read.rateHz = a.has("rate") ? a.positiveNumber("rate", 0) : 0;
-    const std::string d = a.text("delimiter", "");
-    if (d == "tab" || d == "\\t")
-        o.read.delimiter = '\t';
-    else if (d == "," || d == ";")
-        o.read.delimiter = d[0];
-    else if (!d.empty())
-        throw UsageError("--delimiter: use , ; or tab");
+    o.read.delimiter = readOption("delimiter", a.text("delimiter", ""), parseDelimiter);
     try {
         validate(o);  // the rules between options (the table's ranges are checked above)
     } catch (const Error& e) {
