@@ -17,6 +17,14 @@ option(ACCELCAL_BUILD_TESTS "Build the Qt Test suite and the benchmarks" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer, and the readers' libFuzzer targets.
 option(ACCELCAL_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ACCELCAL_FUZZ "Build the fuzz targets with libFuzzer (clang only)" OFF)
+# The Python module (bindings/python): not in the sanitizer build, whose instrumented
+# module an uninstrumented python3 cannot load.
+if(ACCELCAL_SANITIZE)
+    set(python_default OFF)
+else()
+    set(python_default ON)
+endif()
+option(ACCELCAL_PYTHON "Build the Python module accelcal" ${python_default})
 # Where the real recordings and GGIR golden cases live (never copied into the repo).
 set(ACCELCAL_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder")
 
@@ -41,6 +49,9 @@ add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(resources)  # before app/: the GUI embeds the icon drawn here
 add_subdirectory(app)
+if(ACCELCAL_PYTHON)
+    add_subdirectory(bindings/python)
+endif()
 add_subdirectory(packaging)
 if(ACCELCAL_BUILD_TESTS)
     enable_testing()

@@ -9,12 +9,13 @@ set(ACCELCAL_MAINTAINER "The accelcal developers <maintainers@users.noreply.h-se
 set(ACCELCAL_HOMEPAGE "https://accelcal.example/" CACHE STRING "The project's home page")
 set(ACCELCAL_RELEASE_DATE "2026-12-16")
 
-# Four Debian packages, one per install component (CPACK_COMPONENTS_ALL below):
+# Five Debian packages, one per install component (CPACK_COMPONENTS_ALL below):
 #   accelcal-cli    the command line, its man page and completion, the documentation;
 #                   what a cluster node installs (no Qt, VTK or EGL)
 #   accelcal        the desktop application and the report plugin accelcal-cli --report loads
 #   libaccelcal0.2  the engine, libaccelcal.so.0.2 (the soname carries the minor version)
 #   accelcal-dev    its headers, the .so link and the CMake package (docs/library.md)
+#   python3-accelcal  the Python module accelcal, for Debian's python3 (docs/python.md)
 set(ACCELCAL_LIBRARY_PACKAGE libaccelcal${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 set(ACCELCAL_DOC_DIR share/doc/accelcal-cli)
 install(FILES org.accelcal.accelcal.desktop DESTINATION share/applications COMPONENT desktop)
@@ -53,7 +54,11 @@ add_custom_target(documentation ALL DEPENDS ${man}/accelcal-cli.1.gz ${man}/acce
 install(FILES ${man}/accelcal-cli.1.gz DESTINATION share/man/man1 COMPONENT cli)
 install(FILES ${man}/accelcal.1.gz DESTINATION share/man/man1 COMPONENT desktop)
 # Debian wants each package's own copyright and changelog.
-foreach(component_package cli:accelcal-cli desktop:accelcal library:${ACCELCAL_LIBRARY_PACKAGE} development:accelcal-dev)
+set(package_components cli:accelcal-cli desktop:accelcal library:${ACCELCAL_LIBRARY_PACKAGE} development:accelcal-dev)
+if(ACCELCAL_PYTHON)
+    list(APPEND package_components python:python3-accelcal)
+endif()
+foreach(component_package ${package_components})
     string(REPLACE ":" ";" pair ${component_package})
     list(GET pair 0 component)
     list(GET pair 1 package)
@@ -64,6 +69,9 @@ endforeach()
 set(CPACK_GENERATOR DEB)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL cli desktop library development)
+if(ACCELCAL_PYTHON)
+    list(APPEND CPACK_COMPONENTS_ALL python)
+endif()
 set(CPACK_PACKAGE_NAME accelcal)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "auto-calibration of wrist-worn accelerometer recordings")
@@ -133,4 +141,19 @@ ${about}
 
 This package holds the headers of libaccelcal and its CMake package:
 find_package(accelcal) gives the target accelcal::core.")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-accelcal)
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+# The compiled part is built for this python3's minor version (its ABI tag is in the
+# file name), so the package takes that version only.
+set(python_version ${ACCELCAL_PYTHON_VERSION_MAJOR}.${ACCELCAL_PYTHON_VERSION_MINOR})
+math(EXPR python_next_minor "${ACCELCAL_PYTHON_VERSION_MINOR} + 1")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
+    "${library_depends}, python3 (>= ${python_version}~), python3 (<< ${ACCELCAL_PYTHON_VERSION_MAJOR}.${python_next_minor}), python3-numpy")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SUGGESTS "python3-pandas")
+set(CPACK_COMPONENT_PYTHON_DESCRIPTION "auto-calibration of accelerometer recordings: Python module
+${about}
+
+This package is the Python module accelcal: recordings read into numpy
+arrays, calibrated into the same JSON result accelcal-cli writes, and
+the coefficients in GGIR's, actipy's and biobank's forms.")
 include(CPack)

@@ -27,7 +27,10 @@ action="${1:-build}"
 # (the man pages), desktop-file-utils, appstream, shared-mime-info, bash-completion and
 # lintian; clang with its sanitizer and libFuzzer runtimes, and `llvm` for the
 # unversioned llvm-symbolizer the sanitizers look for (llvm-14 has only a versioned one);
-# clang-format, whose style every C++ file follows (the test source_format).
+# clang-format, whose style every C++ file follows (the test source_format); the Python
+# module's pybind11 and Debian's python3 headers, numpy (its arrays), pytest and pandas
+# (its tests); R and testthat (the R package, bindings/r); Snakemake and GNU parallel
+# (the cluster recipes' tests, packaging/cluster).
 # packaging/check-packages.sh proves after each build that nothing else was used.
 packages=(
     g++ cmake ninja-build
@@ -36,6 +39,8 @@ packages=(
     libegl-dev libegl-mesa0 libgl1-mesa-dri fonts-dejavu-core
     dpkg-dev file help2man desktop-file-utils appstream shared-mime-info bash-completion lintian
     clang libclang-rt-14-dev llvm-14 llvm clang-format
+    pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas
+    r-base-core r-cran-testthat snakemake parallel
 )
 
 install_packages() {

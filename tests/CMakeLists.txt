@@ -61,3 +61,11 @@ add_test(NAME library_example
 
 # Every C++ file follows .clang-format.
 add_test(NAME source_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_source_format.sh ${CMAKE_SOURCE_DIR})
+
+# The Python module (tests/python, pytest): against accelcal-cli on the real recordings.
+if(TARGET accelcal_python)
+    add_test(NAME python_module
+             COMMAND ${ACCELCAL_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_module PROPERTIES ENVIRONMENT
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/bindings/python;ACCELCAL_CLI=$<TARGET_FILE:accelcal-cli>;ACCELCAL_SHARED_DIR=${ACCELCAL_SHARED_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

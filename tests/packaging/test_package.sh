@@ -20,9 +20,10 @@ trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 cpack --config "$build/CPackConfig.cmake" -G DEB -B "$work/package" >"$work/cpack.log" 2>&1 || { cat "$work/cpack.log"; fail "cpack"; }
-# Four packages (packaging/CMakeLists.txt): what a cluster node installs (accelcal-cli and
-# the library) needs no desktop stack; the desktop and the report plugin are accelcal.
-packages=(libaccelcal0.2 accelcal-cli accelcal accelcal-dev)
+# Five packages (packaging/CMakeLists.txt): what a cluster node installs (accelcal-cli and
+# the library) needs no desktop stack; the desktop and the report plugin are accelcal;
+# the Python module is python3-accelcal.
+packages=(libaccelcal0.2 accelcal-cli accelcal accelcal-dev python3-accelcal)
 declare -A deb
 for p in "${packages[@]}"; do
     deb[$p]="$(ls "$work"/package/${p}_*_amd64.deb 2>/dev/null)" || fail "no package $p: $(ls "$work/package")"
@@ -38,7 +39,8 @@ needs libaccelcal0.2 libgoogle-glog libzip4 zlib1g
 needs accelcal "libaccelcal0.2 (= " "accelcal-cli (= " libqt6widgets6 libqt6charts6 libvtk9.1 libegl1 libegl-mesa0 \
     libgl1-mesa-dri qt6-qpa-plugins
 needs accelcal-dev "libaccelcal0.2 (= " nlohmann-json3-dev
-for headless in accelcal-cli libaccelcal0.2; do
+needs python3-accelcal "libaccelcal0.2 (= " "python3 (>= 3." "python3 (<< 3." python3-numpy
+for headless in accelcal-cli libaccelcal0.2 python3-accelcal; do
     if grep -qiE "qt6|vtk|egl|mesa|libgl|libx11" <<<"$(depends_of "$headless")"; then
         fail "$headless depends on the desktop stack: $(depends_of "$headless")"
     fi
@@ -57,6 +59,8 @@ has accelcal ./usr/bin/accelcal ./usr/lib/accelcal/accelcal-report.so ./usr/shar
     ./usr/share/metainfo/org.accelcal.accelcal.metainfo.xml ./usr/share/icons/hicolor/256x256/apps/accelcal.png \
     ./usr/share/icons/hicolor/48x48/apps/accelcal.png ./usr/share/man/man1/accelcal.1.gz \
     ./usr/share/doc/accelcal/copyright ./usr/share/doc/accelcal/changelog.gz ./usr/share/mime/packages/accelcal.xml
+has python3-accelcal ./usr/lib/python3/dist-packages/accelcal/__init__.py \
+    "./usr/lib/python3/dist-packages/accelcal/_accelcal\.cpython-3.*-linux-gnu\.so" ./usr/share/doc/python3-accelcal/copyright
 has libaccelcal0.2 ./usr/lib/libaccelcal.so.0.2.0 ./usr/share/doc/libaccelcal0.2/copyright
 has accelcal-dev ./usr/include/accelcal/pipeline.h ./usr/include/accelcal/version.h \
     ./usr/lib/cmake/accelcal/accelcal-config.cmake ./usr/share/doc/accelcal-dev/copyright
@@ -82,7 +86,7 @@ declare -A was_installed
 for p in "${packages[@]}"; do was_installed[$p]="$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)"; done
 cleanup() {
     # Leave the machine as it was: remove the packages unless they were there before.
-    for p in accelcal-dev accelcal accelcal-cli libaccelcal0.2; do
+    for p in python3-accelcal accelcal-dev accelcal accelcal-cli libaccelcal0.2; do
         if ! grep -q "install ok installed" <<<"${was_installed[$p]}"; then "${sudo[@]}" dpkg -r "$p" >/dev/null 2>&1 || true; fi
     done
     rm -rf "$work"
@@ -92,7 +96,7 @@ install() { "${sudo[@]}" dpkg -i "$@" >"$work/dpkg.log" 2>&1 || { cat "$work/dpk
 
 # A cluster node: the command line alone calibrates; --report says which package it needs.
 if ! grep -q "install ok installed" <<<"${was_installed[accelcal]}"; then
-    "${sudo[@]}" dpkg -r accelcal-dev accelcal >/dev/null 2>&1 || true
+    "${sudo[@]}" dpkg -r python3-accelcal accelcal-dev accelcal >/dev/null 2>&1 || true
     install "${deb[libaccelcal0.2]}" "${deb[accelcal-cli]}"
     (
         cd "$work"
@@ -103,7 +107,7 @@ if ! grep -q "install ok installed" <<<"${was_installed[accelcal]}"; then
         [ "$status" -eq 1 ] && grep -q "package (accelcal)" err.txt || fail "--report without accelcal: exit $status, $(cat err.txt)"
     )
 fi
-install "${deb[libaccelcal0.2]}" "${deb[accelcal-cli]}" "${deb[accelcal]}" "${deb[accelcal-dev]}"
+install "${deb[libaccelcal0.2]}" "${deb[accelcal-cli]}" "${deb[accelcal]}" "${deb[accelcal-dev]}" "${deb[python3-accelcal]}"
 
 /usr/bin/accelcal-cli --version | grep -q "^accelcal-cli " || fail "accelcal-cli --version"
 env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM /usr/bin/accelcal --help | grep -q "Auto-calibration" ||
@@ -147,4 +151,12 @@ cmake -S /usr/share/doc/accelcal-cli/docs/example -B "$work/example" -G Ninja >"
     cmake --build "$work/example" >>"$work/example.log" 2>&1 || { cat "$work/example.log"; fail "the example against accelcal-dev"; }
 "$work/example/calibrate_one" day.csv >"$work/example.txt" || fail "the example built against accelcal-dev: exit $?"
 grep -q "^day.csv: accepted" "$work/example.txt" || fail "the example built against accelcal-dev: $(head -3 "$work/example.txt")"
-echo "installed, ran accelcal-cli (alone, then with accelcal) and accelcal from /usr/bin, drew a report headless, built the example against accelcal-dev: ok"
+# The installed Python module, from Debian's python3 in a clean environment: the same
+# JSON as the installed command line.
+(cd "$work" && env -i PATH=/usr/bin:/bin /usr/bin/python3 -c "
+import accelcal, glob
+result = accelcal.calibrate('day.csv')
+assert accelcal.__file__.startswith('/usr/lib/python3/dist-packages/accelcal/'), accelcal.__file__
+assert result.to_json() == open(glob.glob('out/day.csv.*.calibration.json')[0]).read()
+") || fail "the installed Python module"
+echo "installed, ran accelcal-cli (alone, then with accelcal) and accelcal from /usr/bin, drew a report headless, built the example against accelcal-dev, calibrated from the installed Python module: ok"

@@ -5,7 +5,7 @@
 # setup.sh without each package a fresh Debian 12 once lacked: libqt6opengl6-dev (Qt
 # Charts needs Qt6::OpenGL, and qt6-base-dev only recommends it), `file` (CPack's DEB
 # generator runs it; lintian pulls it in too, so both go) and `llvm` (the unversioned
-# llvm-symbolizer).
+# llvm-symbolizer), and python3-pandas (only the Python tests import it).
 #
 #   tests/packaging/test_package_list.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
@@ -21,7 +21,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 cat "$work/ok.log"
 
 # "the package the check must name: the words dropped from the list"
-for case in "libqt6opengl6-dev:libqt6opengl6-dev" "file:file lintian" "llvm:llvm"; do
+for case in "libqt6opengl6-dev:libqt6opengl6-dev" "file:file lintian" "llvm:llvm" "python3-pandas:python3-pandas"; do
     dropped="${case%%:*}"
     mkdir -p "$work/$dropped"
     # The same script, without those words in its packages=( ... ) list.

@@ -9,7 +9,7 @@ set -euo pipefail
 source_dir="$1"
 cd "$source_dir"
 command -v clang-format >/dev/null || { echo "FAIL: clang-format is not installed (packaging/setup.sh installs it)"; exit 1; }
-mapfile -t files < <(find core ui app tests resources docs -name '*.cpp' -o -name '*.h' | sort)
+mapfile -t files < <(find core ui app bindings tests resources docs -name '*.cpp' -o -name '*.h' | sort)
 [ "${#files[@]}" -gt 100 ] || { echo "FAIL: only ${#files[@]} C++ files found in $source_dir"; exit 1; }
 bad=()
 for f in "${files[@]}"; do
