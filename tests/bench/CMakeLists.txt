@@ -21,3 +21,10 @@ set_tests_properties(bench_gui_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=off
 add_executable(accelcal-bench-identifiability bench_identifiability.cpp)
 target_link_libraries(accelcal-bench-identifiability PRIVATE accelcal::core accelcal_posture_study)
 add_test(NAME bench_identifiability_smoke COMMAND accelcal-bench-identifiability --quick)
+
+# The Python module's cost per file against accelcal-cli (tests/bench/bench_python.py).
+if(TARGET accelcal_python)
+    add_test(NAME bench_python_smoke
+             COMMAND ${ACCELCAL_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py $<TARGET_FILE:accelcal-cli> --quick)
+    set_tests_properties(bench_python_smoke PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/bindings/python")
+endif()

@@ -3,7 +3,9 @@
 coefficient forms, and the answer checked against the simulation's truth."""
 
 import json
+import os
 import pickle
+import signal
 import threading
 import time
 
@@ -132,3 +134,34 @@ def test_apply_needs_the_temperature_for_temperature_terms(simulated):
     # The corrected recording needs no further calibration.
     again = accelcal.calibrate(corrected)
     np.testing.assert_allclose(again.applied.scale, [1, 1, 1], atol=2e-4)
+
+
+def test_ctrl_c_stops_the_work_at_once(simulated):
+    # SIGINT from another thread while the main thread is in the C++ work without a
+    # callback: the work stops at its next progress step, not when it would have ended.
+    start = time.perf_counter()
+    accelcal.calibrate(simulated)
+    whole_s = time.perf_counter() - start
+    timer = threading.Timer(whole_s / 10, os.kill, (os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        accelcal.calibrate(simulated)
+    stopped_after_s = time.perf_counter() - start
+    timer.join()
+    assert stopped_after_s < whole_s / 2, "stopped after {:.3f} s of {:.3f} s".format(stopped_after_s, whole_s)
+
+
+def test_two_threads_calibrate_at_once_as_one_after_the_other(simulated, refused_by_offset):
+    alone = [accelcal.calibrate(p).to_json() for p in (simulated, refused_by_offset)]
+    together = [None, None]
+
+    def calibrate(i, path):
+        together[i] = accelcal.calibrate(path).to_json()
+
+    threads = [threading.Thread(target=calibrate, args=(i, p)) for i, p in enumerate((simulated, refused_by_offset))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert together == alone
