@@ -67,11 +67,11 @@ bool ArraySampleReader::read(SampleChunk& chunk) {
     return true;
 }
 
-RecordingInfo infoForArrays(const std::string& name, const std::vector<double>& timeS,
+RecordingInfo infoForArrays(const std::string& name, const double* timeS, std::size_t n,
                             bool hasTemperature, const std::string& timeZone) {
-    if (timeS.size() < 2) throw Error(name, "", "a recording needs at least two samples");
-    std::vector<double> steps(timeS.size() - 1);
-    for (std::size_t i = 1; i < timeS.size(); ++i) {
+    if (n < 2) throw Error(name, "", "a recording needs at least two samples");
+    std::vector<double> steps(n - 1);
+    for (std::size_t i = 1; i < n; ++i) {
         steps[i - 1] = timeS[i] - timeS[i - 1];
         if (!(steps[i - 1] > 0))
             throw Error(name, "sample " + std::to_string(i),
@@ -85,7 +85,7 @@ RecordingInfo infoForArrays(const std::string& name, const std::vector<double>& 
     info.format = "arrays";
     info.nominalRateHz = 1 / steps[steps.size() / 2];
     info.rateSource = "the median step of the times";
-    info.firstSampleS = timeS.front();
+    info.firstSampleS = timeS[0];
     info.timeZone = timeZone;
     info.hasTemperature = hasTemperature;
     info.units = "g";

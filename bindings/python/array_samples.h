@@ -43,7 +43,7 @@ private:
 
 /// The description of a recording made in Python (no file): its rate from the median
 /// step of its times, which must increase.
-RecordingInfo infoForArrays(const std::string& name, const std::vector<double>& timeS,
+RecordingInfo infoForArrays(const std::string& name, const double* timeS, std::size_t n,
                             bool hasTemperature, const std::string& timeZone);
 
 }  // namespace accelcal::python

@@ -245,8 +245,9 @@ PYBIND11_MODULE(_accelcal, m) {
         "info_for_arrays",
         [](const std::string& name, const InputArray<double>& timeS, bool hasTemperature,
            const std::string& timeZone) {
-            const std::vector<double> times(timeS.data(), timeS.data() + timeS.size());
-            const RecordingInfo info = infoForArrays(name, times, hasTemperature, timeZone);
+            const RecordingInfo info =
+                infoForArrays(name, timeS.data(), static_cast<std::size_t>(timeS.size()),
+                              hasTemperature, timeZone);
             return py::make_tuple(info, infoDict(info, false));
         },
         py::arg("name"), py::arg("time_s"), py::arg("has_temperature"), py::arg("time_zone"));

@@ -124,6 +124,6 @@ class Result(collections.abc.Mapping):
         return {words[i][2:]: [float(v) for v in words[i + 1:i + 4]] for i in range(0, len(words), 4)}
 
     def to_omconvert(self):
-        """omconvert's -calibration text, or None when omconvert cannot take these
-        coefficients (it needs an AX3's temperature scale)."""
+        """omconvert's -calibration text (its temperature terms in omconvert's AX3
+        temperature scale), or None for a recording that is not an Axivity .cwa."""
         return self._data["applied_in_other_forms"]["omconvert_calibration"]
