@@ -25,6 +25,11 @@ install(FILES accelcal-mime.xml DESTINATION share/mime/packages RENAME accelcal.
 install(FILES accelcal-cli.bash-completion DESTINATION share/bash-completion/completions RENAME accelcal-cli COMPONENT cli)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/CHANGELOG.md ${CMAKE_SOURCE_DIR}/CITATION.cff
         DESTINATION ${ACCELCAL_DOC_DIR} COMPONENT cli)
+# The cluster recipes, where a node that has accelcal-cli finds them.
+install(PROGRAMS cluster/slurm-calibrate.sh cluster/slurm-submit.sh cluster/parallel-calibrate.sh
+        DESTINATION share/accelcal-cli/cluster COMPONENT cli)
+install(FILES cluster/Snakefile cluster/snakemake-config.yaml cluster/README.md
+        DESTINATION share/accelcal-cli/cluster COMPONENT cli)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION ${ACCELCAL_DOC_DIR}/docs COMPONENT cli
         FILES_MATCHING PATTERN "*.md" PATTERN "*.cpp" PATTERN "CMakeLists.txt")
 

@@ -69,3 +69,11 @@ if(TARGET accelcal_python)
     set_tests_properties(python_module PROPERTIES ENVIRONMENT
         "PYTHONPATH=${CMAKE_BINARY_DIR}/bindings/python;ACCELCAL_CLI=$<TARGET_FILE:accelcal-cli>;ACCELCAL_SHARED_DIR=${ACCELCAL_SHARED_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The cluster recipes (packaging/cluster): Slurm through a stub sbatch that runs the
+# array's tasks one after another; GNU parallel and Snakemake on this machine.
+foreach(recipe slurm_recipe parallel_recipe snakemake)
+    add_test(NAME cluster_${recipe}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_${recipe}.sh $<TARGET_FILE:accelcal-cli> ${CMAKE_SOURCE_DIR})
+    set_tests_properties(cluster_${recipe} PROPERTIES TIMEOUT 300)
+endforeach()

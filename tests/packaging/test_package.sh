@@ -54,7 +54,8 @@ has() {  # has PACKAGE PATH...
 has accelcal-cli ./usr/bin/accelcal-cli ./usr/share/man/man1/accelcal-cli.1.gz \
     ./usr/share/bash-completion/completions/accelcal-cli ./usr/share/doc/accelcal-cli/copyright \
     ./usr/share/doc/accelcal-cli/changelog.gz ./usr/share/doc/accelcal-cli/docs/method.md \
-    ./usr/share/doc/accelcal-cli/docs/example/calibrate_one.cpp
+    ./usr/share/doc/accelcal-cli/docs/example/calibrate_one.cpp ./usr/share/accelcal-cli/cluster/slurm-submit.sh \
+    ./usr/share/accelcal-cli/cluster/Snakefile
 has accelcal ./usr/bin/accelcal ./usr/lib/accelcal/accelcal-report.so ./usr/share/applications/org.accelcal.accelcal.desktop \
     ./usr/share/metainfo/org.accelcal.accelcal.metainfo.xml ./usr/share/icons/hicolor/256x256/apps/accelcal.png \
     ./usr/share/icons/hicolor/48x48/apps/accelcal.png ./usr/share/man/man1/accelcal.1.gz \
