@@ -30,12 +30,20 @@ command -v apt-cache >/dev/null && command -v dpkg-query >/dev/null ||
 tools=(cmake ninja cpack dpkg-deb dpkg-shlibdeps file help2man lintian appstreamcli
        desktop-file-validate update-mime-database llvm-symbolizer clang-format ldd readelf
        R Rscript snakemake parallel)
-# Debian's python3 (not another one first on PATH) and the modules the Python tests import.
-python_files() {
-    [ -x /usr/bin/python3 ] || { echo "check-packages: /usr/bin/python3 is not on this machine" >&2; return 0; }
-    echo /usr/bin/python3
-    /usr/bin/python3 -c 'import numpy, pandas, pytest; print(numpy.__file__, pandas.__file__, pytest.__file__, sep="\n")' ||
-        echo "check-packages: Debian's python3 lacks numpy, pandas or pytest" >&2
+# Debian's python3 (not another one first on PATH) and the modules the Python tests
+# import; the R packages the R tests load.
+module_files() {
+    if [ -x /usr/bin/python3 ]; then
+        echo /usr/bin/python3
+        /usr/bin/python3 -c 'import numpy, pandas, pytest; print(numpy.__file__, pandas.__file__, pytest.__file__, sep="\n")' ||
+            echo "check-packages: Debian's python3 lacks numpy, pandas or pytest" >&2
+    else
+        echo "check-packages: /usr/bin/python3 is not on this machine" >&2
+    fi
+    if command -v Rscript >/dev/null; then
+        Rscript -e 'cat(system.file("DESCRIPTION", package = "testthat", mustWork = TRUE), "\n", sep = "")' ||
+            echo "check-packages: R lacks testthat" >&2
+    fi
 }
 
 # dpkg-query -S for many paths at once: "pkg[:arch][, pkg...]: /path" lines.
@@ -73,7 +81,7 @@ used="$(
                 [ "$(head -c 4 "$f" 2>/dev/null | od -An -c | tr -d ' ')" = '177ELF' ] && echo "$f"
             done | xargs -r ldd 2>/dev/null | sed -n 's/^.*=> \(\/[^ ]*\) .*$/\1/p'
         for t in "${tools[@]}"; do command -v "$t" || echo "check-packages: the tool $t is not on this machine" >&2; done
-        python_files
+        module_files
     } | owners | sort -u
 )"
 

@@ -77,3 +77,9 @@ foreach(recipe slurm_recipe parallel_recipe snakemake)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_${recipe}.sh $<TARGET_FILE:accelcal-cli> ${CMAKE_SOURCE_DIR})
     set_tests_properties(cluster_${recipe} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The R package over accelcal-cli (bindings/r): R CMD INSTALL into a scratch library, its
+# testthat tests and R CMD check.
+add_test(NAME r_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/r/test_r_package.sh $<TARGET_FILE:accelcal-cli> ${CMAKE_SOURCE_DIR})
+set_tests_properties(r_package PROPERTIES TIMEOUT 300)
