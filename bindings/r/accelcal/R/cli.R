@@ -19,7 +19,7 @@ accelcal_cli <- function() {
     if (nzchar(env)) return(chosen(env, "the environment variable ACCELCAL_CLI"))
     found <- Sys.which("accelcal-cli")
     if (nzchar(found)) return(unname(found))
-    stop("accelcal-cli is not found: install accelcal (its Debian package puts ",
+    stop("accelcal-cli is not found: install the Debian package accelcal-cli (it puts ",
          "accelcal-cli on the PATH), or name the program with ",
          "options(accelcal.cli = \"/path/to/accelcal-cli\") or the environment variable ",
          "ACCELCAL_CLI", call. = FALSE)
