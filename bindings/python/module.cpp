@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -73,8 +74,9 @@ py::dict resultOf(const FileCalibration& c, const std::optional<InputIdentity>& 
     return d;
 }
 
-// The one exception type Python sees, with the Error's parts as attributes.
-py::object errorType;
+// The one exception type Python sees, with the Error's parts as attributes. A handle
+// kept for the life of the process: an object would be released after the interpreter.
+py::handle errorType;
 
 void raiseError(const Error& e) {
     py::object error = errorType(e.what());
@@ -220,7 +222,7 @@ py::list numberOptionList() {
 PYBIND11_MODULE(_accelcal, m) {
     m.doc() = "The compiled part of accelcal; use the module accelcal.";
     m.attr("__version__") = ACCELCAL_VERSION;
-    errorType = py::module_::import("accelcal._error").attr("Error");
+    errorType = py::object(py::module_::import("accelcal._error").attr("Error")).release();
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
