@@ -314,6 +314,9 @@ StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutco
             o.message = why + "; the earlier result stands: " + it->second->resultPath;
         }
         if (it != byResult.end()) shown.insert(key);
+        // A recording is named by its absolute path, as a stored result names it, so a
+        // row does not change form when summarize rebuilds the tables.
+        o.input = canonicalInputPath(o.input);
         rows.push_back(std::move(o));
     }
     for (const FileOutcome& o : stored)

@@ -105,6 +105,18 @@ private slots:
             QCOMPARE(again[i].mid(0, 8), rows[i].mid(0, 8));
     }
 
+    void theSummaryNamesARecordingOneWay() {
+        // A path typed with "..": this run's row and summarize's rebuild both name the
+        // recording by its absolute path, as its result stores it.
+        const QString out = dir_.filePath("one-way");
+        const QString typed = study_ + "/../study/p2.csv";
+        QCOMPARE(cli({"calibrate", typed, "--out", out, "--quiet"}).exitCode, 0);
+        const QString absolute = QFileInfo(study_ + "/p2.csv").canonicalFilePath();
+        QCOMPARE(readSummary(out + "/accelcal-summary.csv")[1][0], absolute);
+        QCOMPARE(cli({"summarize", out}).exitCode, 0);
+        QCOMPARE(readSummary(out + "/accelcal-summary.csv")[1][0], absolute);
+    }
+
     void upToDateResultsAreSkipped() {
         const QString out = dir_.filePath("out");
         const QString result = outputOf(out, "p1.csv", ".calibration.json");

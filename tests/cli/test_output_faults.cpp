@@ -95,9 +95,17 @@ private slots:
 
     void reportHitsAFileSizeLimit() {
         const QString folder = out("limit-report");
+        // In the sanitizer build, LeakSanitizer's own tracer thread crashes (SIGSEGV,
+        // "Tracer caught signal 11") at the exit of this run, depending on the size of the
+        // environment (HOME=/root or /abcd: it crashes; /tmp/h3, the same files: it does
+        // not): not a leak, and not in accelcal. Leaks on the report's failure path are
+        // looked for on a full disk instead (correctedExportAndReportFillTheDisk).
+        const QByteArray asanOptions = qgetenv("ASAN_OPTIONS");
+        if (!asanOptions.isEmpty()) qputenv("ASAN_OPTIONS", asanOptions + ":detect_leaks=0");
         // 64 KB: the JSON result and the summaries fit, the PNG report (~250 KB) does not.
         const auto run = cli({"calibrate", input_, "--out", folder, "--report", "--quiet"}, {},
                              fileSizeLimit(64 << 10));
+        if (!asanOptions.isEmpty()) qputenv("ASAN_OPTIONS", asanOptions);
         expectCleanFailure(run, folder, ".report.png", "File too large");
     }
 
