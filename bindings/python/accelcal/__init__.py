@@ -24,7 +24,7 @@ from .recording import Recording
 from .result import Coefficients, Result
 
 __version__ = _accelcal.__version__
-__all__ = ["Coefficients", "Error", "Recording", "Result", "calibrate", "options", "read"]
+__all__ = ["Coefficients", "Error", "Recording", "Result", "calibrate", "option_names", "options", "read"]
 
 
 def read(path, *, progress=None, keep_personal_metadata=False, **options):

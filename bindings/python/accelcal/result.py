@@ -28,7 +28,6 @@ class Coefficients:
     per axis (GGIR's form); reference_temperature_c is None without temperature terms."""
 
     def __init__(self, applied):
-        self._applied = applied
         self.offset_g = np.array(applied["offset_g"], dtype=np.float64)
         self.scale = np.array(applied["scale"], dtype=np.float64)
         self.temperature_coefficient_g_per_c = np.array(applied["temperature_coefficient_g_per_c"], dtype=np.float64)
