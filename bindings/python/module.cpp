@@ -7,7 +7,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -200,9 +199,7 @@ py::list numberOptionList() {
     py::list list;
     for (const NumberOption& n : numberOptions()) {
         py::dict d;
-        std::string name(n.name);
-        std::replace(name.begin(), name.end(), '-', '_');
-        d["name"] = name;
+        d["name"] = pythonName(n.name);
         d["command_line"] = "--" + std::string(n.name);
         d["json_key"] = std::string(n.jsonKey);
         d["unit"] = std::string(n.unit);

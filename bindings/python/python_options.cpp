@@ -17,12 +17,6 @@ namespace accelcal::python {
 
 namespace {
 
-std::string pythonName(std::string_view optionName) {
-    std::string name(optionName);
-    std::replace(name.begin(), name.end(), '-', '_');
-    return name;
-}
-
 const std::vector<std::string> kReadNames = {"units", "columns", "rate", "delimiter",
                                              "fill_idle_sleep"};
 const std::vector<std::string> kFlagNames = {"temperature", "keep_repeated", "ggir_windows",
@@ -93,6 +87,12 @@ bool setReadOption(ReadOptions& o, const std::string& name, const py::handle& va
 }
 
 }  // namespace
+
+std::string pythonName(std::string_view optionName) {
+    std::string name(optionName);
+    std::replace(name.begin(), name.end(), '-', '_');
+    return name;
+}
 
 const std::vector<std::string>& readOptionNames() {
     return kReadNames;

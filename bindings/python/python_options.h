@@ -8,12 +8,15 @@
 #include <pybind11/pybind11.h>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "accelcal/file_calibration.h"
 
 namespace accelcal::python {
 
+/// An option's keyword: its command-line name with '_' for '-' ("accept-mg": accept_mg).
+std::string pythonName(std::string_view optionName);
 /// The names read() takes (the CSV and .gt3x options).
 const std::vector<std::string>& readOptionNames();
 /// The names calibrate() takes: readOptionNames() and the still-window, fit and
