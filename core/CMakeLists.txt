@@ -79,8 +79,10 @@ target_link_libraries(accelcal_core
 if(ACCELCAL_FUZZ)
     target_compile_options(accelcal_core PRIVATE -fsanitize=fuzzer-no-link)
 endif()
-# Lets the feature pass vectorise its sums without -ffast-math.
-set_source_files_properties(src/features.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
+# Lets the feature pass vectorise its sums without -ffast-math: the extremes by OpenMP's
+# simd reductions (exact in any order), the sums in lanes of their own; std::sqrt need not
+# set errno (nothing reads it), so it stays an instruction instead of a call.
+set_source_files_properties(src/features.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno")
 
 # The project's own programs and tests may also use the helpers in src/ (text/csv_fields.h
 # ...), which are not installed.

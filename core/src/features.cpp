@@ -9,6 +9,77 @@
 
 namespace accelcal {
 
+namespace {
+
+// The sums of a run of samples are taken in kLanes running sums each, combined in a fixed
+// order: the loop vectorises without -ffast-math (which would let the compiler reorder
+// them as it likes), and the result is the same wherever the chunk sits in memory and
+// whichever thread reads it.
+constexpr std::size_t kLanes = 4;
+
+struct Sums {
+    double sum[3] = {0, 0, 0};    // of the samples minus the window's shift
+    double sumSq[3] = {0, 0, 0};  // of their squares
+    double magnitude = 0;         // of sqrt(x² + y² + z²)
+};
+
+double combined(const double (&lanes)[kLanes]) {
+    return (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+}
+
+Sums sumRun(const float* x, const float* y, const float* z, std::size_t from, std::size_t to,
+            const double (&shift)[3]) {
+    double s[3][kLanes] = {}, q[3][kLanes] = {}, m[kLanes] = {};
+    const float* axis[3] = {x, y, z};
+    auto add = [&](std::size_t k, std::size_t lane) {
+        double squares = 0;
+        for (int a = 0; a < 3; ++a) {
+            const double v = axis[a][k];
+            const double d = v - shift[a];
+            s[a][lane] += d;
+            q[a][lane] += d * d;
+            squares += v * v;
+        }
+        m[lane] += std::sqrt(squares);
+    };
+    std::size_t k = from;
+    for (; k + kLanes <= to; k += kLanes)
+        for (std::size_t lane = 0; lane < kLanes; ++lane)
+            add(k + lane, lane);
+    for (; k < to; ++k)
+        add(k, 0);
+    Sums out;
+    for (int a = 0; a < 3; ++a) {
+        out.sum[a] = combined(s[a]);
+        out.sumSq[a] = combined(q[a]);
+    }
+    out.magnitude = combined(m);
+    return out;
+}
+
+// The temperatures within [lowest, highest] (NaN is not) of a run: their count, and
+// their sum in total.
+std::uint32_t sumPlausibleTemperatures(const float* temp, std::size_t from, std::size_t to,
+                                       float lowest, float highest, double& total) {
+    double t[kLanes] = {};
+    std::uint32_t n = 0;
+    auto add = [&](std::size_t k, std::size_t lane) {
+        const bool plausible = temp[k] >= lowest && temp[k] <= highest;  // false for NaN too
+        t[lane] += plausible ? temp[k] : 0.0f;
+        n += plausible ? 1u : 0u;
+    };
+    std::size_t k = from;
+    for (; k + kLanes <= to; k += kLanes)
+        for (std::size_t lane = 0; lane < kLanes; ++lane)
+            add(k + lane, lane);
+    for (; k < to; ++k)
+        add(k, 0);
+    total = combined(t);
+    return n;
+}
+
+}  // namespace
+
 std::size_t FeatureSet::completeWindows() const {
     return static_cast<std::size_t>(
         std::count_if(windows.begin(), windows.end(), [](const Window& w) { return w.complete; }));
@@ -118,20 +189,7 @@ void FeatureExtractor::add(const SampleChunk& chunk) {
             if (!(step >= 0 && step <= gapS_)) break;
             ++j;
         }
-        const double sx = shift_[0], sy = shift_[1], sz = shift_[2];
-        double s0 = 0, s1 = 0, s2 = 0, q0 = 0, q1 = 0, q2 = 0, m = 0, tt = 0;
-#pragma omp simd reduction(+ : s0, s1, s2, q0, q1, q2, m)
-        for (std::size_t k = i; k < j; ++k) {
-            const double vx = x[k], vy = y[k], vz = z[k];
-            const double dx = vx - sx, dy = vy - sy, dz = vz - sz;
-            s0 += dx;
-            s1 += dy;
-            s2 += dz;
-            q0 += dx * dx;
-            q1 += dy * dy;
-            q2 += dz * dz;
-            m += std::sqrt(vx * vx + vy * vy + vz * vz);
-        }
+        const Sums run = sumRun(x, y, z, i, j, shift_);
         for (int a = 0; a < 3; ++a) {
             const float* v = a == 0 ? x : a == 1 ? y : z;
             float lo = min_[a], hi = max_[a];
@@ -144,24 +202,18 @@ void FeatureExtractor::add(const SampleChunk& chunk) {
             max_[a] = hi;
         }
         std::uint32_t tn = 0;
+        double tt = 0;
         if (temp) {
-            const float lo = static_cast<float>(options_.lowestTemperatureC);
-            const float hi = static_cast<float>(options_.highestTemperatureC);
-#pragma omp simd reduction(+ : tt, tn)
-            for (std::size_t k = i; k < j; ++k) {
-                const bool plausible = temp[k] >= lo && temp[k] <= hi;  // false for NaN too
-                tt += plausible ? temp[k] : 0.0f;
-                tn += plausible ? 1u : 0u;
-            }
+            tn = sumPlausibleTemperatures(temp, i, j,
+                                          static_cast<float>(options_.lowestTemperatureC),
+                                          static_cast<float>(options_.highestTemperatureC), tt);
             tl.implausibleTemperatures += (j - i) - tn;
         }
-        sum_[0] += s0;
-        sum_[1] += s1;
-        sum_[2] += s2;
-        sumSq_[0] += q0;
-        sumSq_[1] += q1;
-        sumSq_[2] += q2;
-        sumMagnitude_ += m;
+        for (int a = 0; a < 3; ++a) {
+            sum_[a] += run.sum[a];
+            sumSq_[a] += run.sumSq[a];
+        }
+        sumMagnitude_ += run.magnitude;
         sumTemperature_ += tt;
         temperatureCount_ += tn;
         count_ += static_cast<std::uint32_t>(j - i);

@@ -20,13 +20,17 @@ void BlockSequencer::emit(double nextStartS, bool follows, SampleChunk& out) {
         if (span > expected * (1 - tolerance_) && span < expected * (1 + tolerance_))
             period = span / static_cast<double>(n);
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        out.timeS.push_back(current_.startS + static_cast<double>(i) * period);
-        out.x.push_back(current_.x[i]);
-        out.y.push_back(current_.y[i]);
-        out.z.push_back(current_.z[i]);
-        if (withTemperature_) out.temperatureC.push_back(current_.temperatureC);
-    }
+    // Whole columns at once: a week at 100 Hz is 60 M samples through here.
+    const std::size_t at = out.timeS.size();
+    out.timeS.resize(at + n);
+    double* time = out.timeS.data() + at;
+    const double startS = current_.startS;
+    for (std::size_t i = 0; i < n; ++i)
+        time[i] = startS + static_cast<double>(i) * period;
+    out.x.insert(out.x.end(), current_.x.begin(), current_.x.end());
+    out.y.insert(out.y.end(), current_.y.begin(), current_.y.end());
+    out.z.insert(out.z.end(), current_.z.begin(), current_.z.end());
+    if (withTemperature_) out.temperatureC.insert(out.temperatureC.end(), n, current_.temperatureC);
     lastEmittedS_ = out.timeS.back();
     ++emittedBlocks_;
 }
@@ -55,7 +59,7 @@ void BlockSequencer::accept(DeviceBlock&& block, SampleChunk& out) {
         held_ = false;
         return;
     }
-    current_ = std::move(block);
+    std::swap(current_, block);  // block takes the old buffers back, for the next one
     held_ = true;
 }
 

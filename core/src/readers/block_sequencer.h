@@ -34,7 +34,8 @@ public:
     /// for the next block to count as following on.
     BlockSequencer(double nominalRateHz, bool withTemperature, double tolerance = 0.1);
 
-    /// Takes the next block; emits the previous one's samples into out.
+    /// Takes the next block; emits the previous one's samples into out. block is left
+    /// holding some earlier block's buffers (or none), for the caller to decode into.
     void push(DeviceBlock&& block, SampleChunk& out);
     /// Emits the last block held.
     void finish(SampleChunk& out);

@@ -373,9 +373,8 @@ bool CwaReader::read(SampleChunk& chunk) {
             // Blank blocks before a data block are lost data, not the unused end.
             blankInside_ += blankRun_;
             blankRun_ = 0;
-            sequencer_.push(std::move(block), chunk);
+            sequencer_.push(std::move(block), chunk);  // may hand back buffers to reuse
         }
-        block = DeviceBlock{};
     }
     return !chunk.empty();
 }
