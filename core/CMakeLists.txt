@@ -58,6 +58,7 @@ add_library(accelcal_core SHARED
     src/readers/geneactiv_reader.cpp
     src/readers/gt3x_reader.cpp
     src/readers/actilife_csv.cpp
+    src/readers/read_ahead.cpp
     src/text/line_source.cpp
     src/simulate/simulated_recording.cpp
     src/simulate/simulated_csv.cpp
@@ -72,9 +73,10 @@ target_include_directories(accelcal_core
            $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE src ${LIBZIP_INCLUDE_DIR})
+find_package(Threads REQUIRED)  # readers decode ahead on a thread of their own
 target_link_libraries(accelcal_core
     PUBLIC nlohmann_json::nlohmann_json
-    PRIVATE Ceres::ceres Eigen3::Eigen ZLIB::ZLIB FastFloat::fast_float ${LIBZIP_LIBRARY})
+    PRIVATE Threads::Threads Ceres::ceres Eigen3::Eigen ZLIB::ZLIB FastFloat::fast_float ${LIBZIP_LIBRARY})
 # Coverage for libFuzzer in the code it explores (the readers live here).
 if(ACCELCAL_FUZZ)
     target_compile_options(accelcal_core PRIVATE -fsanitize=fuzzer-no-link)

@@ -82,6 +82,8 @@ const char* const kHelpOutputs =
                        the report plugin, which the package accelcal installs)
   -f, --force          redo files whose results are up to date
   -j, --jobs N         calibrate N files at once (default 1; 2 uses both cores)
+  --threads N          threads each file is read with (default: the cores
+                       shared among the --jobs); results are the same for any N
   --summary NAME       name of the summary CSV in DIR (accelcal-summary.csv)
   --ggir-csv NAME      name of the GGIR CSV in DIR (accelcal-ggir-coefficients.csv)
   --ggir-csv-accepted-only
@@ -303,9 +305,9 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
 
 int runCalibrate(const std::vector<std::string>& args) {
     ArgumentSpec spec;
-    spec.valued = {"out",  "method",    "exclude",      "units",     "columns",
-                   "rate", "delimiter", "coefficients", "jobs",      "list",
-                   "pool", "summary",   "ggir-csv",     "extensions"};
+    spec.valued = {"out",  "method",    "exclude",      "units",      "columns",
+                   "rate", "delimiter", "coefficients", "jobs",       "list",
+                   "pool", "summary",   "ggir-csv",     "extensions", "threads"};
     for (const NumberOption& n : numberOptions())
         spec.valued.insert(std::string(n.name));
     spec.flags = {"quiet",        "keep-repeated",
@@ -369,6 +371,12 @@ int runCalibrate(const std::vector<std::string>& args) {
     const long long jobs = a.integer("jobs", 1);
     if (jobs < 1 || jobs > 256) throw UsageError("--jobs must be from 1 to 256");
     batch.jobs = static_cast<int>(jobs);
+    const long long threads = a.integer("threads", 0);
+    if (a.has("threads") && (threads < 1 || threads > 256))
+        throw UsageError("--threads must be from 1 to 256");
+    // Each job reads with its share of the cores, so that --jobs 2 does not run 4 threads on 2.
+    options.read.threads = a.has("threads") ? static_cast<int>(threads)
+                                            : std::max(1, readThreads(ReadOptions{}) / batch.jobs);
     batch.tables.summaryName = a.text("summary", batch.tables.summaryName);
     batch.tables.ggirName = a.text("ggir-csv", batch.tables.ggirName);
     for (const std::string& name : {batch.tables.summaryName, batch.tables.ggirName}) {

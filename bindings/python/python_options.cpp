@@ -17,8 +17,8 @@ namespace accelcal::python {
 
 namespace {
 
-const std::vector<std::string> kReadNames = {"units", "columns", "rate", "delimiter",
-                                             "fill_idle_sleep"};
+const std::vector<std::string> kReadNames = {"units",     "columns",         "rate",
+                                             "delimiter", "fill_idle_sleep", "threads"};
 const std::vector<std::string> kFlagNames = {"temperature", "keep_repeated", "ggir_windows",
                                              "any_device"};
 const std::vector<std::string> kTextNames = {"method", "exclude", "coefficients", "pool"};
@@ -80,8 +80,12 @@ bool setReadOption(ReadOptions& o, const std::string& name, const py::handle& va
         o.delimiter = parsed(name, valueOf<std::string>(name, value, "a text"), parseDelimiter);
     else if (name == "fill_idle_sleep")
         o.fillIdleSleep = valueOf<bool>(name, value, "True or False");
+    else if (name == "threads")
+        o.threads = valueOf<int>(name, value, "a whole number");
     else
         return false;
+    if (name == "threads" && o.threads < 0)
+        refuse("threads needs 1 or more, or 0 for one per core");
     if (name == "rate" && !(o.rateHz > 0)) refuse("rate needs a positive number of Hz");
     return true;
 }

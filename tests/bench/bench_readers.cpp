@@ -4,10 +4,10 @@
 //   accelcal-bench-readers [--quick] [--work DIR] [--only decode|faults]
 //
 // For each format, a simulated week at 100 Hz (a day for .bin, whose text is 13 bytes
-// a sample) is written once in DIR; then decoding alone and decoding + window features
-// are timed, in samples per second on one core; then accelcal-cli calibrates the .cwa
-// week end to end (wall time, peak memory); and the peak memory of the .gt3x faults
-// that once took gigabytes (a gap between records, an info.txt bomb).
+// a sample; 3 days for CSV, about 1 GB) is written once in DIR; then decoding alone and
+// decoding + window features are timed, on one thread and on two; then accelcal-cli
+// calibrates the .cwa week end to end (wall time, peak memory); and the peak memory of
+// the .gt3x faults that once took gigabytes (a gap between records, an info.txt bomb).
 
 #include <chrono>
 #include <cstdio>
@@ -35,9 +35,11 @@ struct Pass {
     std::uint64_t samples = 0;
 };
 
-Pass decode(const std::string& path, bool features) {
+Pass decode(const std::string& path, bool features, int threads) {
     const auto start = Clock::now();
-    auto reader = openRecording(path);
+    ReadOptions read;
+    read.threads = threads;
+    auto reader = openRecording(path, read);
     Pass p;
     if (features) {
         p.samples = extractFeatures(*reader, FeatureOptions{}).timeline.samples;
@@ -50,37 +52,52 @@ Pass decode(const std::string& path, bool features) {
     return p;
 }
 
+// For each format, a simulated recording at 100 Hz, decoded alone and decoded into window
+// features, on one thread and on two (the best of 3 runs each, taken in turn), in
+// samples per second and, for CSV, MB per second.
 void benchFormat(const char* format, double days, const std::filesystem::path& work, bool quick) {
+    const std::string f = format;
     const std::filesystem::path path =
-        work /
-        (std::string("bench-") + std::to_string(static_cast<int>(days * 24)) + "h-100hz." + format);
+        work / ("bench-" + std::to_string(static_cast<int>(days * 24)) + "h-100hz." + f);
     if (!std::filesystem::exists(path)) {
         SimulationOptions o;
         o.days = days;
         o.rateHz = 100;
-        if (std::string(format) == "gt3x") o.temperature = false;
-        SimulatedRecording source(o);
+        if (f == "gt3x") o.temperature = false;
         const auto start = Clock::now();
-        if (std::string(format) == "cwa")
-            test::writeCwa(source, path.string());
-        else if (std::string(format) == "bin")
-            test::writeGeneactivBin(source, path.string());
-        else
-            test::writeGt3x(source, path.string());
+        if (f == "csv") {
+            writeSimulatedCsv(o, path.string());
+        } else {
+            SimulatedRecording source(o);
+            if (f == "cwa")
+                test::writeCwa(source, path.string());
+            else if (f == "bin")
+                test::writeGeneactivBin(source, path.string());
+            else
+                test::writeGt3x(source, path.string());
+        }
         std::printf("  (wrote %s in %.1f s)\n", path.filename().c_str(), seconds(start));
     }
     const double mb = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
-    Pass best[2];
-    for (int f = 0; f < 2; ++f)
-        for (int pass = 0; pass < (quick ? 1 : 3); ++pass) {
-            const Pass p = decode(path.string(), f == 1);
-            if (p.s < best[f].s) best[f] = p;
-        }
-    std::printf(
-        "%-5s %7.1f MB, %6.1f M samples: decode %6.1f M samples/s; decode + features %6.1f M "
-        "samples/s (%.2f s)\n",
-        format, mb, best[0].samples / 1e6, best[0].samples / best[0].s / 1e6,
-        best[1].samples / best[1].s / 1e6, best[1].s);
+    Pass best[2][2];  // [features][threads - 1]
+    for (int pass = 0; pass < (quick ? 1 : 3); ++pass)
+        for (int features = 0; features < 2; ++features)
+            for (int threads = 1; threads <= 2; ++threads) {
+                const Pass p = decode(path.string(), features == 1, threads);
+                if (p.s < best[features][threads - 1].s) best[features][threads - 1] = p;
+            }
+    std::printf("%-5s %7.1f MB, %6.1f M samples\n", format, mb, best[0][0].samples / 1e6);
+    const char* what[2] = {"decode           ", "decode + features"};
+    for (int features = 0; features < 2; ++features) {
+        const Pass& one = best[features][0];
+        const Pass& two = best[features][1];
+        std::printf("      %s  1 thread %6.1f M samples/s (%5.2f s", what[features],
+                    one.samples / one.s / 1e6, one.s);
+        if (f == "csv") std::printf(", %4.0f MB/s", mb / one.s);
+        std::printf(");  2 threads %6.1f M samples/s (%5.2f s", two.samples / two.s / 1e6, two.s);
+        if (f == "csv") std::printf(", %4.0f MB/s", mb / two.s);
+        std::printf("): %.2fx\n", one.s / two.s);
+    }
 }
 
 // accelcal-cli calibrate on one file, as its own process.
@@ -162,9 +179,10 @@ int main(int argc, char** argv) {
     }
     std::filesystem::create_directories(work);
     const double week = quick ? 0.05 : 7;
-    std::printf("accelcal reader benchmarks%s (one core; data in %s)\n", quick ? " (quick)" : "",
+    std::printf("accelcal reader benchmarks%s (data in %s)\n", quick ? " (quick)" : "",
                 work.c_str());
     if (only.empty() || only == "decode") {
+        benchFormat("csv", quick ? 0.05 : 3, work, quick);
         benchFormat("cwa", week, work, quick);
         benchFormat("gt3x", week, work, quick);
         benchFormat("bin", quick ? 0.05 : 1, work, quick);

@@ -21,3 +21,6 @@ target_compile_definitions(test_identifiability PRIVATE ACCELCAL_SOURCE_DIR="${C
 accelcal_add_test(test_timestamps SOURCES test_timestamps.cpp LIBS accelcal_device_writers nlohmann_json::nlohmann_json)
 accelcal_add_test(test_clock_changes SOURCES test_clock_changes.cpp LIBS nlohmann_json::nlohmann_json)
 accelcal_add_test(test_calibration_state SOURCES test_calibration_state.cpp LIBS nlohmann_json::nlohmann_json)
+# One thread or several read the same; one real file per format against its golden result.
+accelcal_add_test(test_read_threads SOURCES test_read_threads.cpp LIBS accelcal_device_writers nlohmann_json::nlohmann_json)
+target_compile_definitions(test_read_threads PRIVATE ACCELCAL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

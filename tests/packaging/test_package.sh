@@ -134,7 +134,7 @@ completion="$(bash -c '
     source /usr/share/bash-completion/completions/accelcal-cli
     try() { COMP_WORDS=("$@"); COMP_CWORD=$(( ${#COMP_WORDS[@]} - 1 )); COMP_LINE="$*"; COMP_POINT=${#COMP_LINE}
             COMPREPLY=(); _accelcal_cli; echo "${COMPREPLY[*]}"; }
-    try accelcal-cli cal; try accelcal-cli calibrate --thr; try accelcal-cli calibrate --method ""')"
+    try accelcal-cli cal; try accelcal-cli calibrate --thres; try accelcal-cli calibrate --method ""')"
 [ "$completion" = $'calibrate\n--threshold\nrobust converged ggir' ] || fail "bash completion gave: $completion"
 if command -v appstreamcli >/dev/null; then
     appstreamcli validate --no-net /usr/share/metainfo/org.accelcal.accelcal.metainfo.xml >"$work/appstream.log" 2>&1 ||

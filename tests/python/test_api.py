@@ -46,6 +46,8 @@ def test_options_lists_the_command_lines_numbers_with_their_defaults(simulated):
     ({"units": "mg"}, "options: units: use auto, g or m/s2"),
     ({"columns": "x=0"}, "options: columns: x needs a position from 1"),
     ({"min_still": 2.5}, "options: min_still needs a whole number, not 2.5"),
+    ({"threads": -1}, "options: threads needs 1 or more, or 0 for one per core"),
+    ({"threads": 1.5}, "options: threads needs a whole number, not float"),
 ])
 def test_bad_options_are_refused_plainly(keywords, message, simulated):
     with pytest.raises(accelcal.Error) as raised:

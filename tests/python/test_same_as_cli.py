@@ -57,6 +57,9 @@ OPTION_SETS = [
     ({"min_still": 100000, "keep_repeated": True}, ["--min-still", "100000", "--keep-repeated"]),
     ({"columns": {"time": 1, "x": 2, "y": 3, "z": 4, "temperature": "none"}, "units": "g"},
      ["--columns", "time=1,x=2,y=3,z=4,temperature=none", "--units", "g"]),
+    # Any number of threads gives the same bytes.
+    ({"threads": 1}, ["--threads", "2"]),
+    ({"threads": 3}, ["--threads", "1"]),
 ]
 
 

@@ -54,6 +54,10 @@ Recording readAllSamples(const std::string& path, const ReadOptions& options) {
     SampleChunk chunk;
     SampleChunk& all = r.samples;
     while (reader->read(chunk)) {
+        // Each chunk starts its own runs: merged where the offset goes on.
+        for (const SampleChunk::ClockRun& run : chunk.clockRuns)
+            if (all.clockRuns.empty() || all.clockRuns.back().writeOffsetS != run.writeOffsetS)
+                all.clockRuns.push_back({all.size() + run.first, run.writeOffsetS});
         all.timeS.insert(all.timeS.end(), chunk.timeS.begin(), chunk.timeS.end());
         all.x.insert(all.x.end(), chunk.x.begin(), chunk.x.end());
         all.y.insert(all.y.end(), chunk.y.begin(), chunk.y.end());

@@ -28,7 +28,8 @@ std::string sharedPath(const std::string& relative);
 /// Reads a GGIR spheredata table (Euclidean Norm, meanx..z, sdx..z[, temperature]).
 StillPoints readGgirStillWindows(const std::string& path);
 
-/// Every sample of a recording, and its description after reading.
+/// Every sample of a recording (its clock runs merged across chunks), and its
+/// description after reading.
 struct Recording {
     RecordingInfo info;
     SampleChunk samples;

@@ -35,7 +35,15 @@ struct ReadOptions {
     /// records (idle sleep above all), as ActiLife does, so the samples equal ActiLife's
     /// export; flat windows are never taken as still. False leaves gaps.
     bool fillIdleSleep = true;
+    /// Threads a reader may use; 0 is one per core. With 2 or more, CSV parses each
+    /// block in that many pieces at once and .cwa decodes its next chunks while the
+    /// caller works on the last; .gt3x and .bin decode on one (they gained nothing).
+    /// Results are the same for every count.
+    int threads = 0;
 };
+
+/// The threads a read with these options uses (0 resolved to the cores), at least 1.
+int readThreads(const ReadOptions& options);
 
 /// For the files of a folder: false, with the reason, when a text file's first lines are
 /// plainly not a recording (a participant sheet: no column named x, y or z, and fewer

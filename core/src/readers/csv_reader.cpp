@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
+#include <thread>
 #include <vector>
 
 #include "../text/byte_source.h"
@@ -34,8 +36,6 @@ std::string shortNumber(double v) {
 
 enum class Role : unsigned char { Skip, Time, X, Y, Z, Temperature };
 
-// Where parsing stands in a range of complete lines: the range, the line number (for
-// errors) and the last time seen (times must not go backwards).
 // The clock as read so far, carried from block to block.
 struct Clock {
     double lastTimeS = -std::numeric_limits<double>::infinity();
@@ -46,12 +46,39 @@ struct Clock {
     std::optional<int> firstUtcOffsetS;
 };
 
+// Where the field parser stands in a range of complete lines: the range, and the line
+// number (for errors; counted from 1 in a piece whose first line is not known yet).
 struct Cursor {
     const char* p;
     const char* end;
     std::uint64_t line;
-    Clock clock = {};
-    std::optional<int> rowUtcOffsetS;  // the offset of the row being parsed
+};
+
+// The rows of a piece of text as their fields read, before the clock: what can be
+// parsed apart from the rows before it, so the pieces of a block parse on several
+// threads. An error stops the piece and waits here, so that an earlier row's problem
+// (a time going backwards, found when the rows are placed) is still the one reported.
+// Aligned to a cache line: two threads filling neighbours would otherwise share one.
+struct alignas(64) FieldRows {
+    std::vector<double> timeS;  // as written: before a clock fold; none for generated times
+    std::vector<float> x, y, z, temperatureC;  // in g
+    std::vector<int> utcOffsetS;               // each row's, for zoned text times
+    std::size_t rows = 0;                      // rows parsed, before the error if any
+    const char* text = nullptr;                // the piece they were parsed from
+    const char* textEnd = nullptr;
+    std::optional<Error> error;
+    std::uint64_t errorLine = 0;  // the cursor's line at the error
+
+    void clear() {
+        timeS.clear();
+        x.clear();
+        y.clear();
+        z.clear();
+        temperatureC.clear();
+        utcOffsetS.clear();
+        rows = 0;
+        error.reset();
+    }
 };
 
 // A local clock going back by an hour, give or take what samples and drift add: an
@@ -73,15 +100,24 @@ public:
 
 private:
     bool fill();
-    /// Parses rows from the cursor into chunk, up to maxRows; returns the rows parsed
-    /// (dropped zero rows included).
-    std::size_t parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const;
+    /// Parses the fields of up to maxRows rows from the cursor (any thread: it only reads
+    /// the reader's settings).
+    void parseFields(Cursor& c, FieldRows& out, std::size_t maxRows) const;
+    /// Puts parsed rows on the clock and into chunk, in order: times made or unfolded and
+    /// checked, zero rows dropped. firstLine is the number of their text's first line (for
+    /// errors); firstRow counts the rows before them (for generated times).
+    void placeRows(const FieldRows& rows, std::uint64_t firstLine, std::uint64_t firstRow,
+                   Clock& clock, SampleChunk& chunk, std::uint64_t& zeroRows) const;
+    /// Both, for one piece from the cursor: returns the rows parsed (dropped zero rows
+    /// included).
+    std::size_t parseRows(Cursor& c, Clock& clock, SampleChunk& chunk, std::size_t maxRows,
+                          std::uint64_t& zeroRows) const;
     void parseBlock(SampleChunk& chunk);
     bool readUnterminatedLine(SampleChunk& chunk);
     [[noreturn]] void fail(const Cursor& c, const std::string& what,
                            const std::string& hint = {}) const;
     double parseNumberField(Cursor& c, int column) const;
-    double parseTimeField(Cursor& c, int column) const;
+    double parseTimeField(Cursor& c, int column, std::optional<int>& utcOffsetS) const;
     void decideRateAndUnits(const ReadOptions& options);
 
     text::ByteSource source_;
@@ -100,8 +136,10 @@ private:
     bool dropZeroRows_ = false;
     std::size_t sniffRows_ = 0;
     double sniffBytesPerRow_ = 0;
-    mutable std::uint64_t zeroRowsDropped_ = 0;
+    std::uint64_t zeroRowsDropped_ = 0;
     Clock clock_;
+    std::size_t pieces_ = 1;  // a block is parsed in this many pieces at once (one a thread)
+    std::vector<FieldRows> pieceRows_;
     bool localTextTimes_ = false;
     RecordingInfo info_;
     void noteClock();
@@ -185,6 +223,7 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const 
     rateHz_ = options.rateHz;
     startS_ = options.startS;
     decideRateAndUnits(options);
+    pieces_ = static_cast<std::size_t>(std::min(readThreads(options), 8));
 }
 
 void CsvReader::fail(const Cursor& c, const std::string& what, const std::string& hint) const {
@@ -269,7 +308,7 @@ double CsvReader::parseNumberField(Cursor& c, int column) const {
     return v;
 }
 
-double CsvReader::parseTimeField(Cursor& c, int column) const {
+double CsvReader::parseTimeField(Cursor& c, int column, std::optional<int>& utcOffsetS) const {
     if (dialect_.timeFormat != TimeFormat::IsoDateTime) {
         const double v = parseNumberField(c, column);
         return dialect_.timeFormat == TimeFormat::UnixMilliseconds ? v / 1000.0 : v;
@@ -291,67 +330,112 @@ double CsvReader::parseTimeField(Cursor& c, int column) const {
                  (t->zoneOffsetS ? "has a UTC offset and the first times have none"
                                  : "has no UTC offset and the first times have one"),
              "write every time with its offset, or none with one");
-    c.rowUtcOffsetS = t->zoneOffsetS;
+    utcOffsetS = t->zoneOffsetS;
     c.p = q;
     return t->seconds;
 }
 
-std::size_t CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxRows) const {
+void CsvReader::parseFields(Cursor& c, FieldRows& out, std::size_t maxRows) const {
+    out.clear();
+    out.text = c.p;
+    out.textEnd = c.end;
     const char delimiter = dialect_.delimiter;
     const bool withT = info_.hasTemperature;
     const bool generatedTime = dialect_.timeColumn < 0;
-    const double firstRow = static_cast<double>(samples_);
-    std::size_t rows = 0;
-    while (c.p < c.end && rows < maxRows) {
-        if (*c.p == '\n' || *c.p == '\r') {  // blank line
-            c.line += *c.p == '\n';
-            ++c.p;
+    const bool zoned = dialect_.utcOffsetS.has_value();
+    try {
+        while (c.p < c.end && out.rows < maxRows) {
+            if (*c.p == '\n' || *c.p == '\r') {  // blank line
+                c.line += *c.p == '\n';
+                ++c.p;
+                continue;
+            }
+            double time = 0, value[3] = {0, 0, 0}, temperature = 0;
+            std::optional<int> utcOffsetS;
+            for (int col = 0; col <= lastColumn_; ++col) {
+                switch (roles_[col]) {
+                    case Role::Skip:
+                        while (c.p < c.end && *c.p != delimiter && *c.p != '\n' && *c.p != '\r')
+                            ++c.p;
+                        break;
+                    case Role::Time:
+                        time = parseTimeField(c, col, utcOffsetS);
+                        break;
+                    case Role::X:
+                        value[0] = parseNumberField(c, col);
+                        break;
+                    case Role::Y:
+                        value[1] = parseNumberField(c, col);
+                        break;
+                    case Role::Z:
+                        value[2] = parseNumberField(c, col);
+                        break;
+                    case Role::Temperature:
+                        temperature = parseNumberField(c, col);
+                        break;
+                }
+                if (col < lastColumn_) {
+                    if (c.p >= c.end || *c.p != delimiter)
+                        fail(c, "the line has " + std::to_string(col + 1) + " columns; " +
+                                    std::to_string(lastColumn_ + 1) + " are needed");
+                    ++c.p;
+                }
+            }
+            for (double a : value)
+                if (std::fabs(a) > kMostPlausibleAcceleration)
+                    fail(c,
+                         shortNumber(a) + " is not a plausible acceleration (more than " +
+                             shortNumber(kMostPlausibleAcceleration) + " in g or m/s²)",
+                         "check the columns and the units");
+            // Skip the columns nobody asked for, and the line end.
+            const char* nl = static_cast<const char*>(
+                std::memchr(c.p, '\n', static_cast<std::size_t>(c.end - c.p)));
+            c.p = nl ? nl + 1 : c.end;
+            ++c.line;
+            ++out.rows;
+            if (!generatedTime) out.timeS.push_back(time);
+            if (zoned) out.utcOffsetS.push_back(*utcOffsetS);  // every row has one (checked)
+            out.x.push_back(static_cast<float>(value[0]) * unitScale_);
+            out.y.push_back(static_cast<float>(value[1]) * unitScale_);
+            out.z.push_back(static_cast<float>(value[2]) * unitScale_);
+            if (withT) out.temperatureC.push_back(static_cast<float>(temperature));
+        }
+    } catch (const Error& e) {
+        out.error = e;
+        out.errorLine = c.line;
+    }
+}
+
+// The number of the line holding row `row` of the text from p, whose first line is
+// firstLine: rows are the lines that are not blank, as parseFields counts them. Only for
+// an error's message.
+std::uint64_t lineOfRow(const char* p, const char* end, std::uint64_t firstLine, std::size_t row) {
+    std::uint64_t line = firstLine;
+    for (std::size_t rows = 0; p < end;) {
+        if (*p == '\n' || *p == '\r') {
+            line += *p == '\n';
+            ++p;
             continue;
         }
-        double time = 0, value[3] = {0, 0, 0}, temperature = 0;
-        for (int col = 0; col <= lastColumn_; ++col) {
-            switch (roles_[col]) {
-                case Role::Skip:
-                    while (c.p < c.end && *c.p != delimiter && *c.p != '\n' && *c.p != '\r')
-                        ++c.p;
-                    break;
-                case Role::Time:
-                    time = parseTimeField(c, col);
-                    break;
-                case Role::X:
-                    value[0] = parseNumberField(c, col);
-                    break;
-                case Role::Y:
-                    value[1] = parseNumberField(c, col);
-                    break;
-                case Role::Z:
-                    value[2] = parseNumberField(c, col);
-                    break;
-                case Role::Temperature:
-                    temperature = parseNumberField(c, col);
-                    break;
-            }
-            if (col < lastColumn_) {
-                if (c.p >= c.end || *c.p != delimiter)
-                    fail(c, "the line has " + std::to_string(col + 1) + " columns; " +
-                                std::to_string(lastColumn_ + 1) + " are needed");
-                ++c.p;
-            }
-        }
-        for (double a : value)
-            if (std::fabs(a) > kMostPlausibleAcceleration)
-                fail(c,
-                     shortNumber(a) + " is not a plausible acceleration (more than " +
-                         shortNumber(kMostPlausibleAcceleration) + " in g or m/s²)",
-                     "check the columns and the units");
-        // Skip the columns nobody asked for, and the line end.
-        const char* nl =
-            static_cast<const char*>(std::memchr(c.p, '\n', static_cast<std::size_t>(c.end - c.p)));
-        c.p = nl ? nl + 1 : c.end;
-        Clock& clock = c.clock;
+        if (rows++ == row) break;
+        const char* nl = static_cast<const char*>(std::memchr(p, '\n', end - p));
+        p = nl ? nl + 1 : end;
+        ++line;
+    }
+    return line;
+}
+
+void CsvReader::placeRows(const FieldRows& rows, std::uint64_t firstLine, std::uint64_t firstRow,
+                          Clock& clock, SampleChunk& chunk, std::uint64_t& zeroRows) const {
+    const bool withT = info_.hasTemperature;
+    const bool generatedTime = dialect_.timeColumn < 0;
+    const bool zoned = dialect_.utcOffsetS.has_value();
+    for (std::size_t r = 0; r < rows.rows; ++r) {
+        double time;
         if (generatedTime) {
-            time = startS_ + (firstRow + static_cast<double>(rows)) / rateHz_;
+            time = startS_ + static_cast<double>(firstRow + r) / rateHz_;
         } else {
+            time = rows.timeS[r];
             if (localTextTimes_) {
                 const double back = clock.lastTimeS - (time + clock.foldShiftS);
                 if (std::fabs(back - kClockChangeS) <= kClockChangeToleranceS) {
@@ -361,44 +445,97 @@ std::size_t CsvReader::parseRows(Cursor& c, SampleChunk& chunk, std::size_t maxR
                 time += clock.foldShiftS;
             }
             if (time < clock.lastTimeS)
-                fail(c,
-                     "time goes backwards: " + std::to_string(time) + " after " +
-                         std::to_string(clock.lastTimeS),
-                     "sort the file by time");
+                throw Error(
+                    info_.path,
+                    "line " + std::to_string(lineOfRow(rows.text, rows.textEnd, firstLine, r)),
+                    "time goes backwards: " + std::to_string(time) + " after " +
+                        std::to_string(clock.lastTimeS),
+                    "sort the file by time");
         }
         clock.lastTimeS = time;
-        if (c.rowUtcOffsetS) {
-            if (!clock.firstUtcOffsetS) clock.firstUtcOffsetS = c.rowUtcOffsetS;
-            clock.utcOffsetS = c.rowUtcOffsetS;
+        if (zoned) {
+            if (!clock.firstUtcOffsetS) clock.firstUtcOffsetS = rows.utcOffsetS[r];
+            clock.utcOffsetS = rows.utcOffsetS[r];
         }
-        ++c.line;
-        ++rows;
-        if (dropZeroRows_ && value[0] == 0 && value[1] == 0 && value[2] == 0) {
-            ++zeroRowsDropped_;
+        if (dropZeroRows_ && rows.x[r] == 0 && rows.y[r] == 0 && rows.z[r] == 0) {
+            ++zeroRows;
             continue;
         }
         // Where the way to write the time back changes (the UTC offset, or the fold).
-        if (c.rowUtcOffsetS || clock.foldShiftS != 0) {
-            const int writeOffsetS = c.rowUtcOffsetS ? *c.rowUtcOffsetS : -clock.foldShiftS;
+        if (zoned || clock.foldShiftS != 0) {
+            const int writeOffsetS = zoned ? rows.utcOffsetS[r] : -clock.foldShiftS;
             if (chunk.clockRuns.empty() || chunk.clockRuns.back().writeOffsetS != writeOffsetS)
                 chunk.clockRuns.push_back({chunk.timeS.size(), writeOffsetS});
         }
         chunk.timeS.push_back(time);
-        chunk.x.push_back(static_cast<float>(value[0]) * unitScale_);
-        chunk.y.push_back(static_cast<float>(value[1]) * unitScale_);
-        chunk.z.push_back(static_cast<float>(value[2]) * unitScale_);
-        if (withT) chunk.temperatureC.push_back(static_cast<float>(temperature));
+        chunk.x.push_back(rows.x[r]);
+        chunk.y.push_back(rows.y[r]);
+        chunk.z.push_back(rows.z[r]);
+        if (withT) chunk.temperatureC.push_back(rows.temperatureC[r]);
     }
-    return rows;
+    if (rows.error) {
+        const Error& e = *rows.error;
+        throw Error(e.file(), "line " + std::to_string(firstLine + rows.errorLine - 1), e.problem(),
+                    e.hint());
+    }
 }
 
-// Parses the complete lines in the buffer. (Parsing the two halves of a block on two
-// threads was measured: no faster on this machine's two vCPUs, so one thread it is.)
+std::size_t CsvReader::parseRows(Cursor& c, Clock& clock, SampleChunk& chunk, std::size_t maxRows,
+                                 std::uint64_t& zeroRows) const {
+    const std::uint64_t firstLine = c.line;
+    FieldRows rows;
+    c.line = 1;
+    parseFields(c, rows, maxRows);
+    c.line = firstLine + c.line - 1;
+    placeRows(rows, firstLine, samples_, clock, chunk, zeroRows);
+    return rows.rows;
+}
+
+// Parses the complete lines in the buffer: in pieces_ pieces at once, cut at line ends,
+// whose fields are parsed on a thread each and then placed in order, so the chunk is
+// the same for any number of pieces. Two pieces took 0.72x the time of one for a 3-day
+// 30 Hz file calibrated end to end; reading ahead as well (read_ahead.h) made it slower.
 void CsvReader::parseBlock(SampleChunk& chunk) {
-    Cursor c{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_, clock_};
-    samples_ += parseRows(c, chunk, std::numeric_limits<std::size_t>::max());
-    line_ = c.line;
-    clock_ = c.clock;
+    const char* begin = buffer_.data() + begin_;
+    const char* end = buffer_.data() + parseEnd_;
+    constexpr std::size_t kSmallestPiece = 256 << 10;  // a thread for less costs more than it saves
+    const std::size_t pieces = std::max<std::size_t>(
+        1, std::min(pieces_, static_cast<std::size_t>(end - begin) / kSmallestPiece));
+    std::vector<const char*> cut = {begin};
+    for (std::size_t k = 1; k < pieces; ++k) {
+        const char* at = begin + static_cast<std::size_t>(end - begin) * k / pieces;
+        at = std::max(at, cut.back());
+        const char* nl = static_cast<const char*>(std::memchr(at, '\n', end - at));
+        cut.push_back(nl ? nl + 1 : end);
+    }
+    cut.push_back(end);
+    pieceRows_.resize(pieces);
+    std::vector<std::uint64_t> lines(pieces);          // lines each piece spans
+    std::vector<std::exception_ptr> failures(pieces);  // not an Error: out of memory
+    auto parsePiece = [&](std::size_t k) {
+        try {
+            Cursor c{cut[k], cut[k + 1], 1};
+            parseFields(c, pieceRows_[k], std::numeric_limits<std::size_t>::max());
+            lines[k] = c.line - 1;
+        } catch (...) {
+            failures[k] = std::current_exception();
+        }
+    };
+    {
+        std::vector<std::thread> helpers;
+        for (std::size_t k = 1; k < pieces; ++k)
+            helpers.emplace_back(parsePiece, k);
+        parsePiece(0);
+        for (std::thread& h : helpers)
+            h.join();
+    }
+    for (const std::exception_ptr& f : failures)
+        if (f) std::rethrow_exception(f);
+    for (std::size_t k = 0; k < pieces; ++k) {
+        placeRows(pieceRows_[k], line_, samples_, clock_, chunk, zeroRowsDropped_);
+        samples_ += pieceRows_[k].rows;
+        line_ += lines[k];
+    }
     begin_ = parseEnd_;
 }
 
@@ -431,12 +568,15 @@ bool CsvReader::read(SampleChunk& chunk) {
 
 bool CsvReader::readUnterminatedLine(SampleChunk& chunk) {
     parseEnd_ = end_;
-    Cursor c{buffer_.data() + begin_, buffer_.data() + end_, line_, clock_};
+    Cursor c{buffer_.data() + begin_, buffer_.data() + end_, line_};
     const std::size_t before = chunk.size();
     const std::size_t runsBefore = chunk.clockRuns.size();
     try {
-        samples_ += parseRows(c, chunk, std::numeric_limits<std::size_t>::max());
-        clock_ = c.clock;
+        Clock clock = clock_;
+        std::uint64_t zeroRows = zeroRowsDropped_;
+        samples_ += parseRows(c, clock, chunk, std::numeric_limits<std::size_t>::max(), zeroRows);
+        clock_ = clock;
+        zeroRowsDropped_ = zeroRows;
     } catch (const Error&) {
         chunk.timeS.resize(before);
         chunk.x.resize(before);
@@ -489,17 +629,18 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
     SampleChunk sniff;
     Cursor cursor{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_};
     const char* sniffStart = cursor.p;
-    sniffRows_ = parseRows(cursor, sniff, kSniffRows);
+    Clock clock;
+    std::uint64_t zeroRows = 0;  // counted when the rows are read for real
+    sniffRows_ = parseRows(cursor, clock, sniff, kSniffRows, zeroRows);
     if (sniffRows_ == 0 && unterminatedLine_) {  // the only data row lacks a line end
         unterminatedLine_ = false;
         parseEnd_ = end_;
         cursor = Cursor{buffer_.data() + begin_, buffer_.data() + parseEnd_, line_};
-        sniffRows_ = parseRows(cursor, sniff, kSniffRows);
+        sniffRows_ = parseRows(cursor, clock, sniff, kSniffRows, zeroRows);
     }
     if (sniffRows_)
         sniffBytesPerRow_ =
             static_cast<double>(cursor.p - sniffStart) / static_cast<double>(sniffRows_);
-    zeroRowsDropped_ = 0;  // counted again when the rows are read for real
     if (sniff.empty()) throw Error(info_.path, "", "the file has no data rows");
 
     if (dialect_.timeColumn >= 0) {

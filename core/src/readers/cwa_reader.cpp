@@ -11,6 +11,7 @@
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
 #include "block_sequencer.h"
+#include "read_ahead.h"
 
 namespace accelcal::readers {
 namespace {
@@ -387,7 +388,9 @@ bool looksLikeCwa(std::string_view h) {
 }
 
 std::unique_ptr<SampleReader> openCwa(const std::string& path, const ReadOptions& options) {
-    return std::make_unique<CwaReader>(path, options);
+    auto reader = std::make_unique<CwaReader>(path, options);
+    if (readThreads(options) < 2) return reader;
+    return std::make_unique<ReadAheadReader>(std::move(reader));  // read_ahead.h: why here only
 }
 
 }  // namespace accelcal::readers

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <string_view>
+#include <thread>
 
 #include "../text/byte_source.h"
 #include "accelcal/error.h"
@@ -157,6 +158,11 @@ bool looksLikeRecordingFile(const std::string& path, std::string& whyNot) {
 
 std::string firstBytes(const std::string& path, std::size_t count) {
     return text::peekBytes(path, count);
+}
+
+int readThreads(const ReadOptions& options) {
+    if (options.threads > 0) return options.threads;
+    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 std::unique_ptr<SampleReader> openRecording(const std::string& path, const ReadOptions& options) {
