@@ -3,13 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
-#include <deque>
-#include <exception>
-#include <mutex>
-#include <thread>
 
+#include "../readers/read_ahead.h"
 #include "../text/number_format.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
@@ -154,63 +150,6 @@ int correctedValueDecimals(const RecordingInfo& info) {
     return std::clamp(info.valueDecimals, 5, 7);
 }
 
-namespace {
-
-// Chunks read by one thread and written by another: parsing the input and formatting
-// the output each take about half the time, so on two cores they overlap.
-class ChunkPipe {
-public:
-    explicit ChunkPipe(std::size_t depth) : depth_(depth) {}
-    /// Producer: blocks while the pipe is full; false when the consumer has stopped.
-    bool push(SampleChunk&& chunk, double fraction) {
-        std::unique_lock lock(mutex_);
-        changed_.wait(lock, [&] { return full_.size() < depth_ || stopped_; });
-        if (stopped_) return false;
-        full_.push_back({std::move(chunk), fraction});
-        changed_.notify_all();
-        return true;
-    }
-    void finish(std::exception_ptr error) {
-        std::lock_guard lock(mutex_);
-        finished_ = true;
-        error_ = error;
-        changed_.notify_all();
-    }
-    /// Consumer: the next chunk, or false at the end (rethrowing the producer's error).
-    bool pop(SampleChunk& chunk, double& fraction) {
-        std::unique_lock lock(mutex_);
-        changed_.wait(lock, [&] { return !full_.empty() || finished_; });
-        if (full_.empty()) {
-            if (error_) std::rethrow_exception(error_);
-            return false;
-        }
-        chunk = std::move(full_.front().chunk);
-        fraction = full_.front().fraction;
-        full_.pop_front();
-        changed_.notify_all();
-        return true;
-    }
-    void stop() {
-        std::lock_guard lock(mutex_);
-        stopped_ = true;
-        changed_.notify_all();
-    }
-
-private:
-    struct Item {
-        SampleChunk chunk;
-        double fraction;
-    };
-    const std::size_t depth_;
-    std::mutex mutex_;
-    std::condition_variable changed_;
-    std::deque<Item> full_;
-    bool finished_ = false, stopped_ = false;
-    std::exception_ptr error_;
-};
-
-}  // namespace
-
 CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients,
                                   const std::string& path, const Progress& progress) {
     const RecordingInfo info = reader.info();
@@ -220,32 +159,16 @@ CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coef
             "the coefficients have temperature terms, and " + info.path + " has no temperature",
             "use coefficients fitted without temperature");
     SampleCsvWriter writer(path, info, correctedValueDecimals(info));
-    ChunkPipe pipe(4);
-    std::thread producer([&] {
-        try {
-            SampleChunk chunk;
-            while (reader.read(chunk))
-                if (!pipe.push(std::move(chunk), reader.fractionRead())) break;
-            pipe.finish(nullptr);
-        } catch (...) {
-            pipe.finish(std::current_exception());
-        }
-    });
-    try {
-        progress.update(0, "writing corrected data");
-        SampleChunk chunk;
-        double fraction = 0;
-        while (pipe.pop(chunk, fraction)) {
-            writer.write(chunk, coefficients);
-            progress.checkCancel();
-            progress.update(fraction, "writing corrected data");
-        }
-    } catch (...) {
-        pipe.stop();
-        producer.join();
-        throw;  // the writer's destructor removes its temporary file
+    // Parsing the input and formatting the output each take about half the time: on two
+    // cores they overlap. (The reader's destructor stops its thread on an error.)
+    readers::ReadAheadReader ahead(reader);
+    progress.update(0, "writing corrected data");
+    SampleChunk chunk;
+    while (ahead.read(chunk)) {
+        writer.write(chunk, coefficients);
+        progress.checkCancel();
+        progress.update(ahead.fractionRead(), "writing corrected data");
     }
-    producer.join();
     writer.commit();
     return {path, writer.samples(), writer.textBytes()};
 }
