@@ -27,6 +27,18 @@ double combined(const double (&lanes)[kLanes]) {
     return (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
 }
 
+// Calls add(k, lane) for every k from `from` to before `to`: in turn in each lane, the
+// samples left over in lane 0.
+template <typename Add>
+void inLanes(std::size_t from, std::size_t to, Add add) {
+    std::size_t k = from;
+    for (; k + kLanes <= to; k += kLanes)
+        for (std::size_t lane = 0; lane < kLanes; ++lane)
+            add(k + lane, lane);
+    for (; k < to; ++k)
+        add(k, 0);
+}
+
 Sums sumRun(const float* x, const float* y, const float* z, std::size_t from, std::size_t to,
             const double (&shift)[3]) {
     double s[3][kLanes] = {}, q[3][kLanes] = {}, m[kLanes] = {};
@@ -42,12 +54,7 @@ Sums sumRun(const float* x, const float* y, const float* z, std::size_t from, st
         }
         m[lane] += std::sqrt(squares);
     };
-    std::size_t k = from;
-    for (; k + kLanes <= to; k += kLanes)
-        for (std::size_t lane = 0; lane < kLanes; ++lane)
-            add(k + lane, lane);
-    for (; k < to; ++k)
-        add(k, 0);
+    inLanes(from, to, add);
     Sums out;
     for (int a = 0; a < 3; ++a) {
         out.sum[a] = combined(s[a]);
@@ -68,12 +75,7 @@ std::uint32_t sumPlausibleTemperatures(const float* temp, std::size_t from, std:
         t[lane] += plausible ? temp[k] : 0.0f;
         n += plausible ? 1u : 0u;
     };
-    std::size_t k = from;
-    for (; k + kLanes <= to; k += kLanes)
-        for (std::size_t lane = 0; lane < kLanes; ++lane)
-            add(k + lane, lane);
-    for (; k < to; ++k)
-        add(k, 0);
+    inLanes(from, to, add);
     total = combined(t);
     return n;
 }
