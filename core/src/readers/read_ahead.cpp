@@ -3,8 +3,7 @@
 
 namespace accelcal::readers {
 
-ReadAheadReader::ReadAheadReader(std::unique_ptr<SampleReader> inner)
-    : ReadAheadReader(*inner) {
+ReadAheadReader::ReadAheadReader(std::unique_ptr<SampleReader> inner) : ReadAheadReader(*inner) {
     owned_ = std::move(inner);
 }
 
@@ -37,11 +36,12 @@ void ReadAheadReader::produce() {
         }
         try {
             step.more = inner_->read(step.chunk);
-        } catch (...) {
+            step.info = inner_->info();
+            step.fractionRead = inner_->fractionRead();
+        } catch (...) {  // handed to the caller in its place: nothing escapes this thread
+            step.more = false;
             step.error = std::current_exception();
         }
-        step.info = inner_->info();
-        step.fractionRead = inner_->fractionRead();
         const bool last = !step.more;
         {
             std::lock_guard lock(mutex_);
@@ -67,14 +67,14 @@ bool ReadAheadReader::read(SampleChunk& chunk) {
         spare_.push_back(std::move(chunk));
     }
     changed_.notify_all();
-    info_ = std::move(step.info);
-    fractionRead_ = step.fractionRead;
     finished_ = !step.more;
-    chunk = std::move(step.chunk);
     if (step.error) {
-        chunk.clear();
+        chunk.clear();  // info_ stays as it was after the last good chunk
         std::rethrow_exception(step.error);
     }
+    info_ = std::move(step.info);
+    fractionRead_ = step.fractionRead;
+    chunk = std::move(step.chunk);
     return step.more;
 }
 
