@@ -13,6 +13,9 @@ find_package(FastFloat REQUIRED)
 # Debian's libzip CMake config demands the zipcmp tools; find the library directly.
 find_path(LIBZIP_INCLUDE_DIR zip.h REQUIRED)
 find_library(LIBZIP_LIBRARY zip REQUIRED)
+# libdeflate: the gzip the exports write (output_file.cpp), several times zlib's speed.
+find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
+find_library(LIBDEFLATE_LIBRARY deflate REQUIRED)
 
 configure_file(include/accelcal/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/accelcal/version.h)
 
@@ -72,11 +75,12 @@ target_include_directories(accelcal_core
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
            $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE src ${LIBZIP_INCLUDE_DIR})
+    PRIVATE src ${LIBZIP_INCLUDE_DIR} ${LIBDEFLATE_INCLUDE_DIR})
 find_package(Threads REQUIRED)  # readers decode ahead on a thread of their own
 target_link_libraries(accelcal_core
     PUBLIC nlohmann_json::nlohmann_json
-    PRIVATE Threads::Threads Ceres::ceres Eigen3::Eigen ZLIB::ZLIB FastFloat::fast_float ${LIBZIP_LIBRARY})
+    PRIVATE Threads::Threads Ceres::ceres Eigen3::Eigen ZLIB::ZLIB FastFloat::fast_float ${LIBZIP_LIBRARY}
+            ${LIBDEFLATE_LIBRARY})
 # Coverage for libFuzzer in the code it explores (the readers live here).
 if(ACCELCAL_FUZZ)
     target_compile_options(accelcal_core PRIVATE -fsanitize=fuzzer-no-link)

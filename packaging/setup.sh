@@ -20,9 +20,10 @@ sanitize_build="${ACCELCAL_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 action="${1:-build}"
 
 # Qt 6 Widgets/Charts (Charts needs Qt6::OpenGL, which qt6-base-dev only recommends),
-# VTK, Eigen, Ceres, zlib/libzip, fast_float, nlohmann-json, and Mesa's EGL + software
-# rasteriser: the 3D view renders through a surfaceless EGL context (docs/building.md),
-# so neither the tests nor the command line's report need a display; the report's font;
+# VTK, Eigen, Ceres, zlib/libzip, libdeflate (the exports' gzip), fast_float,
+# nlohmann-json, and Mesa's EGL + software rasteriser: the 3D view renders through a
+# surfaceless EGL context (docs/building.md), so neither the tests nor the command
+# line's report need a display; the report's font;
 # to build and check the .deb: dpkg-dev, `file` (CPack's DEB generator runs it), help2man
 # (the man pages), desktop-file-utils, appstream, shared-mime-info, bash-completion and
 # lintian; clang with its sanitizer and libFuzzer runtimes, and `llvm` for the
@@ -35,7 +36,7 @@ action="${1:-build}"
 packages=(
     g++ cmake ninja-build
     qt6-base-dev qt6-charts-dev libqt6opengl6-dev libvtk9-dev
-    libeigen3-dev libceres-dev zlib1g-dev libzip-dev libfast-float-dev nlohmann-json3-dev
+    libeigen3-dev libceres-dev zlib1g-dev libzip-dev libdeflate-dev libfast-float-dev nlohmann-json3-dev
     libegl-dev libegl-mesa0 libgl1-mesa-dri fonts-dejavu-core
     dpkg-dev file help2man desktop-file-utils appstream shared-mime-info bash-completion lintian
     clang libclang-rt-14-dev llvm-14 llvm clang-format

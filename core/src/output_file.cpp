@@ -2,9 +2,9 @@
 #include "accelcal/output_file.h"
 
 #include <fcntl.h>
+#include <libdeflate.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <array>
 #include <atomic>
@@ -13,15 +13,42 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <future>
 #include <vector>
 
 #include "accelcal/error.h"
 
 namespace accelcal {
 
+// gzip output as members of kMemberBytes of text each, each compressed whole by
+// libdeflate (several times zlib's speed) on a thread of its own while the caller goes on
+// writing. Members one after another are one gzip file (RFC 1952, 2.2): gzip, zlib's
+// gzread (our readers), Python, pandas and R read on through them.
 struct OutputFile::Deflater {
-    z_stream stream{};
-    std::vector<unsigned char> out = std::vector<unsigned char>(1 << 18);
+    static constexpr std::size_t kMemberBytes = 4 << 20;  // costs < 0.1 % of the ratio
+    libdeflate_compressor* compressor = nullptr;
+    std::string pending;              // text not compressed yet
+    std::future<std::string> member;  // the member being compressed
+    bool started = false;             // a member was compressed (an empty file gets one too)
+
+    Deflater() {
+        // Level 1, as zlib's level 1 was: gzip output at disk speed.
+        compressor = libdeflate_alloc_compressor(1);
+    }
+    ~Deflater() {
+        if (member.valid()) member.wait();  // it uses the compressor
+        libdeflate_free_compressor(compressor);
+    }
+    // Starts compressing text as the next member (after handing back the last one).
+    void start(std::string text) {
+        started = true;
+        member = std::async(std::launch::async, [this, text = std::move(text)] {
+            std::string out(libdeflate_gzip_compress_bound(compressor, text.size()), '\0');
+            out.resize(libdeflate_gzip_compress(compressor, text.data(), text.size(), out.data(),
+                                                out.size()));  // never 0: the bound is room
+            return out;
+        });
+    }
 };
 
 namespace {
@@ -104,9 +131,7 @@ OutputFile::OutputFile(std::string path, bool gzip) : path_(std::move(path)) {
     partialSlot_ = registerPartial(tempPath_);
     if (gzip) {
         deflater_ = std::make_unique<Deflater>();
-        // Level 1: gzip output at disk speed; windowBits 15 + 16 writes a gzip header.
-        if (deflateInit2(&deflater_->stream, 1, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) !=
-            Z_OK) {
+        if (!deflater_->compressor) {
             ::close(fd_);
             fd_ = -1;
             ::unlink(tempPath_.c_str());
@@ -119,7 +144,7 @@ OutputFile::OutputFile(std::string path, bool gzip) : path_(std::move(path)) {
 }
 
 OutputFile::~OutputFile() {
-    if (deflater_) deflateEnd(&deflater_->stream);
+    deflater_.reset();  // waits for a member being compressed
     if (fd_ >= 0) ::close(fd_);
     if (!committed_ && !tempPath_.empty()) ::unlink(tempPath_.c_str());
     unregisterPartial(partialSlot_);
@@ -144,32 +169,29 @@ void OutputFile::write(std::string_view bytes) {
         writeRaw(bytes.data(), bytes.size());
         return;
     }
-    z_stream& z = deflater_->stream;
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
-    z.avail_in = static_cast<uInt>(bytes.size());
-    while (z.avail_in > 0) {
-        z.next_out = deflater_->out.data();
-        z.avail_out = static_cast<uInt>(deflater_->out.size());
-        deflate(&z, Z_NO_FLUSH);
-        writeRaw(reinterpret_cast<const char*>(deflater_->out.data()),
-                 deflater_->out.size() - z.avail_out);
+    Deflater& d = *deflater_;
+    d.pending.append(bytes);
+    while (d.pending.size() >= Deflater::kMemberBytes) {
+        std::string text = d.pending.substr(0, Deflater::kMemberBytes);
+        d.pending.erase(0, Deflater::kMemberBytes);
+        writeMember();
+        d.start(std::move(text));
     }
+}
+
+void OutputFile::writeMember() {
+    if (!deflater_->member.valid()) return;
+    const std::string member = deflater_->member.get();
+    writeRaw(member.data(), member.size());
 }
 
 void OutputFile::commit() {
     if (committed_) return;
     if (deflater_) {
-        z_stream& z = deflater_->stream;
-        z.avail_in = 0;
-        int rc;
-        do {
-            z.next_out = deflater_->out.data();
-            z.avail_out = static_cast<uInt>(deflater_->out.size());
-            rc = deflate(&z, Z_FINISH);
-            writeRaw(reinterpret_cast<const char*>(deflater_->out.data()),
-                     deflater_->out.size() - z.avail_out);
-        } while (rc == Z_OK);
-        if (rc != Z_STREAM_END) throw Error(path_, "", "gzip compression failed");
+        Deflater& d = *deflater_;
+        writeMember();
+        if (!d.pending.empty() || !d.started) d.start(std::move(d.pending));
+        writeMember();
     }
     if (::fchmod(fd_, newFileMode()) != 0)
         throw Error(path_, "", "cannot set the file's permissions: " + systemReason());

@@ -164,11 +164,16 @@ void benchEndToEnd(const std::filesystem::path& work, bool quick) {
         const ChildRun run =
             runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--force-identity",
                       gzip ? "--gzip" : "--corrected", csv.string(), "--out", results});
-        const std::filesystem::path written =
-            std::filesystem::path(results) /
-            (csv.filename().string() + (gzip ? ".corrected.csv.gz" : ".corrected.csv"));
-        const double mb =
-            std::filesystem::exists(written) ? std::filesystem::file_size(written) / 1e6 : 0;
+        // <file name>.<tag>.corrected.csv[.gz]
+        const std::string suffix = gzip ? ".corrected.csv.gz" : ".corrected.csv";
+        std::filesystem::path written;
+        for (const auto& entry : std::filesystem::directory_iterator(results)) {
+            const std::string name = entry.path().filename().string();
+            if (name.rfind(csv.filename().string() + ".", 0) == 0 && name.size() > suffix.size() &&
+                name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+                written = entry.path();
+        }
+        const double mb = written.empty() ? 0 : std::filesystem::file_size(written) / 1e6;
         const double exportS = std::max(1e-3, run.wallS - robustS);
         std::printf(
             "export       corrected %s days at 100 Hz%s: %.2f s wall (%.2f s more than "
@@ -176,7 +181,7 @@ void benchEndToEnd(const std::filesystem::path& work, bool quick) {
             "%.0f MB written: %.0f MB/s, %.1f M samples/s; %.0f MB peak, exit %d\n",
             days.c_str(), gzip ? " gzip" : "", run.wallS, exportS, mb, mb / exportS,
             std::stod(days) * 86400 * 100 / exportS / 1e6, run.peakMb, run.status);
-        std::filesystem::remove(written);  // gigabytes
+        if (!written.empty()) std::filesystem::remove(written);  // gigabytes
     }
 }
 

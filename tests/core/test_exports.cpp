@@ -3,6 +3,7 @@
 // the input's time form; re-calibrating it gives identity; an interrupted export leaves
 // nothing; GGIR's coefficient CSV round-trips and GGIR's own report is read; given
 // coefficients are judged as documented.
+#include <QProcess>
 #include <QtTest>
 
 #include <algorithm>
@@ -199,6 +200,45 @@ private slots:
             QCOMPARE(lines[i + 1].section(',', 0, 0), times[i]);
             QCOMPARE(lines[i + 1].section(',', 1), QString("0.01000,-0.02000,0.99000"));
         }
+    }
+
+    // The gzip export is several members (4 MiB of text each, compressed on their own):
+    // one gzip file for every reader, that decompresses to the plain export byte for byte.
+    void aGzipExportOfSeveralMembersIsThePlainTextForEveryReader() {
+        SimulationOptions o = smallSimulation(0.3);
+        o.rateHz = 50;
+        const std::string plain = path("members.csv"), gz = path("members.csv.gz");
+        {
+            SimulatedRecording source(o);
+            writeCorrectedCsv(source, someCoefficients(), plain);
+        }
+        {
+            SimulatedRecording source(o);
+            writeCorrectedCsv(source, someCoefficients(), gz);
+        }
+        QFile f(QString::fromStdString(plain));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        QVERIFY(text.size() > 3 * (4 << 20));
+        auto output = [](const QString& program, const QStringList& arguments) {
+            QProcess p;
+            p.start(program, arguments);
+            p.waitForFinished(60000);
+            return p.exitCode() == 0 ? p.readAllStandardOutput() : QByteArray("failed");
+        };
+        const QString file = QString::fromStdString(gz);
+        QVERIFY(output("gzip", {"-dc", file}) == text);
+        QVERIFY(output("/usr/bin/python3",
+                       {"-c",
+                        "import gzip, sys; sys.stdout.buffer.write(gzip.open(sys.argv[1]).read())",
+                        file}) == text);
+        // zlib's gzread, as accelcal reads a .csv.gz.
+        const test::Recording fromGz = test::readAllSamples(gz),
+                              fromPlain = test::readAllSamples(plain);
+        QCOMPARE(fromGz.samples.size(), fromPlain.samples.size());
+        QVERIFY(fromGz.samples.x == fromPlain.samples.x &&
+                fromGz.samples.timeS == fromPlain.samples.timeS);
+        QCOMPARE(fromGz.info.notes, fromPlain.info.notes);  // not cut short
     }
 
     void anInterruptedExportLeavesNothing() {

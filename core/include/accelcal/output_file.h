@@ -30,6 +30,7 @@ public:
 
 private:
     void writeRaw(const char* data, std::size_t size);
+    void writeMember();  // the gzip member being compressed, once it is
     std::string path_, tempPath_;
     int fd_ = -1;
     int partialSlot_ = -1;  // in the table removePartialFilesNow() empties

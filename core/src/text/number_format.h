@@ -21,8 +21,12 @@ inline void appendFixed(std::string& out, double value, int decimals) {
         out += "NaN";
         return;
     }
-    const double scaled = std::round(std::fabs(value) * kPow10[decimals]);
-    std::uint64_t v = static_cast<std::uint64_t>(scaled);
+    // Rounded half away from zero as std::round would, without its library call (not
+    // inlined below SSE 4.1); the fraction magnitude - v is exact for every double.
+    const double magnitude = std::fabs(value) * kPow10[decimals];
+    std::uint64_t v = static_cast<std::uint64_t>(magnitude);
+    if (magnitude - static_cast<double>(v) >= 0.5) ++v;
+    const double scaled = static_cast<double>(v);
     char buf[32];
     char* end = buf + sizeof buf;
     char* p = end;
