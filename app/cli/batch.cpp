@@ -90,7 +90,8 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
         if (c.result.accepted || b.forceIdentity) {
             // A second pass over the file: nothing of it is kept in memory.
             const auto reader = openRecording(input, options.read);
-            writeCorrectedCsv(*reader, c.result.applied(), o.correctedPath, progress);
+            writeCorrectedCsv(*reader, c.result.applied(), o.correctedPath, progress,
+                              options.read.threads);
         } else {
             o.correctedPath.clear();
             std::error_code ec;

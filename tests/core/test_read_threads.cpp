@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Reading on several threads gives what one thread gives, byte for byte: the samples,
-// the notes, the errors (their line numbers too) and the result JSON, in every format.
+// the notes, the errors (their line numbers too) and the result JSON, in every format;
+// and the corrected CSV formatted in pieces at once is the text one piece writes.
 // And one real recording per format calibrates to its golden JSON, kept in
 // tests/core/golden/: a speed-up that changed a result in its last digit shows here.
 // After a change meant to alter results, ACCELCAL_WRITE_GOLDEN=1 rewrites them (then
@@ -16,6 +17,7 @@
 
 #include "accelcal/pipeline.h"
 #include "accelcal/result_json.h"
+#include "accelcal/sample_csv_writer.h"
 #include "accelcal/simulate.h"
 #include "device_writers.h"
 #include "test_support.h"
@@ -249,6 +251,22 @@ private slots:
         }
         writeLines(file("folding.csv"), folding);
         writeLines(file("zoned.csv"), zoned);
+        // Written back in pieces at once: the same text, the clock's turns included.
+        for (const char* name : {"folding.csv", "zoned.csv"}) {
+            Coefficients c;
+            c.offsetG = {0.01, -0.02, 0.03};
+            c.scale = {1.01, 0.99, 1.002};
+            std::string first;
+            for (int threads : kThreadCounts) {
+                auto reader = openRecording(file(name));
+                const std::string out =
+                    file((std::to_string(threads) + "-corrected-" + name).c_str());
+                writeCorrectedCsv(*reader, c, out, {}, threads);
+                if (first.empty()) first = slurp(out);
+                QVERIFY2(slurp(out) == first, out.c_str());
+            }
+            QVERIFY(first.find(name[0] == 'z' ? "+01:00" : "02:10:00.000") != std::string::npos);
+        }
         compareReads(file("folding.csv"));
         compareReads(file("zoned.csv"));
         QVERIFY(test::readAllSamples(file("folding.csv"), withThreads(8)).info.clockFoldShiftS ==

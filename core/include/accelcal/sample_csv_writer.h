@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "accelcal/coefficients.h"
 #include "accelcal/output_file.h"
@@ -20,7 +21,10 @@ class SampleCsvWriter {
 public:
     /// Opens path (gzip when it ends in ".gz") through an OutputFile: nothing appears at
     /// path until commit(). valueDecimals: digits after the point of x, y, z (0..9).
-    SampleCsvWriter(const std::string& path, const RecordingInfo& info, int valueDecimals);
+    /// threads: a chunk is formatted in that many pieces at once (0: one per core); the
+    /// text is the same for any count.
+    SampleCsvWriter(const std::string& path, const RecordingInfo& info, int valueDecimals,
+                    int threads = 0);
     ~SampleCsvWriter();
     /// Appends the chunk with coefficients applied (identity writes the values as read).
     void write(const SampleChunk& chunk, const Coefficients& coefficients = {});
@@ -31,11 +35,18 @@ public:
 
 private:
     struct TimeFormatter;
+    struct Model;
+    /// Appends rows [begin, end) of chunk to out, time by time (which starts as the clock
+    /// run in force at begin and ends as the one at end).
+    void formatRows(const SampleChunk& chunk, std::size_t begin, std::size_t end,
+                    const Model& model, TimeFormatter& time, std::string& out) const;
     OutputFile out_;
     std::unique_ptr<TimeFormatter> time_;
     int valueDecimals_;
     bool temperature_;
+    std::size_t pieces_;
     std::string text_;
+    std::vector<std::string> pieceText_;
     std::uint64_t samples_ = 0, textBytes_ = 0;
 };
 
@@ -49,9 +60,11 @@ struct CorrectedExport {
     std::uint64_t textBytes = 0;
 };
 
-/// Reads every sample of reader, applies coefficients and writes the CSV at path.
-/// Throws Error (reading or writing) or Cancelled; either way nothing is left at path.
+/// Reads every sample of reader, applies coefficients and writes the CSV at path,
+/// formatting on `threads` threads (SampleCsvWriter). Throws Error (reading or writing)
+/// or Cancelled; either way nothing is left at path.
 CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients,
-                                  const std::string& path, const Progress& progress = {});
+                                  const std::string& path, const Progress& progress = {},
+                                  int threads = 0);
 
 }  // namespace accelcal

@@ -4,11 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <thread>
 
 #include "../readers/read_ahead.h"
 #include "../text/number_format.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
+#include "accelcal/readers.h"
 
 namespace accelcal {
 
@@ -91,45 +94,95 @@ struct SampleCsvWriter::TimeFormatter {
 };
 
 SampleCsvWriter::SampleCsvWriter(const std::string& path, const RecordingInfo& info,
-                                 int valueDecimals)
+                                 int valueDecimals, int threads)
     : out_(path, OutputFile::wantsGzip(path)),
       time_(std::make_unique<TimeFormatter>(info)),
       valueDecimals_(std::clamp(valueDecimals, 0, 9)),
       temperature_(info.hasTemperature) {
+    ReadOptions cores;
+    cores.threads = threads;
+    pieces_ = static_cast<std::size_t>(std::min(readThreads(cores), 8));
     text_ = temperature_ ? "time,x,y,z,temperature\n" : "time,x,y,z\n";
 }
 
 SampleCsvWriter::~SampleCsvWriter() = default;
 
-void SampleCsvWriter::write(const SampleChunk& chunk, const Coefficients& c) {
-    // The model's terms once per chunk, not per sample.
-    const bool useTemperature = c.usesTemperature() && !chunk.temperatureC.empty();
+// The model's terms for one chunk, taken once, not per sample.
+struct SampleCsvWriter::Model {
     double offset[3], scale[3], slope[3];
-    for (int a = 0; a < 3; ++a) {
-        offset[a] = c.offsetG[a];
-        scale[a] = c.scale[a];
-        slope[a] = useTemperature ? c.temperatureCoefficientGPerC[a] : 0;
-    }
-    const double reference = useTemperature ? c.referenceTemperatureC : 0;
-    const bool writeTemperature = temperature_ && !chunk.temperatureC.empty();
-    const float* axes[3] = {chunk.x.data(), chunk.y.data(), chunk.z.data()};
-    text_.reserve(text_.size() + chunk.size() * 64);
-    std::size_t run = 0;
-    for (std::size_t i = 0; i < chunk.size(); ++i) {
-        for (; run < chunk.clockRuns.size() && chunk.clockRuns[run].first <= i; ++run)
-            time_->setOffset(chunk.clockRuns[run].writeOffsetS);
-        time_->append(text_, chunk.timeS[i]);
-        const double dT = useTemperature ? chunk.temperatureC[i] - reference : 0;
+    double reference;
+    bool useTemperature, writeTemperature;
+
+    Model(const SampleChunk& chunk, const Coefficients& c, bool temperatureColumn) {
+        useTemperature = c.usesTemperature() && !chunk.temperatureC.empty();
         for (int a = 0; a < 3; ++a) {
-            text_ += ',';
-            text::appendFixed(text_, (axes[a][i] + offset[a]) * scale[a] + dT * slope[a],
+            offset[a] = c.offsetG[a];
+            scale[a] = c.scale[a];
+            slope[a] = useTemperature ? c.temperatureCoefficientGPerC[a] : 0;
+        }
+        reference = useTemperature ? c.referenceTemperatureC : 0;
+        writeTemperature = temperatureColumn && !chunk.temperatureC.empty();
+    }
+};
+
+void SampleCsvWriter::formatRows(const SampleChunk& chunk, std::size_t begin, std::size_t end,
+                                 const Model& m, TimeFormatter& time, std::string& out) const {
+    const float* axes[3] = {chunk.x.data(), chunk.y.data(), chunk.z.data()};
+    out.reserve(out.size() + (end - begin) * 64);
+    std::size_t run = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+        for (; run < chunk.clockRuns.size() && chunk.clockRuns[run].first <= i; ++run)
+            time.setOffset(chunk.clockRuns[run].writeOffsetS);
+        time.append(out, chunk.timeS[i]);
+        const double dT = m.useTemperature ? chunk.temperatureC[i] - m.reference : 0;
+        for (int a = 0; a < 3; ++a) {
+            out += ',';
+            text::appendFixed(out, (axes[a][i] + m.offset[a]) * m.scale[a] + dT * m.slope[a],
                               valueDecimals_);
         }
         if (temperature_) {
-            text_ += ',';
-            if (writeTemperature) text::appendFixed(text_, chunk.temperatureC[i], 2);
+            out += ',';
+            if (m.writeTemperature) text::appendFixed(out, chunk.temperatureC[i], 2);
         }
-        text_ += '\n';
+        out += '\n';
+    }
+}
+
+// A chunk is cut in pieces_ pieces formatted at once, each with its own copy of the
+// time formatter, and joined in order: the text is the one a single piece gives.
+void SampleCsvWriter::write(const SampleChunk& chunk, const Coefficients& c) {
+    const Model model(chunk, c, temperature_);
+    constexpr std::size_t kSmallestPiece = 16384;  // samples: a thread for less costs more
+    const std::size_t pieces =
+        std::max<std::size_t>(1, std::min(pieces_, chunk.size() / kSmallestPiece));
+    if (pieces == 1) {
+        formatRows(chunk, 0, chunk.size(), model, *time_, text_);
+    } else {
+        pieceText_.resize(pieces);
+        std::vector<TimeFormatter> times(pieces, *time_);
+        std::vector<std::exception_ptr> failures(pieces);  // out of memory
+        auto format = [&](std::size_t k) {
+            try {
+                pieceText_[k].clear();
+                formatRows(chunk, chunk.size() * k / pieces, chunk.size() * (k + 1) / pieces, model,
+                           times[k], pieceText_[k]);
+            } catch (...) {
+                failures[k] = std::current_exception();
+            }
+        };
+        {
+            std::vector<std::thread> helpers;
+            for (std::size_t k = 1; k < pieces; ++k)
+                helpers.emplace_back(format, k);
+            format(0);
+            for (std::thread& h : helpers)
+                h.join();
+        }
+        for (const std::exception_ptr& f : failures)
+            if (f) std::rethrow_exception(f);
+        for (const std::string& piece : pieceText_)
+            text_ += piece;
+        *time_ = times.back();  // in force after the chunk, as one piece leaves it
     }
     samples_ += chunk.size();
     textBytes_ += text_.size();
@@ -151,14 +204,14 @@ int correctedValueDecimals(const RecordingInfo& info) {
 }
 
 CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients,
-                                  const std::string& path, const Progress& progress) {
+                                  const std::string& path, const Progress& progress, int threads) {
     const RecordingInfo info = reader.info();
     if (coefficients.usesTemperature() && !info.hasTemperature)
         throw Error(
             path, "",
             "the coefficients have temperature terms, and " + info.path + " has no temperature",
             "use coefficients fitted without temperature");
-    SampleCsvWriter writer(path, info, correctedValueDecimals(info));
+    SampleCsvWriter writer(path, info, correctedValueDecimals(info), threads);
     // Parsing the input and formatting the output each take about half the time: on two
     // cores they overlap. (The reader's destructor stops its thread on an error.)
     readers::ReadAheadReader ahead(reader);
