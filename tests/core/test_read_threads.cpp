@@ -8,6 +8,8 @@
 // read the diff).
 #include <QtTest>
 
+#include <sched.h>
+
 #include <nlohmann/json.hpp>
 
 #include <cstring>
@@ -44,12 +46,15 @@ std::string resultJson(const std::string& path, int threads) {
     return j.dump(1) + "\n";
 }
 
+// (memcmp may not be given the null data of an empty vector.)
 bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
 }
 
 bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 // Every sample and everything the reader said, one thread against each other count.
@@ -147,6 +152,25 @@ private slots:
         for (int threads : kThreadCounts)
             QCOMPARE(resultJson(path, threads), one);
         compareReads(path);
+    }
+
+    // By default, as many threads as the cores this process may use: a cluster job given
+    // one core of a large node reads on one.
+    void theDefaultCountIsTheCoresAllowed() {
+        cpu_set_t before, one;
+        QCOMPARE(sched_getaffinity(0, sizeof before, &before), 0);
+        QCOMPARE(readThreads(ReadOptions{}), CPU_COUNT(&before));
+        CPU_ZERO(&one);
+        for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+            if (CPU_ISSET(cpu, &before)) {
+                CPU_SET(cpu, &one);
+                break;
+            }
+        QCOMPARE(sched_setaffinity(0, sizeof one, &one), 0);
+        const int threads = readThreads(ReadOptions{});
+        sched_setaffinity(0, sizeof before, &before);
+        QCOMPARE(threads, 1);
+        QCOMPARE(readThreads(withThreads(3)), 3);
     }
 
     // Simulated recordings long enough for many chunks, CSV blocks cut in several pieces.

@@ -3,6 +3,8 @@
 // file is, whatever its name. A new device format is one reader file plus one row here.
 #include "accelcal/formats.h"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <charconv>
 #include <string_view>
@@ -162,6 +164,11 @@ std::string firstBytes(const std::string& path, std::size_t count) {
 
 int readThreads(const ReadOptions& options) {
     if (options.threads > 0) return options.threads;
+    // The cores this process may run on: a cluster job given 2 of a node's 64 gets 2
+    // (Slurm and cgroups set the affinity), where hardware_concurrency() would say 64.
+    cpu_set_t allowed;
+    if (sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_COUNT(&allowed) > 0)
+        return CPU_COUNT(&allowed);
     return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
