@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <thread>
+#include <optional>
 
 #include "../readers/read_ahead.h"
+#include "../run_in_pieces.h"
 #include "../text/number_format.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
@@ -160,26 +160,11 @@ void SampleCsvWriter::write(const SampleChunk& chunk, const Coefficients& c) {
     } else {
         pieceText_.resize(pieces);
         std::vector<TimeFormatter> times(pieces, *time_);
-        std::vector<std::exception_ptr> failures(pieces);  // out of memory
-        auto format = [&](std::size_t k) {
-            try {
-                pieceText_[k].clear();
-                formatRows(chunk, chunk.size() * k / pieces, chunk.size() * (k + 1) / pieces, model,
-                           times[k], pieceText_[k]);
-            } catch (...) {
-                failures[k] = std::current_exception();
-            }
-        };
-        {
-            std::vector<std::thread> helpers;
-            for (std::size_t k = 1; k < pieces; ++k)
-                helpers.emplace_back(format, k);
-            format(0);
-            for (std::thread& h : helpers)
-                h.join();
-        }
-        for (const std::exception_ptr& f : failures)
-            if (f) std::rethrow_exception(f);
+        runInPieces(pieces, [&](std::size_t k) {
+            pieceText_[k].clear();
+            formatRows(chunk, chunk.size() * k / pieces, chunk.size() * (k + 1) / pieces, model,
+                       times[k], pieceText_[k]);
+        });
         for (const std::string& piece : pieceText_)
             text_ += piece;
         *time_ = times.back();  // in force after the chunk, as one piece leaves it
@@ -213,14 +198,19 @@ CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coef
             "use coefficients fitted without temperature");
     SampleCsvWriter writer(path, info, correctedValueDecimals(info), threads);
     // Parsing the input and formatting the output each take about half the time: on two
-    // cores they overlap. (The reader's destructor stops its thread on an error.)
-    readers::ReadAheadReader ahead(reader);
+    // cores they overlap. On one (--threads 1: a job given one core) the input is read
+    // here. (The read-ahead's destructor stops its thread on an error.)
+    ReadOptions cores;
+    cores.threads = threads;
+    std::optional<readers::ReadAheadReader> ahead;
+    if (readThreads(cores) > 1) ahead.emplace(reader);
+    SampleReader& input = ahead ? static_cast<SampleReader&>(*ahead) : reader;
     progress.update(0, "writing corrected data");
     SampleChunk chunk;
-    while (ahead.read(chunk)) {
+    while (input.read(chunk)) {
         writer.write(chunk, coefficients);
         progress.checkCancel();
-        progress.update(ahead.fractionRead(), "writing corrected data");
+        progress.update(input.fractionRead(), "writing corrected data");
     }
     writer.commit();
     return {path, writer.samples(), writer.textBytes()};

@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <cstring>
 #include <optional>
-#include <thread>
 #include <vector>
 
+#include "../run_in_pieces.h"
 #include "../text/byte_source.h"
 #include "../text/simple_decimal.h"
 #include "accelcal/datetime.h"
@@ -510,27 +510,12 @@ void CsvReader::parseBlock(SampleChunk& chunk) {
     }
     cut.push_back(end);
     pieceRows_.resize(pieces);
-    std::vector<std::uint64_t> lines(pieces);          // lines each piece spans
-    std::vector<std::exception_ptr> failures(pieces);  // not an Error: out of memory
-    auto parsePiece = [&](std::size_t k) {
-        try {
-            Cursor c{cut[k], cut[k + 1], 1};
-            parseFields(c, pieceRows_[k], std::numeric_limits<std::size_t>::max());
-            lines[k] = c.line - 1;
-        } catch (...) {
-            failures[k] = std::current_exception();
-        }
-    };
-    {
-        std::vector<std::thread> helpers;
-        for (std::size_t k = 1; k < pieces; ++k)
-            helpers.emplace_back(parsePiece, k);
-        parsePiece(0);
-        for (std::thread& h : helpers)
-            h.join();
-    }
-    for (const std::exception_ptr& f : failures)
-        if (f) std::rethrow_exception(f);
+    std::vector<std::uint64_t> lines(pieces);  // lines each piece spans
+    runInPieces(pieces, [&](std::size_t k) {
+        Cursor c{cut[k], cut[k + 1], 1};
+        parseFields(c, pieceRows_[k], std::numeric_limits<std::size_t>::max());
+        lines[k] = c.line - 1;
+    });
     for (std::size_t k = 0; k < pieces; ++k) {
         placeRows(pieceRows_[k], line_, samples_, clock_, chunk, zeroRowsDropped_);
         samples_ += pieceRows_[k].rows;
