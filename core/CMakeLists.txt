@@ -29,7 +29,9 @@ add_library(accelcal_core SHARED
     src/personal_metadata.cpp
     src/option_table.cpp
     src/read_option_text.cpp
+    src/export/corrected_export.cpp
     src/export/sample_csv_writer.cpp
+    src/export/sample_npy_writer.cpp
     src/features.cpp
     src/stillness.cpp
     src/exclusions.cpp

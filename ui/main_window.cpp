@@ -399,7 +399,8 @@ void MainWindow::exportCorrectedDialog() {
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Export the corrected recording"),
                                      QDir(lastFolder_).filePath(base + ".corrected.csv"),
-                                     tr("CSV (*.csv);;Compressed CSV (*.csv.gz)"));
+                                     tr("CSV (*.csv);;Compressed CSV (*.csv.gz);;"
+                                        "NumPy structured array (*.npy)"));
     if (!path.isEmpty()) exportCorrected(path);
 }
 

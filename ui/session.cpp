@@ -100,7 +100,7 @@ void Session::exportCorrected(const QString& path, const Coefficients& coefficie
     const std::string file = path.toStdString();
     task_.start([recording, coefficients, file](const Progress& progress) -> std::any {
         const std::unique_ptr<SampleReader> samples = recording->store.reader(recording->info);
-        return writeCorrectedCsv(*samples, coefficients, file, progress);
+        return writeCorrected(*samples, coefficients, file, progress);
     });
     emit busyChanged(true, tr("Writing %1").arg(path));
 }
@@ -230,7 +230,7 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             const auto written = std::any_cast<CorrectedExport>(made);
             emit exported(pendingPath_, tr("%1 samples, %2 MB of text")
                                             .arg(written.samples)
-                                            .arg(written.textBytes / 1e6, 0, 'f', 1));
+                                            .arg(written.bytes / 1e6, 0, 'f', 1));
         } else if (!cancelled)
             emit loadFailed(pendingPath_, error);
     } else if (job == Job::Features) {

@@ -16,11 +16,11 @@
 #include "accelcal/calibration.h"
 #include "accelcal/calibration_state.h"
 #include "accelcal/coefficient_files.h"
+#include "accelcal/corrected_export.h"
 #include "accelcal/features.h"
 #include "accelcal/gates.h"
 #include "accelcal/loaded_recording.h"
 #include "accelcal/pipeline.h"
-#include "accelcal/sample_csv_writer.h"
 #include "accelcal/stillness.h"
 #include "background_task.h"
 

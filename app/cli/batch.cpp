@@ -9,11 +9,11 @@
 #include <thread>
 
 #include "accelcal/coefficient_forms.h"
+#include "accelcal/corrected_export.h"
 #include "accelcal/error.h"
 #include "accelcal/input_identity.h"
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
-#include "accelcal/sample_csv_writer.h"
 #include "accelcal/still_point_tables.h"
 #include "out_folder.h"
 #include "text/csv_fields.h"
@@ -65,7 +65,8 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
     FileOutcome o;
     o.input = input;
     o.resultPath = (fs::path(b.outDir) / resultName(input)).string();
-    if (b.corrected) o.correctedPath = (fs::path(b.outDir) / correctedName(input, b.gzip)).string();
+    if (b.corrected)
+        o.correctedPath = (fs::path(b.outDir) / correctedName(input, b.correctedFormat)).string();
     if (b.report) o.reportPath = (fs::path(b.outDir) / reportName(input)).string();
     if (b.stillPoints) o.stillPointsPath = (fs::path(b.outDir) / stillPointsName(input)).string();
     const InputIdentity identity = identifyInput(input);
@@ -90,12 +91,12 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
         if (c.result.accepted || b.forceIdentity) {
             // A second pass over the file: nothing of it is kept in memory.
             const auto reader = openRecording(input, options.read);
-            writeCorrectedCsv(*reader, c.result.applied(), o.correctedPath, progress,
-                              options.read.threads);
+            writeCorrected(*reader, c.result.applied(), o.correctedPath, progress,
+                           options.read.threads);
         } else {
             o.correctedPath.clear();
             std::error_code ec;
-            fs::remove((fs::path(b.outDir) / correctedName(input, b.gzip)),
+            fs::remove((fs::path(b.outDir) / correctedName(input, b.correctedFormat)),
                        ec);  // an earlier run's, now refused
             note =
                 " No corrected file: the calibration was refused (--force-identity writes one "
@@ -193,8 +194,8 @@ std::string stillPointsName(const std::string& input) {
     return outputStem(input) + ".still-points.csv";
 }
 
-std::string correctedName(const std::string& input, bool gzip) {
-    return outputStem(input) + (gzip ? ".corrected.csv.gz" : ".corrected.csv");
+std::string correctedName(const std::string& input, CorrectedFormat format) {
+    return outputStem(input) + correctedSuffix(format);
 }
 
 std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs,
@@ -277,8 +278,9 @@ std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::stri
         o.status = o.record.accepted ? FileStatus::Calibrated : FileStatus::Refused;
         o.message = o.record.qc;
         if (!o.record.inputPath.empty())
-            for (bool gzip : {false, true})
-                if (const fs::path corrected = fs::path(dir) / correctedName(o.input, gzip);
+            for (CorrectedFormat format :
+                 {CorrectedFormat::Csv, CorrectedFormat::CsvGzip, CorrectedFormat::Npy})
+                if (const fs::path corrected = fs::path(dir) / correctedName(o.input, format);
                     exists(corrected.string()))
                     o.correctedPath = corrected.string();
         outcomes.push_back(std::move(o));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "accelcal/coefficient_files.h"
+#include "accelcal/corrected_export.h"
 #include "accelcal/pipeline.h"
 #include "accelcal/result_json.h"
 #include "progress_line.h"
@@ -30,8 +31,8 @@ struct TableOptions {
 
 struct BatchOptions {
     std::string outDir;
-    bool corrected = false;      // also write <name>.corrected.csv[.gz]
-    bool gzip = false;           // ... compressed
+    bool corrected = false;  // also write <name>.corrected.csv[.gz|.npy]
+    CorrectedFormat correctedFormat = CorrectedFormat::Csv;
     bool forceIdentity = false;  // write the corrected file even when the calibration is refused
     const ReportWriter* report = nullptr;  // also write <name>.report.png with it
     bool stillPoints = false;           // also write <name>.still-points.csv (still_point_tables.h)
@@ -60,7 +61,7 @@ struct FileOutcome {
 /// recordings with one file name (siteA/P01.csv, siteB/P01.csv) get their own outputs
 /// in every run, split or concurrent.
 std::string resultName(const std::string& input);
-std::string correctedName(const std::string& input, bool gzip);
+std::string correctedName(const std::string& input, CorrectedFormat format);
 std::string reportName(const std::string& input);
 std::string stillPointsName(const std::string& input);
 

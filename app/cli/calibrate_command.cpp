@@ -61,6 +61,9 @@ const char* const kHelpOutputs =
                        recording with the calibration applied
                        (time,x,y,z[,temperature])
   --gzip               ... compressed (.corrected.csv.gz)
+  --corrected-format F ... as csv (the default) or npy: a NumPy structured array
+                       (.corrected.npy; time float64, x, y, z and temperature
+                       float32) that numpy.load reads without parsing
   --force-identity     write the corrected file even when the calibration is
                        refused (the values then pass unchanged)
   --coefficients FILE  apply these coefficients instead of fitting: an accelcal
@@ -273,7 +276,8 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
     for (const std::string& input : inputs) {
         add((out / resultName(input)).string(), "the result of " + input);
         if (b.corrected)
-            add((out / correctedName(input, b.gzip)).string(), "the corrected file of " + input);
+            add((out / correctedName(input, b.correctedFormat)).string(),
+                "the corrected file of " + input);
         if (b.report) add((out / reportName(input)).string(), "the report of " + input);
         if (b.stillPoints)
             add((out / stillPointsName(input)).string(), "the still-point table of " + input);
@@ -305,9 +309,10 @@ void refuseOverlappingPaths(const std::vector<std::string>& inputs, const BatchO
 
 int runCalibrate(const std::vector<std::string>& args) {
     ArgumentSpec spec;
-    spec.valued = {"out",  "method",    "exclude",      "units",      "columns",
-                   "rate", "delimiter", "coefficients", "jobs",       "list",
-                   "pool", "summary",   "ggir-csv",     "extensions", "threads"};
+    spec.valued = {"out",      "method",     "exclude",   "units",
+                   "columns",  "rate",       "delimiter", "coefficients",
+                   "jobs",     "list",       "pool",      "summary",
+                   "ggir-csv", "extensions", "threads",   "corrected-format"};
     for (const NumberOption& n : numberOptions())
         spec.valued.insert(std::string(n.name));
     spec.flags = {"quiet",        "keep-repeated",
@@ -349,8 +354,19 @@ int runCalibrate(const std::vector<std::string>& args) {
     if (options.anyDevice && options.coefficientsFile.empty() && options.poolTables.empty())
         throw UsageError("--any-device goes with --coefficients or --pool");
     BatchOptions batch;
-    batch.corrected = a.has("corrected") || a.has("gzip");
-    batch.gzip = a.has("gzip");
+    batch.corrected = a.has("corrected") || a.has("gzip") || a.has("corrected-format");
+    const std::string format = a.text("corrected-format", "csv");
+    if (format == "npy") {
+        if (a.has("gzip"))
+            throw UsageError(
+                "--gzip compresses the CSV; a .npy is written uncompressed (numpy.load cannot "
+                "read a compressed one)");
+        batch.correctedFormat = CorrectedFormat::Npy;
+    } else if (format == "csv") {
+        batch.correctedFormat = a.has("gzip") ? CorrectedFormat::CsvGzip : CorrectedFormat::Csv;
+    } else {
+        throw UsageError("--corrected-format is csv or npy, not '" + format + "'");
+    }
     batch.forceIdentity = a.has("force-identity");
     // Loaded only when asked, before any work: the command line itself has no Qt or VTK.
     std::unique_ptr<ReportWriter> reportWriter;

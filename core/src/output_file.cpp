@@ -163,6 +163,21 @@ void OutputFile::writeRaw(const char* data, std::size_t size) {
     }
 }
 
+void OutputFile::overwriteStart(std::string_view bytes) {
+    if (committed_ || deflater_)
+        throw Error(path_, "", "a header rewritten after commit or in gzip");
+    for (std::size_t done = 0; done < bytes.size();) {
+        const ssize_t n =
+            ::pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(done));
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            throw Error(path_, "", "writing failed: " + systemReason(),
+                        "nothing was written; free some space or choose another folder");
+        }
+        done += static_cast<std::size_t>(n);
+    }
+}
+
 void OutputFile::write(std::string_view bytes) {
     if (committed_) throw Error(path_, "", "write after commit");
     if (!deflater_) {

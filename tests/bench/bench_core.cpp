@@ -160,12 +160,17 @@ void benchEndToEnd(const std::filesystem::path& work, bool quick) {
         robustS = run.wallS;
     }
     // The corrected export: a second pass over the input, values applied and written.
-    for (const bool gzip : {false, true}) {
-        const ChildRun run =
-            runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--force-identity",
-                      gzip ? "--gzip" : "--corrected", csv.string(), "--out", results});
-        // <file name>.<tag>.corrected.csv[.gz]
-        const std::string suffix = gzip ? ".corrected.csv.gz" : ".corrected.csv";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> forms = {
+        {{"--corrected"}, ".corrected.csv"},
+        {{"--gzip"}, ".corrected.csv.gz"},
+        {{"--corrected-format", "npy"}, ".corrected.npy"}};
+    for (const auto& [flags, suffix] : forms) {
+        std::vector<std::string> command = {ACCELCAL_CLI, "calibrate", "--quiet", "--force",
+                                            "--force-identity"};
+        command.insert(command.end(), flags.begin(), flags.end());
+        command.insert(command.end(), {csv.string(), "--out", results});
+        const ChildRun run = runChild(command);
+        // <file name>.<tag><suffix>
         std::filesystem::path written;
         for (const auto& entry : std::filesystem::directory_iterator(results)) {
             const std::string name = entry.path().filename().string();
@@ -176,10 +181,10 @@ void benchEndToEnd(const std::filesystem::path& work, bool quick) {
         const double mb = written.empty() ? 0 : std::filesystem::file_size(written) / 1e6;
         const double exportS = std::max(1e-3, run.wallS - robustS);
         std::printf(
-            "export       corrected %s days at 100 Hz%s: %.2f s wall (%.2f s more than "
+            "export       corrected %s days at 100 Hz as %s: %.2f s wall (%.2f s more than "
             "calibrating), "
             "%.0f MB written: %.0f MB/s, %.1f M samples/s; %.0f MB peak, exit %d\n",
-            days.c_str(), gzip ? " gzip" : "", run.wallS, exportS, mb, mb / exportS,
+            days.c_str(), suffix.c_str() + 11, run.wallS, exportS, mb, mb / exportS,
             std::stod(days) * 86400 * 100 / exportS / 1e6, run.peakMb, run.status);
         if (!written.empty()) std::filesystem::remove(written);  // gigabytes
     }

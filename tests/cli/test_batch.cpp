@@ -185,6 +185,22 @@ private slots:
         r = cli({"calibrate", shortFile, "--out", out, "--gzip", "--force-identity"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(QFileInfo(outputOf(out, "lab.csv", ".corrected.csv.gz")).size() > 1000);
+        // As NumPy: none for the refused file either, then the raw values when forced.
+        r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "npy", "--force"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(!QFileInfo::exists(outputOf(out, "lab.csv", ".corrected.npy")));
+        r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "npy", "--force",
+                 "--force-identity"});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(QFileInfo(outputOf(out, "lab.csv", ".corrected.npy")).size(),
+                 qint64(192 + 0.02 * 86400 * 10 * 24));  // the header, then 24 bytes a sample
+        // A compressed .npy is none numpy.load reads: refused before any work.
+        r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "npy", "--gzip"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("--gzip") && r.err.contains(".npy"), qPrintable(r.err));
+        r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "hdf"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("csv or npy"), qPrintable(r.err));
     }
 
     void listFilesAndSummarize() {

@@ -11,11 +11,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "accelcal/corrected_export.h"
 #include "accelcal/datetime.h"
 #include "accelcal/loaded_recording.h"
 #include "accelcal/pipeline.h"
 #include "accelcal/result_json.h"
-#include "accelcal/sample_csv_writer.h"
 #include "test_support.h"
 
 #include <nlohmann/json.hpp>
@@ -101,12 +101,12 @@ class ClockChangesTest : public QObject {
         const std::string streamed = path + ".streamed.csv", held = path + ".held.csv";
         {
             const auto reader = openRecording(path);
-            writeCorrectedCsv(*reader, Coefficients{}, streamed);
+            writeCorrected(*reader, Coefficients{}, streamed);
         }
         {
             const auto loaded = loadRecording(path, {}, {}, {}, 0);
             const auto reader = loaded->store.reader(loaded->info);
-            writeCorrectedCsv(*reader, Coefficients{}, held);
+            writeCorrected(*reader, Coefficients{}, held);
         }
         for (const std::string& out : {streamed, held}) {
             const std::vector<std::string> written = timeColumn(out);

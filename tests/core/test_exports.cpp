@@ -8,13 +8,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "accelcal/coefficient_files.h"
+#include "accelcal/corrected_export.h"
 #include "accelcal/error.h"
 #include "accelcal/pipeline.h"
-#include "accelcal/sample_csv_writer.h"
 #include "accelcal/simulate.h"
 #include "test_support.h"
 #include "text/csv_fields.h"
@@ -90,7 +91,7 @@ private slots:
         const SimulationOptions o = smallSimulation();
         const Coefficients c = someCoefficients();
         SimulatedRecording source(o);
-        const CorrectedExport e = writeCorrectedCsv(source, c, path("model.csv"));
+        const CorrectedExport e = writeCorrected(source, c, path("model.csv"));
         // The raw samples again, and the file read back by accelcal's own CSV reader.
         SimulatedRecording again(o);
         SampleChunk raw, chunk;
@@ -124,7 +125,7 @@ private slots:
         qInfo(
             "%zu samples: worst |written - model| %.2g g, time %.2g s, temperature %.2g °C; %.1f "
             "MB of text",
-            raw.size(), worstG, worstTimeS, worstTemperature, e.textBytes / 1e6);
+            raw.size(), worstG, worstTimeS, worstTemperature, e.bytes / 1e6);
         QVERIFY(worstG <= 0.5e-5 + 1e-6);  // 5 decimals, float32 read back
         QVERIFY(worstTimeS < 1e-6);
         QVERIFY(worstTemperature <= 0.005 + 1e-4);
@@ -136,7 +137,7 @@ private slots:
         const FileCalibration first = calibrateReader(source, {});
         QVERIFY(first.result.accepted);
         SimulatedRecording again(o);
-        writeCorrectedCsv(again, first.result.applied(), path("corrected.csv"));
+        writeCorrected(again, first.result.applied(), path("corrected.csv"));
         const FileCalibration second = calibrateFile(path("corrected.csv"), {});
         const Coefficients& c = second.result.coefficients;
         double offsetMg = 0, scale = 0, slope = 0;
@@ -190,7 +191,7 @@ private slots:
         ReadOptions g;
         g.units = Units::G;
         auto reader = openRecording(in, g);
-        writeCorrectedCsv(*reader, Coefficients{}, out);
+        writeCorrected(*reader, Coefficients{}, out);
         QFile f(QString::fromStdString(out));
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QStringList lines = QString::fromUtf8(f.readAll()).trimmed().split('\n');
@@ -210,11 +211,11 @@ private slots:
         const std::string plain = path("members.csv"), gz = path("members.csv.gz");
         {
             SimulatedRecording source(o);
-            writeCorrectedCsv(source, someCoefficients(), plain);
+            writeCorrected(source, someCoefficients(), plain);
         }
         {
             SimulatedRecording source(o);
-            writeCorrectedCsv(source, someCoefficients(), gz);
+            writeCorrected(source, someCoefficients(), gz);
         }
         QFile f(QString::fromStdString(plain));
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -241,6 +242,81 @@ private slots:
         QCOMPARE(fromGz.info.notes, fromPlain.info.notes);  // not cut short
     }
 
+    // The .npy export as numpy reads it: the dtype the header declares, every record in
+    // place, the same samples as the CSV export of the same recording (to its decimals),
+    // and x, y, z exactly the corrected value (Coefficients::apply) as float32.
+    void aNpyExportIsWhatNumpyReadsAndWhatTheCsvSays() {
+        for (const bool temperature : {true, false}) {
+            SimulationOptions o = smallSimulation(0.02);
+            o.temperature = temperature;
+            Coefficients c = someCoefficients();
+            if (!temperature) c.temperatureCoefficientGPerC = {0, 0, 0};
+            const std::string csv = path("numpy.csv"), npy = path("numpy.npy");
+            {
+                SimulatedRecording source(o);
+                writeCorrected(source, c, csv);
+            }
+            SimulatedRecording source(o);
+            const CorrectedExport e = writeCorrected(source, c, npy);
+            QCOMPARE(QFileInfo(QString::fromStdString(npy)).size(), qint64(e.bytes));
+
+            QProcess python;
+            python.start("/usr/bin/python3",
+                         {"-c", R"(
+import sys, numpy
+a = numpy.load(sys.argv[1])
+t = numpy.loadtxt(sys.argv[2], delimiter=',', skiprows=1, ndmin=2)
+names = ','.join(a.dtype.names)
+assert len(a) == len(t), (len(a), len(t))
+worst = [float(numpy.max(numpy.abs(a[n].astype(float) - t[:, k])))
+         for k, n in enumerate(a.dtype.names)]
+print(names, len(a), a.dtype.itemsize, ' '.join('%.3g' % w for w in worst))
+)",
+                          QString::fromStdString(npy), QString::fromStdString(csv)});
+            QVERIFY(python.waitForFinished(120000));
+            const QString said = QString::fromUtf8(python.readAllStandardOutput()).trimmed();
+            QVERIFY2(python.exitCode() == 0,
+                     qPrintable(QString::fromUtf8(python.readAllStandardError())));
+            qInfo("numpy read: %s", qPrintable(said));
+            const QStringList words = said.split(' ');
+            QCOMPARE(words[0], QString(temperature ? "time,x,y,z,temperature" : "time,x,y,z"));
+            QCOMPARE(words[1].toULongLong(), e.samples);
+            QCOMPARE(words[2].toInt(), temperature ? 24 : 20);
+            QVERIFY(words[3].toDouble() < 0.006);  // the CSV's times have 2 decimals
+            for (int k = 4; k < 7; ++k)            // the CSV's 5-7 decimals, float32
+                QVERIFY2(words[k].toDouble() < 6e-6, qPrintable(said));
+            if (temperature) QVERIFY(words[7].toDouble() < 0.006);
+
+            // Our own bytes, record by record, against the library's one formula.
+            QFile f(QString::fromStdString(npy));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QByteArray bytes = f.readAll();
+            const std::size_t headerBytes = 10 + static_cast<unsigned char>(bytes[8]) +
+                                            256u * static_cast<unsigned char>(bytes[9]);
+            QCOMPARE(headerBytes % 64, std::size_t{0});
+            const std::size_t record = temperature ? 24 : 20;
+            QCOMPARE(std::size_t(bytes.size()), headerBytes + e.samples * record);
+            SimulatedRecording again(o);
+            SampleChunk chunk;
+            std::size_t i = 0, mismatches = 0;
+            while (again.read(chunk))
+                for (std::size_t k = 0; k < chunk.size(); ++k, ++i) {
+                    const char* at = bytes.constData() + headerBytes + i * record;
+                    double t;
+                    float g[3];
+                    std::memcpy(&t, at, 8);
+                    std::memcpy(g, at + 8, 12);
+                    const double tC = temperature ? chunk.temperatureC[k] : 0;
+                    mismatches += t != chunk.timeS[k] ||
+                                  g[0] != static_cast<float>(c.apply(0, chunk.x[k], tC)) ||
+                                  g[1] != static_cast<float>(c.apply(1, chunk.y[k], tC)) ||
+                                  g[2] != static_cast<float>(c.apply(2, chunk.z[k], tC));
+                }
+            QCOMPARE(i, std::size_t(e.samples));
+            QCOMPARE(mismatches, std::size_t{0});
+        }
+    }
+
     void anInterruptedExportLeavesNothing() {
         const QString folder = dir_.filePath("interrupted");
         QDir().mkpath(folder);
@@ -253,8 +329,7 @@ private slots:
             if (++reports == 3) cancel = true;  // a few chunks in
         };
         const std::string target = (folder + "/out.csv.gz").toStdString();
-        QVERIFY_THROWS_EXCEPTION(Cancelled,
-                                 writeCorrectedCsv(source, someCoefficients(), target, p));
+        QVERIFY_THROWS_EXCEPTION(Cancelled, writeCorrected(source, someCoefficients(), target, p));
         QVERIFY(filesIn(folder).empty());  // neither the file nor its partial temporary
         // A reading error halfway: the same.
         std::string broken = "time,x,y,z\n";
@@ -262,9 +337,8 @@ private slots:
             broken += std::to_string(i * 0.04) + ",0,0,1\n";
         writeText((folder + "/broken.csv").toStdString(), broken + "8000.00,zero,0,1\n");
         auto reader = openRecording((folder + "/broken.csv").toStdString());
-        QVERIFY_THROWS_EXCEPTION(
-            Error,
-            writeCorrectedCsv(*reader, Coefficients{}, (folder + "/broken.out.csv").toStdString()));
+        QVERIFY_THROWS_EXCEPTION(Error, writeCorrected(*reader, Coefficients{},
+                                                       (folder + "/broken.out.csv").toStdString()));
         QCOMPARE(filesIn(folder), std::vector<std::string>{"broken.csv"});
     }
 
@@ -273,7 +347,7 @@ private slots:
         o.temperature = false;
         SimulatedRecording source(o);
         try {
-            writeCorrectedCsv(source, someCoefficients(), path("no-temperature.csv"));
+            writeCorrected(source, someCoefficients(), path("no-temperature.csv"));
             QFAIL("no error");
         } catch (const Error& e) {
             QVERIFY2(std::string(e.what()).find("no temperature") != std::string::npos, e.what());

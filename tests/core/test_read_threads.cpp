@@ -17,9 +17,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "accelcal/corrected_export.h"
 #include "accelcal/pipeline.h"
 #include "accelcal/result_json.h"
-#include "accelcal/sample_csv_writer.h"
 #include "accelcal/simulate.h"
 #include "device_writers.h"
 #include "test_support.h"
@@ -285,7 +285,7 @@ private slots:
                 auto reader = openRecording(file(name));
                 const std::string out =
                     file((std::to_string(threads) + "-corrected-" + name).c_str());
-                writeCorrectedCsv(*reader, c, out, {}, threads);
+                writeCorrected(*reader, c, out, {}, threads);
                 if (first.empty()) first = slurp(out);
                 QVERIFY2(slurp(out) == first, out.c_str());
             }

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <fstream>
 
+#include "accelcal/corrected_export.h"
 #include "accelcal/pipeline.h"
 #include "accelcal/result_json.h"
-#include "accelcal/sample_csv_writer.h"
 #include "accelcal/simulate.h"
 #include "device_writers.h"
 #include "test_support.h"
@@ -344,7 +344,7 @@ private slots:
         {
             SimulatedRecording inner(o);
             SentinelTemperatures source(inner);
-            writeCorrectedCsv(source, Coefficients{}, file("sentinel.csv"));
+            writeCorrected(source, Coefficients{}, file("sentinel.csv"));
         }
         const FileCalibration f = calibrateFile(file("sentinel.csv"), PipelineOptions{});
         const FileCalibration clean = csvTwin(o, "clean.csv");

@@ -18,8 +18,8 @@
 #include <QTableWidget>
 
 #include "accelcal/coefficient_files.h"
+#include "accelcal/corrected_export.h"
 #include "accelcal/datetime.h"
-#include "accelcal/sample_csv_writer.h"
 #include "accelcal/simulate.h"
 #include "device_writers.h"
 #include "main_window.h"
@@ -439,7 +439,7 @@ private slots:
         // 0.005 °C times its slope).
         const std::string core = dir_.filePath("core.corrected.csv").toStdString();
         auto reader = openRecording(session()->path().toStdString());
-        writeCorrectedCsv(*reader, session()->applied(), core);
+        writeCorrected(*reader, session()->applied(), core);
         QFile a(path), b(QString::fromStdString(core));
         QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
         QCOMPARE(a.readLine(), b.readLine());  // the header
@@ -464,6 +464,15 @@ private slots:
         QVERIFY(worstS <= 2.01e-5);  // the tolerance, and half a last decimal of rounding each
         QCOMPARE(lines, std::size_t(simulation_.days * 86400 * simulation_.rateHz));
         QVERIFY(worstG <= 2.01e-5);
+
+        // The dialog's third form, chosen by the name: a NumPy array of every sample.
+        const QString npy = dir_.filePath("two-days.corrected.npy");
+        window_->exportCorrected(npy);
+        QVERIFY(waitIdle());
+        QFile array(npy);
+        QVERIFY(array.open(QIODevice::ReadOnly));
+        QVERIFY(array.read(6) == QByteArray("\x93NUMPY"));
+        QCOMPARE(array.size(), qint64(192 + lines * 24));  // the header, then 24 bytes a sample
     }
 
     void aCancelledExportLeavesNoFile() {

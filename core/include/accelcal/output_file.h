@@ -22,6 +22,9 @@ public:
 
     /// Throws Error (with the path and the system's reason, e.g. disk full).
     void write(std::string_view bytes);
+    /// Overwrites the first bytes written with these (as many), for a header whose
+    /// content is known only at the end (a .npy's shape). Not for a gzip file.
+    void overwriteStart(std::string_view bytes);
     /// Flushes, syncs and renames to the final path. Throws Error on failure.
     void commit();
     const std::string& path() const { return path_; }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Recordings written as CSV: "time,x,y,z[,temperature]", the time in the input's own
 // form (Unix seconds or milliseconds, ISO date-time with its zone, elapsed seconds),
-// acceleration in g, temperature in °C. The corrected export applies coefficients on the
-// way, sample by sample, streaming: memory stays flat for a week at 100 Hz.
+// acceleration in g, temperature in °C. The corrected export (corrected_export.h)
+// applies coefficients on the way, sample by sample.
 #pragma once
 
 #include <cstdint>
@@ -12,10 +12,11 @@
 
 #include "accelcal/coefficients.h"
 #include "accelcal/output_file.h"
-#include "accelcal/progress.h"
 #include "accelcal/recording.h"
 
 namespace accelcal {
+
+struct CorrectionTerms;
 
 class SampleCsvWriter {
 public:
@@ -35,11 +36,10 @@ public:
 
 private:
     struct TimeFormatter;
-    struct Model;
     /// Appends rows [begin, end) of chunk to out, time by time (which starts as the clock
     /// run in force at begin and ends as the one at end).
     void formatRows(const SampleChunk& chunk, std::size_t begin, std::size_t end,
-                    const Model& model, TimeFormatter& time, std::string& out) const;
+                    const CorrectionTerms& terms, TimeFormatter& time, std::string& out) const;
     OutputFile out_;
     std::unique_ptr<TimeFormatter> time_;
     int valueDecimals_;
@@ -53,18 +53,5 @@ private:
 /// Digits for corrected values: the input's own, and at least 5 (10 µg, finer than any
 /// device's resolution), at most 7 (float32 precision).
 int correctedValueDecimals(const RecordingInfo& info);
-
-struct CorrectedExport {
-    std::string path;
-    std::uint64_t samples = 0;
-    std::uint64_t textBytes = 0;
-};
-
-/// Reads every sample of reader, applies coefficients and writes the CSV at path,
-/// formatting on `threads` threads (SampleCsvWriter). Throws Error (reading or writing)
-/// or Cancelled; either way nothing is left at path.
-CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients,
-                                  const std::string& path, const Progress& progress = {},
-                                  int threads = 0);
 
 }  // namespace accelcal

@@ -4,14 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 
-#include "../readers/read_ahead.h"
 #include "../run_in_pieces.h"
 #include "../text/number_format.h"
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
 #include "accelcal/readers.h"
+#include "correction_terms.h"
 
 namespace accelcal {
 
@@ -107,42 +106,25 @@ SampleCsvWriter::SampleCsvWriter(const std::string& path, const RecordingInfo& i
 
 SampleCsvWriter::~SampleCsvWriter() = default;
 
-// The model's terms for one chunk, taken once, not per sample.
-struct SampleCsvWriter::Model {
-    double offset[3], scale[3], slope[3];
-    double reference;
-    bool useTemperature, writeTemperature;
-
-    Model(const SampleChunk& chunk, const Coefficients& c, bool temperatureColumn) {
-        useTemperature = c.usesTemperature() && !chunk.temperatureC.empty();
-        for (int a = 0; a < 3; ++a) {
-            offset[a] = c.offsetG[a];
-            scale[a] = c.scale[a];
-            slope[a] = useTemperature ? c.temperatureCoefficientGPerC[a] : 0;
-        }
-        reference = useTemperature ? c.referenceTemperatureC : 0;
-        writeTemperature = temperatureColumn && !chunk.temperatureC.empty();
-    }
-};
-
 void SampleCsvWriter::formatRows(const SampleChunk& chunk, std::size_t begin, std::size_t end,
-                                 const Model& m, TimeFormatter& time, std::string& out) const {
-    const float* axes[3] = {chunk.x.data(), chunk.y.data(), chunk.z.data()};
+                                 const CorrectionTerms& terms, TimeFormatter& time,
+                                 std::string& out) const {
+    const bool writeTemperature = temperature_ && !chunk.temperatureC.empty();
     out.reserve(out.size() + (end - begin) * 64);
     std::size_t run = 0;
+    double g[3];
     for (std::size_t i = begin; i < end; ++i) {
         for (; run < chunk.clockRuns.size() && chunk.clockRuns[run].first <= i; ++run)
             time.setOffset(chunk.clockRuns[run].writeOffsetS);
         time.append(out, chunk.timeS[i]);
-        const double dT = m.useTemperature ? chunk.temperatureC[i] - m.reference : 0;
+        terms.correct(chunk, i, g);
         for (int a = 0; a < 3; ++a) {
             out += ',';
-            text::appendFixed(out, (axes[a][i] + m.offset[a]) * m.scale[a] + dT * m.slope[a],
-                              valueDecimals_);
+            text::appendFixed(out, g[a], valueDecimals_);
         }
         if (temperature_) {
             out += ',';
-            if (m.writeTemperature) text::appendFixed(out, chunk.temperatureC[i], 2);
+            if (writeTemperature) text::appendFixed(out, chunk.temperatureC[i], 2);
         }
         out += '\n';
     }
@@ -151,18 +133,18 @@ void SampleCsvWriter::formatRows(const SampleChunk& chunk, std::size_t begin, st
 // A chunk is cut in pieces_ pieces formatted at once, each with its own copy of the
 // time formatter, and joined in order: the text is the one a single piece gives.
 void SampleCsvWriter::write(const SampleChunk& chunk, const Coefficients& c) {
-    const Model model(chunk, c, temperature_);
+    const CorrectionTerms terms(chunk, c);
     constexpr std::size_t kSmallestPiece = 16384;  // samples: a thread for less costs more
     const std::size_t pieces =
         std::max<std::size_t>(1, std::min(pieces_, chunk.size() / kSmallestPiece));
     if (pieces == 1) {
-        formatRows(chunk, 0, chunk.size(), model, *time_, text_);
+        formatRows(chunk, 0, chunk.size(), terms, *time_, text_);
     } else {
         pieceText_.resize(pieces);
         std::vector<TimeFormatter> times(pieces, *time_);
         runInPieces(pieces, [&](std::size_t k) {
             pieceText_[k].clear();
-            formatRows(chunk, chunk.size() * k / pieces, chunk.size() * (k + 1) / pieces, model,
+            formatRows(chunk, chunk.size() * k / pieces, chunk.size() * (k + 1) / pieces, terms,
                        times[k], pieceText_[k]);
         });
         for (const std::string& piece : pieceText_)
@@ -186,34 +168,6 @@ void SampleCsvWriter::commit() {
 
 int correctedValueDecimals(const RecordingInfo& info) {
     return std::clamp(info.valueDecimals, 5, 7);
-}
-
-CorrectedExport writeCorrectedCsv(SampleReader& reader, const Coefficients& coefficients,
-                                  const std::string& path, const Progress& progress, int threads) {
-    const RecordingInfo info = reader.info();
-    if (coefficients.usesTemperature() && !info.hasTemperature)
-        throw Error(
-            path, "",
-            "the coefficients have temperature terms, and " + info.path + " has no temperature",
-            "use coefficients fitted without temperature");
-    SampleCsvWriter writer(path, info, correctedValueDecimals(info), threads);
-    // Parsing the input and formatting the output each take about half the time: on two
-    // cores they overlap. On one (--threads 1: a job given one core) the input is read
-    // here. (The read-ahead's destructor stops its thread on an error.)
-    ReadOptions cores;
-    cores.threads = threads;
-    std::optional<readers::ReadAheadReader> ahead;
-    if (readThreads(cores) > 1) ahead.emplace(reader);
-    SampleReader& input = ahead ? static_cast<SampleReader&>(*ahead) : reader;
-    progress.update(0, "writing corrected data");
-    SampleChunk chunk;
-    while (input.read(chunk)) {
-        writer.write(chunk, coefficients);
-        progress.checkCancel();
-        progress.update(input.fractionRead(), "writing corrected data");
-    }
-    writer.commit();
-    return {path, writer.samples(), writer.textBytes()};
 }
 
 }  // namespace accelcal
