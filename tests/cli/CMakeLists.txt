@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 set(CMAKE_AUTOMOC ON)
-foreach(name test_cli test_batch test_output_faults)
+foreach(name test_cli test_batch test_output_faults test_refused_never_applied)
     accelcal_add_test(${name} SOURCES ${name}.cpp LIBS nlohmann_json::nlohmann_json Qt6::Gui)
     target_compile_definitions(${name} PRIVATE ACCELCAL_CLI="$<TARGET_FILE:accelcal-cli>")
     add_dependencies(${name} accelcal-cli)
