@@ -32,6 +32,7 @@ while IFS= read -r line; do
     IFS='|' read -r file text replacement tests what <<<"$line"
     file=$(trim "$file") text=$(trim "$text") replacement=$(trim "$replacement")
     tests=$(trim "$tests") what=$(trim "$what")
+    tests=${tests//,/|}
     if ! git diff --quiet -- "$file"; then
         echo "run.sh: $file has uncommitted changes: commit them or use a scratch clone" >&2
         exit 2
