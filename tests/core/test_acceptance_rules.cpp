@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "accelcal/calibration.h"
+#include "accelcal/coefficient_files.h"
 
 using namespace accelcal;
 
@@ -198,6 +199,12 @@ private slots:
             QCOMPARE(refused.findings.front().code, std::string(finding::kRefused));
             QVERIFY2(same(refused.coefficients, accepted.coefficients), qPrintable(what));
             QVERIFY2(refused.applied().isIdentity(), qPrintable(what));
+            // The record the GUI's Save, Python's to_ggir() and the batch's tables are
+            // made of: identity, with the fit's errors and its refusal said.
+            const CoefficientRecord record = recordOf(refused, "refused.csv", 48);
+            QVERIFY2(record.coefficients.isIdentity() && !record.accepted, qPrintable(what));
+            QVERIFY2(ggirCsvRow(record).starts_with("\"refused.csv\",1,1,1,0,0,0,0,0,0,"),
+                     ggirCsvRow(record).c_str());
         }
     }
 };
