@@ -49,6 +49,7 @@ public:
     QComboBox* methodBox() const { return method_; }
     QDoubleSpinBox* thresholdBox() const { return threshold_; }
     QDoubleSpinBox* windowBox() const { return window_; }
+    QDoubleSpinBox* guardBox() const { return guard_; }
     QProgressBar* progressBar() const { return progress_; }
     QPushButton* cancelButton() const { return cancel_; }
     /// The error shown for the last failed open, while it is on screen.

@@ -37,18 +37,21 @@ while IFS= read -r line; do
         echo "run.sh: $file has uncommitted changes: commit them or use a scratch clone" >&2
         exit 2
     fi
-    count=$(grep -cF -- "$text" "$file" || true)
-    if [[ $count != 1 ]]; then
-        echo "INVALID  $what: the text is in $file $count times"
-        invalid=$((invalid + 1))
-        continue
-    fi
+    # "\n" in TEXT and REPLACEMENT stands for a line break (a breakage of two lines).
     broken=$file
-    TEXT=$text REPLACEMENT=$replacement python3 -c '
+    if ! TEXT=$text REPLACEMENT=$replacement python3 -c '
 import os, sys
 p = sys.argv[1]
+text = os.environ["TEXT"].replace("\\n", "\n")
 s = open(p).read()
-open(p, "w").write(s.replace(os.environ["TEXT"], os.environ["REPLACEMENT"], 1))' "$file"
+if s.count(text) != 1:
+    sys.exit("the text is in %s %d times" % (p, s.count(text)))
+open(p, "w").write(s.replace(text, os.environ["REPLACEMENT"].replace("\\n", "\n"), 1))' "$file"; then
+        echo "INVALID  $what"
+        invalid=$((invalid + 1))
+        restore
+        continue
+    fi
     if ! ninja -C "$build" >/tmp/mutation-build.log 2>&1; then
         echo "INVALID  $what: it does not build (/tmp/mutation-build.log)"
         invalid=$((invalid + 1))

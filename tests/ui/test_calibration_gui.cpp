@@ -160,6 +160,28 @@ private slots:
         QVERIFY(waitIdle());
         QCOMPARE(session()->result()->method, FitMethod::Converged);
         window_->methodBox()->setCurrentText("robust");
+        QTest::keyClick(window_.get(), Qt::Key_F5);
+        QVERIFY(waitIdle());
+        // Every setting that changes the still windows: the guard, and the window length
+        // (its windows are computed again in the background).
+        QVERIFY(!session()->resultStale());
+        const double guardG = window_->guardBox()->value();
+        window_->guardBox()->setValue(guardG * 0.9);
+        QVERIFY(session()->resultStale());
+        window_->guardBox()->setValue(guardG);
+        QTest::keyClick(window_.get(), Qt::Key_F5);
+        QVERIFY(waitIdle());
+        QVERIFY(!session()->resultStale());
+        const double windowS = window_->windowBox()->value();
+        window_->windowBox()->setValue(windowS * 2);
+        QVERIFY(waitIdle());
+        QCOMPARE(session()->features().windowS, windowS * 2);
+        QVERIFY(session()->resultStale());
+        window_->windowBox()->setValue(windowS);
+        QVERIFY(waitIdle());
+        QTest::keyClick(window_.get(), Qt::Key_F5);
+        QVERIFY(waitIdle());
+        QVERIFY(!session()->resultStale());
     }
 
     void theEventLoopRunsDuringALongFit() {
@@ -195,20 +217,53 @@ private slots:
         window_->methodBox()->setCurrentText("robust");
     }
 
-    void aFitCanBeCancelled() {
+    // Each cancel starts from results made with other settings than the cancelled work's,
+    // so a cancel ignored (the work finishing, or its results applied) shows.
+    void aComparisonCanBeCancelled() {
+        QCOMPARE(window_->thresholdBox()->value(), 13.0);
+        session()->compareMethods();
+        QVERIFY(waitIdle());
         const auto before = session()->comparison();
+        QCOMPARE(before.size(), std::size_t(3));
         window_->thresholdBox()->setValue(1000);
+        QVERIFY(before[0].stillWindows < session()->still().windows.size());
         QSignalSpy cancelled(session(), &Session::taskCancelled);
         session()->compareMethods();
         session()->cancel();
         QVERIFY(waitIdle());
         QCOMPARE(cancelled.size(), 1);  // it stopped on cancel, not by finishing
         QCOMPARE(session()->comparison().size(), before.size());
-        for (std::size_t i = 0; i < before.size(); ++i)
+        for (std::size_t i = 0; i < before.size(); ++i) {
+            QCOMPARE(session()->comparison()[i].stillWindows, before[i].stillWindows);
             QCOMPARE(session()->comparison()[i].errorAfterMg, before[i].errorAfterMg);
+        }
         window_->thresholdBox()->setValue(13);
         QTest::keyClick(window_.get(), Qt::Key_F5);
         QVERIFY(waitIdle());
+    }
+
+    void aCancelledFitLeavesTheResultItHad() {
+        QVERIFY(!session()->resultStale());
+        const CalibrationResult before = *session()->result();
+        const Coefficients appliedBefore = session()->applied();
+        window_->thresholdBox()->setValue(1000);
+        window_->methodBox()->setCurrentText("converged");  // many iterations: time to cancel
+        QVERIFY(before.stillWindows < session()->still().windows.size());
+        QSignalSpy cancelled(session(), &Session::taskCancelled);
+        QTest::keyClick(window_.get(), Qt::Key_F5);
+        QVERIFY(session()->busy());
+        session()->cancel();
+        QVERIFY(waitIdle());
+        QCOMPARE(cancelled.size(), 1);
+        QCOMPARE(session()->result()->stillWindows, before.stillWindows);
+        QCOMPARE(session()->result()->method, before.method);
+        QCOMPARE(session()->applied().offsetG, appliedBefore.offsetG);
+        QVERIFY(session()->resultStale());  // still the result of other settings
+        window_->thresholdBox()->setValue(13);
+        window_->methodBox()->setCurrentText("robust");
+        QTest::keyClick(window_.get(), Qt::Key_F5);
+        QVERIFY(waitIdle());
+        QVERIFY(!session()->resultStale());
     }
 
     void theSphereViewRendersPointsAndSphere() {
@@ -561,8 +616,52 @@ private slots:
         QCOMPARE(image.text("error_after_mg"),
                  QString::number(session()->result()->errorAfterMg, 'f', 2));
         window_->thresholdBox()->setValue(13);
-        QTest::keyClick(window_.get(), Qt::Key_F5);
+        // Not F5: after the error box the offscreen platform passes the window no shortcut.
+        session()->calibrate();
         QVERIFY(waitIdle());
+        QVERIFY(!session()->resultStale());
+    }
+
+    // Reject applies identity in everything the window writes: the JSON, GGIR's row, the
+    // corrected recording and the report. Accept again, and the fit is back.
+    void aRejectedFitIsInNoOutput() {
+        QVERIFY(!session()->resultStale());
+        QVERIFY(!session()->applied().isIdentity());
+        window_->results()->rejectButton()->click();
+        QVERIFY(session()->applied().isIdentity());
+        const QString json = dir_.filePath("rejected.json"), csv = dir_.filePath("rejected.csv"),
+                      png = dir_.filePath("rejected.report.png"),
+                      corrected = dir_.filePath("rejected.corrected.csv");
+        QVERIFY(window_->saveCoefficients(json));
+        QVERIFY(window_->saveCoefficients(csv));
+        std::ifstream saved(json.toStdString());
+        const nlohmann::json j = nlohmann::json::parse(saved);
+        QCOMPARE(j["accepted"].get<bool>(), false);
+        QCOMPARE(j["findings"][0]["code"].get<std::string>(),
+                 std::string(finding::kRejectedByUser));
+        for (int a = 0; a < 3; ++a) {
+            QCOMPARE(j["applied"]["offset_g"][a].get<double>(), 0.0);
+            QCOMPARE(j["applied"]["scale"][a].get<double>(), 1.0);
+        }
+        const CoefficientRecord row = readCoefficients(csv.toStdString(), "two-days.cwa");
+        QVERIFY(row.coefficients.isIdentity());
+        QVERIFY2(window_->exportReport(png),
+                 qPrintable(window_->errorBox() ? window_->errorBox()->text() : QString()));
+        const QImage image(png);
+        QCOMPARE(image.text("verdict"), QString("refused"));  // the fit's figures, not applied
+        // Exporting asks first whether to export the values unchanged; the export itself
+        // is the session's, given what is applied.
+        session()->exportCorrected(corrected, session()->applied());
+        QVERIFY(waitIdle());
+        auto reader = openRecording(session()->path().toStdString());
+        const std::string raw = dir_.filePath("raw.corrected.csv").toStdString();
+        writeCorrected(*reader, Coefficients{}, raw);
+        QFile a(corrected), b(QString::fromStdString(raw));
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        QCOMPARE(a.readLine(), b.readLine());
+        QCOMPARE(a.readLine(), b.readLine());  // the first sample, unchanged
+        window_->results()->rejectButton()->click();
+        QVERIFY(!session()->applied().isIdentity());
     }
 
     void cleanupTestCase() { window_.reset(); }
