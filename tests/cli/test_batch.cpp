@@ -164,6 +164,18 @@ private slots:
                               fitted["applied"]["scale"][a].get<double>()) < 1e-12);
         QVERIFY(j["accepted"].get<bool>());
         QVERIFY(QFileInfo::exists(outputOf(out, "p3.csv", ".corrected.csv")));
+        // Again: up to date, until the coefficient file is newer than the result.
+        const QStringList again = {"calibrate",     study_ + "/p3.csv", "--out", out,
+                                   "--coefficients", coefficients,      "--corrected"};
+        QVERIFY2(cli(again).out.contains("up to date"), "the same coefficients: skipped");
+        QFile file(coefficients);
+        QVERIFY(file.open(QIODevice::ReadWrite));
+        QVERIFY(file.setFileTime(QDateTime::currentDateTime().addSecs(60),
+                                 QFileDevice::FileModificationTime));
+        file.close();
+        const CliRun redone = cli(again);
+        QVERIFY2(redone.exitCode == 0 && !redone.out.contains("up to date"),
+                 qPrintable(redone.out));
         // A file the CSV has no row for fails, naming both.
         QFile::copy(study_ + "/p1.csv", dir_.filePath("stranger.csv"));
         const CliRun stranger = cli({"calibrate", dir_.filePath("stranger.csv"), "--out", out,

@@ -137,6 +137,21 @@ private slots:
         QVERIFY(std::fabs(f.timeline.measuredRateHz - 25) < 1e-6);
     }
 
+    // A gap of 2.5 sample periods across a window boundary costs each window one sample
+    // or two (a 99 % fill, which would pass), yet both windows it touches are incomplete:
+    // the one before it and the one after.
+    void aShortGapAcrossABoundaryMakesBothWindowsIncomplete() {
+        const FeatureSet f = features(pattern(5000, 25, 50.0, 0.06), 333);
+        QCOMPARE(f.timeline.gaps.size(), std::size_t(1));
+        QVERIFY(std::fabs(f.timeline.gaps[0].durationS - 0.1) < 1e-6);
+        QVERIFY(std::fabs(f.windows[4].startS - 1040) < 1e-9);
+        QVERIFY(f.windows[4].samples >= 249 && f.windows[5].samples >= 248);
+        QVERIFY(f.windows[3].complete);
+        QVERIFY(!f.windows[4].complete);  // holds the sample before the gap
+        QVERIFY(!f.windows[5].complete);  // and the one after it
+        QVERIFY(f.windows[6].complete);
+    }
+
     void aSmallJitterIsNoGap() {
         SampleChunk c = pattern(1000, 25);
         for (std::size_t i = 1; i < c.size(); i += 2)
