@@ -664,6 +664,34 @@ private slots:
         QVERIFY(!session()->applied().isIdentity());
     }
 
+    // A fit refused by one rule alone (an x offset of 0.45 g, beyond ±0.41 g) in the
+    // window: its coefficients shown, never applied, nor saved as applied. (It opens
+    // another recording: the last test.)
+    void aRefusedFitIsShownAndNotApplied() {
+        SimulationOptions o;
+        o.days = 2;
+        o.rateHz = 10;
+        o.truth.offsetG = {0.45, 0.01, -0.02};
+        const QString path = dir_.filePath("offset.csv");
+        writeSimulatedCsv(o, path.toStdString());
+        window_->open(path);
+        QVERIFY(waitIdle());
+        QCOMPARE(session()->path(), path);
+        session()->calibrate();
+        QVERIFY(waitIdle());
+        const CalibrationResult& r = session()->effective();
+        QVERIFY(r.fitted && !r.accepted);
+        QVERIFY(hasFinding(r.findings, finding::kOffsetImplausible));
+        QVERIFY(std::fabs(session()->result()->coefficients.offsetG[0] - 0.45) < 0.02);
+        QVERIFY(session()->applied().isIdentity());
+        QVERIFY2(window_->results()->verdict().contains("Refused"),
+                 qPrintable(window_->results()->verdict()));
+        QTRY_VERIFY(window_->sphere()->layerLegend().contains("the refused fit, not applied"));
+        const QString json = dir_.filePath("offset.json");
+        QVERIFY(window_->saveCoefficients(json));
+        QVERIFY(readCoefficients(json.toStdString()).coefficients.isIdentity());
+    }
+
     void cleanupTestCase() { window_.reset(); }
 };
 
