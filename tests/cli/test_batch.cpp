@@ -165,8 +165,8 @@ private slots:
         QVERIFY(j["accepted"].get<bool>());
         QVERIFY(QFileInfo::exists(outputOf(out, "p3.csv", ".corrected.csv")));
         // Again: up to date, until the coefficient file is newer than the result.
-        const QStringList again = {"calibrate",     study_ + "/p3.csv", "--out", out,
-                                   "--coefficients", coefficients,      "--corrected"};
+        const QStringList again = {"calibrate",      study_ + "/p3.csv", "--out",      out,
+                                   "--coefficients", coefficients,       "--corrected"};
         QVERIFY2(cli(again).out.contains("up to date"), "the same coefficients: skipped");
         QFile file(coefficients);
         QVERIFY(file.open(QIODevice::ReadWrite));

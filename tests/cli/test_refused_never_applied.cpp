@@ -50,8 +50,8 @@ private slots:
                       "--quiet", recording_})
                      .exitCode,
                  0);
-        const CliRun r = cli({"calibrate", recording_, "--out", out_, "--corrected",
-                              "--force-identity", "--quiet"});
+        const CliRun r = cli(
+            {"calibrate", recording_, "--out", out_, "--corrected", "--force-identity", "--quiet"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
     }
 
@@ -108,8 +108,7 @@ private slots:
     void aRefusedResultGivesItsAppliedIdentity() {
         const QString again = dir_.filePath("again");
         const CliRun r = cli({"calibrate", recording_, "--out", again, "--corrected",
-                              "--coefficients",
-                              outputOf(out_, "offset.csv", ".calibration.json")});
+                              "--coefficients", outputOf(out_, "offset.csv", ".calibration.json")});
         QVERIFY2(r.exitCode == 0 && r.out.contains("(applied coefficients)"),
                  qPrintable(r.out + r.err));
         const auto values = numbersOf(outputOf(again, "offset.csv", ".corrected.csv")),

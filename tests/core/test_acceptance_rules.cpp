@@ -21,7 +21,9 @@ std::vector<std::string> codesOf(const std::vector<Finding>& findings) {
 }
 
 const std::vector<std::string> kNone;
-std::vector<std::string> only(std::string_view code) { return {std::string(code)}; }
+std::vector<std::string> only(std::string_view code) {
+    return {std::string(code)};
+}
 
 // Still means of a sensor with these errors, seen from `count` directions spread over the
 // sphere (a Fibonacci lattice), with a little deterministic noise.
