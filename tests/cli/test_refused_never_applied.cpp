@@ -27,6 +27,18 @@ std::vector<std::vector<double>> numbersOf(const QString& path) {
     return rows;
 }
 
+// The largest difference of x, y or z between two CSV files of the same samples, in g
+// (infinite when their lengths differ).
+double worstDifferenceG(const std::vector<std::vector<double>>& a,
+                        const std::vector<std::vector<double>>& b) {
+    if (a.size() != b.size() || a.empty()) return INFINITY;
+    double worstG = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (std::size_t k = 1; k <= 3; ++k)
+            worstG = std::max(worstG, std::fabs(a[i][k] - b[i][k]));
+    return worstG;
+}
+
 void verifyIdentity(const nlohmann::json& c, const char* where) {
     for (int a = 0; a < 3; ++a) {
         QVERIFY2(c["offset_g"][a].get<double>() == 0, where);
@@ -83,10 +95,7 @@ private slots:
         const auto corrected = numbersOf(outputOf(out_, "offset.csv", ".corrected.csv"));
         QCOMPARE(corrected.size(), raw.size());
         QVERIFY(raw.size() > 1000000);
-        double worstG = 0;
-        for (std::size_t i = 0; i < raw.size(); ++i)
-            for (std::size_t k = 1; k <= 3; ++k)
-                worstG = std::max(worstG, std::fabs(corrected[i][k] - raw[i][k]));
+        const double worstG = worstDifferenceG(corrected, raw);
         QVERIFY2(worstG < 1e-9, qPrintable(QString("the worst value moved by %1 g").arg(worstG)));
     }
 
@@ -111,13 +120,8 @@ private slots:
                               "--coefficients", outputOf(out_, "offset.csv", ".calibration.json")});
         QVERIFY2(r.exitCode == 0 && r.out.contains("(applied coefficients)"),
                  qPrintable(r.out + r.err));
-        const auto values = numbersOf(outputOf(again, "offset.csv", ".corrected.csv")),
-                   raw = numbersOf(recording_);
-        QCOMPARE(values.size(), raw.size());
-        double worstG = 0;
-        for (std::size_t i = 0; i < raw.size(); ++i)
-            for (std::size_t k = 1; k <= 3; ++k)
-                worstG = std::max(worstG, std::fabs(values[i][k] - raw[i][k]));
+        const double worstG = worstDifferenceG(
+            numbersOf(outputOf(again, "offset.csv", ".corrected.csv")), numbersOf(recording_));
         QVERIFY2(worstG < 1e-9, qPrintable(QString("the worst value moved by %1 g").arg(worstG)));
         verifyIdentity(readJson(outputOf(again, "offset.csv", ".calibration.json"))["applied"],
                        "the applied of coefficients given from a refusal");
