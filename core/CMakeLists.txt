@@ -16,6 +16,8 @@ find_library(LIBZIP_LIBRARY zip REQUIRED)
 # libdeflate: the gzip the exports write (output_file.cpp), several times zlib's speed.
 find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
 find_library(LIBDEFLATE_LIBRARY deflate REQUIRED)
+# HDF5's C library (the serial build, the one Debian's VTK links): the .h5 export.
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 configure_file(include/accelcal/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/accelcal/version.h)
 
@@ -32,6 +34,7 @@ add_library(accelcal_core SHARED
     src/export/corrected_export.cpp
     src/export/sample_csv_writer.cpp
     src/export/sample_npy_writer.cpp
+    src/export/sample_hdf5_writer.cpp
     src/features.cpp
     src/stillness.cpp
     src/exclusions.cpp
@@ -82,7 +85,7 @@ find_package(Threads REQUIRED)  # readers decode ahead on a thread of their own
 target_link_libraries(accelcal_core
     PUBLIC nlohmann_json::nlohmann_json
     PRIVATE Threads::Threads Ceres::ceres Eigen3::Eigen ZLIB::ZLIB FastFloat::fast_float ${LIBZIP_LIBRARY}
-            ${LIBDEFLATE_LIBRARY})
+            ${LIBDEFLATE_LIBRARY} HDF5::HDF5)
 # Coverage for libFuzzer in the code it explores (the readers live here).
 if(ACCELCAL_FUZZ)
     target_compile_options(accelcal_core PRIVATE -fsanitize=fuzzer-no-link)

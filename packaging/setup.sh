@@ -20,7 +20,7 @@ sanitize_build="${ACCELCAL_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 action="${1:-build}"
 
 # Qt 6 Widgets/Charts (Charts needs Qt6::OpenGL, which qt6-base-dev only recommends),
-# VTK, Eigen, Ceres, zlib/libzip, libdeflate (the exports' gzip), fast_float,
+# VTK, Eigen, Ceres, zlib/libzip, libdeflate (the exports' gzip), libhdf5 (the .h5 export), fast_float,
 # nlohmann-json, and Mesa's EGL + software rasteriser: the 3D view renders through a
 # surfaceless EGL context (docs/building.md), so neither the tests nor the command
 # line's report need a display; the report's font;
@@ -29,18 +29,18 @@ action="${1:-build}"
 # lintian; clang with its sanitizer and libFuzzer runtimes, and `llvm` for the
 # unversioned llvm-symbolizer the sanitizers look for (llvm-14 has only a versioned one);
 # clang-format, whose style every C++ file follows (the test source_format); the Python
-# module's pybind11 and Debian's python3 headers, numpy (its arrays), pytest and pandas
+# module's pybind11 and Debian's python3 headers, numpy (its arrays; h5py reads the .h5 export back), pytest and pandas
 # (its tests); R and testthat (the R package, bindings/r); Snakemake and GNU parallel
 # (the cluster recipes' tests, packaging/cluster).
 # packaging/check-packages.sh proves after each build that nothing else was used.
 packages=(
     g++ cmake ninja-build
     qt6-base-dev qt6-charts-dev libqt6opengl6-dev libvtk9-dev
-    libeigen3-dev libceres-dev zlib1g-dev libzip-dev libdeflate-dev libfast-float-dev nlohmann-json3-dev
+    libeigen3-dev libceres-dev zlib1g-dev libzip-dev libdeflate-dev libhdf5-dev libfast-float-dev nlohmann-json3-dev
     libegl-dev libegl-mesa0 libgl1-mesa-dri fonts-dejavu-core
     dpkg-dev file help2man desktop-file-utils appstream shared-mime-info bash-completion lintian
     clang libclang-rt-14-dev llvm-14 llvm clang-format
-    pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas
+    pybind11-dev python3-dev python3-numpy python3-h5py python3-pytest python3-pandas
     r-base-core r-cran-testthat snakemake parallel
 )
 

@@ -400,7 +400,8 @@ void MainWindow::exportCorrectedDialog() {
         QFileDialog::getSaveFileName(this, tr("Export the corrected recording"),
                                      QDir(lastFolder_).filePath(base + ".corrected.csv"),
                                      tr("CSV (*.csv);;Compressed CSV (*.csv.gz);;"
-                                        "NumPy structured array (*.npy)"));
+                                        "NumPy structured array (*.npy);;"
+                                        "HDF5, a dataset per column (*.h5 *.hdf5)"));
     if (!path.isEmpty()) exportCorrected(path);
 }
 

@@ -278,8 +278,7 @@ std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::stri
         o.status = o.record.accepted ? FileStatus::Calibrated : FileStatus::Refused;
         o.message = o.record.qc;
         if (!o.record.inputPath.empty())
-            for (CorrectedFormat format :
-                 {CorrectedFormat::Csv, CorrectedFormat::CsvGzip, CorrectedFormat::Npy})
+            for (CorrectedFormat format : kCorrectedFormats)
                 if (const fs::path corrected = fs::path(dir) / correctedName(o.input, format);
                     exists(corrected.string()))
                     o.correctedPath = corrected.string();

@@ -61,9 +61,10 @@ const char* const kHelpOutputs =
                        recording with the calibration applied
                        (time,x,y,z[,temperature])
   --gzip               ... compressed (.corrected.csv.gz)
-  --corrected-format F ... as csv (the default) or npy: a NumPy structured array
+  --corrected-format F ... as csv (the default), npy: a NumPy structured array
                        (.corrected.npy; time float64, x, y, z and temperature
-                       float32) that numpy.load reads without parsing
+                       float32) that numpy.load reads without parsing, or hdf5:
+                       the same columns as datasets of an HDF5 file (.corrected.h5)
   --force-identity     write the corrected file even when the calibration is
                        refused (the values then pass unchanged)
   --coefficients FILE  apply these coefficients instead of fitting: an accelcal
@@ -356,16 +357,16 @@ int runCalibrate(const std::vector<std::string>& args) {
     BatchOptions batch;
     batch.corrected = a.has("corrected") || a.has("gzip") || a.has("corrected-format");
     const std::string format = a.text("corrected-format", "csv");
-    if (format == "npy") {
+    if (format == "npy" || format == "hdf5") {
         if (a.has("gzip"))
-            throw UsageError(
-                "--gzip compresses the CSV; a .npy is written uncompressed (numpy.load cannot "
-                "read a compressed one)");
-        batch.correctedFormat = CorrectedFormat::Npy;
+            throw UsageError("--gzip compresses the CSV; " + format +
+                             " is written uncompressed (numpy.load cannot read a compressed "
+                             ".npy, and an HDF5 file is binary already)");
+        batch.correctedFormat = format == "npy" ? CorrectedFormat::Npy : CorrectedFormat::Hdf5;
     } else if (format == "csv") {
         batch.correctedFormat = a.has("gzip") ? CorrectedFormat::CsvGzip : CorrectedFormat::Csv;
     } else {
-        throw UsageError("--corrected-format is csv or npy, not '" + format + "'");
+        throw UsageError("--corrected-format is csv, npy or hdf5, not '" + format + "'");
     }
     batch.forceIdentity = a.has("force-identity");
     // Loaded only when asked, before any work: the command line itself has no Qt or VTK.

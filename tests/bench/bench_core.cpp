@@ -163,7 +163,8 @@ void benchEndToEnd(const std::filesystem::path& work, bool quick) {
     const std::vector<std::pair<std::vector<std::string>, std::string>> forms = {
         {{"--corrected"}, ".corrected.csv"},
         {{"--gzip"}, ".corrected.csv.gz"},
-        {{"--corrected-format", "npy"}, ".corrected.npy"}};
+        {{"--corrected-format", "npy"}, ".corrected.npy"},
+        {{"--corrected-format", "hdf5"}, ".corrected.h5"}};
     for (const auto& [flags, suffix] : forms) {
         std::vector<std::string> command = {ACCELCAL_CLI, "calibrate", "--quiet", "--force",
                                             "--force-identity"};

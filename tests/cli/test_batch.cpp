@@ -210,9 +210,22 @@ private slots:
         r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "npy", "--gzip"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("--gzip") && r.err.contains(".npy"), qPrintable(r.err));
+        // As HDF5: the same rule, and --gzip refused the same way.
+        r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "hdf5", "--force"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(!QFileInfo::exists(outputOf(out, "lab.csv", ".corrected.h5")));
+        r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "hdf5", "--force",
+                 "--force-identity"});
+        QCOMPARE(r.exitCode, 0);
+        QFile h5(outputOf(out, "lab.csv", ".corrected.h5"));
+        QVERIFY(h5.open(QIODevice::ReadOnly));
+        QCOMPARE(h5.read(8), QByteArray("\x89HDF\r\n\x1a\n"));  // HDF5's signature
+        QVERIFY(h5.size() > 0.02 * 86400 * 10 * 24);  // every sample, uncompressed
+        r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "hdf5", "--gzip"});
+        QCOMPARE(r.exitCode, 2);
         r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "hdf"});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains("csv or npy"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("csv, npy or hdf5"), qPrintable(r.err));
     }
 
     void listFilesAndSummarize() {

@@ -317,10 +317,89 @@ print(names, len(a), a.dtype.itemsize, ' '.join('%.3g' % w for w in worst))
         }
     }
 
+    // The HDF5 export as h5py (Debian's, on its own libhdf5 binding) reads it: one dataset
+    // per column with its units, every sample, the same values as the CSV export (to its
+    // decimals) and x, y, z exactly the corrected value (Coefficients::apply) as float32.
+    void anHdf5ExportIsWhatH5pyReadsAndWhatTheCsvSays() {
+        for (const bool temperature : {true, false}) {
+            SimulationOptions o = smallSimulation(0.02);
+            o.temperature = temperature;
+            Coefficients c = someCoefficients();
+            if (!temperature) c.temperatureCoefficientGPerC = {0, 0, 0};
+            const std::string csv = path("hdf5.csv"), h5 = path("hdf5.h5"),
+                              xyz = path("hdf5.xyz");
+            {
+                SimulatedRecording source(o);
+                writeCorrected(source, c, csv);
+            }
+            SimulatedRecording source(o);
+            const CorrectedExport e = writeCorrected(source, c, h5);
+            QCOMPARE(QFileInfo(QString::fromStdString(h5)).size(), qint64(e.bytes));
+
+            QProcess python;
+            python.start("/usr/bin/python3",
+                         {"-c", R"(
+import sys, h5py, numpy
+f = h5py.File(sys.argv[1], 'r')
+t = numpy.loadtxt(sys.argv[2], delimiter=',', skiprows=1, ndmin=2)
+names = [n for n in ('time', 'x', 'y', 'z', 'temperature') if n in f]
+assert sorted(names) == sorted(f.keys()), list(f.keys())
+assert all(len(f[n]) == len(t) for n in names), [len(f[n]) for n in names]
+worst = [float(numpy.max(numpy.abs(f[n][:].astype(float) - t[:, k])))
+         for k, n in enumerate(names)]
+numpy.stack([f[n][:] for n in 'xyz'], axis=1).astype('<f4').tofile(sys.argv[3])
+units = '|'.join(f[n].attrs['units'].decode() for n in names)
+kinds = ','.join(f[n].dtype.str for n in names)
+print(','.join(names), len(t), kinds, ' '.join('%.3g' % w for w in worst))
+print(units)
+print(f.attrs['software'].decode())
+)",
+                          QString::fromStdString(h5), QString::fromStdString(csv),
+                          QString::fromStdString(xyz)});
+            QVERIFY(python.waitForFinished(120000));
+            const QStringList lines =
+                QString::fromUtf8(python.readAllStandardOutput()).trimmed().split('\n');
+            QVERIFY2(python.exitCode() == 0 && lines.size() == 3,
+                     qPrintable(QString::fromUtf8(python.readAllStandardError())));
+            qInfo("h5py read: %s", qPrintable(lines.join(" / ")));
+            const QStringList words = lines[0].split(' ');
+            QCOMPARE(words[0], QString(temperature ? "time,x,y,z,temperature" : "time,x,y,z"));
+            QCOMPARE(words[1].toULongLong(), e.samples);
+            QCOMPARE(words[2], QString(temperature ? "<f8,<f4,<f4,<f4,<f4" : "<f8,<f4,<f4,<f4"));
+            QVERIFY(words[3].toDouble() < 0.006);  // the CSV's times have 2 decimals
+            for (int k = 4; k < 7; ++k)            // the CSV's 5-7 decimals, float32
+                QVERIFY2(words[k].toDouble() < 6e-6, qPrintable(lines[0]));
+            if (temperature) QVERIFY(words[7].toDouble() < 0.006);
+            QVERIFY2(lines[1].startsWith("s since 1970-01-01T00:00:00") &&
+                         lines[1].endsWith(temperature ? "|g|g|g|degC" : "|g|g|g"),
+                     qPrintable(lines[1]));
+            QVERIFY(lines[2].startsWith("accelcal "));
+
+            // What h5py read, value by value, against the library's one formula.
+            QFile f(QString::fromStdString(xyz));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QByteArray bytes = f.readAll();
+            QCOMPARE(std::size_t(bytes.size()), e.samples * 12);
+            SimulatedRecording again(o);
+            SampleChunk chunk;
+            std::size_t i = 0, mismatches = 0;
+            while (again.read(chunk))
+                for (std::size_t k = 0; k < chunk.size(); ++k, ++i) {
+                    float g[3];
+                    std::memcpy(g, bytes.constData() + i * 12, 12);
+                    const double tC = temperature ? chunk.temperatureC[k] : 0;
+                    mismatches += g[0] != static_cast<float>(c.apply(0, chunk.x[k], tC)) ||
+                                  g[1] != static_cast<float>(c.apply(1, chunk.y[k], tC)) ||
+                                  g[2] != static_cast<float>(c.apply(2, chunk.z[k], tC));
+                }
+            QCOMPARE(i, std::size_t(e.samples));
+            QCOMPARE(mismatches, std::size_t{0});
+        }
+    }
+
     void anInterruptedExportLeavesNothing() {
         const QString folder = dir_.filePath("interrupted");
         QDir().mkpath(folder);
-        SimulatedRecording source(smallSimulation(1));
         std::atomic<bool> cancel{false};
         Progress p;
         p.cancel = &cancel;
@@ -328,9 +407,15 @@ print(names, len(a), a.dtype.itemsize, ' '.join('%.3g' % w for w in worst))
         p.report = [&](double, std::string_view) {
             if (++reports == 3) cancel = true;  // a few chunks in
         };
-        const std::string target = (folder + "/out.csv.gz").toStdString();
-        QVERIFY_THROWS_EXCEPTION(Cancelled, writeCorrected(source, someCoefficients(), target, p));
-        QVERIFY(filesIn(folder).empty());  // neither the file nor its partial temporary
+        for (const char* name : {"/out.csv.gz", "/out.h5"}) {  // HDF5 writes its file itself
+            SimulatedRecording source(smallSimulation(1));
+            reports = 0;
+            cancel = false;
+            const std::string target = (folder + name).toStdString();
+            QVERIFY_THROWS_EXCEPTION(Cancelled,
+                                     writeCorrected(source, someCoefficients(), target, p));
+            QVERIFY(filesIn(folder).empty());  // neither the file nor its partial temporary
+        }
         // A reading error halfway: the same.
         std::string broken = "time,x,y,z\n";
         for (int i = 0; i < 200000; ++i)
@@ -339,6 +424,10 @@ print(names, len(a), a.dtype.itemsize, ' '.join('%.3g' % w for w in worst))
         auto reader = openRecording((folder + "/broken.csv").toStdString());
         QVERIFY_THROWS_EXCEPTION(Error, writeCorrected(*reader, Coefficients{},
                                                        (folder + "/broken.out.csv").toStdString()));
+        QCOMPARE(filesIn(folder), std::vector<std::string>{"broken.csv"});
+        reader = openRecording((folder + "/broken.csv").toStdString());
+        QVERIFY_THROWS_EXCEPTION(Error, writeCorrected(*reader, Coefficients{},
+                                                       (folder + "/broken.out.h5").toStdString()));
         QCOMPARE(filesIn(folder), std::vector<std::string>{"broken.csv"});
     }
 

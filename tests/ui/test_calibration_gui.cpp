@@ -528,6 +528,14 @@ private slots:
         QVERIFY(array.open(QIODevice::ReadOnly));
         QVERIFY(array.read(6) == QByteArray("\x93NUMPY"));
         QCOMPARE(array.size(), qint64(192 + lines * 24));  // the header, then 24 bytes a sample
+        // The fourth, HDF5: its signature, and room for every sample's 24 bytes.
+        const QString h5 = dir_.filePath("two-days.corrected.h5");
+        window_->exportCorrected(h5);
+        QVERIFY(waitIdle());
+        QFile hdf5(h5);
+        QVERIFY(hdf5.open(QIODevice::ReadOnly));
+        QVERIFY(hdf5.read(8) == QByteArray("\x89HDF\r\n\x1a\n"));
+        QVERIFY(hdf5.size() > qint64(lines * 24));
     }
 
     void aCancelledExportLeavesNoFile() {

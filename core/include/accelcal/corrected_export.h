@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The corrected recording: every sample read, the coefficients applied, written in the
-// form its name asks for. ".npy" is a NumPy structured array (sample_npy_writer.h);
-// any other name is CSV in the input's own time form (sample_csv_writer.h), compressed
+// form its name asks for. ".npy" is a NumPy structured array (sample_npy_writer.h),
+// ".h5" or ".hdf5" an HDF5 file of one dataset per column (sample_hdf5_writer.h); any
+// other name is CSV in the input's own time form (sample_csv_writer.h), compressed
 // when it ends in ".gz". Streaming: memory stays flat for a week at 100 Hz.
 #pragma once
 
@@ -15,11 +16,13 @@
 
 namespace accelcal {
 
-enum class CorrectedFormat { Csv, CsvGzip, Npy };
+enum class CorrectedFormat { Csv, CsvGzip, Npy, Hdf5 };
+inline constexpr CorrectedFormat kCorrectedFormats[] = {
+    CorrectedFormat::Csv, CorrectedFormat::CsvGzip, CorrectedFormat::Npy, CorrectedFormat::Hdf5};
 
 /// The form a corrected file of this name is written in.
 CorrectedFormat correctedFormatOf(std::string_view path);
-/// ".corrected.csv", ".corrected.csv.gz" or ".corrected.npy": the end of the name the
+/// ".corrected.csv", ".corrected.csv.gz", ".corrected.npy" or ".corrected.h5": the end of the name the
 /// command line gives a corrected file.
 std::string correctedSuffix(CorrectedFormat format);
 

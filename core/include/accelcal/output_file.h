@@ -28,6 +28,9 @@ public:
     /// Flushes, syncs and renames to the final path. Throws Error on failure.
     void commit();
     const std::string& path() const { return path_; }
+    /// The temporary file, for a library that writes a file by name itself (HDF5): it
+    /// must have closed it before commit(), which syncs and renames what it wrote.
+    const std::string& temporaryPath() const { return tempPath_; }
 
     static bool wantsGzip(std::string_view path);  // name ends in ".gz"
 

@@ -8,6 +8,7 @@
 #include "accelcal/output_file.h"
 #include "accelcal/readers.h"
 #include "accelcal/sample_csv_writer.h"
+#include "accelcal/sample_hdf5_writer.h"
 #include "accelcal/sample_npy_writer.h"
 
 namespace accelcal {
@@ -38,6 +39,7 @@ void writeAll(SampleReader& reader, const Coefficients& coefficients, Writer& wr
 
 CorrectedFormat correctedFormatOf(std::string_view path) {
     if (path.ends_with(".npy")) return CorrectedFormat::Npy;
+    if (path.ends_with(".h5") || path.ends_with(".hdf5")) return CorrectedFormat::Hdf5;
     return OutputFile::wantsGzip(path) ? CorrectedFormat::CsvGzip : CorrectedFormat::Csv;
 }
 
@@ -49,6 +51,8 @@ std::string correctedSuffix(CorrectedFormat format) {
             return ".corrected.csv.gz";
         case CorrectedFormat::Npy:
             return ".corrected.npy";
+        case CorrectedFormat::Hdf5:
+            return ".corrected.h5";
     }
     return ".corrected.csv";
 }
@@ -63,6 +67,11 @@ CorrectedExport writeCorrected(SampleReader& reader, const Coefficients& coeffic
             "use coefficients fitted without temperature");
     if (correctedFormatOf(path) == CorrectedFormat::Npy) {
         SampleNpyWriter writer(path, info);
+        writeAll(reader, coefficients, writer, progress, threads);
+        return {path, writer.samples(), writer.bytes()};
+    }
+    if (correctedFormatOf(path) == CorrectedFormat::Hdf5) {
+        SampleHdf5Writer writer(path, info);
         writeAll(reader, coefficients, writer, progress, threads);
         return {path, writer.samples(), writer.bytes()};
     }
