@@ -220,7 +220,7 @@ private slots:
         QFile h5(outputOf(out, "lab.csv", ".corrected.h5"));
         QVERIFY(h5.open(QIODevice::ReadOnly));
         QCOMPARE(h5.read(8), QByteArray("\x89HDF\r\n\x1a\n"));  // HDF5's signature
-        QVERIFY(h5.size() > 0.02 * 86400 * 10 * 24);  // every sample, uncompressed
+        QVERIFY(h5.size() > 0.02 * 86400 * 10 * 24);            // every sample, uncompressed
         r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "hdf5", "--gzip"});
         QCOMPARE(r.exitCode, 2);
         r = cli({"calibrate", shortFile, "--out", out, "--corrected-format", "hdf"});

@@ -326,8 +326,7 @@ print(names, len(a), a.dtype.itemsize, ' '.join('%.3g' % w for w in worst))
             o.temperature = temperature;
             Coefficients c = someCoefficients();
             if (!temperature) c.temperatureCoefficientGPerC = {0, 0, 0};
-            const std::string csv = path("hdf5.csv"), h5 = path("hdf5.h5"),
-                              xyz = path("hdf5.xyz");
+            const std::string csv = path("hdf5.csv"), h5 = path("hdf5.h5"), xyz = path("hdf5.xyz");
             {
                 SimulatedRecording source(o);
                 writeCorrected(source, c, csv);

@@ -22,8 +22,8 @@ inline constexpr CorrectedFormat kCorrectedFormats[] = {
 
 /// The form a corrected file of this name is written in.
 CorrectedFormat correctedFormatOf(std::string_view path);
-/// ".corrected.csv", ".corrected.csv.gz", ".corrected.npy" or ".corrected.h5": the end of the name the
-/// command line gives a corrected file.
+/// ".corrected.csv", ".corrected.csv.gz", ".corrected.npy" or ".corrected.h5": the end of the name
+/// the command line gives a corrected file.
 std::string correctedSuffix(CorrectedFormat format);
 
 struct CorrectedExport {

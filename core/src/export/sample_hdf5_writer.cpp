@@ -132,23 +132,28 @@ SampleHdf5Writer::SampleHdf5Writer(const std::string& path, const RecordingInfo&
     const std::lock_guard<std::mutex> lock(libraryLock());
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are thrown, not printed
     File& f = *file_;
-    f.file = Handle(
-        H5Fcreate(f.out.temporaryPath().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-        H5Fclose);
+    f.file =
+        Handle(H5Fcreate(f.out.temporaryPath().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+               H5Fclose);
     f.check(f.file.valid(), "creating the file");
     f.attribute(f.file.id(), "software", std::string("accelcal ") + ACCELCAL_VERSION);
-    f.columns.push_back({"time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                         "s since 1970-01-01T00:00:00 on the recording's clock", {}});
+    f.columns.push_back({"time",
+                         H5T_IEEE_F64LE,
+                         H5T_NATIVE_DOUBLE,
+                         "s since 1970-01-01T00:00:00 on the recording's clock",
+                         {}});
     for (const char* axis : {"x", "y", "z"})
         f.columns.push_back({axis, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, "g", {}});
     if (info.hasTemperature)
         f.columns.push_back({"temperature", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, "degC", {}});
-    for (File::Column& c : f.columns) f.create(c);
+    for (File::Column& c : f.columns)
+        f.create(c);
 }
 
 SampleHdf5Writer::~SampleHdf5Writer() {
     const std::lock_guard<std::mutex> lock(libraryLock());
-    for (File::Column& c : file_->columns) c.dataset.reset();
+    for (File::Column& c : file_->columns)
+        c.dataset.reset();
     file_->file.reset();  // before the temporary file is removed
 }
 
@@ -157,11 +162,13 @@ void SampleHdf5Writer::write(const SampleChunk& chunk, const Coefficients& coeff
     const CorrectionTerms terms(chunk, coefficients);
     const std::size_t n = chunk.size();
     if (n == 0) return;
-    for (auto& v : f.values) v.resize(n);
+    for (auto& v : f.values)
+        v.resize(n);
     double g[3];
     for (std::size_t i = 0; i < n; ++i) {
         terms.correct(chunk, i, g);
-        for (int a = 0; a < 3; ++a) f.values[a][i] = static_cast<float>(g[a]);
+        for (int a = 0; a < 3; ++a)
+            f.values[a][i] = static_cast<float>(g[a]);
         f.values[3][i] = chunk.temperatureC.empty() ? std::nanf("") : chunk.temperatureC[i];
     }
     const std::lock_guard<std::mutex> lock(libraryLock());
@@ -175,7 +182,8 @@ void SampleHdf5Writer::commit() {
     File& f = *file_;
     {
         const std::lock_guard<std::mutex> lock(libraryLock());
-        for (File::Column& c : f.columns) f.check(c.dataset.reset() >= 0, "closing a dataset");
+        for (File::Column& c : f.columns)
+            f.check(c.dataset.reset() >= 0, "closing a dataset");
         f.check(f.file.reset() >= 0, "closing the file");  // writes what it still held
     }
     bytes_ = std::filesystem::file_size(f.out.temporaryPath());
