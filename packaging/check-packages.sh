@@ -35,8 +35,8 @@ tools=(cmake ninja cpack dpkg-deb dpkg-shlibdeps file help2man lintian appstream
 module_files() {
     if [ -x /usr/bin/python3 ]; then
         echo /usr/bin/python3
-        /usr/bin/python3 -c 'import numpy, pandas, pytest; print(numpy.__file__, pandas.__file__, pytest.__file__, sep="\n")' ||
-            echo "check-packages: Debian's python3 lacks numpy, pandas or pytest" >&2
+        /usr/bin/python3 -c 'import numpy, pandas, pytest, h5py; print(numpy.__file__, pandas.__file__, pytest.__file__, h5py.__file__, sep="\n")' ||
+            echo "check-packages: Debian's python3 lacks numpy, pandas, pytest or h5py" >&2
     else
         echo "check-packages: /usr/bin/python3 is not on this machine" >&2
     fi

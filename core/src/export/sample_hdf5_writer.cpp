@@ -91,13 +91,14 @@ struct SampleHdf5Writer::File {
     }
     void attribute(hid_t object, const char* name, const std::string& text) const {
         const Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-        check(type.valid() && H5Tset_size(type.id(), text.size()) >= 0 &&
+        // Its size counts the terminating NUL, as NULLTERM promises readers.
+        check(type.valid() && H5Tset_size(type.id(), text.size() + 1) >= 0 &&
                   H5Tset_strpad(type.id(), H5T_STR_NULLTERM) >= 0,
               "a text type");
         const Handle space(H5Screate(H5S_SCALAR), H5Sclose);
         const Handle a(H5Acreate2(object, name, type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT),
                        H5Aclose);
-        check(a.valid() && H5Awrite(a.id(), type.id(), text.data()) >= 0,
+        check(a.valid() && H5Awrite(a.id(), type.id(), text.c_str()) >= 0,
               std::string("the attribute ") + name);
     }
     void create(Column& c) const {
