@@ -66,6 +66,7 @@ add_library(accelcal_core SHARED
     src/readers/geneactiv_reader.cpp
     src/readers/gt3x_reader.cpp
     src/readers/actilife_csv.cpp
+    src/readers/geneactiv_csv.cpp
     src/readers/read_ahead.cpp
     src/text/line_source.cpp
     src/simulate/simulated_recording.cpp

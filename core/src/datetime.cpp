@@ -103,6 +103,86 @@ std::optional<ParsedDateTime> parseIsoDateTime(std::string_view s) {
     return out;
 }
 
+const char* dateOrderName(DateOrder order) {
+    switch (order) {
+        case DateOrder::MonthDayYear:
+            return "M/d/yyyy";
+        case DateOrder::DayMonthYear:
+            return "d/M/yyyy";
+        case DateOrder::YearMonthDay:
+            break;
+    }
+    return "yyyy-MM-dd";
+}
+
+namespace {
+
+// A run of 1 to maxDigits digits at pos; advances pos past it.
+bool digitRun(std::string_view s, std::size_t& pos, std::size_t maxDigits, int& out) {
+    std::size_t n = 0;
+    int v = 0;
+    while (pos + n < s.size() && n <= maxDigits && s[pos + n] >= '0' && s[pos + n] <= '9')
+        v = v * 10 + (s[pos + n++] - '0');
+    if (n == 0 || n > maxDigits) return false;
+    pos += n;
+    out = v;
+    return true;
+}
+
+// Writes s into out as the ISO-8601 text parseIsoDateTime reads: the date's fields put
+// year first, a one-digit hour padded, a colon before milliseconds made a point.
+bool asIsoText(std::string_view s, DateOrder order, std::string& out) {
+    std::size_t pos = 0;
+    int year, month, day;
+    if (order == DateOrder::YearMonthDay) {
+        if (s.size() < 10) return false;
+        out.assign(s.substr(0, 10));
+        pos = 10;
+    } else {
+        int first, second;
+        if (!digitRun(s, pos, 2, first) || pos >= s.size()) return false;
+        const char separator = s[pos++];
+        if (separator != '/' && separator != '-' && separator != '.') return false;
+        if (!digitRun(s, pos, 2, second) || pos >= s.size() || s[pos++] != separator) return false;
+        const std::size_t yearAt = pos;
+        if (!digitRun(s, pos, 4, year) || pos - yearAt != 4) return false;
+        month = order == DateOrder::MonthDayYear ? first : second;
+        day = order == DateOrder::MonthDayYear ? second : first;
+        char date[16];
+        std::snprintf(date, sizeof date, "%04d-%02d-%02d", year, month, day);
+        out.assign(date);
+    }
+    if (pos >= s.size() || (s[pos] != ' ' && s[pos] != 'T')) return false;
+    out += s[pos++];
+    const std::size_t hourAt = pos;
+    int hour;
+    if (!digitRun(s, pos, 2, hour)) return false;
+    if (pos - hourAt == 1) out += '0';
+    out.append(s.substr(hourAt));
+    // "hh:mm:ss:SSS": the third colon of the time, followed by exactly three digits.
+    const std::size_t time = out.size() - (s.size() - hourAt);
+    if (out.size() >= time + 12 && out[time + 2] == ':' && out[time + 5] == ':' &&
+        out[time + 8] == ':' &&
+        (out.size() == time + 12 || out.find_first_of("Z+-[ ", time + 12) == time + 12))
+        out[time + 8] = '.';
+    return true;
+}
+
+}  // namespace
+
+std::optional<ParsedDateTime> parseDateTime(std::string_view text, DateOrder order) {
+    if (order == DateOrder::YearMonthDay)
+        if (auto iso = parseIsoDateTime(text)) return iso;  // the usual case, without a copy
+    thread_local std::string iso;
+    if (!asIsoText(text, order, iso)) return std::nullopt;
+    std::optional<ParsedDateTime> t = parseIsoDateTime(iso);
+    if (t && !t->zoneName.empty()) {
+        // Into text, not the copy: the name is the same text at the end of both.
+        t->zoneName = text.substr(text.size() - t->zoneName.size() - 1, t->zoneName.size());
+    }
+    return t;
+}
+
 std::string formatUtcOffset(int offsetS, bool zeroAsZ) {
     if (offsetS == 0 && zeroAsZ) return "Z";
     const int off = std::abs(offsetS);

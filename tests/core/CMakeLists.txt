@@ -2,6 +2,8 @@
 set(CMAKE_AUTOMOC ON)
 accelcal_add_test(test_ggir_golden SOURCES test_ggir_golden.cpp)
 accelcal_add_test(test_csv_reader SOURCES test_csv_reader.cpp LIBS ZLIB::ZLIB)
+# CSV as other programs export it, each written from a real recording in ../shared.
+accelcal_add_test(test_exporter_csv SOURCES test_exporter_csv.cpp)
 accelcal_add_test(test_features SOURCES test_features.cpp)
 accelcal_add_test(test_calibration SOURCES test_calibration.cpp)
 accelcal_add_test(test_acceptance_rules SOURCES test_acceptance_rules.cpp)

@@ -25,6 +25,19 @@ struct ParsedDateTime {
 /// when text is not such a date-time. With a zone, seconds are UTC (the offset removed).
 std::optional<ParsedDateTime> parseIsoDateTime(std::string_view text);
 
+/// The order of a date's fields, as an exporter declares it ("date format M/d/yyyy").
+enum class DateOrder { YearMonthDay, MonthDayYear, DayMonthYear };
+
+/// "yyyy-MM-dd", "M/d/yyyy" or "d/M/yyyy": how the order is written in messages.
+const char* dateOrderName(DateOrder order);
+
+/// Parses a date-time whose date is in this order: year first is ISO-8601 as above;
+/// month or day first is "M/d/yyyy h:mm[:ss[.fff]]" (ActiLife) with '/', '-' or '.'
+/// between the fields, one or two digits for the month, the day and the hour. Any order
+/// also takes a colon before exactly three digits of milliseconds ("13:29:50:430", as
+/// GENEActiv's export writes them). nullopt when text is not such a date-time.
+std::optional<ParsedDateTime> parseDateTime(std::string_view text, DateOrder order);
+
 /// "2026-01-05 07:30:00.250" (decimals digits after the seconds; 0 for none).
 std::string formatIsoDateTime(double seconds, int decimals = 0);
 

@@ -45,8 +45,54 @@ bool isNumber(std::string_view s, char decimalPoint) {
     return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
+constexpr DateOrder kDateOrders[] = {DateOrder::YearMonthDay, DateOrder::MonthDayYear,
+                                     DateOrder::DayMonthYear};
+
+bool isDateTime(std::string_view s) {
+    return std::any_of(std::begin(kDateOrders), std::end(kDateOrders),
+                       [&](DateOrder o) { return parseDateTime(s, o).has_value(); });
+}
+
 bool isValue(std::string_view s, char decimalPoint) {
-    return isNumber(s, decimalPoint) || parseIsoDateTime(s).has_value();
+    return isNumber(s, decimalPoint) || isDateTime(s);
+}
+
+// The order text times are read in: year first when they are ISO-8601; with the year
+// last, the declared order when every time of the first lines reads in it, else the one
+// order they all read in (a day above 12 settles it). nullopt: not dates, or dates that
+// read both ways with nothing declared (refused: a guess would shift days by months).
+std::optional<DateOrder> textDateOrder(const std::vector<std::string_view>& times,
+                                       const CsvHints& hints, const std::string& path,
+                                       std::vector<std::string>& notes) {
+    auto readsAll = [&](DateOrder o) {
+        return std::all_of(times.begin(), times.end(),
+                           [&](std::string_view t) { return parseDateTime(t, o).has_value(); });
+    };
+    if (readsAll(DateOrder::YearMonthDay)) return DateOrder::YearMonthDay;
+    const bool monthFirst = readsAll(DateOrder::MonthDayYear),
+               dayFirst = readsAll(DateOrder::DayMonthYear);
+    if (!monthFirst && !dayFirst) return std::nullopt;
+    if (hints.declaredDateOrder && (*hints.declaredDateOrder == DateOrder::MonthDayYear
+                                        ? monthFirst
+                                        : *hints.declaredDateOrder == DateOrder::DayMonthYear &&
+                                              dayFirst))
+        return hints.declaredDateOrder;
+    if (monthFirst && dayFirst)
+        throw Error(path, "",
+                    "the times (such as '" + std::string(times.front()) +
+                        "') read as month/day and as day/month, and the file does not say which",
+                    "write the times as yyyy-MM-dd hh:mm:ss, or export with a header that "
+                    "declares the date format");
+    const DateOrder found = monthFirst ? DateOrder::MonthDayYear : DateOrder::DayMonthYear;
+    if (hints.declaredDateOrder)
+        notes.push_back(hints.declaredBy + " declares dates as " +
+                        dateOrderName(*hints.declaredDateOrder) + ", but the times read only as " +
+                        dateOrderName(found) + " (such as '" + std::string(times.front()) +
+                        "'): read as " + dateOrderName(found));
+    else
+        notes.push_back(std::string("the times' dates read only as ") + dateOrderName(found) +
+                        " (such as '" + std::string(times.front()) + "')");
+    return found;
 }
 
 // The delimiter that splits every line into the same number (>= 3) of fields.
@@ -139,7 +185,7 @@ ColumnMeaning classifyColumnName(std::string_view rawName) {
 }
 
 CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user,
-                           const std::string& path) {
+                           const std::string& path, const CsvHints& hints) {
     const std::vector<std::string_view> lines = dataLines(text, 200);
     if (lines.empty()) throw Error(path, "", "the file is empty");
     CsvDialect d;
@@ -169,7 +215,13 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user,
                               : "column " + std::to_string(c + 1));
     if (d.hasHeader) {
         for (int c = 0; c < static_cast<int>(first.size()) && c < columns; ++c) {
-            switch (classifyColumnName(first[c])) {
+            ColumnMeaning meaning = classifyColumnName(first[c]);
+            if (hints.axisNumberNames)
+                for (int a = 0; a < 3; ++a)
+                    if (lowercase(first[c]) == "axis" + std::to_string(a + 1))
+                        meaning = a == 0 ? ColumnMeaning::X
+                                         : (a == 1 ? ColumnMeaning::Y : ColumnMeaning::Z);
+            switch (meaning) {
                 case ColumnMeaning::Time:
                     if (d.timeColumn < 0) d.timeColumn = c;
                     break;
@@ -202,7 +254,7 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user,
     } else {
         // The usual order without a header: time, x, y, z (further columns ignored), or
         // x, y, z alone.
-        const bool firstIsTime = columns >= 4 || parseIsoDateTime(row[0]).has_value();
+        const bool firstIsTime = columns >= 4 || isDateTime(row[0]);
         if (firstIsTime) {
             d.timeColumn = 0;
             for (int a = 0; a < 3; ++a)
@@ -250,10 +302,17 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user,
         return d;
     }
     const std::string_view t = row[d.timeColumn];
-    if (auto iso = parseIsoDateTime(t)) {
+    std::vector<std::string_view> times;
+    for (std::size_t l = d.hasHeader ? 1 : 0; l < lines.size(); ++l)
+        if (const auto fields = splitFields(lines[l], d.delimiter);
+            d.timeColumn < static_cast<int>(fields.size()))
+            times.push_back(fields[d.timeColumn]);
+    const std::optional<DateOrder> order = textDateOrder(times, hints, path, d.notes);
+    if (auto iso = order ? parseDateTime(t, *order) : std::nullopt) {
+        d.dateOrder = *order;
         d.timeFormat = TimeFormat::IsoDateTime;
         d.timeDecimals = iso->decimals;
-        d.isoSeparator = t.size() > 10 && t[10] == 'T' ? 'T' : ' ';
+        d.isoSeparator = t.substr(0, t.find(':')).find('T') != std::string_view::npos ? 'T' : ' ';
         d.utcOffsetS = iso->zoneOffsetS;
         if (!iso->zoneOffsetS)
             d.timeZone = "local time, zone unknown";
@@ -280,8 +339,9 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user,
     } else {
         throw Error(
             path, "line " + std::to_string(d.hasHeader ? 2 : 1),
-            "the time '" + std::string(t) + "' is neither a number nor an ISO-8601 date-time",
-            "times must look like 1551178506.01 or 2019-12-23 21:04:06.690");
+            "the time '" + std::string(t) + "' is neither a number nor a date-time",
+            "times must look like 1551178506.01, 2019-12-23 21:04:06.690 or (month or day "
+            "first) 12/23/2019 21:04:06.690");
     }
     return d;
 }

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "accelcal/datetime.h"
 #include "accelcal/readers.h"
 
 namespace accelcal::readers {
@@ -29,6 +30,17 @@ struct CsvDialect {
     std::optional<int> utcOffsetS;  // the first time's offset; nullopt: local time or numbers
     std::string zoneName;           // "Europe/London" when the times name it
     bool zeroOffsetAsZ = true;      // UTC written "Z" (not "+00:00")
+    DateOrder dateOrder = DateOrder::YearMonthDay;  // of text times
+    std::vector<std::string> notes;                 // for RecordingInfo::notes
+};
+
+/// What a format built on CSV knows of its columns before they are read.
+struct CsvHints {
+    /// The date order the exporter declares ("date format M/d/yyyy"), already checked
+    /// against its own start date; text times are read in it unless they cannot be.
+    std::optional<DateOrder> declaredDateOrder;
+    std::string declaredBy;        // "the ActiLife header", for notes and errors
+    bool axisNumberNames = false;  // "Axis1", "Axis2", "Axis3" are x, y, z (ActiLife raw)
 };
 
 /// What a header name says about its column.
@@ -41,6 +53,6 @@ std::vector<std::string_view> splitFields(std::string_view line, char delimiter)
 /// Finds the dialect from the first lines of the file (complete lines, '\n' ended).
 /// user: column positions the user gave (they win). Throws Error naming path.
 CsvDialect sniffCsvDialect(std::string_view firstLines, const ReadOptions& user,
-                           const std::string& path);
+                           const std::string& path, const CsvHints& hints = {});
 
 }  // namespace accelcal::readers

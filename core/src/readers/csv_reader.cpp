@@ -27,6 +27,9 @@ constexpr double kStandardGravity = 9.80665;
 // No wearable measures beyond ±400 g; a value above this (in g, or m/s² before they are
 // converted) is a wrong column or a broken export, not a movement.
 constexpr double kMostPlausibleAcceleration = 10000;
+// No wearable samples faster (the fastest write 3.2 kHz): numeric times that step faster
+// are in another unit than seconds.
+constexpr double kHighestPlausibleRateHz = 10000;
 
 std::string shortNumber(double v) {
     char text[32];
@@ -167,7 +170,8 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const 
     // (A whole small file, its last line too even without a line end.)
     const std::size_t sniffEnd = unterminatedLine_ ? end_ : parseEnd_;
     dialect_ = sniffCsvDialect(std::string_view(buffer_.data() + begin_, sniffEnd - begin_),
-                               options, path);
+                               options, path, setup.hints);
+    info_.notes.insert(info_.notes.end(), dialect_.notes.begin(), dialect_.notes.end());
     numberOptions_.decimal_point = dialect_.decimalPoint;
     // Skip a byte-order mark, blank lines and the header row.
     if (end_ - begin_ >= 3 && std::memcmp(buffer_.data() + begin_, "\xEF\xBB\xBF", 3) == 0)
@@ -223,6 +227,12 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const 
     rateHz_ = options.rateHz;
     startS_ = options.startS;
     decideRateAndUnits(options);
+    if (dialect_.timeColumn >= 0 && std::isfinite(setup.headerStartS) &&
+        std::fabs(info_.firstSampleS - setup.headerStartS) > 1 / rateHz_)
+        info_.notes.push_back("The header's start (" + formatIsoDateTime(setup.headerStartS) +
+                              ") is not the first time in the file (" +
+                              formatIsoDateTime(info_.firstSampleS, dialect_.timeDecimals) +
+                              "): the times in the file are used.");
     pieces_ = static_cast<std::size_t>(std::min(readThreads(options), 8));
 }
 
@@ -321,8 +331,10 @@ double CsvReader::parseTimeField(Cursor& c, int column, std::optional<int>& utcO
         field.remove_prefix(1);
     while (!field.empty() && (field.back() == ' ' || field.back() == '"'))
         field.remove_suffix(1);
-    const auto t = parseIsoDateTime(field);
-    if (!t) fail(c, "the time '" + std::string(field) + "' is not an ISO-8601 date-time");
+    const auto t = parseDateTime(field, dialect_.dateOrder);
+    if (!t)
+        fail(c, "the time '" + std::string(field) + "' is not a date-time like the first ones (" +
+                    dateOrderName(dialect_.dateOrder) + " hh:mm:ss)");
     // Every time with an offset, or none: a mix cannot be put on one clock.
     if (t->zoneOffsetS.has_value() != dialect_.utcOffsetS.has_value())
         fail(c,
@@ -656,6 +668,14 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
             const double rounded = std::round(rateHz_ * 1000) / 1000;
             if (std::fabs(rounded - rateHz_) < 1e-5 * rateHz_) rateHz_ = rounded;
             info_.rateSource = "the time column (its first rows' steps)";
+            if (rateHz_ > kHighestPlausibleRateHz && dialect_.timeFormat != TimeFormat::IsoDateTime)
+                throw Error(info_.path, "",
+                            "the time column steps by " + shortNumber(typical) +
+                                ", which as seconds is " + shortNumber(rateHz_) +
+                                " samples a second: these times are not seconds (days, as "
+                                "Excel and MATLAB serial dates count?)",
+                            "export times as text or Unix seconds (cwa-convert and OmGui: "
+                            "-t:timestamp or -t:serial, not -t:excel, -t:matlab or -t:days)");
         }
     } else {
         rateHz_ = options.rateHz;

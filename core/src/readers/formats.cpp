@@ -13,6 +13,7 @@
 #include "../text/byte_source.h"
 #include "accelcal/error.h"
 #include "actilife_csv.h"
+#include "geneactiv_csv.h"
 #include "csv_dialect.h"
 #include "csv_reader.h"
 #include "cwa_reader.h"
@@ -58,6 +59,10 @@ bool isActilifeCsv(const std::string&, std::string_view head) {
     return readers::looksLikeActilifeCsv(head);
 }
 
+bool isGeneactivCsv(const std::string&, std::string_view head) {
+    return readers::looksLikeGeneactivCsv(head);
+}
+
 bool isText(const std::string&, std::string_view head) {
     return looksLikeText(head.substr(0, std::min<std::size_t>(head.size(), 2048)));
 }
@@ -98,6 +103,13 @@ const std::vector<RecordingFormat>& recordingFormats() {
          "text/csv",
          isActilifeCsv,
          readers::openActilifeCsv},
+        {"geneactiv-csv",
+         "GENEActiv CSV",
+         {"csv", "csv.gz"},
+         {},
+         "text/csv",
+         isGeneactivCsv,
+         readers::openGeneactivCsv},
         {"csv", "plain CSV", {"csv", "csv.gz"}, {"txt"}, "text/csv", isText, openPlainCsv},
     };
     return formats;
