@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 
 #include "accelcal/coefficient_files.h"
+#include "accelcal/read_option_text.h"
 #include "text/csv_fields.h"
 
 namespace accelcal::ui {
@@ -124,7 +125,7 @@ CsvImportDialog::CsvImportDialog(const QString& path, const ReadOptions& start,
         form->addRow(tr(kColumnNames[c]) + ":", columns_[c]);
     }
     units_ = new QComboBox;
-    units_->addItems({tr("found from the magnitude"), tr("g"), tr("m/s²")});
+    units_->addItems({tr("found from the magnitude"), tr("g"), tr("m/s²"), tr("mg")});
     units_->setCurrentIndex(int(start.units));
     units_->setToolTip(
         tr("Raw device counts are neither: export the file in g from the device's software"));
@@ -185,7 +186,7 @@ QString CsvImportDialog::commandLine() const {
     if (o.columns.noTemperature) columns << "temperature=none";
     if (!columns.isEmpty()) args << "--columns " + columns.join(',');
     if (o.units != Units::Auto)
-        args << QString("--units %1").arg(o.units == Units::G ? "g" : "m/s2");
+        args << QString("--units %1").arg(unitsName(o.units));
     if (o.rateHz > 0) args << QString("--rate %1").arg(o.rateHz);
     if (o.delimiter)
         args << QString("--delimiter %1")

@@ -118,7 +118,8 @@ const char* const kHelpFit = R"(  --method M           robust | converged | ggir
 )";
 
 const char* const kHelpTail = R"(CSV input
-  --units U            auto | g | m/s2 (auto: from the median vector magnitude)
+  --units U            auto | g | m/s2 | mg (auto: g or m/s2, from the median
+                       vector magnitude; mg is never guessed)
   --columns LIST       1-based positions, e.g. time=1,x=2,y=3,z=4,temperature=5;
                        time=none for files without times, temperature=none
   --rate HZ            sample rate, for files without times

@@ -56,7 +56,22 @@ Units parseUnits(std::string_view name) {
     if (name == "auto") return Units::Auto;
     if (name == "g") return Units::G;
     if (name == "m/s2" || name == "m/s^2" || name == "mps2") return Units::MetersPerSecondSquared;
-    refuse("use auto, g or m/s2");
+    if (name == "mg") return Units::Milligravity;
+    refuse("use auto, g, m/s2 or mg");
+}
+
+const char* unitsName(Units units) {
+    switch (units) {
+        case Units::G:
+            return "g";
+        case Units::MetersPerSecondSquared:
+            return "m/s2";
+        case Units::Milligravity:
+            return "mg";
+        case Units::Auto:
+            break;
+    }
+    return "auto";
 }
 
 char parseDelimiter(std::string_view name) {

@@ -11,6 +11,7 @@
 #include "accelcal/coefficient_forms.h"
 #include "accelcal/datetime.h"
 #include "accelcal/option_table.h"
+#include "accelcal/read_option_text.h"
 #include "accelcal/personal_metadata.h"
 #include "accelcal/version.h"
 #include "text/utf8.h"
@@ -90,9 +91,7 @@ ordered_json optionsJson(const PipelineOptions& o) {
     const ReadOptions& r = o.read;
     const CsvColumns& c = r.columns;
     ordered_json j = {
-        {"units", r.units == Units::Auto ? "auto"
-                  : r.units == Units::G  ? "g"
-                                         : "m/s2"},
+        {"units", unitsName(r.units)},
         {"columns", {c.time, c.x, c.y, c.z, c.temperature, c.noTime, c.noTemperature}},
         {"delimiter", std::string(r.delimiter ? 1 : 0, r.delimiter)},
         {"rate_hz", r.rateHz},

@@ -405,6 +405,45 @@ private slots:
         }
     }
 
+    // A file GGIR reads with rmc.* options: notes before the table (rmc.firstrow.acc),
+    // values in mg (rmc.unit.acc = "mg"). The notes are skipped with a note; mg is read
+    // when given (--units mg) and never guessed, since 1000 is also some sensors' counts.
+    void ggirsAdHocCsvReadsWithTheOptionsThatSayIt() {
+        ACCELCAL_SHARED_FILE(source, "data/csv/GGIR_ax3_testfile_unix_timestamps.csv");
+        const test::Recording plain = test::readAllSamples(source);
+        const std::vector<std::string> lines = linesOf(fileBytes(source));
+        std::vector<std::string> noted = {"Logger: ExampleLogger v2", "Serial number: 12345",
+                                          "", "Sample rate: 100 Hz"};
+        noted.insert(noted.end(), lines.begin(), lines.end());
+        const std::string path = file("ggir-preamble.csv");
+        test::writeText(path, joined(noted, "\n"));
+        const test::Recording r = test::readAllSamples(path);
+        sameSamples(r, plain);
+        QVERIFY(r.samples.timeS == plain.samples.timeS);
+        QVERIFY(hasNote(r.info, "The first 4 lines are notes before the table"));
+
+        // In mg: x, y, z times 1000.
+        std::string mg;
+        for (std::size_t i = 0; i < plain.samples.size(); ++i) {
+            char row[160];
+            std::snprintf(row, sizeof row, "%.4f,%.3f,%.3f,%.3f\n", plain.samples.timeS[i],
+                          plain.samples.x[i] * 1000.0, plain.samples.y[i] * 1000.0,
+                          plain.samples.z[i] * 1000.0);
+            mg += row;
+        }
+        const std::string mgPath = file("ggir-mg.csv");
+        test::writeText(mgPath, mg);
+        const std::string error = test::readError(mgPath);
+        QVERIFY2(error.find("--units mg") != std::string::npos, error.c_str());
+        ReadOptions inMg;
+        inMg.units = Units::Milligravity;
+        const test::Recording m = test::readAllSamples(mgPath, inMg);
+        QCOMPARE(m.samples.size(), plain.samples.size());
+        QVERIFY(worstDifference(m.samples.x, plain.samples.x) < 1e-6);
+        QVERIFY(worstDifference(m.samples.z, plain.samples.z) < 1e-6);
+        QCOMPARE(m.info.units, std::string("mg (converted to g) (as given)"));
+    }
+
     // cwa-convert -t:excel writes days since 1899-12-30, -t:matlab days since year 0: read
     // as seconds they would be a rate of millions of Hz. Refused, naming the exporter's
     // option that writes seconds.

@@ -43,7 +43,7 @@ def test_options_lists_the_command_lines_numbers_with_their_defaults(simulated):
     ({"threshold": "5"}, "options: threshold needs a number, not str"),
     ({"temperature": "no"}, "options: temperature needs True or False"),
     ({"method": "best"}, "options: method: "),
-    ({"units": "mg"}, "options: units: use auto, g or m/s2"),
+    ({"units": "kg"}, "options: units: use auto, g, m/s2 or mg"),
     ({"columns": "x=0"}, "options: columns: x needs a position from 1"),
     ({"min_still": 2.5}, "options: min_still needs a whole number, not 2.5"),
     ({"threads": -1}, "options: threads needs 1 or more, or 0 for one per core"),

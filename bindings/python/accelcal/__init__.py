@@ -29,7 +29,7 @@ __all__ = ["Coefficients", "Error", "Recording", "Result", "calibrate", "option_
 
 def read(path, *, progress=None, keep_personal_metadata=False, **options):
     """The recording in path (.cwa, .bin, .gt3x, ActiLife or plain CSV, gzip too; the
-    format from its content) as a Recording. options: units ("auto", "g", "m/s2"),
+    format from its content) as a Recording. options: units ("auto", "g", "m/s2", "mg"),
     columns, rate, delimiter, fill_idle_sleep (.gt3x), threads (0: one per core)."""
     time_s, x, y, z, temperature, info_object, info = _accelcal.read(
         os.fspath(path), options, progress, keep_personal_metadata)

@@ -13,8 +13,10 @@ namespace accelcal {
 /// "time=1,x=2,y=3,z=4,temperature=5": 1-based positions; time=none for a file without
 /// times, temperature=none to ignore a temperature column.
 CsvColumns parseCsvColumns(std::string_view list);
-/// "auto", "g" or "m/s2" (also "m/s^2", "mps2").
+/// "auto", "g", "m/s2" (also "m/s^2", "mps2") or "mg".
 Units parseUnits(std::string_view name);
+/// The name parseUnits reads: "auto", "g", "m/s2" or "mg".
+const char* unitsName(Units units);
 /// ",", ";" or "tab" (also "\t"); "" detects (0).
 char parseDelimiter(std::string_view name);
 

@@ -15,6 +15,8 @@ enum class Units {
     Auto,  // from the median vector magnitude (about 1 in g, 9.8 in m/s²)
     G,
     MetersPerSecondSquared,
+    Milligravity,  // mg (GGIR's rmc.unit.acc = "mg"): never found by itself, since 1000 is
+                   // also what raw counts of some sensors read
 };
 
 /// Column positions for plain CSV, 0-based; -1 means "find it" (by header name, or by

@@ -45,6 +45,34 @@ bool isNumber(std::string_view s, char decimalPoint) {
     return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
+// Notes before the table (a logger's or a script's lines, what GGIR's rmc.firstrow.acc
+// skips): lines with a letter and fewer than 3 fields by ',', ';' and tab, within this
+// many. A table line after them is required, so a file of text alone is not a recording.
+constexpr std::size_t kMostPreambleLines = 100;
+constexpr char kDelimiters[] = {',', ';', '\t'};
+
+// The raw lines (blank ones included) of text before its table; 0 when none.
+std::size_t countPreambleLines(std::string_view text) {
+    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    std::size_t lines = 0;
+    while (!text.empty() && lines < kMostPreambleLines) {
+        const std::size_t eol = text.find('\n');
+        const std::string_view line = trim(text.substr(0, eol));
+        const bool tableLine = std::any_of(std::begin(kDelimiters), std::end(kDelimiters), [&](char d) {
+            return std::count(line.begin(), line.end(), d) >= 2;
+        });
+        const bool hasLetter = std::any_of(line.begin(), line.end(), [](char c) {
+            return std::isalpha(static_cast<unsigned char>(c));
+        });
+        if (tableLine) return lines;
+        if (!line.empty() && !hasLetter) return 0;  // a number alone: not notes
+        if (eol == std::string_view::npos) break;
+        text.remove_prefix(eol + 1);
+        ++lines;
+    }
+    return 0;
+}
+
 constexpr DateOrder kDateOrders[] = {DateOrder::YearMonthDay, DateOrder::MonthDayYear,
                                      DateOrder::DayMonthYear};
 
@@ -186,9 +214,20 @@ ColumnMeaning classifyColumnName(std::string_view rawName) {
 
 CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user,
                            const std::string& path, const CsvHints& hints) {
+    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    CsvDialect d;
+    d.preambleLines = countPreambleLines(text);
+    if (d.preambleLines > 0) {
+        const std::size_t firstLineEnd = text.find('\n');
+        std::string firstLine(trim(text.substr(0, firstLineEnd)));
+        for (std::size_t i = 0; i < d.preambleLines; ++i)
+            text.remove_prefix(text.find('\n') + 1);
+        d.notes.push_back("The first " + std::to_string(d.preambleLines) +
+                          " lines are notes before the table (the first: '" + firstLine +
+                          "'): skipped.");
+    }
     const std::vector<std::string_view> lines = dataLines(text, 200);
     if (lines.empty()) throw Error(path, "", "the file is empty");
-    CsvDialect d;
     d.delimiter = user.delimiter ? user.delimiter : findDelimiter(lines);
     if (!d.delimiter)
         throw Error(path, "",

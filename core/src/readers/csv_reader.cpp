@@ -176,6 +176,14 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const 
     // Skip a byte-order mark, blank lines and the header row.
     if (end_ - begin_ >= 3 && std::memcmp(buffer_.data() + begin_, "\xEF\xBB\xBF", 3) == 0)
         begin_ += 3;
+    for (std::size_t i = 0; i < dialect_.preambleLines; ++i) {
+        begin_ = static_cast<std::size_t>(
+                     static_cast<const char*>(
+                         std::memchr(buffer_.data() + begin_, '\n', parseEnd_ - begin_)) -
+                     buffer_.data()) +
+                 1;  // (the sniff found each line's end)
+        ++line_;
+    }
     while (begin_ < parseEnd_ && (buffer_[begin_] == '\n' || buffer_[begin_] == '\r')) {
         line_ += buffer_[begin_] == '\n';
         ++begin_;
@@ -710,12 +718,18 @@ void CsvReader::decideRateAndUnits(const ReadOptions& options) {
                 std::string("cannot tell the units: the median vector magnitude of the first "
                             "samples is ") +
                     medianText + ", while about 1 (g) or 9.8 (m/s²) is expected; raw counts?",
-                "give the units (--units g or --units m/s2)");
+                m > 700 && m < 1400
+                    ? "in mg (GGIR's rmc.unit.acc = \"mg\")? give the units (--units mg); raw "
+                      "counts need the device's own format"
+                    : "give the units (--units g, m/s2 or mg)");
         }
     }
     if (units == Units::MetersPerSecondSquared) {
         unitScale_ = static_cast<float>(1.0 / kStandardGravity);
         info_.units = "m/s² (converted to g)";
+    } else if (units == Units::Milligravity) {
+        unitScale_ = 0.001f;
+        info_.units = "mg (converted to g)";
     } else {
         info_.units = "g";
     }
