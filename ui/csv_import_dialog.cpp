@@ -185,8 +185,7 @@ QString CsvImportDialog::commandLine() const {
     if (o.columns.noTime) columns << "time=none";
     if (o.columns.noTemperature) columns << "temperature=none";
     if (!columns.isEmpty()) args << "--columns " + columns.join(',');
-    if (o.units != Units::Auto)
-        args << QString("--units %1").arg(unitsName(o.units));
+    if (o.units != Units::Auto) args << QString("--units %1").arg(unitsName(o.units));
     if (o.rateHz > 0) args << QString("--rate %1").arg(o.rateHz);
     if (o.delimiter)
         args << QString("--delimiter %1")

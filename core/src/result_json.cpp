@@ -11,8 +11,8 @@
 #include "accelcal/coefficient_forms.h"
 #include "accelcal/datetime.h"
 #include "accelcal/option_table.h"
-#include "accelcal/read_option_text.h"
 #include "accelcal/personal_metadata.h"
+#include "accelcal/read_option_text.h"
 #include "accelcal/version.h"
 #include "text/utf8.h"
 

@@ -172,8 +172,7 @@ private slots:
             std::vector<std::string> lines = s.header;
             lines.push_back("Timestamp,Accelerometer X,Accelerometer Y,Accelerometer Z");
             const auto rows = timestamped(
-                s,
-                [&](double t) { return actilifeTime(t, DateOrder::MonthDayYear, padded); },
+                s, [&](double t) { return actilifeTime(t, DateOrder::MonthDayYear, padded); },
                 startS);
             lines.insert(lines.end(), rows.begin(), rows.end());
             const std::string path = file("timestamped.csv");
@@ -183,8 +182,8 @@ private slots:
             QCOMPARE(r.info.timeFormat, TimeFormat::IsoDateTime);
             // The written times have milliseconds: within half of one of the source's.
             QVERIFY2(worstDifference(r.samples.timeS, s.read.samples.timeS) <= 0.0005 + 1e-9,
-                     qPrintable(QString::number(
-                         worstDifference(r.samples.timeS, s.read.samples.timeS))));
+                     qPrintable(
+                         QString::number(worstDifference(r.samples.timeS, s.read.samples.timeS))));
             QCOMPARE(r.info.nominalRateHz, 30.0);
             QVERIFY(r.info.notes.empty() || !hasNote(r.info, "declares"));
         }
@@ -229,7 +228,8 @@ private slots:
             lines[0].replace(lines[0].find("M/d/yyyy"), 8,
                              order == DateOrder::MonthDayYear ? "M/d/yyyy" : "d/M/yyyy");
             lines[2] = "Start Time 12:00:00";
-            lines[3] = order == DateOrder::MonthDayYear ? "Start Date 6/5/2021" : "Start Date 5/6/2021";
+            lines[3] =
+                order == DateOrder::MonthDayYear ? "Start Date 6/5/2021" : "Start Date 5/6/2021";
             lines.push_back("Timestamp,Accelerometer X,Accelerometer Y,Accelerometer Z");
             rows = timestamped(
                 s, [&](double t) { return actilifeTime(t, order, false); }, june5);
@@ -380,8 +380,7 @@ private slots:
              5e-7 + 1e-7, 0.0005 + 1e-6},
             {"biobank-raw.csv", "time,x,y,z",
              [&](std::size_t i) {
-                 return line(i,
-                             formatIsoDateTime(c.timeS[i] + 3600, 3) + "+0100 [Europe/London]",
+                 return line(i, formatIsoDateTime(c.timeS[i] + 3600, 3) + "+0100 [Europe/London]",
                              "%s,%.3f,%.3f,%.3f");
              },
              5e-4 + 1e-7, 0.0005 + 1e-6},
@@ -412,8 +411,8 @@ private slots:
         ACCELCAL_SHARED_FILE(source, "data/csv/GGIR_ax3_testfile_unix_timestamps.csv");
         const test::Recording plain = test::readAllSamples(source);
         const std::vector<std::string> lines = linesOf(fileBytes(source));
-        std::vector<std::string> noted = {"Logger: ExampleLogger v2", "Serial number: 12345",
-                                          "", "Sample rate: 100 Hz"};
+        std::vector<std::string> noted = {"Logger: ExampleLogger v2", "Serial number: 12345", "",
+                                          "Sample rate: 100 Hz"};
         noted.insert(noted.end(), lines.begin(), lines.end());
         const std::string path = file("ggir-preamble.csv");
         test::writeText(path, joined(noted, "\n"));

@@ -25,7 +25,8 @@ enum class TimeFormat {
 /// A recording's description: what the file says, and what the reader found.
 struct RecordingInfo {
     std::string path;
-    std::string format;  // "csv", "cwa", "bin", "gt3x", "actilife-csv", "geneactiv-csv", "simulated"
+    std::string
+        format;  // "csv", "cwa", "bin", "gt3x", "actilife-csv", "geneactiv-csv", "simulated"
     std::string device;  // "" when the file does not say
     std::string serial;  // "" when the file does not say
     /// The rate the reader works at: the header's, unless the file's own timestamps

@@ -180,12 +180,11 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
     if (!yearFirst && month > 12 && day <= 12) {
         std::swap(month, day);
         settled = dayFirst ? DateOrder::MonthDayYear : DateOrder::DayMonthYear;
-        info.notes.push_back(std::string("The header declares dates as ") +
-                             dateOrderName(dayFirst ? DateOrder::DayMonthYear
-                                                    : DateOrder::MonthDayYear) +
-                             ", but its start date '" + startDate + "' is " +
-                             dateOrderName(settled) + ": read as " + dateOrderName(settled) +
-                             ".");
+        info.notes.push_back(
+            std::string("The header declares dates as ") +
+            dateOrderName(dayFirst ? DateOrder::DayMonthYear : DateOrder::MonthDayYear) +
+            ", but its start date '" + startDate + "' is " + dateOrderName(settled) + ": read as " +
+            dateOrderName(settled) + ".");
     }
     if (month < 1 || month > 12 || day < 1 || day > 31 || year < 1900 || year > 9999)
         throw Error(path, "header", "the start date '" + startDate + "' is not a date");

@@ -58,9 +58,9 @@ std::size_t countPreambleLines(std::string_view text) {
     while (!text.empty() && lines < kMostPreambleLines) {
         const std::size_t eol = text.find('\n');
         const std::string_view line = trim(text.substr(0, eol));
-        const bool tableLine = std::any_of(std::begin(kDelimiters), std::end(kDelimiters), [&](char d) {
-            return std::count(line.begin(), line.end(), d) >= 2;
-        });
+        const bool tableLine =
+            std::any_of(std::begin(kDelimiters), std::end(kDelimiters),
+                        [&](char d) { return std::count(line.begin(), line.end(), d) >= 2; });
         const bool hasLetter = std::any_of(line.begin(), line.end(), [](char c) {
             return std::isalpha(static_cast<unsigned char>(c));
         });
@@ -100,10 +100,10 @@ std::optional<DateOrder> textDateOrder(const std::vector<std::string_view>& time
     const bool monthFirst = readsAll(DateOrder::MonthDayYear),
                dayFirst = readsAll(DateOrder::DayMonthYear);
     if (!monthFirst && !dayFirst) return std::nullopt;
-    if (hints.declaredDateOrder && (*hints.declaredDateOrder == DateOrder::MonthDayYear
-                                        ? monthFirst
-                                        : *hints.declaredDateOrder == DateOrder::DayMonthYear &&
-                                              dayFirst))
+    if (hints.declaredDateOrder &&
+        (*hints.declaredDateOrder == DateOrder::MonthDayYear
+             ? monthFirst
+             : *hints.declaredDateOrder == DateOrder::DayMonthYear && dayFirst))
         return hints.declaredDateOrder;
     if (monthFirst && dayFirst)
         throw Error(path, "",
@@ -212,8 +212,8 @@ ColumnMeaning classifyColumnName(std::string_view rawName) {
     return ColumnMeaning::Other;
 }
 
-CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user,
-                           const std::string& path, const CsvHints& hints) {
+CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const std::string& path,
+                           const CsvHints& hints) {
     if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
     CsvDialect d;
     d.preambleLines = countPreambleLines(text);
@@ -376,11 +376,10 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user,
             d.timeZone = "elapsed time, no calendar";
         }
     } else {
-        throw Error(
-            path, "line " + std::to_string(d.hasHeader ? 2 : 1),
-            "the time '" + std::string(t) + "' is neither a number nor a date-time",
-            "times must look like 1551178506.01, 2019-12-23 21:04:06.690 or (month or day "
-            "first) 12/23/2019 21:04:06.690");
+        throw Error(path, "line " + std::to_string(d.hasHeader ? 2 : 1),
+                    "the time '" + std::string(t) + "' is neither a number nor a date-time",
+                    "times must look like 1551178506.01, 2019-12-23 21:04:06.690 or (month or day "
+                    "first) 12/23/2019 21:04:06.690");
     }
     return d;
 }

@@ -31,8 +31,8 @@ struct CsvDialect {
     std::string zoneName;           // "Europe/London" when the times name it
     bool zeroOffsetAsZ = true;      // UTC written "Z" (not "+00:00")
     DateOrder dateOrder = DateOrder::YearMonthDay;  // of text times
-    std::size_t preambleLines = 0;  // lines of notes before the table (blank ones counted)
-    std::vector<std::string> notes;                 // for RecordingInfo::notes
+    std::size_t preambleLines = 0;   // lines of notes before the table (blank ones counted)
+    std::vector<std::string> notes;  // for RecordingInfo::notes
 };
 
 /// What a format built on CSV knows of its columns before they are read.

@@ -177,10 +177,9 @@ CsvReader::CsvReader(const std::string& path, const ReadOptions& options, const 
     if (end_ - begin_ >= 3 && std::memcmp(buffer_.data() + begin_, "\xEF\xBB\xBF", 3) == 0)
         begin_ += 3;
     for (std::size_t i = 0; i < dialect_.preambleLines; ++i) {
-        begin_ = static_cast<std::size_t>(
-                     static_cast<const char*>(
-                         std::memchr(buffer_.data() + begin_, '\n', parseEnd_ - begin_)) -
-                     buffer_.data()) +
+        begin_ = static_cast<std::size_t>(static_cast<const char*>(std::memchr(
+                                              buffer_.data() + begin_, '\n', parseEnd_ - begin_)) -
+                                          buffer_.data()) +
                  1;  // (the sniff found each line's end)
         ++line_;
     }

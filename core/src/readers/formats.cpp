@@ -13,10 +13,10 @@
 #include "../text/byte_source.h"
 #include "accelcal/error.h"
 #include "actilife_csv.h"
-#include "geneactiv_csv.h"
 #include "csv_dialect.h"
 #include "csv_reader.h"
 #include "cwa_reader.h"
+#include "geneactiv_csv.h"
 #include "geneactiv_reader.h"
 #include "gt3x_reader.h"
 

@@ -81,9 +81,9 @@ std::unique_ptr<SampleReader> openGeneactivCsv(const std::string& path,
     info.serial = get("Device Unique Serial Code");
     const std::string zone = get("Time Zone");
     info.timeZone = zone.empty() ? "local time, zone unknown" : "local time (" + zone + ")";
-    for (const char* k : {"Device Firmware Version", "Calibration Date", "Measurement Frequency",
-                          "Start Time", "Time Zone", "Device Location Code",
-                          "Application name & version"})
+    for (const char* k :
+         {"Device Firmware Version", "Calibration Date", "Measurement Frequency", "Start Time",
+          "Time Zone", "Device Location Code", "Application name & version"})
         if (!get(k).empty()) info.metadata[k] = get(k);
     // "100 Hz": what the header claims; the times decide the rate the reader works at.
     const double rate = std::atof(get("Measurement Frequency").c_str());

@@ -15,7 +15,6 @@ namespace accelcal::readers {
 
 bool looksLikeGeneactivCsv(std::string_view head);
 
-std::unique_ptr<SampleReader> openGeneactivCsv(const std::string& path,
-                                               const ReadOptions& options);
+std::unique_ptr<SampleReader> openGeneactivCsv(const std::string& path, const ReadOptions& options);
 
 }  // namespace accelcal::readers
