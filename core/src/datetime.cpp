@@ -157,10 +157,10 @@ bool asIsoText(std::string_view s, DateOrder order, std::string& out) {
     const std::size_t hourAt = pos;
     int hour;
     if (!digitRun(s, pos, 2, hour)) return false;
+    const std::size_t time = out.size();  // where hh starts in out
     if (pos - hourAt == 1) out += '0';
     out.append(s.substr(hourAt));
     // "hh:mm:ss:SSS": the third colon of the time, followed by exactly three digits.
-    const std::size_t time = out.size() - (s.size() - hourAt);
     if (out.size() >= time + 12 && out[time + 2] == ':' && out[time + 5] == ':' &&
         out[time + 8] == ':' &&
         (out.size() == time + 12 || out.find_first_of("Z+-[ ", time + 12) == time + 12))

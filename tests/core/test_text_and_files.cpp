@@ -39,6 +39,21 @@ private slots:
         QVERIFY(!parseIsoDateTime("2019-13-23 21:04:06"));
         QVERIFY(!parseIsoDateTime("12/23/2019 21:04:06"));
         QVERIFY(!parseIsoDateTime("2019-12-23 21:04:06.690 garbage"));
+        // Dates in a declared order, and GENEActiv's colon before the milliseconds.
+        const double t0 = 1577135046.69;  // 2019-12-23 21:04:06.690
+        QCOMPARE(parseDateTime("12/23/2019 21:04:06.690", DateOrder::MonthDayYear)->seconds, t0);
+        QCOMPARE(parseDateTime("23.12.2019 21:04:06.690", DateOrder::DayMonthYear)->seconds, t0);
+        QCOMPARE(parseDateTime("2019-12-23 21:04:06:690", DateOrder::YearMonthDay)->seconds, t0);
+        QCOMPARE(parseDateTime("2019-12-23 21:04:06:690", DateOrder::YearMonthDay)->decimals, 3);
+        const auto early = parseDateTime("6/5/2021 7:08:09:250", DateOrder::MonthDayYear);
+        QVERIFY(early);
+        QCOMPARE(early->seconds,
+                 double(daysFromCivil(2021, 6, 5) * 86400 + 7 * 3600 + 8 * 60 + 9) + 0.25);
+        QVERIFY(!parseDateTime("12/23/2019 21:04:06", DateOrder::DayMonthYear));     // month 23
+        QVERIFY(!parseDateTime("12/23/19 21:04:06", DateOrder::MonthDayYear));       // 2-digit year
+        QVERIFY(!parseDateTime("12/23-2019 21:04:06", DateOrder::MonthDayYear));     // mixed
+        QVERIFY(!parseDateTime("2019-12-23 21:04:06:69", DateOrder::YearMonthDay));  // not ms
+        QVERIFY(!parseDateTime("123/23/2019 21:04:06", DateOrder::MonthDayYear));
         QCOMPARE(formatIsoDateTime(1577135046.69, 3), std::string("2019-12-23 21:04:06.690"));
         QCOMPARE(formatIsoDateTime(1577135046.9996, 3), std::string("2019-12-23 21:04:07.000"));
         QCOMPARE(formatIsoDateTime(-1, 0), std::string("1969-12-31 23:59:59"));
