@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "accelcal/coefficient_files.h"
 #include "accelcal/corrected_export.h"
@@ -41,6 +42,48 @@ Coefficients someCoefficients() {
     c.temperatureCoefficientGPerC = {0.0008, -0.0004, 0.0011};
     c.referenceTemperatureC = 27.5;
     return c;
+}
+
+// A small recording with or without temperature, exported with someCoefficients() twice:
+// as CSV (what a binary form is compared with) and as `file`, whose name picks the form.
+struct TwoExports {
+    SimulationOptions simulation;
+    Coefficients coefficients;
+    CorrectedExport written;  // of `file`
+};
+TwoExports exportAsCsvAnd(bool temperature, const std::string& csv, const std::string& file) {
+    TwoExports e{smallSimulation(0.02), someCoefficients(), {}};
+    e.simulation.temperature = temperature;
+    if (!temperature) e.coefficients.temperatureCoefficientGPerC = {0, 0, 0};
+    {
+        SimulatedRecording source(e.simulation);
+        writeCorrected(source, e.coefficients, csv);
+    }
+    SimulatedRecording source(e.simulation);
+    e.written = writeCorrected(source, e.coefficients, file);
+    return e;
+}
+
+// The samples whose x, y, z as an export holds them (valueOf(i, g) fills g and returns
+// the time it holds, or NaN when it holds none) are not Coefficients::apply's value as
+// float32, or whose time differs: their count, with the samples counted.
+std::pair<std::size_t, std::size_t> mismatchesWithApply(
+    const TwoExports& e, const std::function<double(std::size_t, float (&)[3])>& valueOf) {
+    SimulatedRecording again(e.simulation);
+    SampleChunk chunk;
+    std::size_t i = 0, mismatches = 0;
+    while (again.read(chunk))
+        for (std::size_t k = 0; k < chunk.size(); ++k, ++i) {
+            float g[3];
+            const double t = valueOf(i, g);
+            const double tC = e.simulation.temperature ? chunk.temperatureC[k] : 0;
+            const Coefficients& c = e.coefficients;
+            mismatches += (!std::isnan(t) && t != chunk.timeS[k]) ||
+                          g[0] != static_cast<float>(c.apply(0, chunk.x[k], tC)) ||
+                          g[1] != static_cast<float>(c.apply(1, chunk.y[k], tC)) ||
+                          g[2] != static_cast<float>(c.apply(2, chunk.z[k], tC));
+        }
+    return {mismatches, i};
 }
 
 // A CSV line as GGIR's reader, data.table::fread, splits it (its documented behaviour,
@@ -247,17 +290,9 @@ private slots:
     // and x, y, z exactly the corrected value (Coefficients::apply) as float32.
     void aNpyExportIsWhatNumpyReadsAndWhatTheCsvSays() {
         for (const bool temperature : {true, false}) {
-            SimulationOptions o = smallSimulation(0.02);
-            o.temperature = temperature;
-            Coefficients c = someCoefficients();
-            if (!temperature) c.temperatureCoefficientGPerC = {0, 0, 0};
             const std::string csv = path("numpy.csv"), npy = path("numpy.npy");
-            {
-                SimulatedRecording source(o);
-                writeCorrected(source, c, csv);
-            }
-            SimulatedRecording source(o);
-            const CorrectedExport e = writeCorrected(source, c, npy);
+            const TwoExports two = exportAsCsvAnd(temperature, csv, npy);
+            const CorrectedExport& e = two.written;
             QCOMPARE(QFileInfo(QString::fromStdString(npy)).size(), qint64(e.bytes));
 
             QProcess python;
@@ -296,23 +331,15 @@ print(names, len(a), a.dtype.itemsize, ' '.join('%.3g' % w for w in worst))
             QCOMPARE(headerBytes % 64, std::size_t{0});
             const std::size_t record = temperature ? 24 : 20;
             QCOMPARE(std::size_t(bytes.size()), headerBytes + e.samples * record);
-            SimulatedRecording again(o);
-            SampleChunk chunk;
-            std::size_t i = 0, mismatches = 0;
-            while (again.read(chunk))
-                for (std::size_t k = 0; k < chunk.size(); ++k, ++i) {
+            const auto [mismatches, samples] =
+                mismatchesWithApply(two, [&](std::size_t i, float(&g)[3]) {
                     const char* at = bytes.constData() + headerBytes + i * record;
                     double t;
-                    float g[3];
                     std::memcpy(&t, at, 8);
                     std::memcpy(g, at + 8, 12);
-                    const double tC = temperature ? chunk.temperatureC[k] : 0;
-                    mismatches += t != chunk.timeS[k] ||
-                                  g[0] != static_cast<float>(c.apply(0, chunk.x[k], tC)) ||
-                                  g[1] != static_cast<float>(c.apply(1, chunk.y[k], tC)) ||
-                                  g[2] != static_cast<float>(c.apply(2, chunk.z[k], tC));
-                }
-            QCOMPARE(i, std::size_t(e.samples));
+                    return t;
+                });
+            QCOMPARE(samples, std::size_t(e.samples));
             QCOMPARE(mismatches, std::size_t{0});
         }
     }
@@ -322,17 +349,9 @@ print(names, len(a), a.dtype.itemsize, ' '.join('%.3g' % w for w in worst))
     // decimals) and x, y, z exactly the corrected value (Coefficients::apply) as float32.
     void anHdf5ExportIsWhatH5pyReadsAndWhatTheCsvSays() {
         for (const bool temperature : {true, false}) {
-            SimulationOptions o = smallSimulation(0.02);
-            o.temperature = temperature;
-            Coefficients c = someCoefficients();
-            if (!temperature) c.temperatureCoefficientGPerC = {0, 0, 0};
             const std::string csv = path("hdf5.csv"), h5 = path("hdf5.h5"), xyz = path("hdf5.xyz");
-            {
-                SimulatedRecording source(o);
-                writeCorrected(source, c, csv);
-            }
-            SimulatedRecording source(o);
-            const CorrectedExport e = writeCorrected(source, c, h5);
+            const TwoExports two = exportAsCsvAnd(temperature, csv, h5);
+            const CorrectedExport& e = two.written;
             QCOMPARE(QFileInfo(QString::fromStdString(h5)).size(), qint64(e.bytes));
 
             QProcess python;
@@ -379,19 +398,12 @@ print(f.attrs['software'].decode())
             QVERIFY(f.open(QIODevice::ReadOnly));
             const QByteArray bytes = f.readAll();
             QCOMPARE(std::size_t(bytes.size()), e.samples * 12);
-            SimulatedRecording again(o);
-            SampleChunk chunk;
-            std::size_t i = 0, mismatches = 0;
-            while (again.read(chunk))
-                for (std::size_t k = 0; k < chunk.size(); ++k, ++i) {
-                    float g[3];
+            const auto [mismatches, samples] =
+                mismatchesWithApply(two, [&](std::size_t i, float(&g)[3]) {
                     std::memcpy(g, bytes.constData() + i * 12, 12);
-                    const double tC = temperature ? chunk.temperatureC[k] : 0;
-                    mismatches += g[0] != static_cast<float>(c.apply(0, chunk.x[k], tC)) ||
-                                  g[1] != static_cast<float>(c.apply(1, chunk.y[k], tC)) ||
-                                  g[2] != static_cast<float>(c.apply(2, chunk.z[k], tC));
-                }
-            QCOMPARE(i, std::size_t(e.samples));
+                    return std::nan("");  // the times were compared with the CSV's above
+                });
+            QCOMPARE(samples, std::size_t(e.samples));
             QCOMPARE(mismatches, std::size_t{0});
         }
     }
