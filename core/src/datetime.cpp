@@ -129,25 +129,72 @@ bool digitRun(std::string_view s, std::size_t& pos, std::size_t maxDigits, int& 
     return true;
 }
 
+// "M/d/yyyy", "dd.MM.yyyy"... from pos (advanced past it): the fields in this order,
+// one separator among '/', '-' and '.', a year of four digits.
+bool yearLastDate(std::string_view s, std::size_t& pos, DateOrder order, int& year, int& month,
+                  int& day) {
+    int first, second;
+    if (!digitRun(s, pos, 2, first) || pos >= s.size()) return false;
+    const char separator = s[pos++];
+    if (separator != '/' && separator != '-' && separator != '.') return false;
+    if (!digitRun(s, pos, 2, second) || pos >= s.size() || s[pos++] != separator) return false;
+    const std::size_t yearAt = pos;
+    if (!digitRun(s, pos, 4, year) || pos - yearAt != 4) return false;
+    month = order == DateOrder::MonthDayYear ? first : second;
+    day = order == DateOrder::MonthDayYear ? second : first;
+    return true;
+}
+
+// The usual year-last date-time, "M/d/yyyy h:mm[:ss[.fff]]" without a zone, read in
+// place, as fast as ISO-8601 text is; nullopt sends anything else to the copy below.
+std::optional<ParsedDateTime> yearLastInPlace(std::string_view s, DateOrder order) {
+    std::size_t pos = 0;
+    int year, month, day, hour, minute, second = 0;
+    if (!yearLastDate(s, pos, order, year, month, day) || pos >= s.size() ||
+        (s[pos] != ' ' && s[pos] != 'T'))
+        return std::nullopt;
+    ++pos;
+    if (!digitRun(s, pos, 2, hour) || pos >= s.size() || s[pos++] != ':') return std::nullopt;
+    if (!digits(s, pos, 2, minute)) return std::nullopt;
+    pos += 2;
+    ParsedDateTime out;
+    double fraction = 0;
+    if (pos < s.size() && s[pos] == ':') {
+        if (!digits(s, pos + 1, 2, second)) return std::nullopt;
+        pos += 3;
+        if (pos < s.size() && (s[pos] == '.' || s[pos] == ',')) {
+            ++pos;
+            double scale = 0.1;  // as parseIsoDateTime sums them: the same doubles
+            while (pos < s.size() && s[pos] >= '0' && s[pos] <= '9') {
+                fraction += (s[pos++] - '0') * scale;
+                scale *= 0.1;
+                ++out.decimals;
+            }
+            if (out.decimals == 0) return std::nullopt;
+        }
+    }
+    if (pos != s.size() || month < 1 || month > 12 || day < 1 || day > 31 || hour > 24 ||
+        minute > 59 || second > 60)
+        return std::nullopt;
+    out.seconds =
+        static_cast<double>(
+            daysFromCivil(year, static_cast<unsigned>(month), static_cast<unsigned>(day)) * 86400 +
+            hour * 3600 + minute * 60 + second) +
+        fraction;
+    return out;
+}
+
 // Writes s into out as the ISO-8601 text parseIsoDateTime reads: the date's fields put
 // year first, a one-digit hour padded, a colon before milliseconds made a point.
 bool asIsoText(std::string_view s, DateOrder order, std::string& out) {
     std::size_t pos = 0;
-    int year, month, day;
     if (order == DateOrder::YearMonthDay) {
         if (s.size() < 10) return false;
         out.assign(s.substr(0, 10));
         pos = 10;
     } else {
-        int first, second;
-        if (!digitRun(s, pos, 2, first) || pos >= s.size()) return false;
-        const char separator = s[pos++];
-        if (separator != '/' && separator != '-' && separator != '.') return false;
-        if (!digitRun(s, pos, 2, second) || pos >= s.size() || s[pos++] != separator) return false;
-        const std::size_t yearAt = pos;
-        if (!digitRun(s, pos, 4, year) || pos - yearAt != 4) return false;
-        month = order == DateOrder::MonthDayYear ? first : second;
-        day = order == DateOrder::MonthDayYear ? second : first;
+        int year, month, day;
+        if (!yearLastDate(s, pos, order, year, month, day)) return false;
         char date[16];
         std::snprintf(date, sizeof date, "%04d-%02d-%02d", year, month, day);
         out.assign(date);
@@ -171,8 +218,11 @@ bool asIsoText(std::string_view s, DateOrder order, std::string& out) {
 }  // namespace
 
 std::optional<ParsedDateTime> parseDateTime(std::string_view text, DateOrder order) {
-    if (order == DateOrder::YearMonthDay)
+    if (order == DateOrder::YearMonthDay) {
         if (auto iso = parseIsoDateTime(text)) return iso;  // the usual case, without a copy
+    } else if (auto t = yearLastInPlace(text, order)) {
+        return t;
+    }
     thread_local std::string iso;
     if (!asIsoText(text, order, iso)) return std::nullopt;
     std::optional<ParsedDateTime> t = parseIsoDateTime(iso);
