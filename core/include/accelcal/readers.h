@@ -46,6 +46,8 @@ struct ReadOptions {
 
 /// The threads a read with these options uses (0 resolved to the cores), at least 1.
 int readThreads(const ReadOptions& options);
+/// The same for a count asked for (0: one per core this process may use).
+int readThreads(int threads);
 
 /// For the files of a folder: false, with the reason, when a text file's first lines are
 /// plainly not a recording (a participant sheet: no column named x, y or z, and fewer

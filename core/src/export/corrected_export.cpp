@@ -20,10 +20,8 @@ void writeAll(SampleReader& reader, const Coefficients& coefficients, Writer& wr
     // Parsing the input and formatting the output each take about half the time: on two
     // cores they overlap. On one (--threads 1: a job given one core) the input is read
     // here. (The read-ahead's destructor stops its thread on an error.)
-    ReadOptions cores;
-    cores.threads = threads;
     std::optional<readers::ReadAheadReader> ahead;
-    if (readThreads(cores) > 1) ahead.emplace(reader);
+    if (readThreads(threads) > 1) ahead.emplace(reader);
     SampleReader& input = ahead ? static_cast<SampleReader&>(*ahead) : reader;
     progress.update(0, "writing corrected data");
     SampleChunk chunk;

@@ -98,9 +98,7 @@ SampleCsvWriter::SampleCsvWriter(const std::string& path, const RecordingInfo& i
       time_(std::make_unique<TimeFormatter>(info)),
       valueDecimals_(std::clamp(valueDecimals, 0, 9)),
       temperature_(info.hasTemperature) {
-    ReadOptions cores;
-    cores.threads = threads;
-    pieces_ = static_cast<std::size_t>(std::min(readThreads(cores), 8));
+    pieces_ = static_cast<std::size_t>(std::min(readThreads(threads), 8));
     text_ = temperature_ ? "time,x,y,z,temperature\n" : "time,x,y,z\n";
 }
 

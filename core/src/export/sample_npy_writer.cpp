@@ -22,8 +22,9 @@ constexpr std::size_t kPreambleBytes = 10;  // magic (6), version (2), header le
 
 SampleNpyWriter::SampleNpyWriter(const std::string& path, const RecordingInfo& info)
     : out_(path), temperature_(info.hasTemperature) {
-    out_.write(header());
-    bytes_ = header().size();
+    const std::string first = header();
+    out_.write(first);
+    bytes_ = first.size();
 }
 
 std::string SampleNpyWriter::header() const {

@@ -175,7 +175,11 @@ std::string firstBytes(const std::string& path, std::size_t count) {
 }
 
 int readThreads(const ReadOptions& options) {
-    if (options.threads > 0) return options.threads;
+    return readThreads(options.threads);
+}
+
+int readThreads(int threads) {
+    if (threads > 0) return threads;
     // The cores this process may run on: a cluster job given 2 of a node's 64 gets 2
     // (Slurm and cgroups set the affinity), where hardware_concurrency() would say 64.
     cpu_set_t allowed;
