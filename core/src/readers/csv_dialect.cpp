@@ -112,14 +112,12 @@ std::optional<DateOrder> textDateOrder(const std::vector<std::string_view>& time
                     "write the times as yyyy-MM-dd hh:mm:ss, or export with a header that "
                     "declares the date format");
     const DateOrder found = monthFirst ? DateOrder::MonthDayYear : DateOrder::DayMonthYear;
+    std::string note = std::string("The times' dates read only as ") + dateOrderName(found) +
+                       " (such as '" + std::string(times.front()) + "')";
     if (hints.declaredDateOrder)
-        notes.push_back(hints.declaredBy + " declares dates as " +
-                        dateOrderName(*hints.declaredDateOrder) + ", but the times read only as " +
-                        dateOrderName(found) + " (such as '" + std::string(times.front()) +
-                        "'): read as " + dateOrderName(found));
-    else
-        notes.push_back(std::string("the times' dates read only as ") + dateOrderName(found) +
-                        " (such as '" + std::string(times.front()) + "')");
+        note += ", though " + hints.declaredBy + " declares " +
+                dateOrderName(*hints.declaredDateOrder);
+    notes.push_back(note + ": read as " + dateOrderName(found) + ".");
     return found;
 }
 
