@@ -350,6 +350,12 @@ private slots:
         QVERIFY(worstDifference(r.samples.timeS, bin.samples.timeS) <= 0.0005 + 1e-6);
         QVERIFY(worstDifference(r.samples.temperatureC, bin.samples.temperatureC) <= 0.05 + 1e-4);
         QVERIFY(std::fabs(r.info.nominalRateHz - bin.info.nominalRateHz) < 0.01);
+        // The header alone (a cut export): refused, saying where the data should be.
+        lines.resize(100);
+        test::writeText(path, joined(lines));
+        const std::string error = test::readError(path);
+        QVERIFY2(error.find("do not start within its first 150 lines") != std::string::npos,
+                 error.c_str());
     }
 
     // omconvert -csv-format:accel: "Time,Accel-X (g), Accel-Y (g), Accel-Z (g)" and
