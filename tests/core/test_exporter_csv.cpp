@@ -449,6 +449,52 @@ private slots:
         QCOMPARE(m.info.units, std::string("mg (converted to g) (as given)"));
     }
 
+    // omconvert -csv-format:ag: an ActiLife-style header of its own ("GT3X+ omconvert
+    // ActiLife v6.13.3 Firmware v3.0.0 date format dd/MM/yyyy at N Hz", a NEO1D serial),
+    // the column names and x, y, z with 3 decimals. From a real .cwa.
+    void omconvertsActilifeFormReadsAsItsCwa() {
+        ACCELCAL_SHARED_FILE(source, "data/cwa/ax3_testfile.cwa");
+        const test::Recording cwa = test::readAllSamples(source);
+        const SampleChunk& c = cwa.samples;
+        const double rate = std::round(cwa.info.nominalRateHz);
+        const std::string start = formatIsoDateTime(c.timeS.front());  // yyyy-MM-dd hh:mm:ss
+        char first[200];
+        std::snprintf(first, sizeof first,
+                      "------------ Data File Created By ActiGraph GT3X+ omconvert ActiLife "
+                      "v6.13.3 Firmware v3.0.0 date format dd/MM/yyyy at %g Hz  Filter Normal "
+                      "-----------",
+                      rate);
+        std::vector<std::string> lines = {first,
+                                          "Serial Number: NEO1DXXXXXXXX",
+                                          "Start Time " + start.substr(11, 8),
+                                          "Start Date " + start.substr(8, 2) + "/" +
+                                              start.substr(5, 2) + "/" + start.substr(0, 4),
+                                          "Epoch Period (hh:mm:ss) 00:00:00",
+                                          "Download Time " + start.substr(11, 8),
+                                          "Download Date " + start.substr(8, 2) + "/" +
+                                              start.substr(5, 2) + "/" + start.substr(0, 4),
+                                          "Current Memory Address: 0",
+                                          "Current Battery Voltage: 4.22     Mode = 12",
+                                          std::string(50, '-'),
+                                          "Accelerometer X,Accelerometer Y,Accelerometer Z"};
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            char row[100];
+            std::snprintf(row, sizeof row, "%.3f,%.3f,%.3f", c.x[i], c.y[i], c.z[i]);
+            lines.push_back(row);
+        }
+        const std::string path = file("omconvert-ag.csv");
+        test::writeText(path, joined(lines));
+        const test::Recording r = test::readAllSamples(path);
+        QCOMPARE(r.info.format, std::string("actilife-csv"));
+        // Rows of exact zeros are ActiLife's fill and dropped; this recording has none.
+        QCOMPARE(r.samples.size(), c.size());
+        QVERIFY(worstDifference(r.samples.x, c.x) <= 5e-4 + 1e-7);
+        QVERIFY(worstDifference(r.samples.z, c.z) <= 5e-4 + 1e-7);
+        // No times in the file: the header's start and rate, to the second it gives.
+        QVERIFY(std::fabs(r.samples.timeS.front() - c.timeS.front()) < 1);
+        QCOMPARE(r.info.nominalRateHz, rate);
+    }
+
     // cwa-convert -t:excel writes days since 1899-12-30, -t:matlab days since year 0: read
     // as seconds they would be a rate of millions of Hz. Refused, naming the exporter's
     // option that writes seconds.
