@@ -187,6 +187,28 @@ private slots:
         checkShown(name);
     }
 
+    // gt3x2csv's 12-line header (ActiLife's real export with the two lines gt3x2csv adds,
+    // docs/formats.md 4b): opened and shown like the export it came from.
+    void aGt3x2csvExportOpensInTheWindow() {
+        ACCELCAL_SHARED_FILE(source, "data/actigraph_csv/pygt3x_neo.csv");
+        QFile in(QString::fromStdString(source));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QList<QByteArray> lines = in.readAll().split('\n');
+        lines.insert(10, "Idle Sleep Mode: Disabled\r");
+        lines.insert(11, "Sample Rate: 30\r");
+        const QString path = dir_.filePath("gt3x2csv.csv");
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(lines.join('\n'));
+        out.close();
+        if (window_->errorBox()) window_->errorBox()->close();
+        window_->open(path);
+        QVERIFY(waitIdle());
+        QCOMPARE(window_->session()->path(), path);
+        QVERIFY(!window_->errorBox() || !window_->errorBox()->isVisible());
+        checkShown("gt3x2csv.csv");
+    }
+
     // A recording with a 2-hour gap: drawn as a gap, not as two hours of flat lines.
     void aGapIsPaintedAsAGap() {
         SimulationOptions o;
