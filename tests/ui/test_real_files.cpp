@@ -206,6 +206,12 @@ private slots:
         QVERIFY(waitIdle());
         QCOMPARE(window_->session()->path(), path);
         QVERIFY(!window_->errorBox() || !window_->errorBox()->isVisible());
+        // Read as the header it is: its two lines are the header's, not notes skipped.
+        const RecordingInfo& info = window_->session()->recording()->info;
+        QCOMPARE(info.format, std::string("actilife-csv"));
+        QVERIFY(info.metadata.count("Idle Sleep Mode") == 1);
+        QCOMPARE(info.metadata.at("Idle Sleep Mode"), std::string("Disabled"));
+        QVERIFY(info.notes.empty());
         checkShown("gt3x2csv.csv");
     }
 
