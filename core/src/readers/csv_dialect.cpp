@@ -115,8 +115,8 @@ std::optional<DateOrder> textDateOrder(const std::vector<std::string_view>& time
     std::string note = std::string("The times' dates read only as ") + dateOrderName(found) +
                        " (such as '" + std::string(times.front()) + "')";
     if (hints.declaredDateOrder)
-        note += ", though " + hints.declaredBy + " declares " +
-                dateOrderName(*hints.declaredDateOrder);
+        note +=
+            ", though " + hints.declaredBy + " declares " + dateOrderName(*hints.declaredDateOrder);
     notes.push_back(note + ": read as " + dateOrderName(found) + ".");
     return found;
 }
