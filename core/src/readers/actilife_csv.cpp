@@ -18,16 +18,6 @@ namespace {
 // (gt3x2csv: "Idle Sleep Mode:", "Sample Rate:"), so the end is found, within this many.
 constexpr std::size_t kMostHeaderLines = 40;
 
-std::string trimmed(std::string_view s) {
-    // Excel round trips leave trailing commas on header lines.
-    while (!s.empty() &&
-           (s.back() == ',' || s.back() == ' ' || s.back() == '\r' || s.back() == ';'))
-        s.remove_suffix(1);
-    while (!s.empty() && s.front() == ' ')
-        s.remove_prefix(1);
-    return std::string(s);
-}
-
 // The value after a label: "Start Time 15:45:00" -> "15:45:00".
 std::string after(const std::string& line, const std::string& label) {
     if (line.rfind(label, 0) != 0) return "";
@@ -55,15 +45,6 @@ std::vector<int> numbersIn(const std::string& s) {
     }
     if (current >= 0) out.push_back(current);
     return out;
-}
-
-// A line of the table after the header: 3 or more fields by ',', ';' or tab (the column
-// names or the first samples). Header lines have at most a decimal comma ("Current
-// Battery Voltage: 4,26") once trailing delimiters are trimmed.
-bool isTableLine(const std::string& line) {
-    for (const char d : {',', ';', '\t'})
-        if (std::count(line.begin(), line.end(), d) >= 2) return true;
-    return false;
 }
 
 // "date format M/d/yyyy" -> month first; "dd/MM/yyyy" -> day first; "yyyy-MM-dd" -> year
@@ -101,7 +82,8 @@ std::unique_ptr<SampleReader> openActilifeCsv(const std::string& path, const Rea
     for (std::size_t start = 0; start < head.size() && lines.size() < kMostHeaderLines;) {
         const std::size_t nl = head.find('\n', start);
         if (nl == std::string::npos) break;
-        std::string line = trimmed(std::string_view(head).substr(start, nl - start));
+        // Excel round trips leave trailing delimiters on header lines.
+        std::string line(trimField(std::string_view(head).substr(start, nl - start), ",;"));
         if (!lines.empty() && isTableLine(line)) {
             tableFound = true;
             break;

@@ -13,15 +13,6 @@
 namespace accelcal::readers {
 namespace {
 
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
-        s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-        s.remove_suffix(1);
-    if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
-    return s;
-}
-
 std::vector<std::string_view> dataLines(std::string_view text, std::size_t maxLines) {
     std::vector<std::string_view> lines;
     if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
@@ -29,7 +20,7 @@ std::vector<std::string_view> dataLines(std::string_view text, std::size_t maxLi
         const std::size_t eol = text.find('\n');
         std::string_view line = text.substr(0, eol);
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        if (!trim(line).empty()) lines.push_back(line);
+        if (!trimField(line).empty()) lines.push_back(line);
         if (eol == std::string_view::npos) break;
         text.remove_prefix(eol + 1);
     }
@@ -49,7 +40,6 @@ bool isNumber(std::string_view s, char decimalPoint) {
 // skips): lines with a letter and fewer than 3 fields by ',', ';' and tab, within this
 // many. A table line after them is required, so a file of text alone is not a recording.
 constexpr std::size_t kMostPreambleLines = 100;
-constexpr char kDelimiters[] = {',', ';', '\t'};
 
 // The raw lines (blank ones included) of text before its table; 0 when none.
 std::size_t countPreambleLines(std::string_view text) {
@@ -57,10 +47,8 @@ std::size_t countPreambleLines(std::string_view text) {
     std::size_t lines = 0;
     while (!text.empty() && lines < kMostPreambleLines) {
         const std::size_t eol = text.find('\n');
-        const std::string_view line = trim(text.substr(0, eol));
-        const bool tableLine =
-            std::any_of(std::begin(kDelimiters), std::end(kDelimiters),
-                        [&](char d) { return std::count(line.begin(), line.end(), d) >= 2; });
+        const std::string_view line = trimField(text.substr(0, eol));
+        const bool tableLine = isTableLine(line);
         const bool hasLetter = std::any_of(line.begin(), line.end(), [](char c) {
             return std::isalpha(static_cast<unsigned char>(c));
         });
@@ -148,13 +136,29 @@ std::string lowercase(std::string_view s) {
 
 }  // namespace
 
+std::string_view trimField(std::string_view s, std::string_view alsoTrailing) {
+    auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+    while (!s.empty() && (blank(s.back()) || alsoTrailing.find(s.back()) != s.npos))
+        s.remove_suffix(1);
+    while (!s.empty() && blank(s.front()))
+        s.remove_prefix(1);
+    if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+    return s;
+}
+
+bool isTableLine(std::string_view line) {
+    for (const char delimiter : {',', ';', '\t'})
+        if (std::count(line.begin(), line.end(), delimiter) >= 2) return true;
+    return false;
+}
+
 std::vector<std::string_view> splitFields(std::string_view line, char delimiter) {
     std::vector<std::string_view> fields;
     std::size_t start = 0;
     for (;;) {
         const std::size_t end = line.find(delimiter, start);
         fields.push_back(
-            trim(line.substr(start, end == std::string_view::npos ? end : end - start)));
+            trimField(line.substr(start, end == std::string_view::npos ? end : end - start)));
         if (end == std::string_view::npos) break;
         start = end + 1;
     }
@@ -165,7 +169,7 @@ ColumnMeaning classifyColumnName(std::string_view rawName) {
     // Drop units in brackets ("x (g)", "Temperature [°C]"), split into lowercase words.
     std::string name;
     int depth = 0;
-    for (char c : lowercase(trim(rawName))) {
+    for (char c : lowercase(trimField(rawName))) {
         if (c == '(' || c == '[')
             ++depth;
         else if (c == ')' || c == ']')
@@ -217,7 +221,7 @@ CsvDialect sniffCsvDialect(std::string_view text, const ReadOptions& user, const
     d.preambleLines = countPreambleLines(text);
     if (d.preambleLines > 0) {
         const std::size_t firstLineEnd = text.find('\n');
-        std::string firstLine(trim(text.substr(0, firstLineEnd)));
+        std::string firstLine(trimField(text.substr(0, firstLineEnd)));
         for (std::size_t i = 0; i < d.preambleLines; ++i)
             text.remove_prefix(text.find('\n') + 1);
         d.notes.push_back("The first " + std::to_string(d.preambleLines) +

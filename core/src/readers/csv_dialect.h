@@ -51,6 +51,15 @@ ColumnMeaning classifyColumnName(std::string_view name);
 /// Splits one line by delimiter, trimming spaces and surrounding quotes.
 std::vector<std::string_view> splitFields(std::string_view line, char delimiter);
 
+/// s without the spaces, tabs and CRs around it, nor any of alsoTrailing at its end
+/// (Excel leaves ",,," after a header line's text), nor one pair of quotes around it.
+std::string_view trimField(std::string_view s, std::string_view alsoTrailing = {});
+
+/// A line of a table: 2 or more of one delimiter (',', ';' or tab), so 3 or more
+/// fields. A header's lines have at most a decimal comma ("Battery Voltage: 4,26") once
+/// trimmed.
+bool isTableLine(std::string_view line);
+
 /// Finds the dialect from the first lines of the file (complete lines, '\n' ended).
 /// user: column positions the user gave (they win). Throws Error naming path.
 CsvDialect sniffCsvDialect(std::string_view firstLines, const ReadOptions& user,

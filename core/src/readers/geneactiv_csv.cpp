@@ -18,20 +18,11 @@ constexpr std::size_t kMostHeaderLines = 150;
 // The export's columns: time, x, y, z, light (lux), button, temperature.
 constexpr int kTimeColumn = 0, kFirstAxisColumn = 1, kTemperatureColumn = 6;
 
-std::string_view trimmed(std::string_view s) {
-    while (!s.empty() && (s.back() == ',' || s.back() == ' ' || s.back() == '\r' ||
-                          s.back() == '"' || s.back() == '\t'))
-        s.remove_suffix(1);
-    while (!s.empty() && (s.front() == ' ' || s.front() == '"' || s.front() == '\t'))
-        s.remove_prefix(1);
-    return s;
-}
-
 // "2014-05-07 13:29:50:430" before the first comma: a data row.
 bool isDataRow(std::string_view line) {
     const std::size_t comma = line.find(',');
     return comma != std::string_view::npos &&
-           parseDateTime(trimmed(line.substr(0, comma)), DateOrder::YearMonthDay).has_value();
+           parseDateTime(trimField(line.substr(0, comma)), DateOrder::YearMonthDay).has_value();
 }
 
 }  // namespace
@@ -57,7 +48,8 @@ std::unique_ptr<SampleReader> openGeneactivCsv(const std::string& path,
             break;
         }
         if (const std::size_t comma = line.find(','); comma != std::string_view::npos)
-            header.emplace(trimmed(line.substr(0, comma)), trimmed(line.substr(comma + 1)));
+            header.emplace(trimField(line.substr(0, comma)),
+                           trimField(line.substr(comma + 1), ","));
         ++headerLines;
         start = nl + 1;
     }
