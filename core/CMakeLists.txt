@@ -46,6 +46,7 @@ add_library(accelcal_core SHARED
     src/fit/closest_point_iteration.cpp
     src/fit/robust_fit.cpp
     src/pipeline.cpp
+    src/sample_column.cpp
     src/sample_store.cpp
     src/overview.cpp
     src/loaded_recording.cpp

@@ -17,18 +17,20 @@ void MinMaxPyramid::build(const SampleStore& s) {
         base.lo[c].resize(buckets);
         base.hi[c].resize(buckets);
     }
-    const float* axis[3] = {s.x().data(), s.y().data(), s.z().data()};
+    const SampleColumn* axis[3] = {&s.x(), &s.y(), &s.z()};
+    float values[3][kBaseBucket];
     for (std::size_t b = 0; b < buckets; ++b) {
-        const std::size_t from = b * kBaseBucket, to = std::min(n, from + kBaseBucket);
+        const std::size_t from = b * kBaseBucket, count = std::min(n, from + kBaseBucket) - from;
         for (int c = 0; c < 3; ++c) {
-            const auto [lo, hi] = std::minmax_element(axis[c] + from, axis[c] + to);
+            axis[c]->copy(from, count, values[c]);
+            const auto [lo, hi] = std::minmax_element(values[c], values[c] + count);
             base.lo[c][b] = *lo;
             base.hi[c][b] = *hi;
         }
         float mlo = 1e30f, mhi = -1e30f;
-        for (std::size_t i = from; i < to; ++i) {
-            const float m = std::sqrt(axis[0][i] * axis[0][i] + axis[1][i] * axis[1][i] +
-                                      axis[2][i] * axis[2][i]);
+        for (std::size_t i = 0; i < count; ++i) {
+            const float m = std::sqrt(values[0][i] * values[0][i] + values[1][i] * values[1][i] +
+                                      values[2][i] * values[2][i]);
             mlo = std::min(mlo, m);
             mhi = std::max(mhi, m);
         }
@@ -74,10 +76,13 @@ Envelope MinMaxPyramid::query(const SampleStore& s, double t0, double t1, int co
     if (n == 0 || !(t1 > t0)) return e;
     std::size_t i0 = s.time().lowerBound(t0), i1 = s.time().lowerBound(t1);
     const std::size_t count = i1 - i0;
-    const float* axis[3] = {s.x().data(), s.y().data(), s.z().data()};
+    const SampleColumn& x = s.x();
+    const SampleColumn& y = s.y();
+    const SampleColumn& z = s.z();
+    const SampleColumn* axis[3] = {&x, &y, &z};
     auto magnitude = [&](std::size_t i) {
-        return std::sqrt(axis[0][i] * axis[0][i] + axis[1][i] * axis[1][i] +
-                         axis[2][i] * axis[2][i]);
+        const float xi = x[i], yi = y[i], zi = z[i];
+        return std::sqrt(xi * xi + yi * yi + zi * zi);
     };
     if (count <= static_cast<std::size_t>(2 * columns)) {
         // Few enough to draw each sample; one more each side so lines reach the edges.
@@ -86,8 +91,8 @@ Envelope MinMaxPyramid::query(const SampleStore& s, double t0, double t1, int co
         for (std::size_t i = from; i < to; ++i) {
             e.timeS.push_back(s.time().at(i));
             for (int c = 0; c < 3; ++c) {
-                e.lo[c].push_back(axis[c][i]);
-                e.hi[c].push_back(axis[c][i]);
+                e.lo[c].push_back((*axis[c])[i]);
+                e.hi[c].push_back((*axis[c])[i]);
             }
             e.lo[kMagnitude].push_back(magnitude(i));
             e.hi[kMagnitude].push_back(magnitude(i));
@@ -118,8 +123,8 @@ Envelope MinMaxPyramid::query(const SampleStore& s, double t0, double t1, int co
         } else {
             for (std::size_t i = from; i < to; ++i) {
                 for (int c = 0; c < 3; ++c) {
-                    lo[c] = std::min(lo[c], axis[c][i]);
-                    hi[c] = std::max(hi[c], axis[c][i]);
+                    lo[c] = std::min(lo[c], (*axis[c])[i]);
+                    hi[c] = std::max(hi[c], (*axis[c])[i]);
                 }
                 const float m = magnitude(i);
                 lo[kMagnitude] = std::min(lo[kMagnitude], m);

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "accelcal/sample_store.h"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+
+#include "huge_pages.h"
 
 namespace accelcal {
 
@@ -82,9 +82,9 @@ void SampleStore::append(const SampleChunk& c) {
         if (clockRuns_.empty() || clockRuns_.back().writeOffsetS != run.writeOffsetS)
             clockRuns_.push_back({x_.size() + run.first, run.writeOffsetS});
     time_.append(c.timeS.data(), c.size());
-    x_.insert(x_.end(), c.x.begin(), c.x.end());
-    y_.insert(y_.end(), c.y.begin(), c.y.end());
-    z_.insert(z_.end(), c.z.begin(), c.z.end());
+    x_.append(c.x.data(), c.size());
+    y_.append(c.y.data(), c.size());
+    z_.append(c.z.data(), c.size());
     if (!c.temperatureC.empty()) {
         for (float t : c.temperatureC)
             temperatureCentiC_.push_back(
@@ -92,34 +92,17 @@ void SampleStore::append(const SampleChunk& c) {
     }
 }
 
-namespace {
-// Large stores in 2 MB pages where the system allows it (THP "madvise"): a week at
-// 100 Hz is then a few hundred page faults instead of a quarter of a million, which
-// on a virtual machine is most of the time spent loading.
-template <typename T>
-void adviseHugePages(const std::vector<T>& v) {
-    constexpr std::uintptr_t kHuge = 2 << 20;
-    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
-    const std::uintptr_t end = (begin + v.capacity() * sizeof(T)) & ~(kHuge - 1);
-    if (end > first) ::madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE);
-}
-}  // namespace
-
 void SampleStore::reserve(std::size_t n, bool withTemperature) {
     x_.reserve(n);
     y_.reserve(n);
     z_.reserve(n);
     if (withTemperature) temperatureCentiC_.reserve(n);
-    adviseHugePages(x_);
-    adviseHugePages(y_);
-    adviseHugePages(z_);
     adviseHugePages(temperatureCentiC_);
 }
 
 std::size_t SampleStore::bytes() const {
-    return (x_.size() + y_.size() + z_.size()) * sizeof(float) +
-           temperatureCentiC_.size() * sizeof(std::int16_t) + time_.bytes();
+    return x_.bytes() + y_.bytes() + z_.bytes() + temperatureCentiC_.size() * sizeof(std::int16_t) +
+           time_.bytes();
 }
 
 namespace {
@@ -140,12 +123,12 @@ public:
         c.reserve(n, store_.hasTemperature());
         c.timeS.resize(n);
         store_.time().fill(next_, n, c.timeS.data());
-        c.x.assign(store_.x().begin() + static_cast<std::ptrdiff_t>(next_),
-                   store_.x().begin() + static_cast<std::ptrdiff_t>(next_ + n));
-        c.y.assign(store_.y().begin() + static_cast<std::ptrdiff_t>(next_),
-                   store_.y().begin() + static_cast<std::ptrdiff_t>(next_ + n));
-        c.z.assign(store_.z().begin() + static_cast<std::ptrdiff_t>(next_),
-                   store_.z().begin() + static_cast<std::ptrdiff_t>(next_ + n));
+        c.x.resize(n);
+        c.y.resize(n);
+        c.z.resize(n);
+        store_.x().copy(next_, n, c.x.data());
+        store_.y().copy(next_, n, c.y.data());
+        store_.z().copy(next_, n, c.z.data());
         if (store_.hasTemperature())
             for (std::size_t i = next_; i < next_ + n; ++i)
                 c.temperatureC.push_back(store_.temperatureC(i));

@@ -3,7 +3,10 @@
 // overview pyramid, and loading in one pass.
 #include <QtTest>
 
+#include <bit>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <random>
 
 #include "accelcal/error.h"
@@ -120,8 +123,116 @@ private slots:
                  2 * loaded->features.windows.size());
         qInfo("12 h at 25 Hz: %.1f MB in memory (%zu time runs)", loaded->bytes() / 1e6,
               loaded->store.time().runs());
-        QVERIFY(loaded->bytes() <
-                16 * loaded->store.size() + 1000000);  // 12 B of samples, 2 of temperature
+        // 6 B of codes (.cwa counts), 2 of temperature.
+        QVERIFY(loaded->bytes() < 9 * loaded->store.size() + 1000000);
+    }
+
+    // Values as each source makes them, appended in uneven pieces, come back bit for bit;
+    // pages whose values are 16-bit codes times a step are held in 2 bytes a value.
+    void aColumnGivesBackEveryValueBitForBit() {
+        std::mt19937 rng(7);
+        std::uniform_int_distribution<int> counts10(-512, 511), counts12(-2048, 2047),
+            counts16(-32767, 32767);
+        std::normal_distribution<double> g(0, 1.5);
+        struct Case {
+            const char* what;
+            std::function<float(std::size_t)> value;
+            double packed;  // the fraction of pages expected as codes
+        };
+        const Case cases[] = {
+            {".cwa packed: 10 bits shifted, / 256",
+             [&](std::size_t) { return float(counts10(rng) * 4) * (1.0f / 256.0f); }, 1.0},
+            {".gt3x: / 341, rounded to 1/1000 g",
+             [&](std::size_t) {
+                 return float(std::round(counts12(rng) / 341.0 * 1000.0) / 1000.0);
+             },
+             1.0},
+            {"CSV: 4 decimals parsed",
+             [&](std::size_t) {
+                 char text[32];
+                 std::snprintf(text, sizeof text, "%.4f", std::clamp(g(rng), -3.0, 3.0));
+                 return float(std::strtod(text, nullptr));
+             },
+             1.0},
+            {".cwa AX6: 16 bits / 4096", [&](std::size_t) { return float(counts16(rng)) / 4096; },
+             1.0},
+            {"any float", [&](std::size_t) { return float(g(rng)); }, 0.0},
+            // A NaN and 300 g fit no step: their pages (2 of 10) are kept as float32.
+            {"counts with a -0, a NaN and 300 g",
+             [&](std::size_t i) {
+                 return i == 5000    ? -0.0f
+                        : i == 9000  ? std::nanf("")
+                        : i == 20000 ? 300.0f
+                                     : float(counts12(rng)) / 256;
+             },
+             0.8},
+        };
+        constexpr std::size_t kN = 10 * SampleColumn::kPageSamples + 123;
+        for (const Case& c : cases) {
+            std::vector<float> values(kN);
+            for (std::size_t i = 0; i < kN; ++i)
+                values[i] = c.value(i);
+            SampleColumn column;
+            for (std::size_t at = 0, piece = 1; at < kN; at += piece, piece = piece * 3 + 1)
+                column.append(values.data() + at, std::min(piece, kN - at));
+            QCOMPARE(column.size(), kN);
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < kN; ++i)
+                differ += std::bit_cast<std::uint32_t>(column[i]) !=
+                          std::bit_cast<std::uint32_t>(values[i]);
+            std::vector<float> copied(kN - 1001);
+            column.copy(1001, copied.size(), copied.data());
+            for (std::size_t i = 0; i < copied.size(); ++i)
+                differ += std::bit_cast<std::uint32_t>(copied[i]) !=
+                          std::bit_cast<std::uint32_t>(values[1001 + i]);
+            qInfo("%s: %.0f %% of pages as codes, %.2f bytes a value", c.what,
+                  100 * column.packedFraction(), double(column.bytes()) / kN);
+            QCOMPARE(differ, std::size_t(0));
+            QCOMPARE(column.packedFraction(), c.packed);
+        }
+    }
+
+    // Each real recording's samples, held in a store, are those its reader gave, bit for
+    // bit; the devices' counts take 2 bytes a value.
+    void realRecordingsAreHeldExactly() {
+        struct Case {
+            const char* file;
+            double packed;  // at least this fraction of pages as codes
+        };
+        // GENEActiv's values are (count * 100 - offset) / gain, on no fixed step; the
+        // GGIR CSV has 6 decimals and more than 16 bits of them.
+        const Case cases[] = {
+            {"cwa/ax3_testfile.cwa", 1.0},
+            {"cwa/ax6_testfile.cwa", 1.0},
+            {"gt3x/GGIR_actigraph_testfile.gt3x", 1.0},
+            {"gt3x/pygt3x_neo_v1.gt3x", 1.0},
+            {"actigraph_csv/pygt3x_neo.csv", 1.0},
+            {"geneactiv/GENEActiv_testfile.bin", 0.0},
+            {"csv/GGIR_ax3_testfile_unix_timestamps.csv", 0.0},
+        };
+        for (const Case& c : cases) {
+            ACCELCAL_SHARED_FILE(path, std::string("data/") + c.file);
+            const test::Recording r = test::readAllSamples(path);
+            SampleStore store;
+            store.append(r.samples);
+            const std::size_t n = r.samples.size();
+            QCOMPARE(store.size(), n);
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < n; ++i)
+                differ += std::bit_cast<std::uint32_t>(store.x()[i]) !=
+                              std::bit_cast<std::uint32_t>(r.samples.x[i]) ||
+                          std::bit_cast<std::uint32_t>(store.y()[i]) !=
+                              std::bit_cast<std::uint32_t>(r.samples.y[i]) ||
+                          std::bit_cast<std::uint32_t>(store.z()[i]) !=
+                              std::bit_cast<std::uint32_t>(r.samples.z[i]);
+            const double packed = std::min({store.x().packedFraction(), store.y().packedFraction(),
+                                            store.z().packedFraction()});
+            qInfo("%s: %zu samples, %.0f %% of pages as codes, x y z in %.2f bytes a sample",
+                  c.file, n, 100 * packed,
+                  double(store.x().bytes() + store.y().bytes() + store.z().bytes()) / n);
+            QCOMPARE(differ, std::size_t(0));
+            QVERIFY2(packed >= c.packed, c.file);
+        }
     }
 
     void overviewKeepsEverySpike() {

@@ -39,7 +39,8 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
                                                const Progress& progress = {},
                                                std::uint64_t memoryBudgetBytes = 0);
 
-/// What holding n samples takes, with the overview and the features (bytes).
+/// What holding n samples takes at most, with the overview and the features (bytes): the
+/// values as float32, as values on no 16-bit step are held.
 std::uint64_t bytesToHold(std::uint64_t samples, bool withTemperature);
 
 /// Window features of a loaded recording with other options (from memory, no file).

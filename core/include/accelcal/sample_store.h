@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A recording held in memory for the desktop application: x, y, z as float32, the
-// temperature in hundredths of a degree (int16), and the times compressed into runs of
-// evenly spaced samples. A week at 100 Hz (60M samples) takes about 0.85 GB. It replays
-// as a SampleReader, so features can be recomputed without reading the file again.
+// A recording held in memory for the desktop application: x, y, z as the devices' own
+// 16-bit codes where the values are (sample_column.h), else float32; the temperature in
+// hundredths of a degree (int16); the times compressed into runs of evenly spaced
+// samples. A week of .cwa at 100 Hz (60M samples) takes about 0.48 GB, 0.85 GB as
+// float32. It replays as a SampleReader, so features can be recomputed without reading
+// the file again.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "accelcal/recording.h"
+#include "accelcal/sample_column.h"
 
 namespace accelcal {
 
@@ -59,9 +62,9 @@ public:
     std::size_t size() const { return x_.size(); }
     bool hasTemperature() const { return !temperatureCentiC_.empty(); }
     const TimeAxis& time() const { return time_; }
-    const std::vector<float>& x() const { return x_; }
-    const std::vector<float>& y() const { return y_; }
-    const std::vector<float>& z() const { return z_; }
+    const SampleColumn& x() const { return x_; }
+    const SampleColumn& y() const { return y_; }
+    const SampleColumn& z() const { return z_; }
     float temperatureC(std::size_t i) const { return temperatureCentiC_[i] * 0.01f; }
     std::size_t bytes() const;  // of the samples held
 
@@ -70,7 +73,7 @@ public:
 
 private:
     TimeAxis time_;
-    std::vector<float> x_, y_, z_;
+    SampleColumn x_, y_, z_;
     std::vector<SampleChunk::ClockRun> clockRuns_;  // first: the store's sample index
     std::vector<std::int16_t> temperatureCentiC_;
 };

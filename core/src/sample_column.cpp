@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "accelcal/sample_column.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+#include "huge_pages.h"
+
+namespace accelcal {
+namespace {
+
+// The steps a page is tried with, the commonest first: .cwa's 1/256 g, ActiLife's
+// 1/1000 g, 4 decimals, the finer powers of two of 16-bit sensors at higher ranges, and
+// coarser ones. Each with its inverse, exact, so that finding a code is a product.
+struct Step {
+    double stepG, perG;
+};
+constexpr Step kSteps[] = {
+    {1.0 / 256, 256},     {1e-3, 1e3},        {1e-4, 1e4},
+    {1.0 / 512, 512},     {1.0 / 1024, 1024}, {1.0 / 2048, 2048},
+    {1.0 / 4096, 4096},   {1.0 / 8192, 8192}, {1.0 / 16384, 16384},
+    {1.0 / 32768, 32768}, {1.0 / 128, 128},   {1.0 / 64, 64},
+    {1e-2, 1e2},          {1e-1, 1e1},        {1, 1},
+};
+
+// -0, which printf-style writers give small negatives ("-0.0000"), has a code of its own.
+constexpr std::int16_t kNegativeZero = -32768;
+
+float decode(std::int16_t code, double stepG) {
+    return code == kNegativeZero ? -0.0f : static_cast<float>(code * stepG);
+}
+
+// Every value is exactly decode(code, step) for a 16-bit code, compared bit for bit (a
+// NaN, or a value off the step or out of range, fits none).
+bool fits(const float* v, std::size_t n, const Step& s, std::int16_t* codes) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const double code = std::nearbyint(static_cast<double>(v[i]) * s.perG);
+        if (!(std::fabs(code) <= 32767)) return false;
+        codes[i] =
+            std::signbit(v[i]) && code == 0 ? kNegativeZero : static_cast<std::int16_t>(code);
+        if (std::bit_cast<std::uint32_t>(decode(codes[i], s.stepG)) !=
+            std::bit_cast<std::uint32_t>(v[i]))
+            return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+void SampleColumn::append(const float* values, std::size_t n) {
+    while (n > 0) {
+        const std::size_t take = std::min(n, kPageSamples - pending_.size());
+        pending_.insert(pending_.end(), values, values + take);
+        values += take;
+        n -= take;
+        if (pending_.size() == kPageSamples) sealPage();
+    }
+}
+
+void SampleColumn::sealPage() {
+    const std::size_t at = codes_.size();
+    codes_.resize(at + kPageSamples);
+    std::int16_t* codes = codes_.data() + at;
+    constexpr std::size_t kStepCount = std::size(kSteps);
+    for (std::size_t k = 0; k < kStepCount; ++k) {
+        const std::size_t s = (lastStep_ + k) % kStepCount;
+        if (fits(pending_.data(), kPageSamples, kSteps[s], codes)) {
+            pages_.push_back({kSteps[s].stepG, at});
+            lastStep_ = s;
+            pending_.clear();
+            return;
+        }
+    }
+    codes_.resize(at);
+    pages_.push_back({0, floats_.size()});
+    floats_.insert(floats_.end(), pending_.begin(), pending_.end());
+    pending_.clear();
+}
+
+void SampleColumn::reserve(std::size_t n) {
+    codes_.reserve(n);
+    floats_.reserve(n);  // a recording whose values fit no step
+    pages_.reserve(n / kPageSamples + 1);
+    pending_.reserve(kPageSamples);
+    adviseHugePages(codes_);
+    adviseHugePages(floats_);
+}
+
+float SampleColumn::operator[](std::size_t i) const {
+    const std::size_t page = i / kPageSamples, k = i % kPageSamples;
+    if (page == pages_.size()) return pending_[k];
+    const Page& p = pages_[page];
+    return p.stepG ? decode(codes_[p.at + k], p.stepG) : floats_[p.at + k];
+}
+
+void SampleColumn::copy(std::size_t from, std::size_t n, float* out) const {
+    while (n > 0) {
+        const std::size_t page = from / kPageSamples, k = from % kPageSamples;
+        const std::size_t take = std::min(n, kPageSamples - k);
+        if (page == pages_.size()) {
+            std::memcpy(out, pending_.data() + k, take * sizeof(float));
+        } else if (const Page& p = pages_[page]; p.stepG) {
+            const std::int16_t* codes = codes_.data() + p.at + k;
+            for (std::size_t i = 0; i < take; ++i)
+                out[i] = decode(codes[i], p.stepG);
+        } else {
+            std::memcpy(out, floats_.data() + p.at + k, take * sizeof(float));
+        }
+        out += take;
+        from += take;
+        n -= take;
+    }
+}
+
+std::size_t SampleColumn::bytes() const {
+    return codes_.size() * sizeof(std::int16_t) + floats_.size() * sizeof(float) +
+           pending_.size() * sizeof(float) + pages_.size() * sizeof(Page);
+}
+
+double SampleColumn::packedFraction() const {
+    return pages_.empty() ? 0.0
+                          : static_cast<double>(codes_.size()) /
+                                static_cast<double>(pages_.size() * kPageSamples);
+}
+
+}  // namespace accelcal
