@@ -154,6 +154,7 @@ void MainWindow::buildLayout() {
     QDockWidget* residualDock =
         dock(tr("Residuals"), "residuals", residuals_, Qt::RightDockWidgetArea);
     tabifyDockWidget(sphereDock, residualDock);
+    connect(residualDock, &QDockWidget::visibilityChanged, residuals_, &ResidualPlot::setOnScreen);
     sphereDock->raise();
     auto* resultsScroll = new QScrollArea;
     resultsScroll->setWidget(results_);

@@ -51,9 +51,9 @@ ResidualPlot::ResidualPlot(Session* session, QWidget* parent) : QWidget(parent),
         s->attachAxis(yAxis_);
     }
     layout->addWidget(view_, 1);
-    connect(session_, &Session::selectionChanged, this, &ResidualPlot::rebuild);
-    connect(session_, &Session::calibrationChanged, this, &ResidualPlot::rebuild);
-    connect(session_, &Session::recordingChanged, this, &ResidualPlot::rebuild);
+    connect(session_, &Session::selectionChanged, this, &ResidualPlot::rebuildWhenShown);
+    connect(session_, &Session::calibrationChanged, this, &ResidualPlot::rebuildWhenShown);
+    connect(session_, &Session::recordingChanged, this, &ResidualPlot::rebuildWhenShown);
     rebuild();
 }
 
@@ -71,7 +71,25 @@ QString ResidualPlot::title() const {
     return view_->chart()->title();
 }
 
+void ResidualPlot::rebuildWhenShown() {
+    if (onScreen())
+        rebuild();
+    else
+        stale_ = true;
+}
+
+void ResidualPlot::setOnScreen(bool onScreen) {
+    onScreen_ = onScreen;
+    if (stale_ && this->onScreen()) rebuild();
+}
+
+void ResidualPlot::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    if (stale_ && onScreen()) rebuild();
+}
+
 void ResidualPlot::rebuild() {
+    stale_ = false;
     QList<QPointF> before, after;
     const auto recording = session_->recording();
     const bool byTemperature =

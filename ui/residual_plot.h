@@ -30,10 +30,23 @@ public:
 
     static constexpr int kMostPoints = 4000;
 
+    /// Whether it is on screen: a dock's tab behind another keeps its widgets "visible",
+    /// so the window tells (QDockWidget::visibilityChanged).
+    bool onScreen() const { return onScreen_ && isVisible(); }
+
 public slots:
     void rebuild();
+    void setOnScreen(bool onScreen);
+
+protected:
+    void showEvent(QShowEvent* event) override;
 
 private:
+    // Rebuilt now when on screen, else when next shown: behind the sphere's tab, its
+    // markers took most of a threshold drag's frame.
+    void rebuildWhenShown();
+    bool onScreen_ = true;
+    bool stale_ = false;
     Session* session_;
     QChartView* view_;
     QComboBox* againstBox_;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QTableWidget>
@@ -67,6 +68,14 @@ class CalibrationGuiTest : public QObject {
             QTest::qWait(10);
         QTest::qWait(50);
         return !session()->busy();
+    }
+
+    // Brings the tab of w's dock to the front, as a click on the tab does.
+    static void showDockOf(QWidget* w) {
+        auto* dock = qobject_cast<QDockWidget*>(w->parentWidget());
+        QVERIFY(dock);
+        dock->raise();
+        QCoreApplication::processEvents();
     }
 
 private slots:
@@ -318,6 +327,7 @@ private slots:
     // fit flattens what the temperature drift and the offsets put there.
     void theResidualViewShowsBeforeAndAfter() {
         ResidualPlot* r = window_->residuals();
+        showDockOf(r);  // its tab, behind the sphere's
         const int still = static_cast<int>(session()->still().windows.size());
         QVERIFY(r->pointCount(false) > 0 && r->pointCount(false) <= ResidualPlot::kMostPoints);
         QCOMPARE(r->pointCount(true), r->pointCount(false));
@@ -338,6 +348,32 @@ private slots:
         r->setAgainst(ResidualPlot::Against::Time);
         QCOMPARE(r->pointCount(true), r->pointCount(false));
         r->setAgainst(ResidualPlot::Against::Temperature);
+        showDockOf(window_->sphere());
+    }
+
+    // Hidden behind the sphere's tab, the residual view is not rebuilt at each threshold
+    // step (its markers took most of a drag's frame); shown, it has the selection of the
+    // moment, and while shown it follows each step.
+    void aHiddenResidualViewCatchesUpWhenShown() {
+        ResidualPlot* r = window_->residuals();
+        showDockOf(window_->sphere());
+        QVERIFY(!r->onScreen());
+        const double thresholdMg = session()->stillness().sdThresholdG * 1000;
+        const int before = r->pointCount(false);
+        session()->setThresholdMg(thresholdMg / 3);
+        QCOMPARE(r->pointCount(false), before);  // not rebuilt while hidden
+        showDockOf(r);
+        QVERIFY(r->onScreen());
+        const int shown = r->pointCount(false);
+        r->rebuild();
+        QCOMPARE(shown, r->pointCount(false));  // what a rebuild now gives
+        QVERIFY(shown != before);               // the stricter threshold's windows
+        session()->setThresholdMg(thresholdMg);
+        QCOMPARE(r->pointCount(false), before);  // shown: rebuilt at once
+        showDockOf(window_->sphere());
+        session()->calibrate();  // the tests after need a result of these settings
+        QVERIFY(waitIdle());
+        QVERIFY(!session()->resultStale());
     }
 
     // A 25 mg miscalibration is about 3 px at true scale: the residuals x20 show it.
