@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "accelcal/readers.h"
+#include "run_in_pieces.h"
+
 namespace accelcal {
 
 void MinMaxPyramid::build(const SampleStore& s) {
@@ -18,25 +21,33 @@ void MinMaxPyramid::build(const SampleStore& s) {
         base.hi[c].resize(buckets);
     }
     const SampleColumn* axis[3] = {&s.x(), &s.y(), &s.z()};
-    float values[3][kBaseBucket];
-    for (std::size_t b = 0; b < buckets; ++b) {
-        const std::size_t from = b * kBaseBucket, count = std::min(n, from + kBaseBucket) - from;
-        for (int c = 0; c < 3; ++c) {
-            axis[c]->copy(from, count, values[c]);
-            const auto [lo, hi] = std::minmax_element(values[c], values[c] + count);
-            base.lo[c][b] = *lo;
-            base.hi[c][b] = *hi;
+    // The base level in pieces at once: the load that came before kept one core busy.
+    constexpr std::size_t kFewestBucketsAPiece = 16384;  // a thread for fewer costs more
+    const std::size_t pieces = std::min<std::size_t>(static_cast<std::size_t>(readThreads(0)),
+                                                     1 + buckets / kFewestBucketsAPiece);
+    runInPieces(pieces, [&](std::size_t k) {
+        float values[3][kBaseBucket];
+        for (std::size_t b = buckets * k / pieces; b < buckets * (k + 1) / pieces; ++b) {
+            const std::size_t from = b * kBaseBucket,
+                              count = std::min(n, from + kBaseBucket) - from;
+            for (int c = 0; c < 3; ++c) {
+                axis[c]->copy(from, count, values[c]);
+                const auto [lo, hi] = std::minmax_element(values[c], values[c] + count);
+                base.lo[c][b] = *lo;
+                base.hi[c][b] = *hi;
+            }
+            float mlo = 1e30f, mhi = -1e30f;
+            for (std::size_t i = 0; i < count; ++i) {
+                const float m =
+                    std::sqrt(values[0][i] * values[0][i] + values[1][i] * values[1][i] +
+                              values[2][i] * values[2][i]);
+                mlo = std::min(mlo, m);
+                mhi = std::max(mhi, m);
+            }
+            base.lo[kMagnitude][b] = mlo;
+            base.hi[kMagnitude][b] = mhi;
         }
-        float mlo = 1e30f, mhi = -1e30f;
-        for (std::size_t i = 0; i < count; ++i) {
-            const float m = std::sqrt(values[0][i] * values[0][i] + values[1][i] * values[1][i] +
-                                      values[2][i] * values[2][i]);
-            mlo = std::min(mlo, m);
-            mhi = std::max(mhi, m);
-        }
-        base.lo[kMagnitude][b] = mlo;
-        base.hi[kMagnitude][b] = mhi;
-    }
+    });
     levels_.push_back(std::move(base));
     // Each level up merges four buckets of the one below, to a few hundred buckets.
     while (levels_.back().lo[0].size() > 512) {

@@ -33,18 +33,23 @@ float decode(std::int16_t code, double stepG) {
 }
 
 // Every value is exactly decode(code, step) for a 16-bit code, compared bit for bit (a
-// NaN, or a value off the step or out of range, fits none).
+// NaN, or a value off the step or out of range, fits none). Branch-light, as it runs on
+// every sample loaded; a step that fails is given up within 64 values.
 bool fits(const float* v, std::size_t n, const Step& s, std::int16_t* codes) {
+    // Adding and taking away 1.5 * 2^52 rounds to the nearest integer, ties to even as
+    // nearbyint does (exact below 2^51; larger values fail the range test).
+    constexpr double kRound = 6755399441055744.0;
+    bool all = true;
     for (std::size_t i = 0; i < n; ++i) {
-        const double code = std::nearbyint(static_cast<double>(v[i]) * s.perG);
-        if (!(std::fabs(code) <= 32767)) return false;
-        codes[i] =
-            std::signbit(v[i]) && code == 0 ? kNegativeZero : static_cast<std::int16_t>(code);
-        if (std::bit_cast<std::uint32_t>(decode(codes[i], s.stepG)) !=
-            std::bit_cast<std::uint32_t>(v[i]))
-            return false;
+        const double code = (static_cast<double>(v[i]) * s.perG + kRound) - kRound;
+        const bool inRange = std::fabs(code) <= 32767;  // false for a NaN
+        const auto c = static_cast<std::int16_t>(inRange ? code : 0);
+        codes[i] = std::signbit(v[i]) && c == 0 ? kNegativeZero : c;
+        all &= inRange && std::bit_cast<std::uint32_t>(decode(codes[i], s.stepG)) ==
+                              std::bit_cast<std::uint32_t>(v[i]);
+        if (i % 64 == 63 && !all) return false;
     }
-    return true;
+    return all;
 }
 
 }  // namespace
