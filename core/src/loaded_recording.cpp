@@ -41,6 +41,7 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
     const bool temperature = reader->info().hasTemperature;
     auto loaded = std::make_shared<LoadedRecording>();
     loaded->store = SampleStore(timeToleranceFor(reader->info()));
+    if (reader->info().countCoding) loaded->store.declare(*reader->info().countCoding);
     loaded->identity = identifyInput(path);
     if (const std::uint64_t n = reader->estimatedSamples()) {
         if (bytesToHold(n, temperature) > budgetBytes)

@@ -11,9 +11,10 @@
 namespace accelcal {
 namespace {
 
-// The steps a page is tried with, the commonest first: .cwa's 1/256 g, ActiLife's
-// 1/1000 g, 4 decimals, the finer powers of two of 16-bit sensors at higher ranges, and
-// coarser ones. Each with its inverse, exact, so that finding a code is a product.
+// The steps a page is tried with after the reader's own coding, the commonest first:
+// .cwa's 1/256 g, ActiLife's 1/1000 g, 4 decimals, the finer powers of two of 16-bit
+// sensors at higher ranges, and coarser ones. Each with its inverse, exact, so that
+// finding a code is a product.
 struct Step {
     double stepG, perG;
 };
@@ -28,24 +29,26 @@ constexpr Step kSteps[] = {
 // -0, which printf-style writers give small negatives ("-0.0000"), has a code of its own.
 constexpr std::int16_t kNegativeZero = -32768;
 
-float decode(std::int16_t code, double stepG) {
-    return code == kNegativeZero ? -0.0f : static_cast<float>(code * stepG);
+// A step's coding is (code * step - 0) / 1: the same float as code * step.
+float decode(std::int16_t code, double mul, double sub, double div) {
+    return code == kNegativeZero ? -0.0f : static_cast<float>((code * mul - sub) / div);
 }
 
-// Every value is exactly decode(code, step) for a 16-bit code, compared bit for bit (a
-// NaN, or a value off the step or out of range, fits none). Branch-light, as it runs on
-// every sample loaded; a step that fails is given up within 64 values.
-bool fits(const float* v, std::size_t n, const Step& s, std::int16_t* codes) {
+// Every value is exactly decode(code) for a 16-bit code, compared bit for bit (a NaN, or
+// a value off the coding or out of range, fits none). Branch-light, as it runs on every
+// sample loaded; a coding that fails is given up within 64 values.
+bool fits(const float* v, std::size_t n, double mul, double sub, double div, double perMul,
+          std::int16_t* codes) {
     // Adding and taking away 1.5 * 2^52 rounds to the nearest integer, ties to even as
     // nearbyint does (exact below 2^51; larger values fail the range test).
     constexpr double kRound = 6755399441055744.0;
     bool all = true;
     for (std::size_t i = 0; i < n; ++i) {
-        const double code = (static_cast<double>(v[i]) * s.perG + kRound) - kRound;
+        const double code = ((v[i] * div + sub) * perMul + kRound) - kRound;
         const bool inRange = std::fabs(code) <= 32767;  // false for a NaN
         const auto c = static_cast<std::int16_t>(inRange ? code : 0);
-        codes[i] = std::signbit(v[i]) && c == 0 ? kNegativeZero : c;
-        all &= inRange && std::bit_cast<std::uint32_t>(decode(codes[i], s.stepG)) ==
+        codes[i] = v[i] == 0 && std::signbit(v[i]) ? kNegativeZero : c;  // -0 itself
+        all &= inRange && std::bit_cast<std::uint32_t>(decode(codes[i], mul, sub, div)) ==
                               std::bit_cast<std::uint32_t>(v[i]);
         if (i % 64 == 63 && !all) return false;
     }
@@ -53,6 +56,18 @@ bool fits(const float* v, std::size_t n, const Step& s, std::int16_t* codes) {
 }
 
 }  // namespace
+
+SampleColumn::SampleColumn() {
+    for (const Step& s : kSteps)
+        codings_.push_back({s.stepG, 0, 1, s.perG});
+}
+
+void SampleColumn::declare(const CountCoding& c) {
+    if (!pages_.empty() || !pending_.empty() || !(c.countScale != 0) || !(c.divisor != 0))
+        return;  // a coding once values are held would renumber their pages'
+    codings_.insert(codings_.begin(), Coding{c.countScale, c.offset, c.divisor, 1 / c.countScale});
+    lastCoding_ = 0;
+}
 
 void SampleColumn::append(const float* values, std::size_t n) {
     while (n > 0) {
@@ -67,26 +82,26 @@ void SampleColumn::append(const float* values, std::size_t n) {
 void SampleColumn::sealPage() {
     const std::size_t at = codes_.size();
     codes_.resize(at + kPageSamples);
-    std::int16_t* codes = codes_.data() + at;
-    constexpr std::size_t kStepCount = std::size(kSteps);
-    for (std::size_t k = 0; k < kStepCount; ++k) {
-        const std::size_t s = (lastStep_ + k) % kStepCount;
-        if (fits(pending_.data(), kPageSamples, kSteps[s], codes)) {
-            pages_.push_back({kSteps[s].stepG, at});
-            lastStep_ = s;
+    for (std::size_t k = 0; k < codings_.size(); ++k) {
+        const std::size_t i = (lastCoding_ + k) % codings_.size();
+        const Coding& c = codings_[i];
+        if (fits(pending_.data(), kPageSamples, c.mul, c.sub, c.div, c.perMul,
+                 codes_.data() + at)) {
+            pages_.push_back({at, static_cast<int>(i)});
+            lastCoding_ = i;
             pending_.clear();
             return;
         }
     }
     codes_.resize(at);
-    pages_.push_back({0, floats_.size()});
+    pages_.push_back({floats_.size(), -1});
     floats_.insert(floats_.end(), pending_.begin(), pending_.end());
     pending_.clear();
 }
 
 void SampleColumn::reserve(std::size_t n) {
     codes_.reserve(n);
-    floats_.reserve(n);  // a recording whose values fit no step
+    floats_.reserve(n);  // a recording whose values fit no coding
     pages_.reserve(n / kPageSamples + 1);
     pending_.reserve(kPageSamples);
     adviseHugePages(codes_);
@@ -97,7 +112,9 @@ float SampleColumn::operator[](std::size_t i) const {
     const std::size_t page = i / kPageSamples, k = i % kPageSamples;
     if (page == pages_.size()) return pending_[k];
     const Page& p = pages_[page];
-    return p.stepG ? decode(codes_[p.at + k], p.stepG) : floats_[p.at + k];
+    if (p.coding < 0) return floats_[p.at + k];
+    const Coding& c = codings_[static_cast<std::size_t>(p.coding)];
+    return decode(codes_[p.at + k], c.mul, c.sub, c.div);
 }
 
 void SampleColumn::copy(std::size_t from, std::size_t n, float* out) const {
@@ -106,12 +123,18 @@ void SampleColumn::copy(std::size_t from, std::size_t n, float* out) const {
         const std::size_t take = std::min(n, kPageSamples - k);
         if (page == pages_.size()) {
             std::memcpy(out, pending_.data() + k, take * sizeof(float));
-        } else if (const Page& p = pages_[page]; p.stepG) {
-            const std::int16_t* codes = codes_.data() + p.at + k;
-            for (std::size_t i = 0; i < take; ++i)
-                out[i] = decode(codes[i], p.stepG);
-        } else {
+        } else if (const Page& p = pages_[page]; p.coding < 0) {
             std::memcpy(out, floats_.data() + p.at + k, take * sizeof(float));
+        } else {
+            const Coding& c = codings_[static_cast<std::size_t>(p.coding)];
+            const std::int16_t* codes = codes_.data() + p.at + k;
+            if (c.sub == 0 && c.div == 1) {  // a step: a product, without the division
+                for (std::size_t i = 0; i < take; ++i)
+                    out[i] = decode(codes[i], c.mul, 0, 1);
+            } else {
+                for (std::size_t i = 0; i < take; ++i)
+                    out[i] = decode(codes[i], c.mul, c.sub, c.div);
+            }
         }
         out += take;
         from += take;

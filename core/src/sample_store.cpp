@@ -100,6 +100,12 @@ void SampleStore::reserve(std::size_t n, bool withTemperature) {
     adviseHugePages(temperatureCentiC_);
 }
 
+void SampleStore::declare(const std::array<CountCoding, 3>& coding) {
+    x_.declare(coding[0]);
+    y_.declare(coding[1]);
+    z_.declare(coding[2]);
+}
+
 std::size_t SampleStore::bytes() const {
     return x_.bytes() + y_.bytes() + z_.bytes() + temperatureCentiC_.size() * sizeof(std::int16_t) +
            time_.bytes();

@@ -199,21 +199,24 @@ private slots:
             const char* file;
             double packed;  // at least this fraction of pages as codes
         };
-        // GENEActiv's values are (count * 100 - offset) / gain, on no fixed step; the
-        // GGIR CSV has 6 decimals and more than 16 bits of them.
+        // GENEActiv's values are (count * 100 - offset) / gain, on no fixed step: held as
+        // codes by the coding its reader declares. The GGIR CSV has 6 decimals and more
+        // than 16 bits of them.
         const Case cases[] = {
             {"cwa/ax3_testfile.cwa", 1.0},
             {"cwa/ax6_testfile.cwa", 1.0},
             {"gt3x/GGIR_actigraph_testfile.gt3x", 1.0},
             {"gt3x/pygt3x_neo_v1.gt3x", 1.0},
             {"actigraph_csv/pygt3x_neo.csv", 1.0},
-            {"geneactiv/GENEActiv_testfile.bin", 0.0},
+            {"geneactiv/GENEActiv_testfile.bin", 1.0},
+            {"geneactiv/GENEAread_TESTfile.bin", 1.0},
             {"csv/GGIR_ax3_testfile_unix_timestamps.csv", 0.0},
         };
         for (const Case& c : cases) {
             ACCELCAL_SHARED_FILE(path, std::string("data/") + c.file);
             const test::Recording r = test::readAllSamples(path);
             SampleStore store;
+            if (r.info.countCoding) store.declare(*r.info.countCoding);
             store.append(r.samples);
             const std::size_t n = r.samples.size();
             QCOMPARE(store.size(), n);
@@ -233,6 +236,10 @@ private slots:
             QCOMPARE(differ, std::size_t(0));
             QVERIFY2(packed >= c.packed, c.file);
         }
+        // Loading a .bin hands its reader's coding to the store.
+        ACCELCAL_SHARED_FILE(bin, "data/geneactiv/GENEAread_TESTfile.bin");
+        const auto loaded = loadRecording(bin, ReadOptions{}, FeatureOptions{});
+        QCOMPARE(loaded->store.z().packedFraction(), 1.0);
     }
 
     void overviewKeepsEverySpike() {

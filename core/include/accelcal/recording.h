@@ -3,6 +3,7 @@
 // samples, chunk by chunk, so that nothing ever holds a whole week of samples twice.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -20,6 +21,14 @@ enum class TimeFormat {
     IsoDateTime,       // 2019-12-23 21:04:06.690 (or with 'T', with or without a zone)
     ElapsedSeconds,    // 0.00, 0.01, ... from the start of the recording
     Generated,         // the file has no times: start + i / rate
+};
+
+/// How a reader makes an axis's values from the device's counts, where one formula holds
+/// for the whole recording: value = float((count * countScale - offset) / divisor), as
+/// GENEActiv's calibration does. The desktop application then holds the counts
+/// (sample_column.h).
+struct CountCoding {
+    double countScale = 1, offset = 0, divisor = 1;
 };
 
 /// A recording's description: what the file says, and what the reader found.
@@ -51,6 +60,9 @@ struct RecordingInfo {
     char isoSeparator = ' ';  // 'T' or ' ' between date and time (IsoDateTime)
     int valueDecimals = 0;    // decimals of the acceleration as the file writes it (0: binary)
     bool hasTemperature = false;
+    /// x, y, z's counts to values, when the reader says (GENEActiv .bin); others are
+    /// found to be counts times a step where they are.
+    std::optional<std::array<CountCoding, 3>> countCoding;
     std::string units;  // how acceleration was found: "g", "m/s² (converted to g)"
     std::map<std::string, std::string> metadata;  // anything else the header says
     std::vector<std::string> notes;               // things the reader noticed that did not stop it

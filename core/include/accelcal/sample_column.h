@@ -1,21 +1,27 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // One axis of a recording held in memory, in 2 bytes a sample where its values allow.
 // Devices store counts of 10 to 16 bits times a scale (.cwa: 1/256 g; .gt3x: 1/1000 g
-// once rounded as ActiLife does), and text files a fixed number of decimals, so a page
-// of samples whose values are all exactly a 16-bit code times one step is kept as those
-// codes; any other page as float32. Nothing is lost: a value read back is the float that
-// was appended, bit for bit.
+// once rounded as ActiLife does; GENEActiv: its calibration, which the reader declares),
+// and text files a fixed number of decimals, so a page of samples whose values are all
+// exactly one coding of 16-bit codes is kept as those codes; any other page as float32.
+// Nothing is lost: a value read back is the float that was appended, bit for bit.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "accelcal/recording.h"
+
 namespace accelcal {
 
 class SampleColumn {
 public:
     static constexpr std::size_t kPageSamples = 4096;
+
+    SampleColumn();
+    /// The reader's own coding of the counts: tried first, before the steps.
+    void declare(const CountCoding& coding);
 
     void append(const float* values, std::size_t n);
     /// Room for about n samples, so appending never copies; room never used is never
@@ -32,17 +38,22 @@ public:
     double packedFraction() const;
 
 private:
+    // value = float((code * mul - sub) / div); perMul: 1 / mul, to find a code.
+    struct Coding {
+        double mul, sub, div, perMul;
+    };
     struct Page {
-        double stepG;    // a value is float(code * stepG); 0: the page is float32
         std::size_t at;  // its first value's index in codes_ or floats_
+        int coding;      // its index in codings_; -1: the page is float32
     };
     void sealPage();  // pending_ becomes a page
 
+    std::vector<Coding> codings_;  // tried in turn for each page: the declared one first
     std::vector<Page> pages_;
     std::vector<std::int16_t> codes_;
     std::vector<float> floats_;
     std::vector<float> pending_;  // the last page, until it is complete
-    std::size_t lastStep_ = 0;    // index in the steps tried: the last page's is tried first
+    std::size_t lastCoding_ = 0;  // the last page's coding: tried first
 };
 
 }  // namespace accelcal

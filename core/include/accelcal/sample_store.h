@@ -58,6 +58,8 @@ public:
     /// Room for about n samples (with temperature or not), so appending never copies;
     /// room left unused is never touched, so it takes no memory.
     void reserve(std::size_t n, bool withTemperature);
+    /// The reader's coding of the counts (RecordingInfo::countCoding), before appending.
+    void declare(const std::array<CountCoding, 3>& coding);
 
     std::size_t size() const { return x_.size(); }
     bool hasTemperature() const { return !temperatureCentiC_.empty(); }

@@ -18,6 +18,8 @@ constexpr std::size_t kHexPerSample = 12;
 // Plausible header values (docs/formats.md 2): gains near 25600, offsets of a few hundred,
 // rates of 10-100 Hz.
 constexpr double kSmallestGain = 100, kLargestOffset = 1e6, kHighestRateHz = 1000;
+// The header's calibration: g = (raw * kRawScale - offset) / gain.
+constexpr double kRawScale = 100;
 
 // "Key:Value" with the value's padding (spaces, NULs) removed; key "" when no colon.
 std::pair<std::string_view, std::string_view> keyValue(std::string_view line) {
@@ -226,6 +228,9 @@ void GeneactivReader::readHeader() {
         gain_[a] = g;
         offset_[a] = o;
     }
+    info_.countCoding = std::array<CountCoding, 3>{};
+    for (int a = 0; a < 3; ++a)
+        (*info_.countCoding)[a] = {kRawScale, offset_[a], gain_[a]};
     if (!number(get("Measurement Frequency"), info_.nominalRateHz) || !(info_.nominalRateHz > 0) ||
         info_.nominalRateHz > kHighestRateHz)
         throw Error(
@@ -306,7 +311,7 @@ bool GeneactivReader::readPage(SampleChunk& chunk) {
             if ((h0 | h1 | h2) < 0) fail("the page's sample data hold a character that is not hex");
             int raw = h0 << 8 | h1 << 4 | h2;
             if (raw >= 2048) raw -= 4096;  // 12-bit two's complement
-            g[a] = static_cast<float>((raw * 100.0 - offset_[a]) / gain_[a]);
+            g[a] = static_cast<float>((raw * kRawScale - offset_[a]) / gain_[a]);
         }
         chunk.timeS.push_back(anchorS_ + static_cast<double>(countedSinceAnchor_ + i) * period);
         chunk.x.push_back(g[0]);
