@@ -125,6 +125,11 @@ int main(int argc, char** argv) {
         "memory once loaded: %.0f MB resident (%.0f MB before; recording %.0f MB for %.1f M "
         "samples)\n",
         rss, rssBefore, recording->bytes() / 1e6, recording->store.size() / 1e6);
+    const SampleStore& store = recording->store;
+    std::printf("  of which x, y, z %.0f MB: %.0f %% of their pages as 16-bit codes\n",
+                (store.x().bytes() + store.y().bytes() + store.z().bytes()) / 1e6,
+                100 * std::min({store.x().packedFraction(), store.y().packedFraction(),
+                                store.z().packedFraction()}));
 
     const double thresholds[] = {8, 10, 13, 16, 20, 25, 11, 14};
     const Stats change = timeEach(40, [&](int i) {
