@@ -40,7 +40,7 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
                                                std::uint64_t memoryBudgetBytes = 0);
 
 /// What holding n samples takes at most, with the overview and the features (bytes): the
-/// values as float32, as values on no 16-bit step are held.
+/// values as float32, as those that fit no 16-bit coding are held (sample_column.h).
 std::uint64_t bytesToHold(std::uint64_t samples, bool withTemperature);
 
 /// Window features of a loaded recording with other options (from memory, no file).
