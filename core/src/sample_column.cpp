@@ -30,25 +30,25 @@ constexpr Step kSteps[] = {
 constexpr std::int16_t kNegativeZero = -32768;
 
 // A step's coding is (code * step - 0) / 1: the same float as code * step.
-float decode(std::int16_t code, double mul, double sub, double div) {
-    return code == kNegativeZero ? -0.0f : static_cast<float>((code * mul - sub) / div);
+float decode(std::int16_t code, const CountCoding& c) {
+    return code == kNegativeZero ? -0.0f : c.valueOf(code);
 }
 
 // Every value is exactly decode(code) for a 16-bit code, compared bit for bit (a NaN, or
 // a value off the coding or out of range, fits none). Branch-light, as it runs on every
 // sample loaded; a coding that fails is given up within 64 values.
-bool fits(const float* v, std::size_t n, double mul, double sub, double div, double perMul,
+bool fits(const float* v, std::size_t n, const CountCoding& coding, double perCount,
           std::int16_t* codes) {
     // Adding and taking away 1.5 * 2^52 rounds to the nearest integer, ties to even as
     // nearbyint does (exact below 2^51; larger values fail the range test).
     constexpr double kRound = 6755399441055744.0;
     bool all = true;
     for (std::size_t i = 0; i < n; ++i) {
-        const double code = ((v[i] * div + sub) * perMul + kRound) - kRound;
+        const double code = ((v[i] * coding.divisor + coding.offset) * perCount + kRound) - kRound;
         const bool inRange = std::fabs(code) <= 32767;  // false for a NaN
         const auto c = static_cast<std::int16_t>(inRange ? code : 0);
         codes[i] = v[i] == 0 && std::signbit(v[i]) ? kNegativeZero : c;  // -0 itself
-        all &= inRange && std::bit_cast<std::uint32_t>(decode(codes[i], mul, sub, div)) ==
+        all &= inRange && std::bit_cast<std::uint32_t>(decode(codes[i], coding)) ==
                               std::bit_cast<std::uint32_t>(v[i]);
         if (i % 64 == 63 && !all) return false;
     }
@@ -59,13 +59,13 @@ bool fits(const float* v, std::size_t n, double mul, double sub, double div, dou
 
 SampleColumn::SampleColumn() {
     for (const Step& s : kSteps)
-        codings_.push_back({s.stepG, 0, 1, s.perG});
+        codings_.push_back({{s.stepG, 0, 1}, s.perG});
 }
 
 void SampleColumn::declare(const CountCoding& c) {
     if (!pages_.empty() || !pending_.empty() || !(c.countScale != 0) || !(c.divisor != 0))
         return;  // a coding once values are held would renumber their pages'
-    codings_.insert(codings_.begin(), Coding{c.countScale, c.offset, c.divisor, 1 / c.countScale});
+    codings_.insert(codings_.begin(), Coding{c, 1 / c.countScale});
     lastCoding_ = 0;
 }
 
@@ -85,8 +85,7 @@ void SampleColumn::sealPage() {
     for (std::size_t k = 0; k < codings_.size(); ++k) {
         const std::size_t i = (lastCoding_ + k) % codings_.size();
         const Coding& c = codings_[i];
-        if (fits(pending_.data(), kPageSamples, c.mul, c.sub, c.div, c.perMul,
-                 codes_.data() + at)) {
+        if (fits(pending_.data(), kPageSamples, c.value, c.perCount, codes_.data() + at)) {
             pages_.push_back({at, static_cast<int>(i)});
             lastCoding_ = i;
             pending_.clear();
@@ -113,8 +112,7 @@ float SampleColumn::operator[](std::size_t i) const {
     if (page == pages_.size()) return pending_[k];
     const Page& p = pages_[page];
     if (p.coding < 0) return floats_[p.at + k];
-    const Coding& c = codings_[static_cast<std::size_t>(p.coding)];
-    return decode(codes_[p.at + k], c.mul, c.sub, c.div);
+    return decode(codes_[p.at + k], codings_[static_cast<std::size_t>(p.coding)].value);
 }
 
 void SampleColumn::copy(std::size_t from, std::size_t n, float* out) const {
@@ -126,14 +124,15 @@ void SampleColumn::copy(std::size_t from, std::size_t n, float* out) const {
         } else if (const Page& p = pages_[page]; p.coding < 0) {
             std::memcpy(out, floats_.data() + p.at + k, take * sizeof(float));
         } else {
-            const Coding& c = codings_[static_cast<std::size_t>(p.coding)];
+            const CountCoding& c = codings_[static_cast<std::size_t>(p.coding)].value;
             const std::int16_t* codes = codes_.data() + p.at + k;
-            if (c.sub == 0 && c.div == 1) {  // a step: a product, without the division
+            if (c.offset == 0 && c.divisor == 1) {  // a step: a product, without the division
+                const CountCoding step{c.countScale, 0, 1};
                 for (std::size_t i = 0; i < take; ++i)
-                    out[i] = decode(codes[i], c.mul, 0, 1);
+                    out[i] = decode(codes[i], step);
             } else {
                 for (std::size_t i = 0; i < take; ++i)
-                    out[i] = decode(codes[i], c.mul, c.sub, c.div);
+                    out[i] = decode(codes[i], c);
             }
         }
         out += take;

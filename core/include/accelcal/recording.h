@@ -24,11 +24,14 @@ enum class TimeFormat {
 };
 
 /// How a reader makes an axis's values from the device's counts, where one formula holds
-/// for the whole recording: value = float((count * countScale - offset) / divisor), as
-/// GENEActiv's calibration does. The desktop application then holds the counts
-/// (sample_column.h).
+/// for the whole recording, as GENEActiv's calibration does. The desktop application then
+/// holds the counts (sample_column.h).
 struct CountCoding {
     double countScale = 1, offset = 0, divisor = 1;
+    /// The reader and the store both compute values here, so they agree bit for bit.
+    float valueOf(double count) const {
+        return static_cast<float>((count * countScale - offset) / divisor);
+    }
 };
 
 /// A recording's description: what the file says, and what the reader found.

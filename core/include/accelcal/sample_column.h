@@ -38,9 +38,10 @@ public:
     double packedFraction() const;
 
 private:
-    // value = float((code * mul - sub) / div); perMul: 1 / mul, to find a code.
+    // perCount: 1 / value.countScale, to find a code.
     struct Coding {
-        double mul, sub, div, perMul;
+        CountCoding value;
+        double perCount;
     };
     struct Page {
         std::size_t at;  // its first value's index in codes_ or floats_

@@ -100,7 +100,7 @@ private:
     text::LineSource lines_;
     RecordingInfo info_;
     std::map<std::string, std::string, std::less<>> header_;
-    double gain_[3] = {1, 1, 1}, offset_[3] = {0, 0, 0};
+    std::array<CountCoding, 3> coding_{};  // x, y, z: the header's gain and offset
     // Sample times count from the first page's time at the nominal rate (page times are
     // rounded to 0.5 or 1 s, so they cannot time samples within a page), re-anchored
     // when a page's time is ahead of the count by more than kReanchorS: a gap.
@@ -225,12 +225,9 @@ void GeneactivReader::readHeader() {
                         std::string("the calibration data for ") + axes[a] + " (gain " +
                             get(std::string(axes[a]) + " gain") + ", offset " +
                             get(std::string(axes[a]) + " offset") + ") are not plausible");
-        gain_[a] = g;
-        offset_[a] = o;
+        coding_[a] = {kRawScale, o, g};
     }
-    info_.countCoding = std::array<CountCoding, 3>{};
-    for (int a = 0; a < 3; ++a)
-        (*info_.countCoding)[a] = {kRawScale, offset_[a], gain_[a]};
+    info_.countCoding = coding_;
     if (!number(get("Measurement Frequency"), info_.nominalRateHz) || !(info_.nominalRateHz > 0) ||
         info_.nominalRateHz > kHighestRateHz)
         throw Error(
@@ -311,7 +308,7 @@ bool GeneactivReader::readPage(SampleChunk& chunk) {
             if ((h0 | h1 | h2) < 0) fail("the page's sample data hold a character that is not hex");
             int raw = h0 << 8 | h1 << 4 | h2;
             if (raw >= 2048) raw -= 4096;  // 12-bit two's complement
-            g[a] = static_cast<float>((raw * kRawScale - offset_[a]) / gain_[a]);
+            g[a] = coding_[a].valueOf(raw);
         }
         chunk.timeS.push_back(anchorS_ + static_cast<double>(countedSinceAnchor_ + i) * period);
         chunk.x.push_back(g[0]);
