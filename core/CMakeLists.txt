@@ -49,6 +49,7 @@ add_library(accelcal_core SHARED
     src/sample_column.cpp
     src/sample_store.cpp
     src/overview.cpp
+    src/load_preview.cpp
     src/loaded_recording.cpp
     src/memory_budget.cpp
     src/result_json.cpp

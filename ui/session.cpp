@@ -15,6 +15,7 @@ namespace accelcal::ui {
 
 Session::Session(QObject* parent) : QObject(parent) {
     connect(&task_, &BackgroundTask::progressed, this, &Session::progressed);
+    connect(&task_, &BackgroundTask::progressed, this, &Session::reportPreview);
     connect(&task_, &BackgroundTask::finished, this, &Session::finishTask);
 }
 
@@ -41,10 +42,25 @@ void Session::open(const QString& path, const ReadOptions& read) {
     const std::string file = path.toStdString();
     const FeatureOptions options = featureOptions_;
     const std::uint64_t budget = memoryBudgetBytes_;
-    task_.start([file, read, options, budget](const Progress& progress) -> std::any {
-        return loadRecording(file, read, options, progress, budget);
+    preview_ = std::make_shared<LoadPreview>();
+    sincePreviewed_.invalidate();
+    task_.start([file, read, options, budget, preview = preview_](const Progress& progress) {
+        return std::any(loadRecording(file, read, options, progress, budget, preview.get()));
     });
     emit busyChanged(true, tr("Reading %1").arg(path));
+}
+
+// Redrawing a preview takes the window's thread a few milliseconds: four times a second
+// shows the trace grow without taking much from the reading.
+constexpr qint64 kPreviewIntervalMs = 250;
+
+void Session::reportPreview(double fraction) {
+    if (job_ != Job::Load || !preview_) return;
+    if (sincePreviewed_.isValid() && sincePreviewed_.elapsed() < kPreviewIntervalMs && fraction < 1)
+        return;
+    if (preview_->snapshot().empty()) return;
+    sincePreviewed_.start();
+    emit previewed();
 }
 
 void Session::setMethod(FitMethod method) {
@@ -205,6 +221,7 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
         }
         emit calibrationChanged();
     } else if (job == Job::Load) {
+        preview_.reset();
         if (ok) {
             recording_ = std::any_cast<std::shared_ptr<LoadedRecording>>(std::move(made));
             path_ = pendingPath_;
@@ -222,8 +239,9 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             emit exclusionsChanged();
             emit selectionChanged();
             emit calibrationChanged();
-        } else if (!cancelled) {
-            emit loadFailed(pendingPath_, error);  // the previous recording stays
+        } else {
+            emit previewed();  // none now: the previous recording stays
+            if (!cancelled) emit loadFailed(pendingPath_, error);
         }
     } else if (job == Job::Export) {
         if (ok) {

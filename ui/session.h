@@ -5,6 +5,7 @@
 // threshold and the guard change the selection at once (it works on windows only).
 #pragma once
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 
@@ -39,6 +40,9 @@ public:
     const QString& path() const { return path_; }
     const FeatureSet& features() const { return state_.features(); }
     bool hasRecording() const { return recording_ != nullptr; }
+    /// The recording being read, as far as it has been read (null when none is).
+    std::shared_ptr<const LoadPreview> loadPreview() const { return preview_; }
+    const QString& loadingPath() const { return pendingPath_; }
 
     // Options.
     const StillnessOptions& stillness() const { return state_.options().stillness; }
@@ -127,6 +131,10 @@ signals:
     void progressed(double fraction, const QString& step);
     void loadFailed(const QString& path, const QString& message);
     void recordingChanged();  // a new recording (and its features)
+    /// More of the recording being read can be drawn (loadPreview()), a few times a
+    /// second. Once more, with no preview, when the reading fails or is cancelled: the
+    /// views go back to the recording open before.
+    void previewed();
     void featuresChanged();   // new window features for the same recording
     void selectionChanged();  // the still windows changed (threshold, guard, features)
     void calibrationChanged();
@@ -138,6 +146,7 @@ signals:
 private:
     void select();
     void finishTask(bool ok, bool cancelled, const QString& error);
+    void reportPreview(double fraction);
     void setStillness(StillnessOptions stillness, bool exclusionsChanged = false);
     void markStale(bool wasStale);
     void judgeFile();
@@ -150,6 +159,8 @@ private:
     QString pendingPath_;
     ReadOptions pendingReadOptions_;
     std::uint64_t memoryBudgetBytes_ = 0;
+    std::shared_ptr<LoadPreview> preview_;  // while a load runs
+    QElapsedTimer sincePreviewed_;
 
     std::shared_ptr<const LoadedRecording> recording_;
     QString path_;

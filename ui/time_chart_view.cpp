@@ -66,7 +66,27 @@ TimeChartView::TimeChartView(Session* session, ViewRange* range, QWidget* parent
 }
 
 void TimeChartView::setShadingVisible(bool visible) {
-    shading_->setVisible(visible);
+    shadingVisible_ = visible;
+    shading_->setVisible(visible && !previewing_);
+}
+
+void TimeChartView::showPreviewSpan(double startS, double endS) {
+    if (!previewing_) {
+        previewing_ = true;
+        shading_->hide();
+        gaps_->hide();
+        exclusions_->hide();
+    }
+    setAxisSpan(startS, endS);
+}
+
+void TimeChartView::endPreview() {
+    if (!previewing_) return;
+    previewing_ = false;
+    shading_->setVisible(shadingVisible_);
+    gaps_->show();
+    exclusions_->show();
+    setAxisSpan(range_->startS(), range_->endS());
 }
 
 int TimeChartView::leftRoomPx() {
@@ -126,17 +146,21 @@ qreal TimeChartView::xAt(double t) const {
     return a.left() + (t - range_->startS()) / range_->spanS() * a.width();
 }
 
-void TimeChartView::applyRange() {
+void TimeChartView::setAxisSpan(double startS, double endS) {
     timeAxis_->setRange(
-        QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::floor(range_->startS() * 1000))),
-        QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::ceil(range_->endS() * 1000))));
+        QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::floor(startS * 1000))),
+        QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(std::ceil(endS * 1000))));
     // Labels as precise as the span needs.
-    const double span = range_->spanS();
+    const double span = endS - startS;
     const QString format = span > 3 * 86400 ? "ddd d MMM hh:mm"
                            : span > 3600    ? "d MMM hh:mm"
                            : span > 60      ? "hh:mm:ss"
                                             : "hh:mm:ss.zzz";
     if (timeAxis_->format() != format) timeAxis_->setFormat(format);
+}
+
+void TimeChartView::applyRange() {
+    setAxisSpan(range_->startS(), range_->endS());
     refreshedWidth_ = plotArea().width();
     refresh();
     shading_->update();
@@ -152,13 +176,13 @@ void TimeChartView::resizeEvent(QResizeEvent* event) {
 
 void TimeChartView::wheelEvent(QWheelEvent* event) {
     const double steps = event->angleDelta().y() / 120.0;
-    if (steps == 0 || !session_->hasRecording()) return;
+    if (steps == 0 || !session_->hasRecording() || previewing_) return;
     range_->zoomAround(timeAt(event->position().x()), std::pow(0.8, steps));
     event->accept();
 }
 
 void TimeChartView::mousePressEvent(QMouseEvent* event) {
-    if (!session_->hasRecording()) return;
+    if (!session_->hasRecording() || previewing_) return;
     if (event->button() == Qt::LeftButton && pressContent(event)) {
         drag_ = Drag::Content;
         return;
@@ -235,7 +259,7 @@ void TimeChartView::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void TimeChartView::mouseDoubleClickEvent(QMouseEvent*) {
-    range_->reset();
+    if (!previewing_) range_->reset();
 }
 
 }  // namespace accelcal::ui

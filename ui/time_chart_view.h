@@ -56,6 +56,12 @@ protected:
     virtual bool releaseContent(QMouseEvent*) { return false; }
     /// Whether to shade the still windows.
     void setShadingVisible(bool visible);
+    /// Shows a recording still being read, over [startS, endS) of its clock, instead of
+    /// the range. The overlays, which belong to the recording open before (if any), are
+    /// hidden, and the mouse's zoom, pan and exclusion are off until endPreview().
+    void showPreviewSpan(double startS, double endS);
+    void endPreview();
+    bool previewing() const { return previewing_; }
     /// Room above the plot area (a legend); the plot area follows.
     void setTopRoomPx(int px);
     void placePlotArea();
@@ -75,6 +81,7 @@ protected:
 
 private:
     void applyRange();
+    void setAxisSpan(double startS, double endS);
 
     QDateTimeAxis* timeAxis_;
     StillShading* shading_;
@@ -87,6 +94,8 @@ private:
     double pressStartS_ = 0, pressEndS_ = 0;
     qreal refreshedWidth_ = -1;  // plot width the series were last built for
     bool refreshPending_ = false;
+    bool shadingVisible_ = true;
+    bool previewing_ = false;
 };
 
 /// Shows sample times (naive seconds on the recording's clock) with their own digits:

@@ -48,6 +48,7 @@ TimePlot::TimePlot(Session* session, ViewRange* range, QWidget* parent)
     chart()->scene()->addItem(trackerText_);
     // cacheChartItems();
     connect(session_, &Session::recordingChanged, this, &TimePlot::refresh);
+    connect(session_, &Session::previewed, this, &TimePlot::refresh);
 }
 
 void TimePlot::setMagnitudeVisible(bool visible) {
@@ -57,8 +58,14 @@ void TimePlot::setMagnitudeVisible(bool visible) {
 }
 
 void TimePlot::refresh() {
+    if (const auto preview = session_->loadPreview()) return drawPreview(preview->snapshot());
+    endPreview();
     const auto recording = session_->recording();
-    if (!recording) return;
+    if (!recording) {
+        for (QLineSeries* s : series_)
+            s->clear();
+        return;
+    }
     const int columns = std::max(50, static_cast<int>(plotArea().width()));
     const Envelope e =
         recording->overview.query(recording->store, range_->startS(), range_->endS(), columns);
@@ -79,6 +86,35 @@ void TimePlot::refresh() {
         }
         series_[c]->replace(points);
     }
+    fitValueAxis(lo, hi);
+}
+
+// The recording being read, over the span it is expected to cover: x, y, z as far as
+// read (the magnitude comes with the overview, once read).
+void TimePlot::drawPreview(const LoadPreview::Snapshot& p) {
+    trackerLine_->hide();
+    trackerText_->hide();
+    if (p.empty()) return;
+    showPreviewSpan(p.firstS, p.expectedEndS);
+    float lo = 1e30f, hi = -1e30f;
+    for (int c = 0; c < 3; ++c) {
+        QList<QPointF> points;
+        points.reserve(static_cast<qsizetype>(2 * p.timeS.size()));
+        for (std::size_t k = 0; k < p.timeS.size(); ++k) {
+            if (!(p.lo[c][k] <= p.hi[c][k])) continue;  // a bucket of NaNs
+            const double ms = p.timeS[k] * 1000;
+            points.append(QPointF(ms, p.lo[c][k]));
+            points.append(QPointF(ms, p.hi[c][k]));
+            lo = std::min(lo, p.lo[c][k]);
+            hi = std::max(hi, p.hi[c][k]);
+        }
+        series_[c]->replace(points);
+    }
+    series_[kMagnitude]->clear();
+    fitValueAxis(lo, hi);
+}
+
+void TimePlot::fitValueAxis(float lo, float hi) {
     if (hi >= lo) {
         // A round step giving a tick every 50-100 px, and the range on whole steps.
         const double span = std::max(0.1, (hi - lo) * 1.1);
@@ -101,7 +137,7 @@ void TimePlot::refresh() {
 bool TimePlot::moveContent(QMouseEvent* event) {
     const auto recording = session_->recording();
     const QRectF a = plotArea();
-    if (!recording || !a.contains(event->pos())) {
+    if (!recording || previewing() || !a.contains(event->pos())) {
         trackerLine_->hide();
         trackerText_->hide();
         return false;

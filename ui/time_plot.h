@@ -32,6 +32,10 @@ protected:
     void leaveEvent(QEvent* event) override;
 
 private:
+    void drawPreview(const LoadPreview::Snapshot& preview);
+    /// A value axis on round steps around [lo, hi] (g).
+    void fitValueAxis(float lo, float hi);
+
     std::array<QLineSeries*, 4> series_{};
     QValueAxis* valueAxis_;
     QGraphicsLineItem* trackerLine_;

@@ -31,8 +31,8 @@ std::uint64_t bytesToHold(std::uint64_t samples, bool withTemperature) {
 
 std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const ReadOptions& read,
                                                const FeatureOptions& featureOptions,
-                                               const Progress& progress,
-                                               std::uint64_t budgetBytes) {
+                                               const Progress& progress, std::uint64_t budgetBytes,
+                                               LoadPreview* preview) {
     if (budgetBytes == 0) {
         const std::uint64_t available = availableMemoryBytes();
         budgetBytes = available == UINT64_MAX ? UINT64_MAX : available / 10 * 9;
@@ -59,6 +59,7 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
         FeatureExtractor extractor(featureOptions, reader->info().nominalRateHz,
                                    reader->info().hasTemperature);
         extractor.reserveFor(reader->estimatedSamples());
+        if (preview) preview->begin(reader->estimatedSamples(), reader->info().nominalRateHz);
         SampleChunk chunk;
         progress.update(0, "reading");
         while (reader->read(chunk)) {
@@ -71,10 +72,12 @@ std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const Re
             loaded->store.append(chunk);
             loaded->store.time().fill(first, chunk.size(), chunk.timeS.data());
             extractor.add(chunk);
+            if (preview) preview->add(chunk, reader->fractionRead());
             progress.checkCancel();
             progress.update(reader->fractionRead(), "reading");
         }
         loaded->features = extractor.finish();
+        if (preview) preview->finish();
     } catch (const Error& e) {
         if (!e.file().empty()) throw;
         throw Error(path, e.where(), e.problem(), e.hint());

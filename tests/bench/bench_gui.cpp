@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmark of the GUI on a simulated week at 100 Hz (.cwa): time from opening to the
-// first plot, memory once loaded, and the time from a threshold change (or a zoom) to
-// repainted plots. Prints figures; asserts nothing about time.
+// first plot (drawn while the file is read) and to all data read, memory once loaded, and the time
+// from a threshold change (or a zoom) to repainted plots. Prints figures; asserts nothing about
+// time.
 //
 //   accelcal-bench-gui [--quick] [--work DIR]      (QT_QPA_PLATFORM=offscreen works)
 #include <QApplication>
@@ -107,6 +108,19 @@ int main(int argc, char** argv) {
         readMs = clock.elapsed();
         loaded = true;
     });
+    // The first plot comes while the file is read: the preview, painted when it is shown.
+    double firstPreviewMs = -1, previewShownFraction = 0;
+    int previews = 0;
+    QObject::connect(window.session(), &Session::previewed, [&] {
+        const auto preview = window.session()->loadPreview();
+        if (!preview) return;
+        ++previews;
+        if (firstPreviewMs >= 0) return;
+        paint(window.timePlot());
+        firstPreviewMs = clock.nsecsElapsed() / 1e6;
+        const LoadPreview::Snapshot p = preview->snapshot();
+        previewShownFraction = (p.timeS.back() - p.firstS) / (p.expectedEndS - p.firstS);
+    });
     clock.start();
     window.open(path);
     while (!loaded)
@@ -119,6 +133,9 @@ int main(int argc, char** argv) {
     const double firstPlotMs = plot.nsecsElapsed() / 1e6;
     const double rss = rssMb();
     const auto recording = window.session()->recording();
+    std::printf("open -> first plot painted (the part read so far, %.0f %% of the span): %.2f s\n",
+                100 * previewShownFraction, firstPreviewMs / 1000.0);
+    std::printf("  the plot grew %d times while reading\n", previews);
     std::printf("open -> data read (samples, features, overview): %.2f s\n", readMs / 1000.0);
     std::printf("data read -> first plot painted: %.0f ms\n", firstPlotMs);
     std::printf(
@@ -209,5 +226,23 @@ int main(int argc, char** argv) {
         "%.1f ms (%.1f worst) while the camera moves\n",
         sphere->view()->width(), sphere->view()->height(), sphere->pointCount(0),
         sphere->pointCount(1), still.mean, still.worst, moving.mean, moving.worst);
+    // What keeping the preview costs the reading: loadRecording alone, with and without
+    // one, alternated in this process.
+    if (!quick) {
+        window.close();
+        double withMs = 0, withoutMs = 0;
+        for (int pair = 0; pair < 3; ++pair)
+            for (const bool withPreview : {false, true}) {
+                LoadPreview preview;
+                QElapsedTimer t;
+                t.start();
+                (void)loadRecording(path.toStdString(), {}, {}, {}, 0,
+                                    withPreview ? &preview : nullptr);
+                (withPreview ? withMs : withoutMs) += t.nsecsElapsed() / 3e6;
+            }
+        std::printf(
+            "loadRecording with the preview kept: %.2f s, without: %.2f s (%.3fx), mean of 3\n",
+            withMs / 1000, withoutMs / 1000, withMs / withoutMs);
+    }
     return 0;
 }

@@ -32,6 +32,27 @@ class SampleStoreTest : public QObject {
         return path;
     }
 
+    // Every bucket of a preview holds the exact minimum and maximum of its samples in
+    // the store, and the time of its first; returns the number of buckets.
+    static std::size_t checkPreview(const LoadPreview::Snapshot& p, const SampleStore& store) {
+        const SampleColumn* axis[3] = {&store.x(), &store.y(), &store.z()};
+        const std::size_t n = store.size(), bucket = p.bucketSamples;
+        if (p.timeS.size() != (n + bucket - 1) / bucket) return 0;
+        for (std::size_t b = 0; b < p.timeS.size(); ++b) {
+            if (p.timeS[b] != store.time().at(b * bucket)) return 0;
+            for (int a = 0; a < 3; ++a) {
+                float lo = INFINITY, hi = -INFINITY;
+                for (std::size_t i = b * bucket; i < std::min(n, (b + 1) * bucket); ++i)
+                    if (!std::isnan((*axis[a])[i])) {
+                        lo = std::min(lo, (*axis[a])[i]);
+                        hi = std::max(hi, (*axis[a])[i]);
+                    }
+                if (p.lo[a][b] != lo || p.hi[a][b] != hi) return 0;
+            }
+        }
+        return p.timeS.size();
+    }
+
 private slots:
     void timeAxisIsExactForEvenRunsAndFindsTimes() {
         std::vector<double> t;
@@ -240,6 +261,63 @@ private slots:
         ACCELCAL_SHARED_FILE(bin, "data/geneactiv/GENEAread_TESTfile.bin");
         const auto loaded = loadRecording(bin, ReadOptions{}, FeatureOptions{});
         QCOMPARE(loaded->store.z().packedFraction(), 1.0);
+    }
+
+    // The preview a window draws while a file is read: what a real recording's load
+    // leaves in it, bucket by bucket, against the loaded store.
+    void aPreviewHoldsEveryBucketsMinimumAndMaximum() {
+        for (const char* file : {"cwa/ax3_testfile.cwa", "gt3x/pygt3x_neo_v1.gt3x",
+                                 "geneactiv/GENEActiv_testfile.bin"}) {
+            ACCELCAL_SHARED_FILE(path, std::string("data/") + file);
+            LoadPreview preview;
+            const auto loaded =
+                loadRecording(path, ReadOptions{}, FeatureOptions{}, {}, 0, &preview);
+            const LoadPreview::Snapshot p = preview.snapshot();
+            qInfo("%s: %zu buckets of %zu samples", file, p.timeS.size(), p.bucketSamples);
+            QVERIFY2(checkPreview(p, loaded->store) > 0, file);
+            QCOMPARE(p.firstS, loaded->store.time().at(0));
+            QCOMPARE(p.expectedEndS, loaded->store.time().at(loaded->store.size() - 1));
+        }
+        // A recording of unknown length (gzip), in uneven chunks, with a NaN and a spike:
+        // the buckets grow two by two and never pass twice the number wanted.
+        SampleStore store;
+        LoadPreview preview;
+        preview.begin(0, 100);
+        std::mt19937 rng(2);
+        std::normal_distribution<float> noise(0, 0.01f);
+        std::size_t i = 0;
+        SampleChunk all;
+        for (std::size_t size = 1; i < 1500000; size = size * 3 % 70001 + 1) {
+            SampleChunk c;
+            for (std::size_t k = 0; k < size; ++k, ++i) {
+                c.timeS.push_back(i * 0.01);
+                c.x.push_back(i == 777777 ? NAN : noise(rng));
+                c.y.push_back(i == 1234567 ? -7.5f : noise(rng));
+                c.z.push_back(1 + noise(rng));
+            }
+            store.append(c);
+            preview.add(c, 0.5);
+            all.timeS.insert(all.timeS.end(), c.timeS.begin(), c.timeS.end());
+            all.x.insert(all.x.end(), c.x.begin(), c.x.end());
+            all.y.insert(all.y.end(), c.y.begin(), c.y.end());
+            all.z.insert(all.z.end(), c.z.begin(), c.z.end());
+            QVERIFY(preview.snapshot().timeS.size() < 2 * LoadPreview::kBuckets);
+        }
+        const LoadPreview::Snapshot during = preview.snapshot();
+        QVERIFY(during.expectedEndS > store.time().at(store.size() - 1) * 1.9);  // half read
+        preview.finish();
+        const LoadPreview::Snapshot p = preview.snapshot();
+        QCOMPARE(p.bucketSamples, std::size_t(512));
+        QCOMPARE(checkPreview(p, store), (store.size() + 511) / 512);
+        QCOMPARE(*std::min_element(p.lo[kY].begin(), p.lo[kY].end()), -7.5f);
+        // Known in advance: about kBuckets buckets, none merged.
+        LoadPreview known;
+        known.begin(store.size(), 100);
+        known.add(all, 1);
+        known.finish();
+        const std::size_t bucket = (store.size() + 2047) / 2048;
+        QCOMPARE(known.snapshot().bucketSamples, bucket);
+        QCOMPARE(checkPreview(known.snapshot(), store), (store.size() + bucket - 1) / bucket);
     }
 
     void overviewKeepsEverySpike() {

@@ -356,6 +356,85 @@ private slots:
         QVERIFY(waitIdle());
     }
 
+    // Reading takes seconds for a long recording: the time plot draws what has been read
+    // as it comes, over the span the file's size gives. Meanwhile the overlays of the
+    // recording open before are hidden and the mouse does not zoom; then the recording
+    // itself. A read cancelled half way leaves the plot as it was.
+    void theTraceIsDrawnWhileTheFileIsRead() {
+        Session* s = window_->session();
+        TimePlot* plot = window_->timePlot();
+        QCOMPARE(s->path(), recording_);
+        const double spanBefore = window_->viewRange()->spanS();
+        int previews = 0, drawnAsRead = 0;
+        LoadPreview::Snapshot last;
+        auto connection = connect(s, &Session::previewed, this, [&] {
+            const auto preview = s->loadPreview();
+            if (!preview) return;
+            ++previews;
+            last = preview->snapshot();
+            // The plot redrew before this slot (it connected first), from a snapshot at
+            // most a few buckets shorter than this one.
+            const QLineSeries* x = plot->series(kX);
+            bool same = x->count() > 0 && x->count() <= 2 * static_cast<int>(last.timeS.size());
+            for (int k = 0; same && k < x->count(); ++k) {
+                const std::size_t b = static_cast<std::size_t>(k / 2);
+                same = x->at(k) ==
+                       QPointF(last.timeS[b] * 1000, k % 2 ? last.hi[kX][b] : last.lo[kX][b]);
+            }
+            drawnAsRead += same;
+            const double axisStartS = plot->timeAxis()->min().toMSecsSinceEpoch() / 1000.0,
+                         axisEndS = plot->timeAxis()->max().toMSecsSinceEpoch() / 1000.0;
+            QVERIFY(std::abs(axisStartS - last.firstS) < 0.001);
+            QVERIFY2(std::abs(axisEndS - last.expectedEndS) < 0.01 * 3 * 86400,
+                     qPrintable(QString::number(axisEndS - last.expectedEndS)));
+            QVERIFY(!plot->shading()->isVisible());
+            QVERIFY(!plot->gapBands()->isVisible());
+            wheel(plot->viewport(), plot->plotArea().center().toPoint(), 2);
+            QCOMPARE(window_->viewRange()->spanS(), spanBefore);
+        });
+        window_->open(other_);
+        QVERIFY(waitIdle());
+        disconnect(connection);
+        qInfo("%d previews", previews);
+        QVERIFY(previews >= 1);
+        QCOMPARE(drawnAsRead, previews);
+        // The last came when all was read: every sample is in one of its buckets.
+        const auto r = s->recording();
+        QCOMPARE(s->path(), other_);
+        QCOMPARE(last.timeS.size(),
+                 (r->store.size() + last.bucketSamples - 1) / last.bucketSamples);
+        QCOMPARE(last.expectedEndS, r->store.time().at(r->store.size() - 1));
+        // Now the recording: its overview over the view's range, the overlays back.
+        QVERIFY(!s->loadPreview());
+        QVERIFY(plot->shading()->isVisible() && plot->gapBands()->isVisible());
+        QVERIFY(std::abs(window_->viewRange()->spanS() - 3 * 86400) < 20);
+        QCOMPARE(plot->timeAxis()->min().toMSecsSinceEpoch(),
+                 qint64(std::floor(window_->viewRange()->startS() * 1000)));
+        QCOMPARE(plot->series(kX)->points().first().x(), r->store.time().at(0) * 1000);
+
+        // Cancelled once the first part is drawn: the plot is the one before again.
+        window_->open(recording_);
+        QVERIFY(waitIdle());
+        const QList<QPointF> before = plot->series(kX)->points();
+        bool cancelled = false;
+        connection = connect(s, &Session::previewed, this, [&] {
+            if (s->loadPreview() && !cancelled) {
+                QVERIFY(plot->series(kX)->points() != before);
+                s->cancel();
+                cancelled = true;
+            }
+        });
+        window_->open(other_);
+        QVERIFY(waitIdle());
+        disconnect(connection);
+        QVERIFY(cancelled);
+        QCOMPARE(s->path(), recording_);
+        QCOMPARE(plot->series(kX)->points(), before);
+        QVERIFY(plot->shading()->isVisible());
+        QCOMPARE(plot->timeAxis()->min().toMSecsSinceEpoch(),
+                 qint64(std::floor(window_->viewRange()->startS() * 1000)));
+    }
+
     // What a Session's destructor relies on: stop() cancels the work and returns only
     // once the work has returned, so nothing runs on into the members destroyed next.
     void stoppingATaskWaitsForItsWork() {

@@ -10,6 +10,7 @@
 
 #include "accelcal/features.h"
 #include "accelcal/input_identity.h"
+#include "accelcal/load_preview.h"
 #include "accelcal/overview.h"
 #include "accelcal/progress.h"
 #include "accelcal/readers.h"
@@ -34,10 +35,13 @@ struct LoadedRecording {
 /// would need more than memoryBudgetBytes (0: nine tenths of availableMemoryBytes()) is
 /// refused with an Error that says so and points to the command line, which streams:
 /// before reading when its size tells, or as soon as the samples read pass the budget.
+/// A preview, when given, is kept up to date with what has been read, for a window to
+/// draw while the rest is read.
 std::shared_ptr<LoadedRecording> loadRecording(const std::string& path, const ReadOptions& read,
                                                const FeatureOptions& features,
                                                const Progress& progress = {},
-                                               std::uint64_t memoryBudgetBytes = 0);
+                                               std::uint64_t memoryBudgetBytes = 0,
+                                               LoadPreview* preview = nullptr);
 
 /// What holding n samples takes at most, with the overview and the features (bytes): the
 /// values as float32, as those that fit no 16-bit coding are held (sample_column.h).
