@@ -47,6 +47,7 @@ add_library(accelcal_core SHARED
     src/fit/robust_fit.cpp
     src/pipeline.cpp
     src/sample_column.cpp
+    src/temperature_column.cpp
     src/sample_store.cpp
     src/overview.cpp
     src/load_preview.cpp

@@ -176,13 +176,15 @@ void TimeChartView::resizeEvent(QResizeEvent* event) {
 
 void TimeChartView::wheelEvent(QWheelEvent* event) {
     const double steps = event->angleDelta().y() / 120.0;
-    if (steps == 0 || !session_->hasRecording() || previewing_) return;
+    if (steps == 0 || !session_->hasRecording()) return;
+    if (previewing_) return;  // the recording before is not what is shown: no zoom
     range_->zoomAround(timeAt(event->position().x()), std::pow(0.8, steps));
     event->accept();
 }
 
 void TimeChartView::mousePressEvent(QMouseEvent* event) {
-    if (!session_->hasRecording() || previewing_) return;
+    if (!session_->hasRecording()) return;
+    if (previewing_) return;  // nor pan, nor exclude
     if (event->button() == Qt::LeftButton && pressContent(event)) {
         drag_ = Drag::Content;
         return;

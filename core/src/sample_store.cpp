@@ -5,8 +5,6 @@
 #include <cmath>
 #include <cstdint>
 
-#include "huge_pages.h"
-
 namespace accelcal {
 
 // A sample joins the current run when it lies within half the tolerance of the run's
@@ -85,19 +83,14 @@ void SampleStore::append(const SampleChunk& c) {
     x_.append(c.x.data(), c.size());
     y_.append(c.y.data(), c.size());
     z_.append(c.z.data(), c.size());
-    if (!c.temperatureC.empty()) {
-        for (float t : c.temperatureC)
-            temperatureCentiC_.push_back(
-                static_cast<std::int16_t>(std::clamp(std::lround(t * 100.0f), -32768L, 32767L)));
-    }
+    temperature_.append(c.temperatureC.data(), c.temperatureC.size());
 }
 
 void SampleStore::reserve(std::size_t n, bool withTemperature) {
     x_.reserve(n);
     y_.reserve(n);
     z_.reserve(n);
-    if (withTemperature) temperatureCentiC_.reserve(n);
-    adviseHugePages(temperatureCentiC_);
+    if (withTemperature) temperature_.reserve(n);
 }
 
 void SampleStore::declare(const std::array<CountCoding, 3>& coding) {
@@ -107,8 +100,7 @@ void SampleStore::declare(const std::array<CountCoding, 3>& coding) {
 }
 
 std::size_t SampleStore::bytes() const {
-    return x_.bytes() + y_.bytes() + z_.bytes() + temperatureCentiC_.size() * sizeof(std::int16_t) +
-           time_.bytes();
+    return x_.bytes() + y_.bytes() + z_.bytes() + temperature_.bytes() + time_.bytes();
 }
 
 namespace {

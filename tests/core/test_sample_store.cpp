@@ -144,8 +144,12 @@ private slots:
                  2 * loaded->features.windows.size());
         qInfo("12 h at 25 Hz: %.1f MB in memory (%zu time runs)", loaded->bytes() / 1e6,
               loaded->store.time().runs());
-        // 6 B of codes (.cwa counts), 2 of temperature.
-        QVERIFY(loaded->bytes() < 9 * loaded->store.size() + 1000000);
+        // 6 B of codes (.cwa counts); the temperature mostly in pages of one value.
+        qInfo("temperature: %.0f %% of its pages as runs, %.3f bytes a sample",
+              100 * loaded->store.temperature().runFraction(),
+              double(loaded->store.temperature().bytes()) / loaded->store.size());
+        QCOMPARE(loaded->store.temperature().runFraction(), 1.0);
+        QVERIFY(loaded->bytes() < 7 * loaded->store.size() + 1000000);
     }
 
     // Values as each source makes them, appended in uneven pieces, come back bit for bit;
@@ -256,11 +260,80 @@ private slots:
                   double(store.x().bytes() + store.y().bytes() + store.z().bytes()) / n);
             QCOMPARE(differ, std::size_t(0));
             QVERIFY2(packed >= c.packed, c.file);
+            // The temperature to the nearest hundredth of a degree.
+            QCOMPARE(store.hasTemperature(), !r.samples.temperatureC.empty());
+            std::size_t off = 0;
+            for (std::size_t i = 0; i < r.samples.temperatureC.size(); ++i)
+                off += store.temperatureC(i) !=
+                       static_cast<float>(std::lround(r.samples.temperatureC[i] * 100.0f)) * 0.01f;
+            if (store.hasTemperature()) {
+                qInfo("  temperature: %.0f %% of its pages as runs, %.3f bytes a sample",
+                      100 * store.temperature().runFraction(),
+                      double(store.temperature().bytes()) / n);
+                // Their thermometers read once a block: every complete page as runs.
+                QCOMPARE(store.temperature().runFraction(), 1.0);
+            }
+            QCOMPARE(off, std::size_t(0));
         }
         // Loading a .bin hands its reader's coding to the store.
         ACCELCAL_SHARED_FILE(bin, "data/geneactiv/GENEAread_TESTfile.bin");
         const auto loaded = loadRecording(bin, ReadOptions{}, FeatureOptions{});
         QCOMPARE(loaded->store.z().packedFraction(), 1.0);
+    }
+
+    // Pages of few temperature readings are kept as their runs, any other page whole:
+    // every sample reads back as its hundredth of a degree, by index and replayed.
+    void aTemperatureReadsBackToTheHundredth() {
+        std::vector<float> t;
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<float> jitter(-0.3f, 0.3f);
+        for (int i = 0; i < 100000; ++i)  // a thermometer read every 120 samples
+            t.push_back(20.0f + 0.29f * static_cast<float>((i / 120 / 700) % 9));
+        for (int i = 0; i < 20000; ++i)  // one that varies from sample to sample
+            t.push_back(31.5f + jitter(rng));
+        t.push_back(NAN);
+        t.push_back(-400.0f);
+        t.push_back(400.0f);
+        t.push_back(-0.004f);
+        for (int i = 0; i < 5000; ++i)
+            t.push_back(25.125f);
+        SampleStore store;
+        for (std::size_t from = 0, size = 7; from < t.size();
+             from += size, size = size * 5 % 9001) {
+            SampleChunk c;
+            for (std::size_t i = from; i < std::min(t.size(), from + size); ++i) {
+                c.timeS.push_back(i * 0.01);
+                c.x.push_back(0);
+                c.y.push_back(0);
+                c.z.push_back(1);
+                c.temperatureC.push_back(t[i]);
+            }
+            store.append(c);
+        }
+        QCOMPARE(store.size(), t.size());
+        auto expected = [](float v) {  // what int16 hundredths hold
+            return static_cast<float>(std::clamp(std::lround(v * 100.0f), -32768L, 32767L)) * 0.01f;
+        };
+        std::size_t off = 0;
+        for (std::size_t i = 0; i < t.size(); ++i)
+            off += std::bit_cast<std::uint32_t>(store.temperatureC(i)) !=
+                   std::bit_cast<std::uint32_t>(expected(t[i]));
+        QCOMPARE(off, std::size_t(0));
+        QCOMPARE(store.temperatureC(100000 + 20000 + 1), -327.68f);
+        const auto replay = store.reader(RecordingInfo{});
+        SampleChunk c;
+        std::size_t i = 0;
+        while (replay->read(c))
+            for (float v : c.temperatureC)
+                off += std::bit_cast<std::uint32_t>(v) !=
+                       std::bit_cast<std::uint32_t>(expected(t[i++]));
+        QCOMPARE(i, t.size());
+        QCOMPARE(off, std::size_t(0));
+        const double asRuns = store.temperature().runFraction();
+        qInfo("%.0f %% of the pages as runs, %zu bytes for %zu samples", 100 * asRuns,
+              store.temperature().bytes(), t.size());
+        QVERIFY(asRuns > 0.6 && asRuns < 0.9);  // the jittering pages kept whole
+        QVERIFY(store.temperature().bytes() < t.size());
     }
 
     // The preview a window draws while a file is read: what a real recording's load

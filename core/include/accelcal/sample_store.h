@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A recording held in memory for the desktop application: x, y, z as the devices' own
 // 16-bit codes where the values are (sample_column.h), else float32; the temperature in
-// hundredths of a degree (int16); the times compressed into runs of evenly spaced
-// samples. A week of .cwa at 100 Hz (60M samples) takes about 0.48 GB, 0.85 GB as
-// float32. It replays as a SampleReader, so features can be recomputed without reading
-// the file again.
+// hundredths of a degree, a page of one value as that value (temperature_column.h); the
+// times compressed into runs of evenly spaced samples. A week of .cwa at 100 Hz (60M
+// samples) takes about 0.37 GB, 0.85 GB as float32. It replays as a SampleReader, so features can
+// be recomputed without reading the file again.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +13,7 @@
 
 #include "accelcal/recording.h"
 #include "accelcal/sample_column.h"
+#include "accelcal/temperature_column.h"
 
 namespace accelcal {
 
@@ -62,12 +63,13 @@ public:
     void declare(const std::array<CountCoding, 3>& coding);
 
     std::size_t size() const { return x_.size(); }
-    bool hasTemperature() const { return !temperatureCentiC_.empty(); }
+    bool hasTemperature() const { return !temperature_.empty(); }
     const TimeAxis& time() const { return time_; }
     const SampleColumn& x() const { return x_; }
     const SampleColumn& y() const { return y_; }
     const SampleColumn& z() const { return z_; }
-    float temperatureC(std::size_t i) const { return temperatureCentiC_[i] * 0.01f; }
+    float temperatureC(std::size_t i) const { return temperature_[i]; }
+    const TemperatureColumn& temperature() const { return temperature_; }
     std::size_t bytes() const;  // of the samples held
 
     /// Replays the stored samples (for features with another window length).
@@ -77,7 +79,7 @@ private:
     TimeAxis time_;
     SampleColumn x_, y_, z_;
     std::vector<SampleChunk::ClockRun> clockRuns_;  // first: the store's sample index
-    std::vector<std::int16_t> temperatureCentiC_;
+    TemperatureColumn temperature_;
 };
 
 }  // namespace accelcal
