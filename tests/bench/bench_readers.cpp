@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmarks of the device readers: they print figures, they assert nothing about time.
 //
-//   accelcal-bench-readers [--quick] [--work DIR] [--only decode|faults]
+//   accelcal-bench-readers [--quick] [--work DIR] [--only decode|faults|memory]
 //
 // For each format, a simulated week at 100 Hz (a day for .bin, whose text is 13 bytes
 // a sample; 3 days for CSV, about 1 GB) is written once in DIR; then decoding alone and
 // decoding + window features are timed, on one thread and on two; then accelcal-cli
 // calibrates the .cwa week end to end (wall time, peak memory); and the peak memory of
 // the .gt3x faults that once took gigabytes (a gap between records, an info.txt bomb).
+// --only memory calibrates 1, 30 and 365 days of .cwa and prints the peak memory of each.
 
 #include <chrono>
 #include <cstdio>
@@ -156,6 +157,36 @@ void endToEnd(const std::filesystem::path& work, double days) {
                 path.filename().c_str(), r.wallS, r.peakMb, r.status);
 }
 
+// Calibrating a simulated .cwa of 1, 30 and 365 days at 100 Hz, each as its own
+// process: the peak memory, and what each day beyond the first adds. (A year is a
+// 12.6 GB file, written once in the work folder in about 7 minutes.)
+void memoryByLength(const std::filesystem::path& work, bool quick) {
+    const std::vector<double> lengths =
+        quick ? std::vector<double>{0.05, 0.2} : std::vector<double>{1, 30, 365};
+    double firstMb = 0;
+    for (const double days : lengths) {
+        const std::filesystem::path path =
+            work / ("bench-" + std::to_string(static_cast<int>(days * 24)) + "h-100hz.cwa");
+        if (!std::filesystem::exists(path)) {
+            SimulationOptions o;
+            o.days = days;
+            o.rateHz = 100;
+            const auto start = Clock::now();
+            SimulatedRecording source(o);
+            test::writeCwa(source, path.string());
+            std::printf("  (wrote %s in %.1f s)\n", path.filename().c_str(), seconds(start));
+        }
+        const bench::ChildRun r = calibrateInChild(path, work / "results");
+        if (firstMb == 0) firstMb = r.peakMb;
+        std::printf(
+            "memory %6.2f days at 100 Hz (%7.2f GB .cwa): %6.1f s, %6.0f MB peak (%5.2f MB a day "
+            "beyond the first), exit %d\n",
+            days, std::filesystem::file_size(path) / 1e9, r.wallS, r.peakMb,
+            days > lengths.front() ? (r.peakMb - firstMb) / (days - lengths.front()) : 0.0,
+            r.status);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -171,9 +202,9 @@ int main(int argc, char** argv) {
         else if (a == "--only" && i + 1 < argc)
             only = argv[++i];
         else {
-            std::fprintf(
-                stderr,
-                "usage: accelcal-bench-readers [--quick] [--work DIR] [--only decode|faults]\n");
+            std::fprintf(stderr,
+                         "usage: accelcal-bench-readers [--quick] [--work DIR] [--only "
+                         "decode|faults|memory]\n");
             return 2;
         }
     }
@@ -189,5 +220,6 @@ int main(int argc, char** argv) {
         endToEnd(work, week);
     }
     if (only.empty() || only == "faults") faults(work, quick);
+    if (only == "memory") memoryByLength(work, quick);  // (a year: not run unless asked)
     return 0;
 }
