@@ -42,7 +42,6 @@ public:
     bool hasRecording() const { return recording_ != nullptr; }
     /// The recording being read, as far as it has been read (null when none is).
     std::shared_ptr<const LoadPreview> loadPreview() const { return preview_; }
-    const QString& loadingPath() const { return pendingPath_; }
 
     // Options.
     const StillnessOptions& stillness() const { return state_.options().stillness; }

@@ -95,7 +95,7 @@ void TimePlot::drawPreview(const LoadPreview::Snapshot& p) {
     trackerLine_->hide();
     trackerText_->hide();
     if (p.empty()) return;
-    showPreviewSpan(p.firstS, p.expectedEndS);
+    showPreviewSpan(p.firstS, std::max(p.expectedEndS, p.firstS + 1));  // (never an empty span)
     float lo = 1e30f, hi = -1e30f;
     for (int c = 0; c < 3; ++c) {
         QList<QPointF> points;

@@ -64,6 +64,26 @@ struct SampleCsvWriter::TimeFormatter {
         if (zoned) suffix = formatUtcOffset(writeOffsetS, zeroAsZ);
     }
 
+    // ".ddd": the fraction's `decimals` digits, zero-padded. Written by hand: snprintf
+    // took about a fifth of the CPU of exporting a .cwa week to CSV (perf).
+    void appendFraction(std::string& out, long long fraction) const {
+        static constexpr long long kPow10[] = {1,      10,      100,      1000,      10000,
+                                               100000, 1000000, 10000000, 100000000, 1000000000};
+        if (fraction < 0 || fraction >= kPow10[decimals]) {  // (times past 2^53 ticks)
+            char digits[32];
+            std::snprintf(digits, sizeof digits, ".%0*lld", decimals, fraction);
+            out += digits;
+            return;
+        }
+        char digits[10];
+        digits[0] = '.';
+        for (int d = decimals; d >= 1; --d) {
+            digits[d] = static_cast<char>('0' + fraction % 10);
+            fraction /= 10;
+        }
+        out.append(digits, static_cast<std::size_t>(decimals) + 1);
+    }
+
     void append(std::string& out, double t) {
         if (form == Form::Seconds) return text::appendFixed(out, t, decimals);
         if (form == Form::Milliseconds) return text::appendFixed(out, t * 1000, decimals);
@@ -83,11 +103,7 @@ struct SampleCsvWriter::TimeFormatter {
             cachedText[10] = separator;
         }
         out += cachedText;
-        if (decimals > 0) {
-            char digits[16];
-            std::snprintf(digits, sizeof digits, ".%0*lld", decimals, fraction);
-            out += digits;
-        }
+        if (decimals > 0) appendFraction(out, fraction);
         out += suffix;
     }
 };
