@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A recording held in memory for the desktop application: x, y, z as the devices' own
 // 16-bit codes where the values are (sample_column.h), else float32; the temperature in
-// hundredths of a degree, a page of one value as that value (temperature_column.h); the
-// times compressed into runs of evenly spaced samples. A week of .cwa at 100 Hz (60M
-// samples) takes about 0.37 GB, 0.85 GB as float32. It replays as a SampleReader, so features can
+// hundredths of a degree, as its runs of one reading (temperature_column.h); the times
+// compressed into runs of evenly spaced samples. A week of .cwa at 100 Hz (60M samples)
+// takes about 0.37 GB, 0.85 GB as float32. It replays as a SampleReader, so features can
 // be recomputed without reading the file again.
 #pragma once
 
