@@ -58,7 +58,7 @@ void Session::reportPreview(double fraction) {
     if (job_ != Job::Load || !preview_) return;
     if (sincePreviewed_.isValid() && sincePreviewed_.elapsed() < kPreviewIntervalMs && fraction < 1)
         return;
-    if (preview_->snapshot().empty()) return;
+    if (preview_->empty()) return;
     sincePreviewed_.start();
     emit previewed();
 }

@@ -75,18 +75,28 @@ void TimePlot::refresh() {
             series_[c]->clear();
             continue;
         }
-        QList<QPointF> points;
-        points.reserve(static_cast<qsizetype>(e.timeS.size() * (e.raw ? 1 : 2)));
-        for (std::size_t k = 0; k < e.timeS.size(); ++k) {
-            const double ms = e.timeS[k] * 1000;
-            points.append(QPointF(ms, e.lo[c][k]));
-            if (!e.raw) points.append(QPointF(ms, e.hi[c][k]));
-            lo = std::min(lo, e.lo[c][k]);
-            hi = std::max(hi, e.hi[c][k]);
-        }
-        series_[c]->replace(points);
+        setSeries(c, e.timeS, e.lo[c], e.hi[c], e.raw, lo, hi);
     }
     fitValueAxis(lo, hi);
+}
+
+// Channel c from columns of an envelope: each column's lo and hi at its time (lo alone
+// for raw samples). A column with no range (of NaNs) is left out; [lo, hi] is widened
+// to the rest.
+void TimePlot::setSeries(int c, const std::vector<double>& timeS,
+                         const std::vector<float>& columnLo, const std::vector<float>& columnHi,
+                         bool raw, float& lo, float& hi) {
+    QList<QPointF> points;
+    points.reserve(static_cast<qsizetype>(timeS.size() * (raw ? 1 : 2)));
+    for (std::size_t k = 0; k < timeS.size(); ++k) {
+        if (!(columnLo[k] <= columnHi[k])) continue;
+        const double ms = timeS[k] * 1000;
+        points.append(QPointF(ms, columnLo[k]));
+        if (!raw) points.append(QPointF(ms, columnHi[k]));
+        lo = std::min(lo, columnLo[k]);
+        hi = std::max(hi, columnHi[k]);
+    }
+    series_[c]->replace(points);
 }
 
 // The recording being read, over the span it is expected to cover: x, y, z as far as
@@ -97,19 +107,8 @@ void TimePlot::drawPreview(const LoadPreview::Snapshot& p) {
     if (p.empty()) return;
     showPreviewSpan(p.firstS, std::max(p.expectedEndS, p.firstS + 1));  // (never an empty span)
     float lo = 1e30f, hi = -1e30f;
-    for (int c = 0; c < 3; ++c) {
-        QList<QPointF> points;
-        points.reserve(static_cast<qsizetype>(2 * p.timeS.size()));
-        for (std::size_t k = 0; k < p.timeS.size(); ++k) {
-            if (!(p.lo[c][k] <= p.hi[c][k])) continue;  // a bucket of NaNs
-            const double ms = p.timeS[k] * 1000;
-            points.append(QPointF(ms, p.lo[c][k]));
-            points.append(QPointF(ms, p.hi[c][k]));
-            lo = std::min(lo, p.lo[c][k]);
-            hi = std::max(hi, p.hi[c][k]);
-        }
-        series_[c]->replace(points);
-    }
+    for (int c = 0; c < 3; ++c)
+        setSeries(c, p.timeS, p.lo[c], p.hi[c], false, lo, hi);
     series_[kMagnitude]->clear();
     fitValueAxis(lo, hi);
 }

@@ -33,6 +33,9 @@ protected:
 
 private:
     void drawPreview(const LoadPreview::Snapshot& preview);
+    void setSeries(int channel, const std::vector<double>& timeS,
+                   const std::vector<float>& columnLo, const std::vector<float>& columnHi, bool raw,
+                   float& lo, float& hi);
     /// A value axis on round steps around [lo, hi] (g).
     void fitValueAxis(float lo, float hi);
 

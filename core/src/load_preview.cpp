@@ -84,6 +84,11 @@ void LoadPreview::finish() {
     if (!done_.empty()) done_.expectedEndS = lastTimeS_;  // it ended here
 }
 
+bool LoadPreview::empty() const {
+    std::lock_guard lock(mutex_);
+    return done_.empty();
+}
+
 LoadPreview::Snapshot LoadPreview::snapshot() const {
     std::lock_guard lock(mutex_);
     return done_;

@@ -42,6 +42,8 @@ public:
     void finish();
     /// What has been read so far (any thread).
     Snapshot snapshot() const;
+    /// No bucket complete yet (any thread; without copying a snapshot).
+    bool empty() const;
 
 private:
     void closeBucket();  // the pending bucket into done_ (holding the lock)

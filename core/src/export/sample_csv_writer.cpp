@@ -25,6 +25,7 @@ struct SampleCsvWriter::TimeFormatter {
     bool zeroAsZ = true;
     std::string suffix;  // "Z", "+01:00" or nothing
     double cachedSecond = std::nan("");
+    static constexpr double kPow10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
     std::string cachedText;
 
     explicit TimeFormatter(const RecordingInfo& info) {
@@ -67,8 +68,6 @@ struct SampleCsvWriter::TimeFormatter {
     // ".ddd": the fraction's `decimals` digits, zero-padded. Written by hand: snprintf
     // took about a fifth of the CPU of exporting a .cwa week to CSV (perf).
     void appendFraction(std::string& out, long long fraction) const {
-        static constexpr long long kPow10[] = {1,      10,      100,      1000,      10000,
-                                               100000, 1000000, 10000000, 100000000, 1000000000};
         if (fraction < 0 || fraction >= kPow10[decimals]) {  // (times past 2^53 ticks)
             char digits[32];
             std::snprintf(digits, sizeof digits, ".%0*lld", decimals, fraction);
@@ -91,7 +90,6 @@ struct SampleCsvWriter::TimeFormatter {
             out += "NaN";
             return;
         }
-        static constexpr double kPow10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
         const double local = t + offsetS;
         // Round once at the precision written, carrying into the second.
         const double ticks = std::floor(local * kPow10[decimals] + 0.5);
