@@ -56,6 +56,7 @@ add_library(accelcal_core SHARED
     src/result_json.cpp
     src/coefficient_files.cpp
     src/coefficient_choice.cpp
+    src/study.cpp
     src/coefficient_forms.cpp
     src/still_point_tables.cpp
     src/text/byte_source.cpp

@@ -79,9 +79,15 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
     } catch (const std::exception& e) {
         throw Error(path, "", std::string("not valid JSON: ") + e.what());
     }
-    CoefficientRecord r;
     if (const std::optional<Coefficients> actipy = fromActipyInfo(j))
         return fromActipy(path, j, *actipy);
+    return recordOfResultJson(path, j);
+}
+
+}  // namespace
+
+CoefficientRecord recordOfResultJson(const std::string& path, const nlohmann::json& j) {
+    CoefficientRecord r;
     // A result file: the coefficients it applied; a bare coefficient object works too.
     const nlohmann::json& c = j.contains("applied") ? j["applied"] : j;
     r.coefficients.offsetG = jsonTriple(c, "offset_g", path);
@@ -136,6 +142,8 @@ CoefficientRecord fromJson(const std::string& path, std::istream& in) {
     r.source = path + (j.contains("applied") ? " (applied coefficients)" : "");
     return r;
 }
+
+namespace {
 
 // A number as R writes it; with a separator other than ',' the decimal mark may be a
 // comma (GGIR's dec_reports = ","), which cannot be a separator there.

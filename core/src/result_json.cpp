@@ -10,6 +10,7 @@
 
 #include "accelcal/coefficient_forms.h"
 #include "accelcal/datetime.h"
+#include "accelcal/error.h"
 #include "accelcal/option_table.h"
 #include "accelcal/personal_metadata.h"
 #include "accelcal/read_option_text.h"
@@ -247,6 +248,88 @@ std::string resultToJson(const FileCalibration& f, const ResultWriteOptions& wri
 
 std::string optionsToJson(const PipelineOptions& options) {
     return optionsJson(options).dump();
+}
+
+// The inverse of optionsJson, key by key in its order.
+PipelineOptions optionsFromJson(const nlohmann::json& j) {
+    PipelineOptions o;
+    if (!j.is_object()) throw Error("", "options", "a result's options are not an object");
+    const auto wrong = [](const std::string& key) {
+        return Error("", "options", "a result's option '" + key + "' is not what accelcal writes");
+    };
+    const auto take = [&](const char* key, auto& field) {
+        if (!j.contains(key)) return;
+        try {
+            field = j[key].get<std::remove_reference_t<decltype(field)>>();
+        } catch (const nlohmann::json::exception&) {
+            throw wrong(key);
+        }
+    };
+    ReadOptions& r = o.read;
+    std::string units = unitsName(r.units);
+    take("units", units);
+    try {
+        r.units = parseUnits(units);
+    } catch (const std::exception&) {
+        throw wrong("units");
+    }
+    if (j.contains("columns")) {
+        const nlohmann::json& c = j["columns"];
+        if (!c.is_array() || c.size() != 7) throw wrong("columns");
+        int* numbers[] = {&r.columns.time, &r.columns.x, &r.columns.y, &r.columns.z,
+                          &r.columns.temperature};
+        try {
+            for (int k = 0; k < 5; ++k)
+                *numbers[k] = c[k].get<int>();
+            r.columns.noTime = c[5].get<bool>();
+            r.columns.noTemperature = c[6].get<bool>();
+        } catch (const nlohmann::json::exception&) {
+            throw wrong("columns");
+        }
+    }
+    std::string delimiter;
+    take("delimiter", delimiter);
+    if (delimiter.size() > 1) throw wrong("delimiter");
+    r.delimiter = delimiter.empty() ? 0 : delimiter[0];
+    take("rate_hz", r.rateHz);
+    take("fill_idle_sleep", r.fillIdleSleep);
+    for (const NumberOption& n : numberOptions()) {
+        if (!j.contains(n.jsonKey)) continue;
+        const nlohmann::json& v = j[std::string(n.jsonKey)];
+        if (!v.is_number() || !(v.get<double>() >= n.min && v.get<double>() <= n.max))
+            throw wrong(std::string(n.jsonKey));
+        n.set(o, v.get<double>());
+    }
+    take("drop_repeated", o.stillness.dropRepeated);
+    take("ggir_windows", o.stillness.ggirWindows);
+    if (j.contains("exclusions")) {
+        if (!j["exclusions"].is_array()) throw wrong("exclusions");
+        for (const nlohmann::json& e : j["exclusions"]) {
+            if (!e.is_object() || !e.contains("start") || !e.contains("end") ||
+                !e["start"].is_string() || !e["end"].is_string())
+                throw wrong("exclusions");
+            const std::optional<ParsedDateTime> start =
+                parseIsoDateTime(e["start"].get<std::string>());
+            const std::optional<ParsedDateTime> end = parseIsoDateTime(e["end"].get<std::string>());
+            if (!start || !end || !(end->seconds > start->seconds)) throw wrong("exclusions");
+            o.stillness.exclusions.push_back(
+                {start->seconds, end->seconds, e.value("reason", std::string())});
+        }
+    }
+    std::string method = methodName(o.calibration.method);
+    take("method", method);
+    try {
+        o.calibration.method = parseMethod(method);
+    } catch (const std::exception&) {
+        throw wrong("method");
+    }
+    take("use_temperature", o.calibration.useTemperature);
+    take("orientation_radius_deg", o.calibration.identifiability.orientationRadiusDeg);
+    if (j.contains("coefficients_file") && !j["coefficients_file"].is_null())
+        take("coefficients_file", o.coefficientsFile);
+    take("pool", o.poolTables);
+    take("any_device", o.anyDevice);
+    return o;
 }
 
 namespace {

@@ -27,3 +27,4 @@ accelcal_add_test(test_calibration_state SOURCES test_calibration_state.cpp LIBS
 # One thread or several read the same; one real file per format against its golden result.
 accelcal_add_test(test_read_threads SOURCES test_read_threads.cpp LIBS accelcal_device_writers nlohmann_json::nlohmann_json)
 target_compile_definitions(test_read_threads PRIVATE ACCELCAL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+accelcal_add_test(test_study SOURCES test_study.cpp LIBS nlohmann_json::nlohmann_json)

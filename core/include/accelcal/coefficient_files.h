@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "accelcal/calibration.h"
 
 namespace accelcal {
@@ -57,6 +59,10 @@ CoefficientRecord recordOf(const CalibrationResult& result, const std::string& r
 /// applies them: around meantempcal, and not at all without that column (notes say so).
 /// Throws Error naming the file.
 CoefficientRecord readCoefficients(const std::string& path, const std::string& recordingName = {});
+
+/// What an accelcal result (or a bare coefficient object) parsed from path says.
+/// Throws Error naming path when it lacks the coefficients.
+CoefficientRecord recordOfResultJson(const std::string& path, const nlohmann::json& result);
 
 /// GGIR's backup.cal.coef columns, in order.
 std::string ggirCsvHeader();

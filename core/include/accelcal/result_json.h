@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "accelcal/file_calibration.h"
 #include "accelcal/input_identity.h"
 #include "accelcal/simulate.h"
@@ -21,7 +23,8 @@ namespace accelcal {
 /// (sentences); and more: accelcal_version, device, serial, start_time, time_zone,
 /// gaps, applied (the coefficients to apply), intercept_form, options, coefficients_from
 /// (null for a fit; method is then "given"), considered_hours, input (the recording's
-/// identity, or null), metadata (without personal fields unless kept).
+/// identity, or null), metadata (without personal fields unless kept); review (only in a
+/// result a person changed: study.h).
 struct ResultWriteOptions {
     bool keepPersonalMetadata = false;   // personal_metadata.h: left out by default
     std::optional<InputIdentity> input;  // the recording as it was read
@@ -35,6 +38,10 @@ std::vector<std::string> resultFilesIn(const std::string& folder);
 
 /// The options a result was made with, as the "options" object of its JSON.
 std::string optionsToJson(const PipelineOptions& options);
+/// The options of a result's "options" object, so that a recording can be opened again
+/// as it was calibrated; keys a result lacks (an older version's) keep their defaults.
+/// Throws Error (where: "options") for a value of the wrong kind or out of its range.
+PipelineOptions optionsFromJson(const nlohmann::json& options);
 /// True when resultPath is an accelcal result of this very recording (the same stored
 /// identity: path, size, modification time, first and last blocks) made with these
 /// options and the same choice of personal metadata, so a batch can skip it; false when
