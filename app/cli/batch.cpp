@@ -15,6 +15,7 @@
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
 #include "accelcal/still_point_tables.h"
+#include "accelcal/study.h"
 #include "out_folder.h"
 #include "text/csv_fields.h"
 
@@ -76,15 +77,28 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
             input, "",
             "its result's name " + o.resultPath + " is taken by the result of " + stored->path,
             "run it into another --out folder");
-    if (!b.force && upToDate(o, identity, options, b)) {
+    // The stored result stands: this run reports it.
+    const auto keep = [&](const std::string& why, std::string brief) {
         o.status = FileStatus::Skipped;
         o.record = readCoefficients(o.resultPath);
         o.record.recording = fileName(input);
         if (b.corrected && !o.record.accepted && !b.forceIdentity) o.correctedPath.clear();
-        o.message = "up to date: " + o.record.qc;
-        o.brief = "up to date, skipped (--force redoes it)";
+        o.message = why + ": " + o.record.qc;
+        o.brief = std::move(brief);
         return o;
+    };
+    // A person's review (the study view's Save to study) is kept over these options; when
+    // the recording changed or --force redoes it, the reviewed result goes to the history.
+    if (reviewedByAPerson(o.resultPath)) {
+        const std::optional<InputIdentity> stored = storedIdentity(o.resultPath);
+        if (!b.force && stored && *stored == identity)
+            return keep("reviewed by a person, kept",
+                        "reviewed by a person, kept (--force redoes it; the review stays in the "
+                        "study's history)");
+        keepInHistory(o.resultPath);
     }
+    if (!b.force && upToDate(o, identity, options, b))
+        return keep("up to date", "up to date, skipped (--force redoes it)");
     const FileCalibration c = calibrateFile(input, options, progress);
     std::string note;
     if (b.corrected) {

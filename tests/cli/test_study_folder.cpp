@@ -6,6 +6,8 @@
 // data in headers, and the command line's option rules.
 #include <QtTest>
 
+#include <fstream>
+
 #include <signal.h>
 #include <sys/stat.h>
 #include <utime.h>
@@ -220,6 +222,30 @@ private slots:
         QVERIFY(filesIn(path("siteA"))
                     .filter("calibration.json")
                     .isEmpty());  // refused before anything ran
+    }
+
+    // A result a person reviewed (the study view's Save to study writes "review") is kept
+    // by a re-run even with other options; --force redoes it and keeps the reviewed one
+    // in the study's history, as does a changed recording.
+    void aReviewedResultIsKeptByAReRun() {
+        const QString out = path("reviewed");
+        const QString recording = study_ + "/p1.csv";
+        QCOMPARE(cli({"calibrate", recording, "-o", out, "-q"}).exitCode, 0);
+        const QString result = outputOf(out, "p1.csv", ".calibration.json");
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(readJson(result).dump());
+        j["review"] = {{"reason", "kept by a person"}, {"at", "2026-12-22 10:00:00.000Z"}};
+        { std::ofstream(result.toStdString()) << j.dump(2) << "\n"; }
+        const QByteArray reviewed = sha256(result);
+        const CliRun rerun = cli({"calibrate", recording, "-o", out, "--threshold", "20"});
+        QCOMPARE(rerun.exitCode, 0);
+        QVERIFY2(rerun.out.contains("reviewed by a person, kept"), qPrintable(rerun.out));
+        QCOMPARE(sha256(result), reviewed);
+        QVERIFY(!QDir(out + "/.accelcal-history").exists());
+        QCOMPARE(cli({"calibrate", recording, "-o", out, "-q", "--force"}).exitCode, 0);
+        QVERIFY(!readJson(result).contains("review"));
+        const QStringList kept = QDir(out + "/.accelcal-history").entryList(QDir::Files);
+        QCOMPARE(kept.size(), 1);
+        QCOMPARE(sha256(out + "/.accelcal-history/" + kept.front()), reviewed);
     }
 
     // The GGIR CSV is every result in the folder: a subset run, a Ctrl-C or a SIGTERM in a
