@@ -37,6 +37,10 @@ add_library(accelcal_ui STATIC
     vtk_view.cpp
     sphere_view.cpp
     results_panel.cpp
+    study_model.cpp
+    study_filter.cpp
+    sphere_glyph.cpp
+    study_window.cpp
 )
 add_library(accelcal::ui ALIAS accelcal_ui)
 target_include_directories(accelcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

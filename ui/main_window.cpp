@@ -11,6 +11,7 @@
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -29,10 +30,12 @@
 
 #include "accelcal/coefficient_files.h"
 #include "accelcal/exclusions.h"
+#include "accelcal/findings.h"
 #include "accelcal/formats.h"
 #include "accelcal/option_table.h"
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
+#include "accelcal/study.h"
 #include "accelcal/version.h"
 #include "coverage_panel.h"
 #include "csv_import_dialog.h"
@@ -44,6 +47,7 @@
 #include "sd_plot.h"
 #include "session.h"
 #include "sphere_view.h"
+#include "study_window.h"
 #include "time_chart_view.h"
 #include "time_plot.h"
 #include "view_range.h"
@@ -79,6 +83,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     connect(session_, &Session::recordingChanged, this, &MainWindow::recordingChanged);
     connect(session_, &Session::loadFailed, this, &MainWindow::showError);
+    connect(session_, &Session::loadFailed, this, [this](const QString& path) {
+        if (path == pendingStudyRow_.first) pendingStudyRow_ = {};
+    });
     connect(session_, &Session::exported, this,
             [this](const QString& path, const QString& summary) {
                 status_->setText(tr("Corrected recording written to %1 (%2)").arg(path, summary));
@@ -217,6 +224,11 @@ void MainWindow::buildActions() {
         ->setToolTip(tr("Open a CSV choosing its columns, units, rate and delimiter (remembered "
                         "for files named alike)"));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
+    QAction* study = file->addAction(tr("Open &study…"), this, &MainWindow::openStudyDialog);
+    study->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_O);
+    study->setToolTip(
+        tr("Review the results folder accelcal-cli calibrate --out wrote: one row "
+           "per recording, filtered to those that need a look (Ctrl+Shift+O)"));
     file->addSeparator();
     QAction* exportCsv = file->addAction(tr("&Export corrected recording…"), this,
                                          &MainWindow::exportCorrectedDialog);
@@ -242,8 +254,20 @@ void MainWindow::buildActions() {
     calibration->addSeparator();
     calibration->addAction(tr("&Load coefficients…"), this, &MainWindow::loadCoefficientsDialog)
         ->setShortcut(Qt::CTRL | Qt::Key_L);
+    calibration
+        ->addAction(tr("Load coefficients of this &device…"), this,
+                    &MainWindow::loadDeviceCoefficientsDialog)
+        ->setToolTip(tr("From a folder of results: the accepted one of this recording's serial "
+                        "nearest in time, judged on this recording"));
     calibration->addAction(tr("&Save coefficients…"), this, &MainWindow::saveCoefficientsDialog)
         ->setShortcut(QKeySequence::Save);
+    saveToStudy_ =
+        calibration->addAction(tr("Save into s&tudy…"), this, &MainWindow::saveToStudyDialog);
+    saveToStudy_->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_S);
+    saveToStudy_->setToolTip(
+        tr("Write this calibration into the study it was opened from, in "
+           "place of its result (the earlier one kept, with your reason)"));
+    saveToStudy_->setEnabled(false);
     calibration->addAction(tr("&Forget loaded coefficients"), session_,
                            &Session::clearFileCoefficients);
     calibration->addSeparator();
@@ -344,6 +368,98 @@ void MainWindow::loadCoefficientsDialog() {
            "biobank options (*.json *.csv *.txt);;All files (*)"));
     if (!path.isEmpty() && session_->loadCoefficients(path))
         status_->setText(tr("Coefficients loaded from %1").arg(path));
+}
+
+void MainWindow::loadDeviceCoefficientsDialog() {
+    if (!session_->hasRecording()) return;
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("A folder of accelcal results of this device"), lastFolder_);
+    if (!folder.isEmpty() && session_->loadCoefficients(folder))
+        status_->setText(tr("Coefficients of this device loaded from %1")
+                             .arg(QString::fromStdString(session_->fileCoefficients().source)));
+}
+
+StudyWindow* MainWindow::studyWindow() {
+    if (!study_) {
+        study_ = new StudyWindow(this);
+        connect(study_, &StudyWindow::openRequested, this, &MainWindow::openStudyRow);
+        connect(study_, &StudyWindow::loaded, this, [this](bool ok, const QString& error) {
+            if (ok)
+                QSettings().setValue("lastStudy", study_->folder());
+            else
+                showError(study_->folder(), error);
+        });
+    }
+    return study_;
+}
+
+void MainWindow::openStudy(const QString& folder) {
+    StudyWindow* w = studyWindow();
+    w->show();
+    w->raise();
+    w->openFolder(folder);
+}
+
+void MainWindow::openStudyDialog() {
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("Open a study: the folder accelcal-cli calibrate --out wrote"),
+        QSettings().value("lastStudy", lastFolder_).toString());
+    if (!folder.isEmpty()) openStudy(folder);
+}
+
+void MainWindow::openStudyRow(const QString& path, const QString& resultPath,
+                              const PipelineOptions& made) {
+    if (session_->busy()) {
+        showError(path, tr("another file is still being read"));
+        return;
+    }
+    lastFolder_ = QFileInfo(path).absolutePath();
+    pendingStudyRow_ = {path, resultPath};
+    session_->openAsCalibrated(path, made);
+    raise();
+    activateWindow();
+}
+
+bool MainWindow::saveToStudy(const QString& reason) {
+    const QString result = studyResult_;
+    const auto refuse = [&](const QString& why) {
+        showError(result.isEmpty() ? session_->path() : result, why);
+        return false;
+    };
+    if (result.isEmpty() || !session_->hasRecording())
+        return refuse(tr("This recording was not opened from a study (File > Open study)."));
+    if (session_->busy()) return refuse(tr("Wait until the work running has finished."));
+    if (session_->resultStale())
+        return refuse(
+            tr("The settings changed since the calibration: calibrate again (F5) "
+               "before saving it into the study."));
+    if (session_->effective().findings.empty() ||
+        session_->effective().findings.front().code == finding::kNotFittedYet)
+        return refuse(
+            tr("Nothing to save yet: calibrate (F5), load coefficients or reject "
+               "first."));
+    try {
+        ResultWriteOptions write;  // personal header fields left out, as in the batch
+        write.input = session_->recording()->identity;
+        replaceStudyResult(result.toStdString(), resultToJson(session_->snapshot(), write),
+                           reason.toStdString());
+    } catch (const std::exception& e) {
+        return refuse(QString::fromUtf8(e.what()));
+    }
+    status_->setText(tr("Saved into the study as %1 (the earlier result is in its history; "
+                        "accelcal-cli summarize rebuilds the study's tables)")
+                         .arg(QFileInfo(result).fileName()));
+    if (study_) study_->reloadResult(result);
+    return true;
+}
+
+void MainWindow::saveToStudyDialog() {
+    bool ok = false;
+    const QString reason = QInputDialog::getText(
+        this, tr("Save into the study"),
+        tr("Why is this result changed? (kept with it and in the study's history)"),
+        QLineEdit::Normal, QString(), &ok);
+    if (ok) saveToStudy(reason);
 }
 
 void MainWindow::saveCoefficientsDialog() {
@@ -556,6 +672,17 @@ void MainWindow::openCsvDialog() {
 
 void MainWindow::recordingChanged() {
     const auto r = session_->recording();
+    // Save into study belongs to the row this recording was opened from, if it was.
+    studyResult_ = pendingStudyRow_.first == session_->path() ? pendingStudyRow_.second : QString();
+    pendingStudyRow_ = {};
+    saveToStudy_->setEnabled(!studyResult_.isEmpty());
+    {
+        const QSignalBlocker blockWindow(window_), blockGuard(guard_), blockMethod(method_);
+        window_->setValue(session_->featureOptions().windowS);
+        guard_->setValue(session_->stillness().meanGuardG);
+        method_->setCurrentIndex(std::max(
+            0, method_->findData(static_cast<int>(session_->calibrationOptions().method))));
+    }
     const Timeline& tl = session_->features().timeline;
     // The whole recording to the end of its last window, so the time ticks fall evenly.
     const double windowS = session_->features().windowS;

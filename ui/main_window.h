@@ -8,6 +8,8 @@
 #include <QMessageBox>
 #include <QPointer>
 
+#include "accelcal/file_calibration.h"
+
 class QDoubleSpinBox;
 class QLabel;
 class QMenu;
@@ -25,6 +27,7 @@ class SphereView;
 class SdHistogram;
 class SdPlot;
 class Session;
+class StudyWindow;
 class TimePlot;
 class ViewRange;
 
@@ -46,6 +49,8 @@ public:
         return residuals_;
     }
     ResultsPanel* results() const { return results_; }
+    /// The study view, made on first use.
+    StudyWindow* studyWindow();
     QComboBox* methodBox() const { return method_; }
     QDoubleSpinBox* thresholdBox() const { return threshold_; }
     QDoubleSpinBox* windowBox() const { return window_; }
@@ -63,6 +68,23 @@ public slots:
     void openCsvDialog();
     void openDialog();
     void loadCoefficientsDialog();
+    /// Coefficients from a folder of results: this device's, nearest in time.
+    void loadDeviceCoefficientsDialog();
+    /// Opens the study view on a results folder (read in the background).
+    void openStudy(const QString& folder);
+    void openStudyDialog();
+    /// Opens a study row's recording with the options its result (at resultPath) was
+    /// made with; Save to study then writes that result.
+    void openStudyRow(const QString& recordingPath, const QString& resultPath,
+                      const accelcal::PipelineOptions& made);
+    /// Writes the calibration as it stands into the study, in place of the result of the
+    /// row it was opened from (the earlier one kept in the study's history, with the
+    /// reason); false (and an error shown) when it cannot: no row, a stale or unfitted
+    /// calibration, an empty reason.
+    bool saveToStudy(const QString& reason);
+    void saveToStudyDialog();
+    /// The study result the recording shown was opened from ("" when none).
+    const QString& studyResult() const { return studyResult_; }
     void saveCoefficientsDialog();
     /// Writes the coefficients: accelcal JSON for .json, GGIR's backup.cal.coef CSV otherwise.
     bool saveCoefficients(const QString& path);
@@ -118,6 +140,10 @@ private:
     QPushButton* cancel_;
     QLabel* status_;
     QPointer<QMessageBox> errorBox_;
+    StudyWindow* study_ = nullptr;
+    QString studyResult_;                          // the row the recording came from
+    std::pair<QString, QString> pendingStudyRow_;  // recording, result: while it reads
+    QAction* saveToStudy_ = nullptr;
     QStringList recent_;
     QString lastFolder_;
 };

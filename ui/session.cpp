@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "accelcal/coefficient_choice.h"
 #include "accelcal/option_table.h"
@@ -39,6 +40,7 @@ void Session::open(const QString& path, const ReadOptions& read) {
     job_ = Job::Load;
     pendingPath_ = path;
     pendingReadOptions_ = read;
+    pendingMade_.reset();
     const std::string file = path.toStdString();
     const FeatureOptions options = featureOptions_;
     const std::uint64_t budget = memoryBudgetBytes_;
@@ -48,6 +50,18 @@ void Session::open(const QString& path, const ReadOptions& read) {
         return std::any(loadRecording(file, read, options, progress, budget, preview.get()));
     });
     emit busyChanged(true, tr("Reading %1").arg(path));
+}
+
+void Session::openAsCalibrated(const QString& path, const PipelineOptions& made) {
+    if (busy()) {
+        emit loadFailed(path, tr("another file is still being read"));
+        return;
+    }
+    featureOptionsBeforeLoad_ = featureOptions_;
+    featureOptions_ = made.features;  // the load computes the windows with these
+    featureOptions_.windowS = inRange("window", made.features.windowS);
+    open(path, made.read);
+    pendingMade_ = made;
 }
 
 // Redrawing a preview takes the window's thread a few milliseconds: four times a second
@@ -133,9 +147,11 @@ void Session::rejectCalibration(bool rejected) {
 
 bool Session::loadCoefficients(const QString& path) {
     try {
-        file_ = readCoefficients(path.toStdString(), recording_
-                                                         ? QFileInfo(path_).fileName().toStdString()
-                                                         : std::string());
+        file_ = QFileInfo(path).isDir()
+                    ? nearestOfSameDevice(path.toStdString(), coefficientTarget())
+                    : readCoefficients(
+                          path.toStdString(),
+                          recording_ ? QFileInfo(path_).fileName().toStdString() : std::string());
     } catch (const std::exception& e) {
         emit loadFailed(path, QString::fromUtf8(e.what()));
         return false;
@@ -154,11 +170,13 @@ void Session::clearFileCoefficients() {
 // Coefficients from another recording, as the command line takes them: of another
 // device serial they are refused; the state judges them on this recording.
 void Session::judgeFile() {
-    CoefficientTarget target;
-    if (recording_)
-        target = {recording_->info.path, recording_->info.serial, features().timeline.firstS,
-                  features().timeline.lastS};
-    state_.setGiven(givenFromRecord(file_, target, false));
+    state_.setGiven(givenFromRecord(file_, coefficientTarget(), false));
+}
+
+CoefficientTarget Session::coefficientTarget() const {
+    if (!recording_) return {};
+    return {recording_->info.path, recording_->info.serial, features().timeline.firstS,
+            features().timeline.lastS};
 }
 
 QString Session::shownLabel() const {
@@ -227,7 +245,8 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             path_ = pendingPath_;
             StillnessOptions stillness = this->stillness();
             stillness.exclusions.clear();  // they belonged to the recording before
-            state_.setStillness(std::move(stillness));
+            state_.setStillness(pendingMade_ ? pendingMade_->stillness : std::move(stillness));
+            if (pendingMade_) state_.setCalibrationOptions(pendingMade_->calibration);
             state_.setReadOptions(pendingReadOptions_);
             state_.setRecording(recording_->info, std::shared_ptr<const FeatureSet>(
                                                       recording_, &recording_->features));
@@ -235,11 +254,16 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             selectedWindow_ = -1;
             select();
             if (source() == Source::Given) judgeFile();  // against this recording's serial
+            const std::optional<PipelineOptions> made = std::exchange(pendingMade_, std::nullopt);
             emit recordingChanged();
             emit exclusionsChanged();
             emit selectionChanged();
             emit calibrationChanged();
+            if (made && !made->coefficientsFile.empty())
+                loadCoefficients(QString::fromStdString(made->coefficientsFile));
         } else {
+            if (std::exchange(pendingMade_, std::nullopt))
+                featureOptions_ = featureOptionsBeforeLoad_;
             emit previewed();  // none now: the previous recording stays
             if (!cancelled) emit loadFailed(pendingPath_, error);
         }

@@ -16,6 +16,7 @@
 
 #include "accelcal/calibration.h"
 #include "accelcal/calibration_state.h"
+#include "accelcal/coefficient_choice.h"
 #include "accelcal/coefficient_files.h"
 #include "accelcal/corrected_export.h"
 #include "accelcal/features.h"
@@ -101,6 +102,11 @@ public:
 public slots:
     /// Reads a recording in the background; options: how to read a plain CSV.
     void open(const QString& path, const ReadOptions& options = {});
+    /// Reads a recording to look at it again as a result was made: its read options,
+    /// window length, stillness (threshold, guard, exclusions...) and calibration options,
+    /// and its coefficient file or folder, if it had one. The options shown before come
+    /// back if the reading fails.
+    void openAsCalibrated(const QString& path, const PipelineOptions& made);
     /// The most memory a recording may take (bytes; 0: what the system has free).
     void setMemoryBudget(std::uint64_t bytes) { memoryBudgetBytes_ = bytes; }
     void cancel();
@@ -116,7 +122,9 @@ public slots:
     void calibrate();
     void compareMethods();
     void rejectCalibration(bool rejected);
-    /// Reads coefficients (accelcal JSON or GGIR CSV); false and loadFailed on error.
+    /// Reads coefficients (accelcal JSON or GGIR CSV), or from a folder of results the
+    /// accepted one of this recording's serial nearest in time; false and loadFailed on
+    /// error.
     bool loadCoefficients(const QString& path);
     void clearFileCoefficients();
     void selectWindow(int index);
@@ -149,6 +157,7 @@ private:
     void setStillness(StillnessOptions stillness, bool exclusionsChanged = false);
     void markStale(bool wasStale);
     void judgeFile();
+    CoefficientTarget coefficientTarget() const;  // this recording, for given coefficients
 
     BackgroundTask task_;
 
@@ -157,6 +166,8 @@ private:
     enum class Job { None, Load, Features, Fit, Compare, Export } job_ = Job::None;
     QString pendingPath_;
     ReadOptions pendingReadOptions_;
+    std::optional<PipelineOptions> pendingMade_;  // openAsCalibrated's, while it reads
+    FeatureOptions featureOptionsBeforeLoad_;     // restored when that reading fails
     std::uint64_t memoryBudgetBytes_ = 0;
     std::shared_ptr<LoadPreview> preview_;  // while a load runs
     QElapsedTimer sincePreviewed_;

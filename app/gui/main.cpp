@@ -2,6 +2,7 @@
 // accelcal: the desktop application. Argument parsing only; the window is ui/.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QIcon>
 
 #include <cstdio>
@@ -52,11 +53,19 @@ int main(int argc, char** argv) {
     parser.addVersionOption();
     parser.addPositionalArgument(
         "file",
-        QString::fromStdString("a recording to open (" + accelcal::formatDescriptions() + ")"),
-        "[file]");
+        QString::fromStdString("a recording to open (" + accelcal::formatDescriptions() +
+                               "), or a results folder of accelcal-cli calibrate --out to "
+                               "review as a study"),
+        "[file|folder]");
     parser.process(app);
     accelcal::ui::MainWindow window;  // sized as it was left, or to fit the screen
     window.show();
-    if (!parser.positionalArguments().isEmpty()) window.open(parser.positionalArguments().first());
+    if (!parser.positionalArguments().isEmpty()) {
+        const QString path = parser.positionalArguments().first();
+        if (QFileInfo(path).isDir())
+            window.openStudy(path);
+        else
+            window.open(path);
+    }
     return app.exec();
 }

@@ -18,6 +18,11 @@ target_link_libraries(accelcal-bench-gui PRIVATE accelcal::ui accelcal_device_wr
 add_test(NAME bench_gui_smoke COMMAND accelcal-bench-gui --quick --work ${CMAKE_CURRENT_BINARY_DIR}/bench-gui-smoke)
 set_tests_properties(bench_gui_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+add_executable(accelcal-bench-study bench_study.cpp)
+target_link_libraries(accelcal-bench-study PRIVATE accelcal::ui nlohmann_json::nlohmann_json)
+add_test(NAME bench_study_smoke COMMAND accelcal-bench-study --quick --work ${CMAKE_CURRENT_BINARY_DIR}/bench-study-smoke)
+set_tests_properties(bench_study_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
 add_executable(accelcal-bench-identifiability bench_identifiability.cpp)
 target_link_libraries(accelcal-bench-identifiability PRIVATE accelcal::core accelcal_posture_study)
 add_test(NAME bench_identifiability_smoke COMMAND accelcal-bench-identifiability --quick)

@@ -88,7 +88,7 @@ void writeCwa(SampleReader& source, const std::string& path, bool packed,
     header[1] = 'D';
     put16(header + 2, 1020);
     header[4] = 0x17;
-    put16(header + 5, 4321);
+    put16(header + 5, faults.cwaDeviceId);
     put32(header + 7, 77);
     put16(header + 11, 0);
     header[36] = static_cast<unsigned char>(code);

@@ -13,7 +13,8 @@
 
 namespace accelcal::test {
 
-/// What a device file can get wrong, to construct the cases real files rarely show.
+/// What a device file can get wrong, to construct the cases real files rarely show (and
+/// which device wrote it).
 struct DeviceFileFaults {
     /// The rate the header claims (0: the source's nominal rate); the samples keep the
     /// source's times (a clock 2.4 % slow: simulate at 97.6 Hz, claim 100).
@@ -31,6 +32,8 @@ struct DeviceFileFaults {
     std::size_t infoPaddingBytes = 0;
     /// .gt3x: the record (0-based) written with a wrong checksum, or -1.
     long badChecksumRecord = -1;
+    /// .cwa: the device id in the header, which the reader gives as the serial.
+    unsigned cwaDeviceId = 4321;
 };
 
 /// AX3 packed (120 samples a block) or unpacked (80, int16), 1/256 g, ±8 g. The header

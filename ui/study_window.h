@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The study view (File > Open study): the results folder of a batch run as one table,
+// read in the background with progress and Cancel; filters for the rows that need a
+// person (refused, an uncertainty above N mg, one serial, a name); opening a row opens
+// its recording in the main window with the options its result was made with.
+#pragma once
+
+#include <QString>
+#include <QWidget>
+
+#include "accelcal/file_calibration.h"
+#include "background_task.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QTableView;
+
+namespace accelcal::ui {
+
+class StudyFilter;
+class StudyModel;
+
+class StudyWindow : public QWidget {
+    Q_OBJECT
+public:
+    explicit StudyWindow(QWidget* parent = nullptr);
+    ~StudyWindow() override;
+
+    /// Reads the folder's results in the background (the table shown stays until done).
+    void openFolder(const QString& folder);
+    const QString& folder() const { return folder_; }
+    bool loading() const { return task_.running(); }
+
+    StudyModel* model() const { return model_; }
+    StudyFilter* filter() const { return filter_; }
+    QTableView* table() const { return table_; }
+    QComboBox* showBox() const { return show_; }
+    QDoubleSpinBox* uncertaintyBox() const { return uncertainty_; }
+    QComboBox* serialBox() const { return serial_; }
+    QLineEdit* nameBox() const { return name_; }
+    QLabel* countLabel() const { return count_; }
+    QPushButton* cancelButton() const { return cancel_; }
+
+    /// Opens the recording of the table's row (a row of the filtered view).
+    void openRow(int viewRow);
+    /// Reads the result at this path again into its row (after it was saved).
+    void reloadResult(const QString& resultPath);
+
+signals:
+    /// A row asks its recording to be opened as its result (at resultPath) was made.
+    void openRequested(const QString& recordingPath, const QString& resultPath,
+                       const accelcal::PipelineOptions& options);
+    /// The folder has been read (or could not be: error says why, and the table stays).
+    void loaded(bool ok, const QString& error);
+
+private:
+    void finishLoading(bool ok, bool cancelled, const QString& error);
+    void updateCount();
+
+    BackgroundTask task_;
+    QString folder_, pendingFolder_;
+    StudyModel* model_;
+    StudyFilter* filter_;
+    QTableView* table_;
+    QComboBox* show_;
+    QDoubleSpinBox* uncertainty_;
+    QComboBox* serial_;
+    QLineEdit* name_;
+    QLabel* count_;
+    QProgressBar* progress_;
+    QPushButton* cancel_;
+};
+
+}  // namespace accelcal::ui
