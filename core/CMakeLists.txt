@@ -57,6 +57,7 @@ add_library(accelcal_core SHARED
     src/coefficient_files.cpp
     src/coefficient_choice.cpp
     src/study.cpp
+    src/study_folder.cpp
     src/coefficient_forms.cpp
     src/still_point_tables.cpp
     src/text/byte_source.cpp

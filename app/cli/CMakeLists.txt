@@ -6,7 +6,6 @@ add_executable(accelcal-cli
     calibrate_command.cpp
     inputs.cpp
     batch.cpp
-    out_folder.cpp
     simulate_command.cpp
     summarize_command.cpp
     report_loader.cpp

@@ -16,7 +16,6 @@
 #include "accelcal/result_json.h"
 #include "accelcal/still_point_tables.h"
 #include "accelcal/study.h"
-#include "out_folder.h"
 #include "text/csv_fields.h"
 
 namespace accelcal::cli {
@@ -150,67 +149,12 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
     return o;
 }
 
-// File names that more than one recording with coefficients has.
-std::set<std::string> sharedRecordingNames(const std::vector<FileOutcome>& outcomes) {
-    std::map<std::string, int> count;
-    for (const FileOutcome& o : outcomes)
-        if (!o.resultPath.empty() && !o.record.method.empty()) ++count[o.record.recording];
-    std::set<std::string> shared;
-    for (const auto& [name, n] : count)
-        if (n > 1) shared.insert(name);
-    return shared;
-}
-
 std::string errorLine(const std::string& input, const std::exception& e) {
     const auto* error = dynamic_cast<const Error*>(&e);
     return (error && !error->file().empty() ? "" : input + ": ") + e.what();
 }
 
-std::string number(double v, int decimals) {
-    if (!std::isfinite(v)) return "";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
-}
-
 }  // namespace
-
-const char* statusName(FileStatus s) {
-    switch (s) {
-        case FileStatus::Calibrated:
-            return "calibrated";
-        case FileStatus::Refused:
-            return "refused";
-        case FileStatus::Skipped:
-            return "skipped";
-        case FileStatus::Failed:
-            return "failed";
-        case FileStatus::Cancelled:
-            return "cancelled";
-        case FileStatus::NotRecording:
-            return "skipped";
-    }
-    return "";
-}
-
-std::string outputStem(const std::string& input) {
-    return fileName(input) + "." + pathTag(input);
-}
-
-std::string resultName(const std::string& input) {
-    return outputStem(input) + kResultSuffix;
-}
-
-std::string reportName(const std::string& input) {
-    return outputStem(input) + ".report.png";
-}
-std::string stillPointsName(const std::string& input) {
-    return outputStem(input) + ".still-points.csv";
-}
-
-std::string correctedName(const std::string& input, CorrectedFormat format) {
-    return outputStem(input) + correctedSuffix(format);
-}
 
 std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs,
                                   const PipelineOptions& options, const BatchOptions& b,
@@ -276,82 +220,6 @@ std::vector<FileOutcome> runBatch(const std::vector<std::string>& inputs,
     return outcomes;
 }
 
-std::vector<FileOutcome> resultsIn(const std::string& dir, std::vector<std::string>& unreadable) {
-    std::vector<FileOutcome> outcomes;
-    for (const std::string& path : resultFilesIn(dir)) {
-        FileOutcome o;
-        o.resultPath = path;
-        try {
-            o.record = readCoefficients(path);
-        } catch (const Error&) {
-            unreadable.push_back(path);
-            continue;
-        }
-        // The recording's own path when the result knows it (older results: the name).
-        o.input = o.record.inputPath.empty() ? o.record.recording : o.record.inputPath;
-        o.status = o.record.accepted ? FileStatus::Calibrated : FileStatus::Refused;
-        o.message = o.record.qc;
-        if (!o.record.inputPath.empty())
-            for (CorrectedFormat format : kCorrectedFormats)
-                if (const fs::path corrected = fs::path(dir) / correctedName(o.input, format);
-                    exists(corrected.string()))
-                    o.correctedPath = corrected.string();
-        outcomes.push_back(std::move(o));
-    }
-    return outcomes;
-}
-
-StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutcome>& thisRun,
-                             const TableOptions& options) {
-    const FolderLock lock(dir, FolderLock::Kind::Tables);
-    std::vector<std::string> unreadable;
-    std::vector<FileOutcome> stored = resultsIn(dir, unreadable);
-    std::map<std::string, const FileOutcome*> byResult;
-    for (const FileOutcome& o : stored)
-        byResult[fs::path(o.resultPath).lexically_normal().string()] = &o;
-    std::vector<FileOutcome> rows;
-    std::set<std::string> shown;
-    for (FileOutcome o : thisRun) {
-        const std::string key =
-            fs::path(o.resultPath.empty() ? (fs::path(dir) / resultName(o.input)).string()
-                                          : o.resultPath)
-                .lexically_normal()
-                .string();
-        const auto it = byResult.find(key);
-        if (it != byResult.end() &&
-            (o.status == FileStatus::Failed || o.status == FileStatus::Cancelled)) {
-            // This run left the earlier result in place: its figures, and this run's word.
-            const std::string why = o.message;
-            const FileStatus status = o.status;
-            const std::string input = o.input;
-            o = *it->second;
-            o.input = input;
-            o.status = status;
-            o.message = why + "; the earlier result stands: " + it->second->resultPath;
-        }
-        if (it != byResult.end()) shown.insert(key);
-        // A recording is named by its absolute path, as a stored result names it, so a
-        // row does not change form when summarize rebuilds the tables.
-        o.input = canonicalInputPath(o.input);
-        rows.push_back(std::move(o));
-    }
-    for (const FileOutcome& o : stored)
-        if (!shown.count(fs::path(o.resultPath).lexically_normal().string())) rows.push_back(o);
-    writeFileAtomically((fs::path(dir) / options.summaryName).string(), summaryCsv(rows));
-    // GGIR's CSV: every result, in the results' order whatever this run was.
-    writeFileAtomically((fs::path(dir) / options.ggirName).string(),
-                        ggirCsv(stored, options.ggirAcceptedOnly));
-    writeFileAtomically((fs::path(dir) / options.biobankName).string(), biobankFilesCsv(stored));
-    const std::set<std::string> shared = sharedRecordingNames(stored);
-    StudyTables tables{rows.size(), std::move(unreadable), {shared.begin(), shared.end()}, {}};
-    std::set<std::string> seen;
-    for (const FileOutcome& o : stored)
-        if (const std::string why = ggirUnmatchableName(o.record.recording);
-            !why.empty() && seen.insert(o.record.recording).second)
-            tables.unmatchableNames.emplace_back(o.record.recording, why);
-    return tables;
-}
-
 void reportTableWarnings(const StudyTables& tables, const TableOptions& options) {
     for (const std::string& path : tables.unreadable)
         std::fprintf(stderr,
@@ -374,64 +242,6 @@ void reportTableWarnings(const StudyTables& tables, const TableOptions& options)
                  "picks a row by name alone (GGIR fits them itself; the summary and the JSON "
                  "results have them)\n",
                  options.ggirName.c_str(), names.c_str());
-}
-
-std::string summaryCsv(const std::vector<FileOutcome>& outcomes) {
-    std::ostringstream csv;
-    csv << "file,status,accepted,method,error_before_mg,error_after_mg,still_windows,considered_"
-           "hours,"
-           "calibration_uncertainty_mg,distinct_orientations,norm_mean_before_g,norm_mean_after_g,"
-           "norm_sd_before_mg,norm_sd_after_mg,findings,coefficients_from,result,corrected,"
-           "message\n";
-    for (const FileOutcome& o : outcomes) {
-        // Figures from a result: this run's, or an earlier one that stands (writeStudyTables).
-        const bool has = !o.resultPath.empty() && !o.record.method.empty();
-        const CoefficientRecord& r = o.record;
-        std::string codes;
-        for (const std::string& c : r.findingCodes)
-            codes += (codes.empty() ? "" : " ") + c;
-        // An undetermined fit's uncertainty is infinite: "inf", not an empty cell.
-        const std::string uncertainty =
-            std::isinf(r.calibrationUncertaintyMg) ? "inf" : number(r.calibrationUncertaintyMg, 2);
-        csv << csvField(o.input) << ',' << statusName(o.status) << ','
-            << (has ? (r.accepted ? "yes" : "no") : "") << ',' << (has ? r.method : "") << ','
-            << (has ? number(r.errorBeforeMg, 3) : "") << ','
-            << (has ? number(r.errorAfterMg, 3) : "") << ','
-            << (has ? std::to_string(r.stillWindows) : "") << ','
-            << (has ? number(r.consideredHours, 2) : "") << ',' << (has ? uncertainty : "") << ','
-            << (has ? std::to_string(r.distinctOrientations) : "") << ','
-            << (has ? number(r.normBefore.meanG, 5) : "") << ','
-            << (has ? number(r.normAfter.meanG, 5) : "") << ','
-            << (has ? number(r.normBefore.sdMg, 2) : "") << ','
-            << (has ? number(r.normAfter.sdMg, 2) : "") << ',' << csvField(has ? codes : "") << ','
-            << csvField(has ? r.coefficientsFrom : "") << ',' << csvField(has ? o.resultPath : "")
-            << ',' << csvField(has ? o.correctedPath : "") << ',' << csvField(o.message) << '\n';
-    }
-    return csv.str();
-}
-
-std::string biobankFilesCsv(const std::vector<FileOutcome>& outcomes) {
-    std::string csv = biobankFilesCsvHeader();
-    for (const FileOutcome& o : outcomes)
-        if (!o.resultPath.empty() && o.record.accepted && !o.record.inputPath.empty())
-            csv += biobankFilesCsvRow(o.record.inputPath, o.record.coefficients);
-    return csv;
-}
-
-std::string ggirCsv(const std::vector<FileOutcome>& outcomes, bool acceptedOnly) {
-    std::string csv = ggirCsvHeader();
-    // A row for every file with coefficients: a failed or interrupted file has them when
-    // an earlier result of it stands (writeStudyTables), and none otherwise. GGIR picks
-    // a row by file name alone: a name two recordings share gets no row (GGIR then fits
-    // them itself) rather than one GGIR could give to the other recording; nor does a
-    // name GGIR would read otherwise.
-    const std::set<std::string> shared = sharedRecordingNames(outcomes);
-    for (const FileOutcome& o : outcomes)
-        if (!o.resultPath.empty() && !o.record.method.empty() &&
-            !shared.count(o.record.recording) && ggirUnmatchableName(o.record.recording).empty() &&
-            (o.record.accepted || !acceptedOnly))
-            csv += ggirCsvRow(o.record);
-    return csv;
 }
 
 }  // namespace accelcal::cli

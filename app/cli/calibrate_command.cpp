@@ -24,7 +24,6 @@
 #include "batch.h"
 #include "commands.h"
 #include "inputs.h"
-#include "out_folder.h"
 #include "progress_line.h"
 #include "report_loader.h"
 

@@ -19,6 +19,7 @@
 #include "accelcal/result_json.h"
 #include "accelcal/simulate.h"
 #include "accelcal/study.h"
+#include "accelcal/study_folder.h"
 
 using namespace accelcal;
 
@@ -221,6 +222,27 @@ private slots:
         // The study as the other tests found it.
         std::filesystem::remove_all(history);
         writeFileAtomically(a, original);
+    }
+
+    // The tables are behind while missing or older than a result; rebuilt, they are not.
+    void theTablesAreBehindAResultWrittenAfterThem() {
+        QVERIFY(tablesBehindResults(folder_, {}));  // none written yet
+        const StudyTables tables = writeStudyTables(folder_, {}, {});
+        QCOMPARE(tables.rows, std::size_t(3));
+        QVERIFY(!tablesBehindResults(folder_, {}));
+        // A result written again after them (its text unchanged: the time is what counts).
+        const std::string a = folder_ + "/a.csv" + kResultSuffix;
+        std::ifstream in(a, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        QTest::qWait(20);  // past the file system's clock step
+        writeFileAtomically(a, text.str());
+        QVERIFY(tablesBehindResults(folder_, {}));
+        writeStudyTables(folder_, {}, {});
+        QVERIFY(!tablesBehindResults(folder_, {}));
+        for (const char* table : {"accelcal-summary.csv", "accelcal-ggir-coefficients.csv",
+                                  "accelcal-biobank-files.csv"})
+            std::filesystem::remove(folder_ + "/" + table);
     }
 
     void aFileThatIsNotThereIsNamed() {
