@@ -383,6 +383,9 @@ StudyWindow* MainWindow::studyWindow() {
     if (!study_) {
         study_ = new StudyWindow(this);
         connect(study_, &StudyWindow::openRequested, this, &MainWindow::openStudyRow);
+        connect(study_, &StudyWindow::tablesRebuilt, this, [this](bool ok, const QString& error) {
+            if (!ok) showError(study_->folder(), error);
+        });
         connect(study_, &StudyWindow::loaded, this, [this](bool ok, const QString& error) {
             if (ok)
                 QSettings().setValue("lastStudy", study_->folder());
@@ -447,7 +450,7 @@ bool MainWindow::saveToStudy(const QString& reason) {
         return refuse(QString::fromUtf8(e.what()));
     }
     status_->setText(tr("Saved into the study as %1 (the earlier result is in its history; "
-                        "accelcal-cli summarize rebuilds the study's tables)")
+                        "the study window rebuilds its tables)")
                          .arg(QFileInfo(result).fileName()));
     if (study_) study_->reloadResult(result);
     return true;

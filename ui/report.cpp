@@ -15,6 +15,7 @@
 #include "accelcal/error.h"
 #include "accelcal/output_file.h"
 #include "accelcal/version.h"
+#include "axis_colours.h"
 #include "coefficient_text.h"
 #include "offscreen_vtk.h"
 
@@ -31,7 +32,6 @@ namespace {
 constexpr int kWidth = 1600, kHeight = 1200, kMargin = 32;
 const QColor kInk(34, 34, 34), kMuted(105, 105, 105), kGrid(228, 228, 228),
     kStillBand(216, 238, 222);
-const QColor kAxisColours[3] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(31, 119, 180)};
 const QColor kThreshold(220, 60, 20);
 const char* const kAxes[3] = {"x", "y", "z"};
 const char* const kMonths[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
@@ -134,7 +134,7 @@ void drawTimePlot(QPainter& p, const QRect& area, const FileCalibration& c) {
         }
     }
     for (int a = 0; a < 3; ++a) {
-        QColor colour = kAxisColours[a];
+        QColor colour = axisColour(a);
         colour.setAlpha(200);
         p.setPen(QPen(colour, 1));
         for (int col = 0; col < columns; ++col) {
@@ -166,7 +166,7 @@ void drawTimePlot(QPainter& p, const QRect& area, const FileCalibration& c) {
     p.setFont(font(13));
     int x = plot.right() - 150;
     for (int a = 0; a < 3; ++a, x += 48) {
-        p.fillRect(x, area.top() + 6, 12, 12, kAxisColours[a]);
+        p.fillRect(x, area.top() + 6, 12, 12, axisColour(a));
         p.setPen(kInk);
         p.drawText(x + 16, area.top() + 17, kAxes[a]);
     }

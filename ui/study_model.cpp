@@ -36,7 +36,7 @@ QString coefficientsFrom(const StudyEntry& e) {
     const CoefficientRecord& r = e.record;
     if (!r.coefficientsFrom.empty())
         return QObject::tr("given: %1").arg(QString::fromStdString(r.coefficientsFrom));
-    if (r.method.empty()) return QString();
+    if (r.method.empty() || !e.fitted) return QObject::tr("none: not fitted");
     return (pooled(e) ? QObject::tr("pooled fit (%1)") : QObject::tr("own fit (%1)"))
         .arg(QString::fromStdString(r.method));
 }
@@ -218,16 +218,32 @@ QVariant StudyModel::data(const QModelIndex& index, int role) const {
 }
 
 QVariant StudyModel::headerData(int section, Qt::Orientation orientation, int role) const {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+    if (orientation != Qt::Horizontal) return {};
+    if (role == Qt::ToolTipRole) {
+        switch (section) {
+            case ErrorBefore:
+            case ErrorAfter:
+            case Uncertainty:
+            case StillHours:
+            case Start:
+            case Sphere:
+                return rowCount() ? data(index(0, section), Qt::ToolTipRole) : QVariant();
+            case Reason:
+                return tr("The first refusal's code, else the first warning's");
+            default:
+                return {};
+        }
+    }
+    if (role != Qt::DisplayRole) return {};
     switch (section) {
         case Status:
             return tr("Status");
         case Reason:
             return tr("Why");
         case ErrorBefore:
-            return tr("Error before (mg)");
+            return tr("Before (mg)");
         case ErrorAfter:
-            return tr("Error after (mg)");
+            return tr("After (mg)");
         case Uncertainty:
             return tr("Uncertainty (mg)");
         case StillHours:

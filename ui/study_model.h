@@ -17,6 +17,7 @@ class StudyModel : public QAbstractTableModel {
     Q_OBJECT
 public:
     enum Column {
+        Recording,
         Status,
         Reason,
         ErrorBefore,
@@ -29,7 +30,6 @@ public:
         CoefficientsFrom,
         Sphere,
         Review,
-        Recording,
         ColumnCount
     };
     enum Role { SortRole = Qt::UserRole + 1, EntryRole };

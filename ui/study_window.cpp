@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "study_window.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -15,8 +16,12 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include <utility>
+
 #include "accelcal/error.h"
 #include "accelcal/study.h"
+#include "accelcal/study_folder.h"
+#include "device_plot.h"
 #include "sphere_glyph.h"
 #include "study_filter.h"
 #include "study_model.h"
@@ -34,7 +39,11 @@ StudyWindow::StudyWindow(QWidget* parent)
       name_(new QLineEdit),
       count_(new QLabel),
       progress_(new QProgressBar),
-      cancel_(new QPushButton(tr("Cancel"))) {
+      cancel_(new QPushButton(tr("Cancel"))),
+      tablesNote_(new QLabel),
+      rebuild_(new QPushButton(tr("Rebuild tables"))),
+      acceptedOnly_(new QCheckBox(tr("GGIR rows for accepted calibrations only"))),
+      device_(new QPushButton(tr("Device's coefficients…"))) {
     setWindowTitle(tr("Study – accelcal"));
     filter_->setSourceModel(model_);
 
@@ -61,6 +70,7 @@ StudyWindow::StudyWindow(QWidget* parent)
         updateCount();
     });
     serial_->setToolTip(tr("One device's recordings only"));
+    serial_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     connect(serial_, &QComboBox::currentIndexChanged, this, [this](int i) {
         filter_->setSerial(i <= 0 ? QString() : serial_->itemText(i));
         updateCount();
@@ -82,6 +92,16 @@ StudyWindow::StudyWindow(QWidget* parent)
     filters->addWidget(new QLabel(tr("Serial")));
     filters->addWidget(serial_);
     filters->addWidget(name_, 1);
+    device_->setToolTip(
+        tr("The offset and gain of every recording of the selected row's device "
+           "against time: a drifting or damaged device shows"));
+    device_->setEnabled(false);
+    connect(device_, &QPushButton::clicked, this, [this] {
+        const QModelIndex at = table_->currentIndex();
+        if (at.isValid())
+            showDevice(filter_->index(at.row(), StudyModel::Serial).data().toString());
+    });
+    filters->addWidget(device_);
 
     table_->setModel(filter_);
     table_->setItemDelegateForColumn(StudyModel::Sphere, new SphereGlyphDelegate(table_));
@@ -97,13 +117,20 @@ StudyWindow::StudyWindow(QWidget* parent)
     table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     table_->horizontalHeader()->setStretchLastSection(true);
-    const int widths[StudyModel::ColumnCount] = {100, 130, 70,  70, 80,  60, 110,
-                                                 110, 150, 150, 70, 120, 200};
+    // In the columns' order (study_model.h), wide enough for their headers and figures.
+    const int widths[StudyModel::ColumnCount] = {170, 100, 120, 85,  80, 115, 65,
+                                                 110, 90,  165, 130, 70, 150};
     for (int c = 0; c < StudyModel::ColumnCount; ++c)
         table_->setColumnWidth(c, widths[c]);
     table_->setToolTip(tr("Double-click or Enter opens the recording as it was calibrated"));
     connect(table_, &QTableView::activated, this,
             [this](const QModelIndex& index) { openRow(index.row()); });
+    connect(table_->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this](const QModelIndex& at) {
+                device_->setEnabled(
+                    at.isValid() &&
+                    !filter_->index(at.row(), StudyModel::Serial).data().toString().isEmpty());
+            });
 
     progress_->setRange(0, 1000);
     progress_->setMaximumWidth(260);
@@ -116,7 +143,24 @@ StudyWindow::StudyWindow(QWidget* parent)
                 progress_->setValue(static_cast<int>(fraction * 1000));
                 progress_->setFormat(step + " %p%");
             });
-    connect(&task_, &BackgroundTask::finished, this, &StudyWindow::finishLoading);
+    connect(&task_, &BackgroundTask::finished, this, &StudyWindow::finishTask);
+    // The tables a study hands on (GGIR's CSV above all) must say what its results say.
+    tablesNote_->setWordWrap(true);
+    tablesNote_->setStyleSheet("color: #b05000");
+    rebuild_->setToolTip(
+        tr("Write accelcal-summary.csv, accelcal-ggir-coefficients.csv and "
+           "accelcal-biobank-files.csv again from every result, as "
+           "accelcal-cli summarize does"));
+    acceptedOnly_->setToolTip(
+        tr("Leave refused calibrations out of the GGIR CSV, so that GGIR "
+           "fits those recordings itself (summarize's "
+           "--ggir-csv-accepted-only)"));
+    connect(rebuild_, &QPushButton::clicked, this, &StudyWindow::rebuildTables);
+    auto* tables = new QHBoxLayout;
+    tables->addWidget(tablesNote_, 1);
+    tables->addWidget(acceptedOnly_);
+    tables->addWidget(rebuild_);
+    showTablesBehind(false);
     auto* bottom = new QHBoxLayout;
     bottom->addWidget(count_, 1);
     bottom->addWidget(progress_);
@@ -125,6 +169,7 @@ StudyWindow::StudyWindow(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(filters);
     layout->addWidget(table_, 1);
+    layout->addLayout(tables);
     layout->addLayout(bottom);
     resize(1200, 640);  // within a 1366 x 768 screen
     const QSettings settings;
@@ -139,34 +184,76 @@ StudyWindow::~StudyWindow() {
 
 void StudyWindow::openFolder(const QString& folder) {
     if (task_.running()) return;
+    showTablesBehind(false);
     pendingFolder_ = folder;
     const std::string path = QDir(folder).absolutePath().toStdString();
-    task_.start([path](const Progress& progress) { return std::any(readStudy(path, progress)); });
+    job_ = Job::Load;
+    task_.start([path](const Progress& progress) {
+        Study study = readStudy(path, progress);
+        return std::any(std::pair(std::move(study), tablesBehindResults(path, TableOptions{})));
+    });
     progress_->setValue(0);
     progress_->show();
     cancel_->show();
     count_->setText(tr("Reading the results in %1…").arg(folder));
 }
 
-void StudyWindow::finishLoading(bool ok, bool cancelled, const QString& error) {
+void StudyWindow::finishTask(bool ok, bool cancelled, const QString& error) {
     progress_->hide();
     cancel_->hide();
+    const Job job = std::exchange(job_, Job::None);
     std::any made = task_.takeResult();
+    if (job == Job::Tables) {
+        rebuild_->setEnabled(true);
+        if (ok) {
+            const auto tables = std::any_cast<StudyTables>(made);
+            showTablesBehind(false);
+            count_->setText(tr("The study's tables were written again: %1 rows").arg(tables.rows));
+        } else {
+            updateCount();
+        }
+        if (!cancelled) emit tablesRebuilt(ok, error);
+        return;
+    }
     if (!ok) {
         updateCount();
         if (!cancelled) emit loaded(false, error);
         return;
     }
+    auto [study, tablesBehind] = std::any_cast<std::pair<Study, bool>>(std::move(made));
     folder_ = pendingFolder_;
     setWindowTitle(tr("Study %1 – accelcal").arg(QDir(folder_).dirName()));
-    model_->setStudy(std::any_cast<Study>(std::move(made)));
+    model_->setStudy(std::move(study));
     const QSignalBlocker block(serial_);
     serial_->clear();
-    serial_->addItem(tr("All serials"));
+    serial_->addItem(tr("All"));
     serial_->addItems(model_->serials());
     filter_->setSerial({});
     updateCount();
+    showTablesBehind(tablesBehind);
     emit loaded(true, {});
+}
+
+void StudyWindow::showTablesBehind(bool behind) {
+    tablesNote_->setText(
+        behind ? tr("The study's tables (accelcal-summary.csv, accelcal-ggir-coefficients.csv) "
+                    "do not hold its latest results: rebuild them before handing them on.")
+               : QString());
+    for (QWidget* w : {static_cast<QWidget*>(tablesNote_), static_cast<QWidget*>(rebuild_),
+                       static_cast<QWidget*>(acceptedOnly_)})
+        w->setVisible(behind);
+}
+
+void StudyWindow::rebuildTables() {
+    if (task_.running() || folder_.isEmpty()) return;
+    TableOptions options;
+    options.ggirAcceptedOnly = acceptedOnly_->isChecked();
+    job_ = Job::Tables;
+    rebuild_->setEnabled(false);
+    task_.start([folder = folder_.toStdString(), options](const Progress&) {
+        return std::any(writeStudyTables(folder, {}, options));
+    });
+    count_->setText(tr("Writing the study's tables…"));
 }
 
 void StudyWindow::updateCount() {
@@ -189,6 +276,18 @@ void StudyWindow::openRow(int viewRow) {
                        QString::fromStdString(e.resultPath), e.options);
 }
 
+DevicePlot* StudyWindow::devicePlot() const {
+    return devicePlot_;
+}
+
+DevicePlot* StudyWindow::showDevice(const QString& serial) {
+    if (devicePlot_) devicePlot_->close();
+    devicePlot_ = new DevicePlot(model_->study(), serial.toStdString(), this);
+    devicePlot_->setAttribute(Qt::WA_DeleteOnClose);
+    devicePlot_->show();
+    return devicePlot_;
+}
+
 void StudyWindow::reloadResult(const QString& resultPath) {
     try {
         model_->updateEntry(readStudyEntry(resultPath.toStdString()));
@@ -196,6 +295,7 @@ void StudyWindow::reloadResult(const QString& resultPath) {
         emit loaded(false, QString::fromUtf8(e.what()));
     }
     updateCount();
+    showTablesBehind(tablesBehindResults(folder_.toStdString(), TableOptions{}));
 }
 
 }  // namespace accelcal::ui

@@ -5,12 +5,14 @@
 // its recording in the main window with the options its result was made with.
 #pragma once
 
+#include <QPointer>
 #include <QString>
 #include <QWidget>
 
 #include "accelcal/file_calibration.h"
 #include "background_task.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -21,6 +23,7 @@ class QTableView;
 
 namespace accelcal::ui {
 
+class DevicePlot;
 class StudyFilter;
 class StudyModel;
 
@@ -44,11 +47,23 @@ public:
     QLineEdit* nameBox() const { return name_; }
     QLabel* countLabel() const { return count_; }
     QPushButton* cancelButton() const { return cancel_; }
+    /// Shown while the study's tables are behind its results (a person's change).
+    QLabel* tablesNote() const { return tablesNote_; }
+    QPushButton* rebuildButton() const { return rebuild_; }
+    QCheckBox* acceptedOnlyBox() const { return acceptedOnly_; }
+
+    QPushButton* deviceButton() const { return device_; }
+    /// Shows the coefficients of all this serial's recordings against time.
+    DevicePlot* showDevice(const QString& serial);
+    DevicePlot* devicePlot() const;
 
     /// Opens the recording of the table's row (a row of the filtered view).
     void openRow(int viewRow);
     /// Reads the result at this path again into its row (after it was saved).
     void reloadResult(const QString& resultPath);
+    /// Rebuilds the study's summary, GGIR CSV and biobank files.csv from every result (as
+    /// accelcal-cli summarize does), in the background; tablesRebuilt() when done.
+    void rebuildTables();
 
 signals:
     /// A row asks its recording to be opened as its result (at resultPath) was made.
@@ -56,12 +71,16 @@ signals:
                        const accelcal::PipelineOptions& options);
     /// The folder has been read (or could not be: error says why, and the table stays).
     void loaded(bool ok, const QString& error);
+    /// The tables were written again (or could not be: error says why).
+    void tablesRebuilt(bool ok, const QString& error);
 
 private:
-    void finishLoading(bool ok, bool cancelled, const QString& error);
+    void finishTask(bool ok, bool cancelled, const QString& error);
     void updateCount();
+    void showTablesBehind(bool behind);
 
     BackgroundTask task_;
+    enum class Job { None, Load, Tables } job_ = Job::None;
     QString folder_, pendingFolder_;
     StudyModel* model_;
     StudyFilter* filter_;
@@ -73,6 +92,11 @@ private:
     QLabel* count_;
     QProgressBar* progress_;
     QPushButton* cancel_;
+    QLabel* tablesNote_;
+    QPushButton* rebuild_;
+    QCheckBox* acceptedOnly_;
+    QPushButton* device_;
+    QPointer<DevicePlot> devicePlot_;
 };
 
 }  // namespace accelcal::ui

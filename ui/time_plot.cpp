@@ -9,14 +9,14 @@
 #include <cmath>
 
 #include "accelcal/datetime.h"
+#include "axis_colours.h"
 
 namespace accelcal::ui {
 
 TimePlot::TimePlot(Session* session, ViewRange* range, QWidget* parent)
     : TimeChartView(session, range, parent) {
     const char* names[4] = {"x", "y", "z", "|a|"};
-    const QColor colours[4] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(31, 119, 180),
-                               QColor(90, 90, 90)};
+    const QColor colours[4] = {axisColour(0), axisColour(1), axisColour(2), QColor(90, 90, 90)};
     valueAxis_ = new QValueAxis;
     valueAxis_->setTitleText(tr("acceleration (g)"));
     valueAxis_->setLabelFormat("%.1f");

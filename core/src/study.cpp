@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,19 @@ StudyEntry readStudyEntry(const std::string& resultPath) {
                 e.sphere[a] = {numberOf(s[axes[a]], "min_g"), numberOf(s[axes[a]], "max_g")};
         if (s.contains("criterion_g") && s["criterion_g"].is_number())
             e.sphereCriterionG = s["criterion_g"].get<double>();
+    }
+    const auto triple = [](const nlohmann::json& o, const char* key, std::array<double, 3>& out) {
+        if (o.is_object() && o.contains(key) && o[key].is_array() && o[key].size() == 3)
+            for (int a = 0; a < 3; ++a)
+                out[a] = o[key][a].is_number() ? o[key][a].get<double>() : std::nan("");
+    };
+    triple(j, "offset_g", e.found.offsetG);
+    triple(j, "scale", e.found.scale);
+    triple(j, "temperature_coefficient_g_per_c", e.found.temperatureCoefficientGPerC);
+    e.fitted = j.value("fitted", false);
+    if (j.contains("standard_error")) {
+        triple(j["standard_error"], "offset_g", e.offsetSeG);
+        triple(j["standard_error"], "scale", e.scaleSe);
     }
     if (j.contains("review") && j["review"].is_object()) {
         e.reviewReason = textOf(j["review"], "reason");

@@ -20,6 +20,7 @@
 #include "accelcal/simulate.h"
 #include "device_writers.h"
 #include "main_window.h"
+#include "resident_memory.h"
 #include "sd_histogram.h"
 #include "sd_plot.h"
 #include "session.h"
@@ -33,15 +34,6 @@ using namespace accelcal;
 using namespace accelcal::ui;
 
 namespace {
-
-double rssMb() {
-    QFile f("/proc/self/status");
-    f.open(QIODevice::ReadOnly);
-    for (const QByteArray& line : f.readAll().split('\n'))
-        if (line.startsWith("VmRSS:"))
-            return line.mid(6).trimmed().split(' ').first().toDouble() / 1024;
-    return 0;
-}
 
 // Paints a plot now into an image, whatever the window system would have repainted.
 void paint(QWidget* w) {
@@ -95,7 +87,7 @@ int main(int argc, char** argv) {
     std::printf("accelcal GUI benchmark%s: %s (%.0f MB), platform %s\n", quick ? " (quick)" : "",
                 qPrintable(QFileInfo(path).fileName()), QFileInfo(path).size() / 1e6,
                 qPrintable(app.platformName()));
-    const double rssBefore = rssMb();
+    const double rssBefore = bench::residentMb();
     MainWindow window;
     window.resize(1600, 1000);
     window.show();
@@ -131,7 +123,7 @@ int main(int argc, char** argv) {
     app.processEvents();
     repaintAll(window);
     const double firstPlotMs = plot.nsecsElapsed() / 1e6;
-    const double rss = rssMb();
+    const double rss = bench::residentMb();
     const auto recording = window.session()->recording();
     std::printf("open -> first plot painted (the part read so far, %.0f %% of the span): %.2f s\n",
                 100 * previewShownFraction, firstPreviewMs / 1000.0);

@@ -30,6 +30,7 @@
 #include "accelcal/result_json.h"
 #include "accelcal/simulate.h"
 #include "accelcal/study.h"
+#include "resident_memory.h"
 #include "study_filter.h"
 #include "study_model.h"
 #include "study_window.h"
@@ -39,15 +40,6 @@ using namespace accelcal;
 using namespace accelcal::ui;
 
 namespace {
-
-double rssMb() {
-    QFile f("/proc/self/status");
-    f.open(QIODevice::ReadOnly);
-    for (const QByteArray& line : f.readAll().split('\n'))
-        if (line.startsWith("VmRSS:"))
-            return line.mid(6).trimmed().split(' ').first().toDouble() / 1024;
-    return 0;
-}
 
 // Four real results (three calibrated, one too short), each a JSON text.
 std::vector<nlohmann::json> realResults(const QString& work) {
@@ -127,7 +119,7 @@ int main(int argc, char** argv) {
                 oneMs / bytesMs);
     std::printf("readStudy, all cores: %.0f ms (%.2fx one thread's time)\n", allMs, allMs / oneMs);
 
-    const double rssBefore = rssMb();
+    const double rssBefore = bench::residentMb();
     StudyWindow window;
     window.show();
     app.processEvents();
@@ -140,7 +132,8 @@ int main(int argc, char** argv) {
         app.processEvents(QEventLoop::WaitForMoreEvents, 20);
     (void)window.grab();
     std::printf("open -> %d rows in the table, painted: %.0f ms (resident %.0f MB, %.0f before)\n",
-                window.model()->rowCount(), open.nsecsElapsed() / 1e6, rssMb(), rssBefore);
+                window.model()->rowCount(), open.nsecsElapsed() / 1e6, bench::residentMb(),
+                rssBefore);
 
     const auto repainted = [&](auto change) {
         return ms([&] {

@@ -32,6 +32,7 @@
 #include "time_plot.h"
 #include "view_range.h"
 #include "vtk_view.h"
+#include "wait_idle.h"
 
 using namespace accelcal;
 using namespace accelcal::ui;
@@ -61,14 +62,7 @@ class CalibrationGuiTest : public QObject {
     std::unique_ptr<MainWindow> window_;
 
     Session* session() { return window_->session(); }
-    bool waitIdle(int ms = 60000) {
-        QElapsedTimer t;
-        t.start();
-        while (session()->busy() && t.elapsed() < ms)
-            QTest::qWait(10);
-        QTest::qWait(50);
-        return !session()->busy();
-    }
+    bool waitIdle(int ms = 60000) { return test::waitUntilIdle(*session(), ms, 50); }
 
     // Brings the tab of w's dock to the front, as a click on the tab does.
     static void showDockOf(QWidget* w) {

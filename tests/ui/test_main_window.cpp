@@ -36,6 +36,7 @@
 #include "time_plot.h"
 #include "view_range.h"
 #include "vtk_view.h"
+#include "wait_idle.h"
 
 using namespace accelcal;
 using namespace accelcal::ui;
@@ -63,14 +64,7 @@ class MainWindowTest : public QObject {
     QString recording_, other_;
     std::unique_ptr<MainWindow> window_;
 
-    bool waitIdle(int ms = 30000) {
-        QElapsedTimer t;
-        t.start();
-        while (window_->session()->busy() && t.elapsed() < ms)
-            QTest::qWait(20);
-        QTest::qWait(50);
-        return !window_->session()->busy();
-    }
+    bool waitIdle(int ms = 30000) { return test::waitUntilIdle(*window_->session(), ms, 50); }
 
 private slots:
     void initTestCase() {

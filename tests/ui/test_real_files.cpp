@@ -20,6 +20,7 @@
 #include "test_support.h"
 #include "time_plot.h"
 #include "view_range.h"
+#include "wait_idle.h"
 
 using namespace accelcal;
 using namespace accelcal::ui;
@@ -78,13 +79,7 @@ class RealFilesTest : public QObject {
     std::unique_ptr<MainWindow> window_;
     int widest_ = 0;
 
-    bool waitIdle(int ms = 60000) {
-        QElapsedTimer t;
-        t.start();
-        while (window_->session()->busy() && t.elapsed() < ms)
-            QTest::qWait(20);
-        return !window_->session()->busy();
-    }
+    bool waitIdle(int ms = 60000) { return test::waitUntilIdle(*window_->session(), ms); }
 
     // The checks a recording shown in the window must pass.
     void checkShown(const QString& name) {

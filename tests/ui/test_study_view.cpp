@@ -11,11 +11,14 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
+#include <QScatterSeries>
 #include <QTableView>
 
 #include "accelcal/simulate.h"
 #include "accelcal/study.h"
 #include "cli_runner.h"
+#include "device_plot.h"
 #include "device_writers.h"
 #include "main_window.h"
 #include "session.h"
@@ -24,6 +27,7 @@
 #include "study_window.h"
 #include "test_support.h"
 #include "time_chart_view.h"
+#include "wait_idle.h"
 
 using namespace accelcal;
 using namespace accelcal::ui;
@@ -53,13 +57,7 @@ class StudyViewTest : public QObject {
 
     StudyWindow* study() { return window_->studyWindow(); }
 
-    bool waitIdle(int ms = 30000) {
-        QElapsedTimer t;
-        t.start();
-        while (window_->session()->busy() && t.elapsed() < ms)
-            QTest::qWait(20);
-        return !window_->session()->busy();
-    }
+    bool waitIdle(int ms = 30000) { return test::waitUntilIdle(*window_->session(), ms); }
 
     static QByteArray readAll(const QString& file) {
         QFile f(file);
@@ -89,16 +87,16 @@ private slots:
             QStringList{"calibrate", "-o", results_, "-q", "--threshold", "14", "--window", "12"} +
             recordings);
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
-        // One fitted but refused: an acceptance limit no fit meets (a second run, as a
-        // study re-runs a few files with other options).
-        const test::CliRun strict = test::cli({"calibrate", "-o", results_, "-q", "--accept-mg",
-                                               "0.1", record("p05.cwa", 1002, 1.5, 5, 9)});
-        QVERIFY2(strict.exitCode == 0, qPrintable(strict.err));
         // Something named like a result that is not one: listed as unreadable, not a row.
         QFile bad(QDir(results_).filePath("stray.calibration.json"));
         QVERIFY(bad.open(QIODevice::WriteOnly));
         bad.write("{\"not\": \"a result\"}");
         bad.close();
+        // One fitted but refused: an acceptance limit no fit meets (a second run, as a
+        // study re-runs a few files with other options).
+        const test::CliRun strict = test::cli({"calibrate", "-o", results_, "-q", "--accept-mg",
+                                               "0.1", record("p05.cwa", 1002, 1.5, 5, 9)});
+        QVERIFY2(strict.exitCode == 0, qPrintable(strict.err));
         window_ = std::make_unique<MainWindow>();
         window_->resize(1300, 740);
         window_->show();
@@ -117,6 +115,7 @@ private slots:
                 std::string::npos);
         QVERIFY(study()->countLabel()->text().startsWith("5 of 5 recordings"));
         QVERIFY(study()->countLabel()->text().contains("1 result file could not be read"));
+        QVERIFY(!study()->tablesNote()->isVisible());  // the command line's tables are current
     }
 
     // Each row's figures are its result's, as the JSON says them.
@@ -147,6 +146,8 @@ private slots:
             if (j["accepted"] == true) {
                 QVERIFY(cell(StudyModel::CoefficientsFrom).startsWith("own fit"));
             } else {
+                QCOMPARE(cell(StudyModel::CoefficientsFrom),
+                         QString(name == "p05.cwa" ? "own fit (robust)" : "none: not fitted"));
                 QCOMPARE(cell(StudyModel::Reason),
                          QString(name == "p05.cwa" ? "error_too_high" : "too_short"));
             }
@@ -155,6 +156,45 @@ private slots:
                  QVariant("refused"));
         QCOMPARE(study()->table()->model()->index(rowOf("p01.cwa"), StudyModel::Status).data(),
                  QVariant("calibrated"));
+    }
+
+    // One device's recordings against time: each fitted one's offset and gain per axis at
+    // its start, as its result gives them; applied ones filled, a refused fit hollow.
+    void plotsADevicesCoefficients() {
+        QTableView* t = study()->table();
+        t->setCurrentIndex(t->model()->index(rowOf("p03.cwa"), 0));
+        QVERIFY(study()->deviceButton()->isEnabled());
+        QTest::mouseClick(study()->deviceButton(), Qt::LeftButton);
+        DevicePlot* plot = study()->devicePlot();
+        QVERIFY(plot && plot->isVisible());
+        QCOMPARE(plot->serial(), std::string("1002"));
+        QCOMPARE(plot->drawn(), 2);  // p03 applied, p05 a refused fit
+        QCOMPARE(plot->leftOut(), 0);
+        std::vector<double> filled, hollow;
+        for (QAbstractSeries* series : plot->offsetChart()->series())
+            if (auto* s = qobject_cast<QScatterSeries*>(series))
+                for (const QPointF& p : s->points())
+                    (s->brush().style() == Qt::NoBrush ? hollow : filled).push_back(p.y());
+        QCOMPARE(filled.size(), std::size_t(3));  // x, y, z of p03
+        QCOMPARE(hollow.size(), std::size_t(3));  // and of p05's refused fit
+        for (const auto& [name, values] :
+             {std::pair{"p03.cwa", &filled}, std::pair{"p05.cwa", &hollow}}) {
+            const nlohmann::json j =
+                test::readJson(test::outputOf(results_, name, ".calibration.json"));
+            for (int a = 0; a < 3; ++a)
+                QVERIFY(std::find(values->begin(), values->end(),
+                                  j["offset_g"][a].get<double>() * 1000) != values->end());
+        }
+        // For a person to look at: the table and the device plot as drawn.
+        QTest::qWait(100);
+        const QDir out(QCoreApplication::applicationDirPath());
+        study()->grab().save(out.filePath("study_view.png"));
+        plot->grab().save(out.filePath("device_plot.png"));
+        // The short recording's device: nothing fitted, nothing drawn, and it says so.
+        DevicePlot* none = study()->showDevice("1003");
+        QCOMPARE(none->drawn(), 0);
+        QCOMPARE(none->leftOut(), 1);
+        none->close();
     }
 
     void filtersToTheRowsThatNeedALook() {
@@ -223,6 +263,8 @@ private slots:
         t->clearSelection();
         QTest::qWait(50);
         const auto greenIn = [&](int row) {
+            t->scrollTo(t->model()->index(row, StudyModel::Sphere));
+            QTest::qWait(20);
             const QRect cell = t->visualRect(t->model()->index(row, StudyModel::Sphere));
             const QImage shot = t->viewport()->grab(cell).toImage();
             int green = 0;
@@ -297,6 +339,29 @@ private slots:
         QCOMPARE(readAll(earlier), before);
         QCOMPARE(study()->table()->model()->index(rowOf("p02.cwa"), StudyModel::Review).data(),
                  QVariant(reason));
+
+        // The study's tables are now behind its results: rebuilt on request, GGIR's CSV
+        // then holds the person's coefficients.
+        QVERIFY(study()->tablesNote()->isVisible());
+        QSignalSpy rebuilt(study(), &StudyWindow::tablesRebuilt);
+        QTest::mouseClick(study()->rebuildButton(), Qt::LeftButton);
+        QVERIFY(rebuilt.wait(30000));
+        QCOMPARE(rebuilt.front().at(0).toBool(), true);
+        QVERIFY(!study()->tablesNote()->isVisible());
+        const QString ggir =
+            QString::fromUtf8(readAll(QDir(results_).filePath("accelcal-ggir-coefficients.csv")));
+        // p02's row: the scale the person's result applies (R's 15 digits), not the earlier.
+        double rowScaleX = std::nan("");
+        for (const QString& line : ggir.split('\n'))
+            if (line.startsWith("\"p02.cwa\",")) rowScaleX = line.split(',')[1].toDouble();
+        const double newScaleX = j["applied"]["scale"][0].get<double>();
+        const double oldScaleX =
+            nlohmann::json::parse(before.toStdString())["applied"]["scale"][0].get<double>();
+        QVERIFY2(std::abs(rowScaleX - newScaleX) < 1e-13, qPrintable(ggir));
+        QVERIFY(std::abs(newScaleX - oldScaleX) > 1e-9);
+        const QString summary =
+            QString::fromUtf8(readAll(QDir(results_).filePath("accelcal-summary.csv")));
+        QVERIFY(summary.contains(QString::number(j["error_after_mg"].get<double>(), 'f', 3)));
 
         // The command line's re-run with the run's options keeps the person's result.
         const QByteArray saved = readAll(result);

@@ -18,6 +18,11 @@
 namespace accelcal {
 
 struct StudyEntry {
+    static constexpr std::array<double, 3> nan3() {
+        constexpr double n = std::numeric_limits<double>::quiet_NaN();
+        return {n, n, n};
+    }
+
     std::string resultPath;
     /// The figures and the coefficients applied (coefficient_files.h): error before and
     /// after, uncertainty, serial, start, coefficients_from, findings' codes...
@@ -37,6 +42,12 @@ struct StudyEntry {
     PipelineOptions options;
     std::string refusal;  // the first refusal's code ("too_short"...), "" when none
     std::string warning;  // the first warning's code, "" when none
+    /// What the result found (its top-level coefficients: a refused fit's too, identity
+    /// when nothing was fitted; record.coefficients is what it applies), whether a fit
+    /// ran, and the standard errors of offset and scale (NaN when it gives none).
+    Coefficients found;
+    bool fitted = false;
+    std::array<double, 3> offsetSeG = nan3(), scaleSe = nan3();
     /// A person's last review of this result (replaceStudyResult): why it was changed and
     /// when (UTC); both "" when the result is as the command line wrote it.
     std::string reviewReason, reviewedAt;
