@@ -2,6 +2,7 @@
 #include "accelcal/calibration_state.h"
 
 #include "accelcal/findings.h"
+#include "accelcal/still_point_tables.h"
 
 namespace accelcal {
 
@@ -86,9 +87,27 @@ std::function<CalibrationResult(const Progress&)> CalibrationState::fitJob(
     std::optional<FitMethod> method) const {
     CalibrationOptions options = options_.calibration;
     if (method) options.method = *method;
-    return [points = points(), options](const Progress& progress) {
-        return calibrate(points, options, progress);
+    if (options_.poolTables.empty())
+        return [points = points(), options](const Progress& progress) {
+            return calibrate(points, options, progress);
+        };
+    return [points = points(), options, serial = info_.serial, tables = options_.poolTables,
+            anyDevice = options_.anyDevice](const Progress& progress) {
+        std::vector<StillPointTable> read;
+        for (const std::string& path : tables)
+            read.push_back(readStillPointTable(path));
+        std::vector<Finding> notes;
+        const StillPoints pooled = poolStillPoints(points, serial, read, anyDevice, notes);
+        CalibrationResult fit = calibrate(pooled, options, progress);
+        fit.findings.insert(fit.findings.end(), notes.begin(), notes.end());
+        return fit;
     };
+}
+
+void CalibrationState::setPoolTables(std::vector<std::string> tables, bool anyDevice) {
+    options_.poolTables = std::move(tables);
+    options_.anyDevice = anyDevice;
+    changed();
 }
 
 const CalibrationResult& CalibrationState::effective() const {

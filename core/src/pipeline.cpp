@@ -4,7 +4,6 @@
 #include "accelcal/calibration_state.h"
 #include "accelcal/coefficient_choice.h"
 #include "accelcal/option_table.h"
-#include "accelcal/still_point_tables.h"
 
 namespace accelcal {
 
@@ -18,18 +17,8 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
                                        state.features().timeline.firstS,
                                        state.features().timeline.lastS};
         state.setGiven(givenCoefficientsFor(options.coefficientsFile, target, options.anyDevice));
-    } else if (!options.poolTables.empty()) {
-        std::vector<StillPointTable> tables;
-        for (const std::string& path : options.poolTables)
-            tables.push_back(readStillPointTable(path));
-        std::vector<Finding> notes;
-        const StillPoints pooled =
-            poolStillPoints(state.points(), state.info().serial, tables, options.anyDevice, notes);
-        CalibrationResult fit = calibrate(pooled, options.calibration, progress);
-        fit.findings.insert(fit.findings.end(), notes.begin(), notes.end());
-        state.setFit(std::move(fit));
     } else {
-        state.setFit(state.fitJob()(progress));
+        state.setFit(state.fitJob()(progress));  // pooled with options.poolTables, if any
     }
     return state.snapshot();
 }

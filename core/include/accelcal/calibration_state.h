@@ -7,8 +7,9 @@
 //
 // It holds the window features, the options, the still windows they select, the last
 // fit and given coefficients; it reads no file and runs no thread: the caller resolves
-// given coefficients (coefficient_choice.h) and may run fitJob() on a worker, handing
-// the result back with setFit(). One thread uses a state (effective() is cached).
+// given coefficients (coefficient_choice.h) and may run fitJob() on a worker (a pooled
+// fit's job reads the other recordings' tables there), handing the result back with
+// setFit(). One thread uses a state (effective() is cached).
 #pragma once
 
 #include <array>
@@ -39,6 +40,10 @@ public:
     void setStillness(StillnessOptions stillness);
     void setCalibrationOptions(CalibrationOptions calibration);
     void setReadOptions(ReadOptions read) { options_.read = std::move(read); }
+    /// Other recordings' still-point tables (still_point_tables.h) that the fit takes
+    /// with this recording's still windows; none: a fit of its own. anyDevice: tables of
+    /// another serial too (refused otherwise, when the fit job runs).
+    void setPoolTables(std::vector<std::string> tables, bool anyDevice);
     /// Coefficients to judge and apply instead of a fit, while they are set.
     void setGiven(GivenCoefficients given);
     void clearGiven();
@@ -62,9 +67,10 @@ public:
     const std::optional<GivenCoefficients>& given() const { return given_; }
     Source source() const;
 
-    /// The fit of the still windows selected now, as a job holding copies of what it
-    /// needs, so that it can run on a worker while the state changes; its result goes
-    /// to setFit(). method: another than the options' (the desktop's comparison).
+    /// The fit of the still windows selected now (with the pooled tables' when set), as
+    /// a job holding copies of what it needs, so that it can run on a worker while the
+    /// state changes; its result goes to setFit(). method: another than the options'
+    /// (the desktop's comparison). The job throws Error for a table it cannot use.
     std::function<CalibrationResult(const Progress&)> fitJob(
         std::optional<FitMethod> method = {}) const;
 
