@@ -42,6 +42,7 @@ add_library(accelcal_ui STATIC
     sphere_glyph.cpp
     study_window.cpp
     device_plot.cpp
+    study_overview.cpp
 )
 add_library(accelcal::ui ALIAS accelcal_ui)
 target_include_directories(accelcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -383,6 +383,7 @@ StudyWindow* MainWindow::studyWindow() {
     if (!study_) {
         study_ = new StudyWindow(this);
         connect(study_, &StudyWindow::openRequested, this, &MainWindow::openStudyRow);
+        connect(study_, &StudyWindow::problem, this, &MainWindow::showError);
         connect(study_, &StudyWindow::tablesRebuilt, this, [this](bool ok, const QString& error) {
             if (!ok) showError(study_->folder(), error);
         });

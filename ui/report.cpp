@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "report.h"
 
-#include <QBuffer>
 #include <QFileInfo>
 #include <QPainter>
 #include <QPainterPath>
@@ -18,6 +17,7 @@
 #include "axis_colours.h"
 #include "coefficient_text.h"
 #include "offscreen_vtk.h"
+#include "page_style.h"
 
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -29,26 +29,19 @@ namespace accelcal::ui {
 
 namespace {
 
-constexpr int kWidth = 1600, kHeight = 1200, kMargin = 32;
-const QColor kInk(34, 34, 34), kMuted(105, 105, 105), kGrid(228, 228, 228),
-    kStillBand(216, 238, 222);
+using page::font;
+using page::kGrid;
+using page::kHeight;
+using page::kInk;
+using page::kMargin;
+using page::kMuted;
+using page::kWidth;
+using page::title;
+const QColor kStillBand(216, 238, 222);
 const QColor kThreshold(220, 60, 20);
 const char* const kAxes[3] = {"x", "y", "z"};
 const char* const kMonths[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
                                  "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
-
-QFont font(int pixels, bool bold = false) {
-    QFont f("DejaVu Sans");
-    f.setPixelSize(pixels);
-    f.setBold(bold);
-    return f;
-}
-
-void title(QPainter& p, const QRect& area, const QString& text) {
-    p.setFont(font(16, true));
-    p.setPen(kInk);
-    p.drawText(area.left(), area.top() + 16, text);
-}
 
 // "5 Jan" or "5 Jan 06:00" on the file's clock; "12 h" for elapsed times.
 QString tickLabel(double s, bool calendar, bool withTime) {
@@ -476,13 +469,7 @@ Report renderReport(const FileCalibration& c) {
 
 void writeReportPng(const FileCalibration& calibration, const std::string& path) {
     const Report report = renderReport(calibration);
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (!report.image.save(&buffer, "PNG"))
-        throw Error(path, "", "the report could not be encoded as PNG");
-    writeFileAtomically(
-        path, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+    page::writePng(report.image, path);
 }
 
 }  // namespace accelcal::ui

@@ -99,9 +99,12 @@ void Session::calibrate() {
         progress.update(0, "fitting");
         return fit(progress);
     });
-    emit busyChanged(true, tr("Fitting (%1) on %2 still windows")
-                               .arg(methodName(calibrationOptions().method))
-                               .arg(still().windows.size()));
+    QString what = tr("Fitting (%1) on %2 still windows")
+                       .arg(methodName(calibrationOptions().method))
+                       .arg(still().windows.size());
+    if (!poolTables().empty())
+        what += tr(" and those of %1 other recordings of this device").arg(poolTables().size());
+    emit busyChanged(true, what);
 }
 
 void Session::compareMethods() {
@@ -247,6 +250,10 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             stillness.exclusions.clear();  // they belonged to the recording before
             state_.setStillness(pendingMade_ ? pendingMade_->stillness : std::move(stillness));
             if (pendingMade_) state_.setCalibrationOptions(pendingMade_->calibration);
+            // A study's pooled result pools again; another recording fits on its own.
+            state_.setPoolTables(
+                pendingMade_ ? pendingMade_->poolTables : std::vector<std::string>{},
+                pendingMade_ && pendingMade_->anyDevice);
             state_.setReadOptions(pendingReadOptions_);
             state_.setRecording(recording_->info, std::shared_ptr<const FeatureSet>(
                                                       recording_, &recording_->features));

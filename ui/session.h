@@ -50,6 +50,9 @@ public:
     /// Stretches excluded by hand: never still, never data; cleared when another
     /// recording opens.
     const std::vector<Exclusion>& exclusions() const { return stillness().exclusions; }
+    /// Other recordings' still-point tables the fit pools with this one's (a study's
+    /// pooled fit); empty for a fit of its own.
+    const std::vector<std::string>& poolTables() const { return state_.options().poolTables; }
     /// The window length asked for (the features may still be computed for another).
     const FeatureOptions& featureOptions() const { return featureOptions_; }
     double sphereCriterionG() const { return state_.options().calibration.gates.sphereCriterionG; }
@@ -104,8 +107,8 @@ public slots:
     void open(const QString& path, const ReadOptions& options = {});
     /// Reads a recording to look at it again as a result was made: its read options,
     /// window length, stillness (threshold, guard, exclusions...) and calibration options,
-    /// and its coefficient file or folder, if it had one. The options shown before come
-    /// back if the reading fails.
+    /// its coefficient file or folder, and the still-point tables it pools, if it had
+    /// them. The options shown before come back if the reading fails.
     void openAsCalibrated(const QString& path, const PipelineOptions& made);
     /// The most memory a recording may take (bytes; 0: what the system has free).
     void setMemoryBudget(std::uint64_t bytes) { memoryBudgetBytes_ = bytes; }

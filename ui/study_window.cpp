@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -16,6 +17,7 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include <filesystem>
 #include <utility>
 
 #include "accelcal/error.h"
@@ -25,6 +27,7 @@
 #include "sphere_glyph.h"
 #include "study_filter.h"
 #include "study_model.h"
+#include "study_overview.h"
 
 namespace accelcal::ui {
 
@@ -43,7 +46,9 @@ StudyWindow::StudyWindow(QWidget* parent)
       tablesNote_(new QLabel),
       rebuild_(new QPushButton(tr("Rebuild tables"))),
       acceptedOnly_(new QCheckBox(tr("GGIR rows for accepted calibrations only"))),
-      device_(new QPushButton(tr("Device's coefficients…"))) {
+      device_(new QPushButton(tr("Device's coefficients…"))),
+      pool_(new QPushButton(tr("Pool the device's recordings…"))),
+      overview_(new QPushButton(tr("Overview (PNG)…"))) {
     setWindowTitle(tr("Study – accelcal"));
     filter_->setSourceModel(model_);
 
@@ -101,7 +106,15 @@ StudyWindow::StudyWindow(QWidget* parent)
         if (at.isValid())
             showDevice(filter_->index(at.row(), StudyModel::Serial).data().toString());
     });
-    filters->addWidget(device_);
+    pool_->setToolTip(
+        tr("Open the selected row's recording to fit it with the still windows "
+           "of its device's other recordings in this study (their still-point "
+           "tables: accelcal-cli calibrate --still-points): a device calibrated "
+           "from several recordings, none of which covers the sphere alone"));
+    pool_->setEnabled(false);
+    connect(pool_, &QPushButton::clicked, this, [this] {
+        if (table_->currentIndex().isValid()) openPooled(table_->currentIndex().row());
+    });
 
     table_->setModel(filter_);
     table_->setItemDelegateForColumn(StudyModel::Sphere, new SphereGlyphDelegate(table_));
@@ -127,9 +140,11 @@ StudyWindow::StudyWindow(QWidget* parent)
             [this](const QModelIndex& index) { openRow(index.row()); });
     connect(table_->selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this](const QModelIndex& at) {
-                device_->setEnabled(
+                const bool serial =
                     at.isValid() &&
-                    !filter_->index(at.row(), StudyModel::Serial).data().toString().isEmpty());
+                    !filter_->index(at.row(), StudyModel::Serial).data().toString().isEmpty();
+                device_->setEnabled(serial);
+                pool_->setEnabled(serial);
             });
 
     progress_->setRange(0, 1000);
@@ -162,7 +177,14 @@ StudyWindow::StudyWindow(QWidget* parent)
     tables->addWidget(rebuild_);
     showTablesBehind(false);
     auto* bottom = new QHBoxLayout;
+    overview_->setToolTip(
+        tr("The study on one page (PNG): verdicts, the error before and after, "
+           "the devices whose offsets moved most"));
+    connect(overview_, &QPushButton::clicked, this, &StudyWindow::exportOverviewDialog);
     bottom->addWidget(count_, 1);
+    bottom->addWidget(device_);
+    bottom->addWidget(pool_);
+    bottom->addWidget(overview_);
     bottom->addWidget(progress_);
     bottom->addWidget(cancel_);
 
@@ -286,6 +308,51 @@ DevicePlot* StudyWindow::showDevice(const QString& serial) {
     devicePlot_->setAttribute(Qt::WA_DeleteOnClose);
     devicePlot_->show();
     return devicePlot_;
+}
+
+void StudyWindow::openPooled(int viewRow) {
+    const QModelIndex index = filter_->index(viewRow, 0);
+    if (!index.isValid()) return;
+    const StudyEntry& e = model_->entry(filter_->mapToSource(index).row());
+    std::vector<std::string> tables;
+    std::error_code ec;
+    for (const StudyEntry& other : model_->study().entries) {
+        if (&other == &e || other.record.serial != e.record.serial) continue;
+        const std::filesystem::path table =
+            std::filesystem::path(folder_.toStdString()) / stillPointsName(other.recordingPath());
+        if (std::filesystem::is_regular_file(table, ec)) tables.push_back(table.string());
+    }
+    const QString recording = QString::fromStdString(e.recordingPath());
+    if (tables.empty()) {
+        emit problem(recording,
+                     tr("No other recording of device %1 has a still-point table in this study: "
+                        "calibrate them with accelcal-cli calibrate --still-points into %2 first.")
+                         .arg(QString::fromStdString(e.record.serial), folder_));
+        return;
+    }
+    PipelineOptions pooled = e.options;
+    pooled.poolTables = std::move(tables);
+    pooled.coefficientsFile.clear();  // pooling and given coefficients exclude each other
+    emit openRequested(recording, QString::fromStdString(e.resultPath), pooled);
+}
+
+bool StudyWindow::exportOverview(const QString& path) {
+    try {
+        writeStudyOverviewPng(model_->study(), path.toStdString());
+    } catch (const std::exception& e) {
+        emit problem(path, QString::fromUtf8(e.what()));
+        return false;
+    }
+    count_->setText(tr("The study's overview was written to %1").arg(path));
+    return true;
+}
+
+void StudyWindow::exportOverviewDialog() {
+    if (folder_.isEmpty()) return;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Write the study's overview"),
+        QDir(folder_).filePath("accelcal-study-overview.png"), tr("PNG image (*.png)"));
+    if (!path.isEmpty()) exportOverview(path);
 }
 
 void StudyWindow::reloadResult(const QString& resultPath) {

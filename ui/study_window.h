@@ -57,8 +57,17 @@ public:
     DevicePlot* showDevice(const QString& serial);
     DevicePlot* devicePlot() const;
 
+    QPushButton* poolButton() const { return pool_; }
+    /// Writes the study's one-page overview (study_overview.h) as PNG; false and
+    /// problem() when it cannot.
+    bool exportOverview(const QString& path);
+    void exportOverviewDialog();
     /// Opens the recording of the table's row (a row of the filtered view).
     void openRow(int viewRow);
+    /// Opens it to be fitted with the still windows of its device's other recordings in
+    /// the study (their still-point tables, which --still-points wrote); problem() when
+    /// none has one.
+    void openPooled(int viewRow);
     /// Reads the result at this path again into its row (after it was saved).
     void reloadResult(const QString& resultPath);
     /// Rebuilds the study's summary, GGIR CSV and biobank files.csv from every result (as
@@ -71,6 +80,8 @@ signals:
                        const accelcal::PipelineOptions& options);
     /// The folder has been read (or could not be: error says why, and the table stays).
     void loaded(bool ok, const QString& error);
+    /// Something asked of the study cannot be done: why, and the file or folder concerned.
+    void problem(const QString& path, const QString& message);
     /// The tables were written again (or could not be: error says why).
     void tablesRebuilt(bool ok, const QString& error);
 
@@ -96,6 +107,8 @@ private:
     QPushButton* rebuild_;
     QCheckBox* acceptedOnly_;
     QPushButton* device_;
+    QPushButton* pool_;
+    QPushButton* overview_;
     QPointer<DevicePlot> devicePlot_;
 };
 

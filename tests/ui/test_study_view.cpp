@@ -15,6 +15,7 @@
 #include <QScatterSeries>
 #include <QTableView>
 
+#include "accelcal/findings.h"
 #include "accelcal/simulate.h"
 #include "accelcal/study.h"
 #include "cli_runner.h"
@@ -83,9 +84,10 @@ private slots:
             record("p03.cwa", 1002, 1.5, 3, 5), record("p04-short.cwa", 1003, 0.01, 4)};
         results_ = path("results");
         // A threshold and window other than the defaults, to see them come back on open.
-        const test::CliRun run = test::cli(
-            QStringList{"calibrate", "-o", results_, "-q", "--threshold", "14", "--window", "12"} +
-            recordings);
+        const test::CliRun run =
+            test::cli(QStringList{"calibrate", "-o", results_, "-q", "--threshold", "14",
+                                  "--window", "12", "--still-points"} +
+                      recordings);
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
         // Something named like a result that is not one: listed as unreadable, not a row.
         QFile bad(QDir(results_).filePath("stray.calibration.json"));
@@ -195,6 +197,40 @@ private slots:
         QCOMPARE(none->drawn(), 0);
         QCOMPARE(none->leftOut(), 1);
         none->close();
+    }
+
+    // The study on one page: its counts, medians and the device that moved most, as the
+    // results say them (computed here from their JSON).
+    void writesTheStudysOverview() {
+        const QString png = path("overview.png");
+        QVERIFY(study()->exportOverview(png));
+        const QImage image(png);
+        QCOMPARE(image.size(), QSize(1600, 1200));
+        QCOMPARE(image.text("recordings"), QString("5"));
+        QCOMPARE(image.text("accepted"), QString("3"));
+        QCOMPARE(image.text("refused"), QString("1"));
+        QCOMPARE(image.text("not_calibrated"), QString("1"));
+        QCOMPARE(image.text("unreadable"), QString("1"));
+        QCOMPARE(image.text("devices"), QString("3"));
+        std::vector<double> before;
+        std::map<std::string, nlohmann::json> byName;
+        for (const QString& name : {"p01.cwa", "p02.cwa", "p03.cwa", "p04-short.cwa", "p05.cwa"}) {
+            byName[name.toStdString()] =
+                test::readJson(test::outputOf(results_, name, ".calibration.json"));
+            before.push_back(byName[name.toStdString()]["error_before_mg"].get<double>());
+        }
+        std::sort(before.begin(), before.end());
+        QCOMPARE(image.text("median_error_before_mg"), QString::number(before[2], 'f', 2));
+        // Only device 1001 has two accepted recordings (1002's second fit was refused).
+        QCOMPARE(image.text("devices_with_repeats"), QString("1"));
+        QCOMPARE(image.text("largest_offset_change_serial"), QString("1001"));
+        double change = 0;
+        for (int a = 0; a < 3; ++a)
+            change = std::max(change, std::abs(byName["p02.cwa"]["offset_g"][a].get<double>() -
+                                               byName["p01.cwa"]["offset_g"][a].get<double>()) *
+                                          1000);
+        QCOMPARE(image.text("largest_offset_change_mg"), QString::number(change, 'f', 2));
+        image.save(QDir(QCoreApplication::applicationDirPath()).filePath("study_overview.png"));
     }
 
     void filtersToTheRowsThatNeedALook() {
@@ -386,6 +422,43 @@ private slots:
         QCOMPARE(s->features().windowS, 12.0);
         QCOMPARE(s->stillness().sdThresholdG, 0.016);  // as the person left it
         QVERIFY(QFile::rename(path("p05-moved.cwa"), path("p05.cwa")));
+    }
+
+    // A device's recordings pooled: p02 opened to be fitted with p01's still windows (its
+    // still-point table in the study), as accelcal-cli calibrate --pool does; a device with
+    // no other recording's table is refused with what to do.
+    void poolsADevicesRecordings() {
+        Session* s = window_->session();
+        QSignalSpy changed(s, &Session::recordingChanged);
+        study()->openPooled(rowOf("p02.cwa"));
+        QVERIFY(changed.wait(30000));
+        QCOMPARE(QFileInfo(s->path()).fileName(), QString("p02.cwa"));
+        QCOMPARE(s->poolTables().size(), std::size_t(1));
+        QVERIFY(QString::fromStdString(s->poolTables()[0]).contains("p01.cwa."));
+        const std::size_t own = s->still().windows.size();
+        s->calibrate();
+        QVERIFY(waitIdle());
+        QVERIFY(s->result().has_value());
+        const auto& codes = s->result()->findings;
+        QVERIFY(std::any_of(codes.begin(), codes.end(),
+                            [](const Finding& f) { return f.code == finding::kPooled; }));
+        QVERIFY(s->result()->stillWindows > own);
+        // The command line's pooled fit of the same windows gives the same coefficients.
+        const test::CliRun cli = test::cli(
+            {"calibrate", "-o", path("pooled-by-cli"), "-q", "--threshold", "16", "--window", "12",
+             "--pool", QString::fromStdString(s->poolTables()[0]), path("p02.cwa")});
+        QVERIFY2(cli.exitCode == 0, qPrintable(cli.err));
+        const nlohmann::json j =
+            test::readJson(test::outputOf(path("pooled-by-cli"), "p02.cwa", ".calibration.json"));
+        QCOMPARE(j["still_windows"].get<std::size_t>(), own);  // the recording's own
+        for (int a = 0; a < 3; ++a)
+            QCOMPARE(j["offset_g"][a].get<double>(), s->result()->coefficients.offsetG[a]);
+
+        QSignalSpy problem(study(), &StudyWindow::problem);
+        study()->openPooled(rowOf("p04-short.cwa"));
+        QCOMPARE(problem.size(), 1);
+        QVERIFY(problem.front().at(1).toString().contains("--still-points"));
+        QCOMPARE(QFileInfo(s->path()).fileName(), QString("p02.cwa"));
     }
 
     // A folder that is not there: the error names it, and the table shown stays.
