@@ -90,12 +90,29 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
     // the recording changed or --force redoes it, the reviewed result goes to the history.
     if (reviewedByAPerson(o.resultPath)) {
         const std::optional<InputIdentity> stored = storedIdentity(o.resultPath);
-        if (!b.force && stored && *stored == identity)
-            return keep("reviewed by a person, kept",
-                        "reviewed by a person, kept (--force redoes it; the review stays in the "
-                        "study's history)");
+        if (!b.force && stored && *stored == identity) {
+            keep("reviewed by a person, kept",
+                 "reviewed by a person, kept (--force redoes it; the review stays in the "
+                 "study's history)");
+            // Saving the review moved the corrected file made before it to the history:
+            // the person's coefficients are applied now, as a fit's would be.
+            if (!o.correctedPath.empty() && !exists(o.correctedPath)) {
+                const auto reader = openRecording(input, options.read);
+                writeCorrected(*reader, o.record.coefficients, o.correctedPath, progress,
+                               options.read.threads);
+            }
+            if (b.report && !exists(o.reportPath)) {
+                o.reportPath.clear();
+                o.brief +=
+                    "; no report: a reviewed result's report is drawn in the desktop "
+                    "application";
+            }
+            return o;
+        }
         keepInHistory(o.resultPath);
     }
+    // True when --force or a changed recording redoes a reviewed result (kept above).
+    const bool reviewedBefore = reviewedByAPerson(o.resultPath);
     if (!b.force && upToDate(o, identity, options, b))
         return keep("up to date", "up to date, skipped (--force redoes it)");
     const FileCalibration c = calibrateFile(input, options, progress);
@@ -125,15 +142,28 @@ FileOutcome processFile(const std::string& input, const PipelineOptions& options
     ResultWriteOptions write;
     write.keepPersonalMetadata = b.keepPersonalMetadata;
     write.input = identity;
-    try {
-        writeFileAtomically(o.resultPath, resultToJson(c, write));
-    } catch (const Error& e) {
-        // No output may stand without its result: the next run would take it as done.
+    // No output may stand without its result: the next run would take it as done.
+    const auto removeOutputs = [&](std::string& removed) {
         std::error_code ec;
-        std::string removed;
         int count = 0;
         for (const std::string& path : {o.correctedPath, o.reportPath, o.stillPointsPath})
             if (!path.empty() && fs::remove(path, ec)) removed += (count++ ? " and " : "") + path;
+        return count;
+    };
+    // A person saved a review while this run calibrated: theirs stands.
+    if (!reviewedBefore && reviewedByAPerson(o.resultPath)) {
+        std::string removed;
+        removeOutputs(removed);
+        throw Error(o.resultPath, "",
+                    "was reviewed by a person while this run calibrated the recording: the "
+                    "review is kept, and nothing of this run",
+                    "run it again to report the reviewed result");
+    }
+    try {
+        writeFileAtomically(o.resultPath, resultToJson(c, write));
+    } catch (const Error& e) {
+        std::string removed;
+        const int count = removeOutputs(removed);
         throw Error(
             e.file(), e.where(), e.problem(),
             (count == 0 ? "nothing was kept for " + input

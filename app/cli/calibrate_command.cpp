@@ -339,12 +339,15 @@ int runCalibrate(const std::vector<std::string>& args) {
             !std::filesystem::is_directory(options.coefficientsFile, ec))
             throw UsageError("--coefficients: " + options.coefficientsFile +
                              " is neither a file nor a folder");
+        // Absolute in the result's options, so that the study view, started anywhere,
+        // opens the recording with the same file.
+        options.coefficientsFile = canonicalInputPath(options.coefficientsFile);
     }
     for (const std::string& table : a.all("pool")) {
         std::error_code ec;
         if (!std::filesystem::is_regular_file(table, ec))
             throw UsageError("--pool: " + table + " is not a file");
-        options.poolTables.push_back(table);
+        options.poolTables.push_back(canonicalInputPath(table));
     }
     if (!options.poolTables.empty() && !options.coefficientsFile.empty())
         throw UsageError(

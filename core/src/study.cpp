@@ -18,6 +18,7 @@
 #include "accelcal/findings.h"
 #include "accelcal/output_file.h"
 #include "accelcal/result_json.h"
+#include "accelcal/study_folder.h"
 #include "run_in_pieces.h"
 
 namespace accelcal {
@@ -100,7 +101,7 @@ StudyEntry readStudyEntry(const std::string& resultPath) {
         try {
             e.options = optionsFromJson(j["options"]);
         } catch (const Error& bad) {
-            throw Error(resultPath, bad.where(), bad.problem());
+            e.optionsProblem = bad.problem();  // listed; not opened as it was made
         }
     }
     return e;
@@ -148,20 +149,50 @@ std::string inputPathOf(const nlohmann::ordered_json& j) {
 }  // namespace
 
 std::string keepInHistory(const std::string& resultPath) {
-    const std::filesystem::path result(resultPath);
+    namespace fs = std::filesystem;
+    const fs::path result(resultPath);
     std::string stem = result.filename().string();
     if (stem.ends_with(kResultSuffix)) stem.resize(stem.size() - std::strlen(kResultSuffix));
     // The time to the microsecond, without colons (a name on every file system).
     std::string at = nowUtc(6);
     std::replace(at.begin(), at.end(), ':', '-');
     std::replace(at.begin(), at.end(), ' ', 'T');
-    const std::filesystem::path folder = studyHistoryFolder(result.parent_path().string());
+    const fs::path folder = studyHistoryFolder(result.parent_path().string());
     std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
+    fs::create_directories(folder, ec);
     if (ec) throw Error(folder.string(), "", "cannot be made: " + ec.message());
-    const std::string copy = (folder / (stem + "." + at + ".json")).string();
-    writeFileAtomically(copy, readText(resultPath));
-    return copy;
+    // A name no other copy has (two in one microsecond get a count).
+    const auto freeName = [&](const std::string& suffix) {
+        fs::path name = folder / (stem + "." + at + suffix);
+        for (int k = 2; fs::exists(name, ec); ++k)
+            name = folder / (stem + "." + at + "-" + std::to_string(k) + suffix);
+        return name;
+    };
+    const std::string text = readText(resultPath);
+    const fs::path copy = freeName(".json");
+    writeFileAtomically(copy.string(), text);
+    // The corrected recording and the report made with it say what it said: they go
+    // with it (the still-point table holds data, not coefficients, and stays).
+    std::string input;
+    try {
+        input = inputPathOf(nlohmann::ordered_json::parse(text));
+    } catch (const std::exception&) {
+    }
+    if (!input.empty()) {
+        std::vector<std::string> outputs = {reportName(input)};
+        for (CorrectedFormat format : kCorrectedFormats)
+            outputs.push_back(correctedName(input, format));
+        const std::string ownStem = outputStem(input);
+        for (const std::string& name : outputs) {
+            const fs::path made = result.parent_path() / name;
+            if (!fs::is_regular_file(made, ec)) continue;
+            fs::rename(made, freeName(name.substr(ownStem.size())), ec);
+            if (ec)
+                throw Error(made.string(), "",
+                            "could not be moved into the history: " + ec.message());
+        }
+    }
+    return copy.string();
 }
 
 void replaceStudyResult(const std::string& resultPath, const std::string& newResult,
@@ -223,6 +254,9 @@ Study readStudy(const std::string& folder, const Progress& progress, int threads
                 slots[i].entry = readStudyEntry(paths[i]);
             } catch (const Error& e) {
                 slots[i].problem = e.what();
+            } catch (const std::exception& e) {  // a key of the wrong kind, say
+                slots[i].problem =
+                    paths[i] + ": is not an accelcal result as it reads (" + e.what() + ")";
             }
             const std::size_t n = ++done;
             if (piece == 0)

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -224,6 +225,30 @@ bool tablesBehindResults(const std::string& dir, const TableOptions& options) {
     for (const std::string& result : resultFilesIn(dir))
         if (fs::last_write_time(result, ec) > oldestTable && !ec) return true;
     return false;
+}
+
+bool ggirCsvAcceptedOnly(const std::string& dir, const TableOptions& options) {
+    std::ifstream in(fs::path(dir) / options.ggirName, std::ios::binary);
+    if (!in) return false;
+    std::set<std::string> rows;  // the filename column
+    std::string line;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line))
+        if (const std::vector<std::string> fields = splitCsvLine(line); !fields.empty())
+            rows.insert(fields.front());
+    std::vector<std::string> unreadable;
+    const std::vector<FileOutcome> results = resultsIn(dir, unreadable);
+    const std::set<std::string> shared = sharedRecordingNames(results);
+    bool leftOut = false;
+    for (const FileOutcome& o : results) {
+        const CoefficientRecord& r = o.record;
+        if (r.accepted || r.method.empty() || shared.count(r.recording) ||
+            !ggirUnmatchableName(r.recording).empty())
+            continue;
+        if (rows.count(r.recording)) return false;
+        leftOut = true;
+    }
+    return leftOut;
 }
 
 std::string summaryCsv(const std::vector<FileOutcome>& outcomes) {

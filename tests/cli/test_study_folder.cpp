@@ -230,22 +230,31 @@ private slots:
     void aReviewedResultIsKeptByAReRun() {
         const QString out = path("reviewed");
         const QString recording = study_ + "/p1.csv";
-        QCOMPARE(cli({"calibrate", recording, "-o", out, "-q"}).exitCode, 0);
+        QCOMPARE(cli({"calibrate", recording, "-o", out, "-q", "--corrected"}).exitCode, 0);
         const QString result = outputOf(out, "p1.csv", ".calibration.json");
+        const QString corrected = outputOf(out, "p1.csv", ".corrected.csv");
+        QVERIFY(!corrected.isEmpty());
         nlohmann::ordered_json j = nlohmann::ordered_json::parse(readJson(result).dump());
         j["review"] = {{"reason", "kept by a person"}, {"at", "2026-12-22 10:00:00.000Z"}};
         { std::ofstream(result.toStdString()) << j.dump(2) << "\n"; }
         const QByteArray reviewed = sha256(result);
-        const CliRun rerun = cli({"calibrate", recording, "-o", out, "--threshold", "20"});
+        // Saving the review moved the corrected file away (the study view does): a re-run
+        // asking for it writes it with the reviewed result's coefficients.
+        const QByteArray earlierCorrected = sha256(corrected);
+        QVERIFY(QFile::remove(corrected));
+        const CliRun rerun =
+            cli({"calibrate", recording, "-o", out, "--threshold", "20", "--corrected"});
         QCOMPARE(rerun.exitCode, 0);
         QVERIFY2(rerun.out.contains("reviewed by a person, kept"), qPrintable(rerun.out));
         QCOMPARE(sha256(result), reviewed);
+        QCOMPARE(sha256(corrected), earlierCorrected);  // the same coefficients, the same text
         QVERIFY(!QDir(out + "/.accelcal-history").exists());
-        QCOMPARE(cli({"calibrate", recording, "-o", out, "-q", "--force"}).exitCode, 0);
+        QCOMPARE(cli({"calibrate", recording, "-o", out, "-q", "--force", "--corrected"}).exitCode,
+                 0);
         QVERIFY(!readJson(result).contains("review"));
         const QStringList kept = QDir(out + "/.accelcal-history").entryList(QDir::Files);
-        QCOMPARE(kept.size(), 1);
-        QCOMPARE(sha256(out + "/.accelcal-history/" + kept.front()), reviewed);
+        QCOMPARE(kept.size(), 2);  // the reviewed result and the corrected file made with it
+        QCOMPARE(sha256(out + "/.accelcal-history/" + kept.filter(".json").front()), reviewed);
     }
 
     // The GGIR CSV is every result in the folder: a subset run, a Ctrl-C or a SIGTERM in a

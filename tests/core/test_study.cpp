@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -243,6 +244,62 @@ private slots:
         for (const char* table : {"accelcal-summary.csv", "accelcal-ggir-coefficients.csv",
                                   "accelcal-biobank-files.csv"})
             std::filesystem::remove(folder_ + "/" + table);
+    }
+
+    // The corrected recording and the report made with a result go into the history with
+    // it: they say what it said.
+    void theOutputsMadeWithAResultGoWithIt() {
+        const std::string b = folder_ + "/b.csv" + kResultSuffix;
+        const std::string input = readStudyEntry(b).recordingPath();
+        const std::string corrected =
+            folder_ + "/" + correctedName(input, CorrectedFormat::CsvGzip);
+        const std::string report = folder_ + "/" + reportName(input);
+        const std::string points = folder_ + "/" + stillPointsName(input);
+        for (const std::string& made : {corrected, report, points})
+            std::ofstream(made) << "made with the earlier result\n";
+        const std::string copy = keepInHistory(b);
+        QVERIFY(!std::filesystem::exists(corrected) && !std::filesystem::exists(report));
+        QVERIFY(std::filesystem::exists(points));  // data, not coefficients: it stays
+        const std::string stamp = copy.substr(0, copy.size() - std::strlen(".json"));
+        QVERIFY(std::filesystem::exists(stamp + ".corrected.csv.gz"));
+        QVERIFY(std::filesystem::exists(stamp + ".report.png"));
+        // A second copy within the same microsecond would get a name of its own.
+        QVERIFY(keepInHistory(b) != copy);
+        std::filesystem::remove_all(studyHistoryFolder(folder_));
+        std::filesystem::remove(points);
+    }
+
+    // Options this version cannot read back: the result is still listed, with why.
+    void aResultWithUnreadableOptionsIsListed() {
+        const std::string b = folder_ + "/b.csv" + kResultSuffix;
+        std::ifstream in(b);
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
+        j["options"]["threshold_mg"] = 5000;
+        const std::string odd = folder_ + "/odd.csv" + kResultSuffix;
+        writeFileAtomically(odd, j.dump(2));
+        const StudyEntry e = readStudyEntry(odd);
+        QVERIFY(e.optionsProblem.find("threshold_mg") != std::string::npos);
+        j["fitted"] = "yes";  // a key of the wrong kind: unreadable, named, not a crash
+        writeFileAtomically(odd, j.dump(2));
+        const Study study = readStudy(folder_);
+        QCOMPARE(study.entries.size(), std::size_t(3));
+        QCOMPARE(study.unreadable.size(), std::size_t(2));
+        std::filesystem::remove(odd);
+    }
+
+    // A GGIR CSV written for accepted calibrations only is told by the refused result it
+    // has no row for.
+    void aGgirCsvOfAcceptedOnesIsRecognised() {
+        TableOptions acceptedOnly;
+        acceptedOnly.ggirAcceptedOnly = true;
+        writeStudyTables(folder_, {}, acceptedOnly);
+        QVERIFY(ggirCsvAcceptedOnly(folder_, {}));
+        writeStudyTables(folder_, {}, {});
+        QVERIFY(!ggirCsvAcceptedOnly(folder_, {}));
+        for (const char* table : {"accelcal-summary.csv", "accelcal-ggir-coefficients.csv",
+                                  "accelcal-biobank-files.csv"})
+            std::filesystem::remove(folder_ + "/" + table);
+        QVERIFY(!ggirCsvAcceptedOnly(folder_, {}));
     }
 
     void aFileThatIsNotThereIsNamed() {

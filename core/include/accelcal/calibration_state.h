@@ -47,6 +47,11 @@ public:
     /// Coefficients to judge and apply instead of a fit, while they are set.
     void setGiven(GivenCoefficients given);
     void clearGiven();
+    /// Records where the given coefficients were read from (options().coefficientsFile,
+    /// the result's "coefficients_file"; "" for none).
+    void setCoefficientsFile(std::string fileOrFolder) {
+        options_.coefficientsFile = std::move(fileOrFolder);
+    }
     /// A fit's result (fit(), or one on pooled windows): fresh, and not rejected.
     void setFit(CalibrationResult fit);
     /// The user's Reject of an accepted fit: identity is applied instead.

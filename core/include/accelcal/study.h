@@ -38,8 +38,10 @@ struct StudyEntry {
     };
     std::array<AxisRange, 3> sphere;
     double sphereCriterionG = 0.3;
-    /// What the result was made with, to open the recording as it was calibrated.
+    /// What the result was made with, to open the recording as it was calibrated; why
+    /// they cannot be read back ("" when they can: then options hold them).
     PipelineOptions options;
+    std::string optionsProblem;
     std::string refusal;  // the first refusal's code ("too_short"...), "" when none
     std::string warning;  // the first warning's code, "" when none
     /// What the result found (its top-level coefficients: a refused fit's too, identity
@@ -75,8 +77,9 @@ struct Study {
 /// folder (DIR/.accelcal-history), one file each, never listed as results.
 std::string studyHistoryFolder(const std::string& studyFolder);
 
-/// Puts the result at resultPath into the history (a copy named after it and the time);
-/// returns the copy's path. Throws Error naming the file when it cannot be copied.
+/// Puts the result at resultPath into the history (a copy named after it and the time),
+/// and moves the corrected recording and report made with it there too; returns the
+/// copy's path. Throws Error naming the file when it cannot be copied or moved.
 std::string keepInHistory(const std::string& resultPath);
 
 /// Writes newResult (a result's JSON, as resultToJson makes it) in place of the result

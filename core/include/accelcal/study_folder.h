@@ -44,6 +44,7 @@ struct FileOutcome {
 /// .report.png, where tag is 8 hex digits of the input's absolute path (pathTag): two
 /// recordings with one file name (siteA/P01.csv, siteB/P01.csv) get their own outputs
 /// in every run, split or concurrent.
+std::string outputStem(const std::string& input);  // <file name>.<tag>
 std::string resultName(const std::string& input);
 std::string correctedName(const std::string& input, CorrectedFormat format);
 std::string reportName(const std::string& input);
@@ -97,6 +98,11 @@ StudyTables writeStudyTables(const std::string& dir, const std::vector<FileOutco
 /// older than one of its results: a result was written since (a person's change, a run
 /// killed before its tables), so the tables do not say what the results say.
 bool tablesBehindResults(const std::string& dir, const TableOptions& options);
+
+/// True when dir's GGIR CSV (by options' name) was written with rows for accepted
+/// calibrations only: it has no row for a refused result it could have had a row for
+/// (false when there is no such result to tell by, or no CSV).
+bool ggirCsvAcceptedOnly(const std::string& dir, const TableOptions& options);
 
 /// The summary CSV's header and rows (file, status, accepted, method, errors in mg,
 /// still windows, hours, where the coefficients came from, outputs, message).
