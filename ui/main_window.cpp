@@ -86,6 +86,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(session_, &Session::loadFailed, this, [this](const QString& path) {
         if (path == pendingStudyRow_.first) pendingStudyRow_ = {};
     });
+    connect(session_, &Session::taskCancelled, this, [this] { pendingStudyRow_ = {}; });
     connect(session_, &Session::exported, this,
             [this](const QString& path, const QString& summary) {
                 status_->setText(tr("Corrected recording written to %1 (%2)").arg(path, summary));
@@ -375,8 +376,8 @@ void MainWindow::loadDeviceCoefficientsDialog() {
     const QString folder = QFileDialog::getExistingDirectory(
         this, tr("A folder of accelcal results of this device"), lastFolder_);
     if (!folder.isEmpty() && session_->loadCoefficients(folder))
-        status_->setText(tr("Coefficients of this device loaded from %1")
-                             .arg(QString::fromStdString(session_->fileCoefficients().source)));
+        status_->setText(
+            tr("Coefficients of this device loaded from %1").arg(session_->givenSource()));
 }
 
 StudyWindow* MainWindow::studyWindow() {
@@ -450,8 +451,9 @@ bool MainWindow::saveToStudy(const QString& reason) {
     } catch (const std::exception& e) {
         return refuse(QString::fromUtf8(e.what()));
     }
-    status_->setText(tr("Saved into the study as %1 (the earlier result is in its history; "
-                        "the study window rebuilds its tables)")
+    status_->setText(tr("Saved into the study as %1 (the earlier result, its corrected file "
+                        "and report are in its history; rebuild the study's tables in the "
+                        "study window)")
                          .arg(QFileInfo(result).fileName()));
     if (study_) study_->reloadResult(result);
     return true;

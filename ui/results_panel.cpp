@@ -124,8 +124,7 @@ void ResultsPanel::update() {
     if (!session_->hasRecording())
         status_->setText(tr("Open a recording."));
     else if (fromFile)
-        status_->setText(tr("Coefficients from %1.")
-                             .arg(QString::fromStdString(session_->fileCoefficients().source)));
+        status_->setText(tr("Coefficients from %1.").arg(session_->givenSource()));
     else if (!r)
         status_->setText(tr("Not calibrated yet: set the threshold, then Calibrate (F5)."));
     else if (session_->resultStale())

@@ -33,14 +33,36 @@ Session::~Session() {
 }
 
 void Session::open(const QString& path, const ReadOptions& read) {
+    startLoad(path, read, std::nullopt);
+}
+
+void Session::openAsCalibrated(const QString& path, const PipelineOptions& made) {
+    startLoad(path, made.read, made);
+}
+
+// A study row's options hold until a recording is opened otherwise: then the person's
+// own come back (beforeStudy_), the window length at once (the load uses it).
+void Session::startLoad(const QString& path, const ReadOptions& read,
+                        std::optional<PipelineOptions> made) {
     if (busy()) {
         emit loadFailed(path, tr("another file is still being read"));
         return;
     }
+    featureOptionsBeforeLoad_ = featureOptions_;
+    if (made) {
+        if (!beforeStudy_) {
+            beforeStudy_ = state_.options();
+            beforeStudy_->features = featureOptions_;
+        }
+        featureOptions_ = made->features;
+        featureOptions_.windowS = inRange("window", made->features.windowS);
+    } else if (beforeStudy_) {
+        featureOptions_ = beforeStudy_->features;
+    }
+    pendingMade_ = std::move(made);
     job_ = Job::Load;
     pendingPath_ = path;
     pendingReadOptions_ = read;
-    pendingMade_.reset();
     const std::string file = path.toStdString();
     const FeatureOptions options = featureOptions_;
     const std::uint64_t budget = memoryBudgetBytes_;
@@ -50,18 +72,6 @@ void Session::open(const QString& path, const ReadOptions& read) {
         return std::any(loadRecording(file, read, options, progress, budget, preview.get()));
     });
     emit busyChanged(true, tr("Reading %1").arg(path));
-}
-
-void Session::openAsCalibrated(const QString& path, const PipelineOptions& made) {
-    if (busy()) {
-        emit loadFailed(path, tr("another file is still being read"));
-        return;
-    }
-    featureOptionsBeforeLoad_ = featureOptions_;
-    featureOptions_ = made.features;  // the load computes the windows with these
-    featureOptions_.windowS = inRange("window", made.features.windowS);
-    open(path, made.read);
-    pendingMade_ = made;
 }
 
 // Redrawing a preview takes the window's thread a few milliseconds: four times a second
@@ -150,16 +160,13 @@ void Session::rejectCalibration(bool rejected) {
 
 bool Session::loadCoefficients(const QString& path) {
     try {
-        file_ = QFileInfo(path).isDir()
-                    ? nearestOfSameDevice(path.toStdString(), coefficientTarget())
-                    : readCoefficients(
-                          path.toStdString(),
-                          recording_ ? QFileInfo(path_).fileName().toStdString() : std::string());
+        state_.setGiven(givenCoefficientsFor(path.toStdString(), coefficientTarget(),
+                                             state_.options().anyDevice));
     } catch (const std::exception& e) {
         emit loadFailed(path, QString::fromUtf8(e.what()));
         return false;
     }
-    judgeFile();
+    state_.setCoefficientsFile(path.toStdString());
     emit calibrationChanged();
     return true;
 }
@@ -167,13 +174,27 @@ bool Session::loadCoefficients(const QString& path) {
 void Session::clearFileCoefficients() {
     if (source() != Source::Given) return;
     state_.clearGiven();
+    state_.setCoefficientsFile({});
     emit calibrationChanged();
 }
 
-// Coefficients from another recording, as the command line takes them: of another
-// device serial they are refused; the state judges them on this recording.
+// The coefficient file (or folder) loaded, read again for another recording as the
+// command line reads it: its own row of a GGIR CSV, a folder's nearest result of its
+// serial; refused when they are of another device serial.
 void Session::judgeFile() {
-    state_.setGiven(givenFromRecord(file_, coefficientTarget(), false));
+    const std::string path = state_.options().coefficientsFile;
+    try {
+        state_.setGiven(
+            givenCoefficientsFor(path, coefficientTarget(), state_.options().anyDevice));
+    } catch (const std::exception& e) {
+        state_.clearGiven();
+        state_.setCoefficientsFile({});
+        emit loadFailed(QString::fromStdString(path), QString::fromUtf8(e.what()));
+    }
+}
+
+QString Session::givenSource() const {
+    return state_.given() ? QString::fromStdString(state_.given()->source) : QString();
 }
 
 CoefficientTarget Session::coefficientTarget() const {
@@ -246,14 +267,28 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
         if (ok) {
             recording_ = std::any_cast<std::shared_ptr<LoadedRecording>>(std::move(made));
             path_ = pendingPath_;
-            StillnessOptions stillness = this->stillness();
-            stillness.exclusions.clear();  // they belonged to the recording before
-            state_.setStillness(pendingMade_ ? pendingMade_->stillness : std::move(stillness));
-            if (pendingMade_) state_.setCalibrationOptions(pendingMade_->calibration);
-            // A study's pooled result pools again; another recording fits on its own.
-            state_.setPoolTables(
-                pendingMade_ ? pendingMade_->poolTables : std::vector<std::string>{},
-                pendingMade_ && pendingMade_->anyDevice);
+            const std::optional<PipelineOptions> made = std::exchange(pendingMade_, std::nullopt);
+            if (made) {
+                // As the result was made: its options, its pooled tables, its coefficient
+                // file (loaded below) and nothing loaded before.
+                state_.setStillness(made->stillness);
+                state_.setCalibrationOptions(made->calibration);
+                state_.setPoolTables(made->poolTables, made->anyDevice);
+                state_.clearGiven();
+                state_.setCoefficientsFile({});
+            } else {
+                StillnessOptions stillness =
+                    beforeStudy_ ? beforeStudy_->stillness : this->stillness();
+                stillness.exclusions.clear();  // they belonged to the recording before
+                state_.setStillness(std::move(stillness));
+                if (beforeStudy_) {
+                    state_.setCalibrationOptions(beforeStudy_->calibration);
+                    state_.setPoolTables({}, beforeStudy_->anyDevice);
+                    beforeStudy_.reset();
+                } else {
+                    state_.setPoolTables({}, state_.options().anyDevice);
+                }
+            }
             state_.setReadOptions(pendingReadOptions_);
             state_.setRecording(recording_->info, std::shared_ptr<const FeatureSet>(
                                                       recording_, &recording_->features));
@@ -261,7 +296,6 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             selectedWindow_ = -1;
             select();
             if (source() == Source::Given) judgeFile();  // against this recording's serial
-            const std::optional<PipelineOptions> made = std::exchange(pendingMade_, std::nullopt);
             emit recordingChanged();
             emit exclusionsChanged();
             emit selectionChanged();
@@ -269,8 +303,9 @@ void Session::finishTask(bool ok, bool cancelled, const QString& error) {
             if (made && !made->coefficientsFile.empty())
                 loadCoefficients(QString::fromStdString(made->coefficientsFile));
         } else {
-            if (std::exchange(pendingMade_, std::nullopt))
-                featureOptions_ = featureOptionsBeforeLoad_;
+            pendingMade_.reset();
+            // The recording shown stays as it was, its window length too.
+            featureOptions_ = featureOptionsBeforeLoad_;
             emit previewed();  // none now: the previous recording stays
             if (!cancelled) emit loadFailed(pendingPath_, error);
         }

@@ -77,8 +77,8 @@ public:
     /// Where the coefficients to apply come from (Given: loaded from a file).
     using Source = CalibrationState::Source;
     Source source() const { return state_.source(); }
-    /// Coefficients loaded from a file, as the file describes them.
-    const CoefficientRecord& fileCoefficients() const { return file_; }
+    /// Where the coefficients loaded came from (the file, its row; "" when none are).
+    QString givenSource() const;
     /// The user rejected an accepted fit (identity is applied then).
     bool rejected() const { return state_.rejected(); }
     /// The result as it stands (a fit, file coefficients judged here, a fit the user
@@ -159,6 +159,8 @@ private:
     void reportPreview(double fraction);
     void setStillness(StillnessOptions stillness, bool exclusionsChanged = false);
     void markStale(bool wasStale);
+    void startLoad(const QString& path, const ReadOptions& read,
+                   std::optional<PipelineOptions> made);
     void judgeFile();
     CoefficientTarget coefficientTarget() const;  // this recording, for given coefficients
 
@@ -170,7 +172,8 @@ private:
     QString pendingPath_;
     ReadOptions pendingReadOptions_;
     std::optional<PipelineOptions> pendingMade_;  // openAsCalibrated's, while it reads
-    FeatureOptions featureOptionsBeforeLoad_;     // restored when that reading fails
+    FeatureOptions featureOptionsBeforeLoad_;     // restored when a reading fails
+    std::optional<PipelineOptions> beforeStudy_;  // the person's own, while a study row is open
     std::uint64_t memoryBudgetBytes_ = 0;
     std::shared_ptr<LoadPreview> preview_;  // while a load runs
     QElapsedTimer sincePreviewed_;
@@ -182,7 +185,6 @@ private:
     std::vector<bool> stillMask_;
     std::array<AxisCoverage, 3> coverage_{};
     std::vector<CalibrationResult> comparison_;
-    CoefficientRecord file_;
     int selectedWindow_ = -1;
 };
 

@@ -221,15 +221,32 @@ QVariant StudyModel::headerData(int section, Qt::Orientation orientation, int ro
     if (orientation != Qt::Horizontal) return {};
     if (role == Qt::ToolTipRole) {
         switch (section) {
-            case ErrorBefore:
-            case ErrorAfter:
-            case Uncertainty:
-            case StillHours:
-            case Start:
-            case Sphere:
-                return rowCount() ? data(index(0, section), Qt::ToolTipRole) : QVariant();
+            case Status:
+                return tr("What the result did: calibrated, refused, not calibrated...");
             case Reason:
                 return tr("The first refusal's code, else the first warning's");
+            case ErrorBefore:
+                return tr(
+                    "Mean distance of the still means from the 1 g sphere before "
+                    "calibration (mg)");
+            case ErrorAfter:
+                return tr(
+                    "The same with the coefficients (mg); greyed where they were not "
+                    "applied (a refused fit)");
+            case Uncertainty:
+                return tr(
+                    "How far the calibrated values could be off through the fit's own "
+                    "uncertainty (mg, 95 %)");
+            case StillHours:
+                return tr("Hours of still windows the fit used");
+            case Start:
+                return tr("The recording's first sample, on its own clock");
+            case Sphere:
+                return tr(
+                    "Per axis (x, y, z from the top) the range of the still means against "
+                    "±1 g; green when both sides pass the sphere test");
+            case Review:
+                return tr("Why a person changed the result, if one did");
             default:
                 return {};
         }

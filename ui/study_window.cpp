@@ -21,6 +21,9 @@
 #include <utility>
 
 #include "accelcal/error.h"
+#include "accelcal/output_file.h"
+#include "accelcal/pipeline.h"
+#include "accelcal/still_point_tables.h"
 #include "accelcal/study.h"
 #include "accelcal/study_folder.h"
 #include "device_plot.h"
@@ -107,10 +110,10 @@ StudyWindow::StudyWindow(QWidget* parent)
             showDevice(filter_->index(at.row(), StudyModel::Serial).data().toString());
     });
     pool_->setToolTip(
-        tr("Open the selected row's recording to fit it with the still windows "
-           "of its device's other recordings in this study (their still-point "
-           "tables: accelcal-cli calibrate --still-points): a device calibrated "
-           "from several recordings, none of which covers the sphere alone"));
+        tr("Open the selected row's recording to fit it with the still windows of its "
+           "device's other recordings in this study (their still-point tables; those "
+           "missing are made from the recordings and kept): a device calibrated from "
+           "several recordings, none of which covers the sphere alone"));
     pool_->setEnabled(false);
     connect(pool_, &QPushButton::clicked, this, [this] {
         if (table_->currentIndex().isValid()) openPooled(table_->currentIndex().row());
@@ -175,7 +178,7 @@ StudyWindow::StudyWindow(QWidget* parent)
     tables->addWidget(tablesNote_, 1);
     tables->addWidget(acceptedOnly_);
     tables->addWidget(rebuild_);
-    showTablesBehind(false);
+    showTables({});
     auto* bottom = new QHBoxLayout;
     overview_->setToolTip(
         tr("The study on one page (PNG): verdicts, the error before and after, "
@@ -206,13 +209,13 @@ StudyWindow::~StudyWindow() {
 
 void StudyWindow::openFolder(const QString& folder) {
     if (task_.running()) return;
-    showTablesBehind(false);
-    pendingFolder_ = folder;
-    const std::string path = QDir(folder).absolutePath().toStdString();
+    showTables({});
+    pendingFolder_ = QDir(folder).absolutePath();
+    const std::string path = pendingFolder_.toStdString();
     job_ = Job::Load;
     task_.start([path](const Progress& progress) {
         Study study = readStudy(path, progress);
-        return std::any(std::pair(std::move(study), tablesBehindResults(path, TableOptions{})));
+        return std::any(std::pair(std::move(study), tablesNow(path)));
     });
     progress_->setValue(0);
     progress_->show();
@@ -225,11 +228,36 @@ void StudyWindow::finishTask(bool ok, bool cancelled, const QString& error) {
     cancel_->hide();
     const Job job = std::exchange(job_, Job::None);
     std::any made = task_.takeResult();
+    if (job == Job::Pool) {
+        updateCount();
+        if (!ok) {
+            if (!cancelled) emit problem(pendingPoolRow_.first, error);
+            return;
+        }
+        auto [tables, unread] =
+            std::any_cast<std::pair<std::vector<std::string>, std::vector<std::string>>>(
+                std::move(made));
+        if (!unread.empty())
+            count_->setText(
+                tr("Not pooled, could not be read: %1")
+                    .arg(QString::fromStdString(unread.front())) +
+                (unread.size() > 1 ? tr(" (and %1 more)").arg(unread.size() - 1) : QString()));
+        if (tables.empty()) {
+            emit problem(pendingPoolRow_.first,
+                         tr("None of this device's other recordings could be read: %1")
+                             .arg(QString::fromStdString(unread.front())));
+            return;
+        }
+        PipelineOptions pooled = pendingPool_;
+        pooled.poolTables = std::move(tables);
+        emit openRequested(pendingPoolRow_.first, pendingPoolRow_.second, pooled);
+        return;
+    }
     if (job == Job::Tables) {
         rebuild_->setEnabled(true);
         if (ok) {
             const auto tables = std::any_cast<StudyTables>(made);
-            showTablesBehind(false);
+            showTables({});
             count_->setText(tr("The study's tables were written again: %1 rows").arg(tables.rows));
         } else {
             updateCount();
@@ -242,7 +270,7 @@ void StudyWindow::finishTask(bool ok, bool cancelled, const QString& error) {
         if (!cancelled) emit loaded(false, error);
         return;
     }
-    auto [study, tablesBehind] = std::any_cast<std::pair<Study, bool>>(std::move(made));
+    auto [study, tables] = std::any_cast<std::pair<Study, TablesNow>>(std::move(made));
     folder_ = pendingFolder_;
     setWindowTitle(tr("Study %1 – accelcal").arg(QDir(folder_).dirName()));
     model_->setStudy(std::move(study));
@@ -252,18 +280,26 @@ void StudyWindow::finishTask(bool ok, bool cancelled, const QString& error) {
     serial_->addItems(model_->serials());
     filter_->setSerial({});
     updateCount();
-    showTablesBehind(tablesBehind);
+    showTables(tables);
     emit loaded(true, {});
 }
 
-void StudyWindow::showTablesBehind(bool behind) {
+StudyWindow::TablesNow StudyWindow::tablesNow(const std::string& folder) {
+    return {tablesBehindResults(folder, TableOptions{}),
+            ggirCsvAcceptedOnly(folder, TableOptions{})};
+}
+
+void StudyWindow::showTables(const TablesNow& tables) {
     tablesNote_->setText(
-        behind ? tr("The study's tables (accelcal-summary.csv, accelcal-ggir-coefficients.csv) "
-                    "do not hold its latest results: rebuild them before handing them on.")
-               : QString());
+        tables.behind
+            ? tr("The study's tables (accelcal-summary.csv, accelcal-ggir-coefficients.csv) "
+                 "do not hold its latest results: rebuild them before handing them on.")
+            : QString());
+    // As the GGIR CSV was written (a run's --ggir-csv-accepted-only), unless changed here.
+    acceptedOnly_->setChecked(tables.acceptedOnly);
     for (QWidget* w : {static_cast<QWidget*>(tablesNote_), static_cast<QWidget*>(rebuild_),
                        static_cast<QWidget*>(acceptedOnly_)})
-        w->setVisible(behind);
+        w->setVisible(tables.behind);
 }
 
 void StudyWindow::rebuildTables() {
@@ -294,8 +330,9 @@ void StudyWindow::openRow(int viewRow) {
     const QModelIndex index = filter_->index(viewRow, 0);
     if (!index.isValid()) return;
     const StudyEntry& e = model_->entry(filter_->mapToSource(index).row());
-    emit openRequested(QString::fromStdString(e.recordingPath()),
-                       QString::fromStdString(e.resultPath), e.options);
+    if (!refuseUnreadableOptions(e))
+        emit openRequested(QString::fromStdString(e.recordingPath()),
+                           QString::fromStdString(e.resultPath), e.options);
 }
 
 DevicePlot* StudyWindow::devicePlot() const {
@@ -310,30 +347,83 @@ DevicePlot* StudyWindow::showDevice(const QString& serial) {
     return devicePlot_;
 }
 
+// A result whose options this version cannot read back is never opened with others.
+bool StudyWindow::refuseUnreadableOptions(const StudyEntry& e) {
+    if (e.optionsProblem.empty()) return false;
+    emit problem(QString::fromStdString(e.resultPath),
+                 tr("Its options cannot be read back (%1), so its recording cannot be opened "
+                    "as it was calibrated; open the recording with File > Open.")
+                     .arg(QString::fromStdString(e.optionsProblem)));
+    return true;
+}
+
 void StudyWindow::openPooled(int viewRow) {
     const QModelIndex index = filter_->index(viewRow, 0);
-    if (!index.isValid()) return;
+    if (!index.isValid() || task_.running()) return;
     const StudyEntry& e = model_->entry(filter_->mapToSource(index).row());
+    if (refuseUnreadableOptions(e)) return;
+    // The device's other recordings: their still-point tables in the study, as
+    // --still-points wrote them, else made now from the recording with its result's options.
+    struct Missing {
+        std::string recording, table;
+        PipelineOptions options;
+    };
     std::vector<std::string> tables;
+    std::vector<Missing> missing;
     std::error_code ec;
     for (const StudyEntry& other : model_->study().entries) {
-        if (&other == &e || other.record.serial != e.record.serial) continue;
-        const std::filesystem::path table =
-            std::filesystem::path(folder_.toStdString()) / stillPointsName(other.recordingPath());
-        if (std::filesystem::is_regular_file(table, ec)) tables.push_back(table.string());
+        if (&other == &e || other.record.serial != e.record.serial || !other.optionsProblem.empty())
+            continue;
+        const std::string table =
+            (std::filesystem::path(folder_.toStdString()) / stillPointsName(other.recordingPath()))
+                .string();
+        if (std::filesystem::is_regular_file(table, ec)) {
+            tables.push_back(table);
+        } else {
+            PipelineOptions own = other.options;  // its own still windows, as its result took them
+            own.coefficientsFile.clear();
+            own.poolTables.clear();
+            missing.push_back({other.recordingPath(), table, own});
+        }
     }
     const QString recording = QString::fromStdString(e.recordingPath());
-    if (tables.empty()) {
-        emit problem(recording,
-                     tr("No other recording of device %1 has a still-point table in this study: "
-                        "calibrate them with accelcal-cli calibrate --still-points into %2 first.")
-                         .arg(QString::fromStdString(e.record.serial), folder_));
+    if (tables.empty() && missing.empty()) {
+        emit problem(recording, tr("No other recording of device %1 is in this study.")
+                                    .arg(QString::fromStdString(e.record.serial)));
         return;
     }
-    PipelineOptions pooled = e.options;
-    pooled.poolTables = std::move(tables);
-    pooled.coefficientsFile.clear();  // pooling and given coefficients exclude each other
-    emit openRequested(recording, QString::fromStdString(e.resultPath), pooled);
+    pendingPool_ = e.options;
+    pendingPool_.poolTables.clear();
+    pendingPool_.coefficientsFile.clear();  // pooling and given coefficients exclude each other
+    pendingPoolRow_ = {recording, QString::fromStdString(e.resultPath)};
+    job_ = Job::Pool;
+    task_.start([tables, missing](const Progress& progress) {
+        std::pair<std::vector<std::string>, std::vector<std::string>> made{tables, {}};
+        for (std::size_t k = 0; k < missing.size(); ++k) {
+            const Missing& m = missing[k];
+            Progress part = progress;
+            part.report = [&](double f, std::string_view) {
+                progress.update(
+                    (k + f) / missing.size(),
+                    "still windows of " + std::filesystem::path(m.recording).filename().string());
+            };
+            try {
+                writeFileAtomically(
+                    m.table, stillPointTableCsv(calibrateFile(m.recording, m.options, part)));
+                made.first.push_back(m.table);
+            } catch (const Cancelled&) {
+                throw;
+            } catch (const std::exception& e) {
+                made.second.push_back(e.what());
+            }
+        }
+        return std::any(made);
+    });
+    progress_->setValue(0);
+    progress_->show();
+    cancel_->show();
+    count_->setText(
+        tr("Reading the still windows of %1 recordings of this device…").arg(missing.size()));
 }
 
 bool StudyWindow::exportOverview(const QString& path) {
@@ -362,7 +452,7 @@ void StudyWindow::reloadResult(const QString& resultPath) {
         emit loaded(false, QString::fromUtf8(e.what()));
     }
     updateCount();
-    showTablesBehind(tablesBehindResults(folder_.toStdString(), TableOptions{}));
+    showTables(tablesNow(folder_.toStdString()));
 }
 
 }  // namespace accelcal::ui

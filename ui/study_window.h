@@ -10,6 +10,7 @@
 #include <QWidget>
 
 #include "accelcal/file_calibration.h"
+#include "accelcal/study.h"
 #include "background_task.h"
 
 class QCheckBox;
@@ -65,8 +66,9 @@ public:
     /// Opens the recording of the table's row (a row of the filtered view).
     void openRow(int viewRow);
     /// Opens it to be fitted with the still windows of its device's other recordings in
-    /// the study (their still-point tables, which --still-points wrote); problem() when
-    /// none has one.
+    /// the study: their still-point tables (--still-points), made in the background
+    /// from the recordings (and kept in the study) where missing; problem() when it has
+    /// no other recording, or none can be read.
     void openPooled(int viewRow);
     /// Reads the result at this path again into its row (after it was saved).
     void reloadResult(const QString& resultPath);
@@ -87,11 +89,19 @@ signals:
 
 private:
     void finishTask(bool ok, bool cancelled, const QString& error);
+    bool refuseUnreadableOptions(const StudyEntry& entry);
     void updateCount();
-    void showTablesBehind(bool behind);
+    /// The study's tables: behind its results, and its GGIR CSV accepted-only.
+    struct TablesNow {
+        bool behind = false, acceptedOnly = false;
+    };
+    static TablesNow tablesNow(const std::string& folder);
+    void showTables(const TablesNow& tables);
 
     BackgroundTask task_;
-    enum class Job { None, Load, Tables } job_ = Job::None;
+    enum class Job { None, Load, Tables, Pool } job_ = Job::None;
+    PipelineOptions pendingPool_;                 // the row's options, while its pool is made
+    std::pair<QString, QString> pendingPoolRow_;  // its recording and result
     QString folder_, pendingFolder_;
     StudyModel* model_;
     StudyFilter* filter_;

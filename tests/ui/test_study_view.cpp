@@ -425,13 +425,18 @@ private slots:
     }
 
     // A device's recordings pooled: p02 opened to be fitted with p01's still windows (its
-    // still-point table in the study), as accelcal-cli calibrate --pool does; a device with
-    // no other recording's table is refused with what to do.
+    // still-point table in the study, made again from p01 when missing), as accelcal-cli
+    // calibrate --pool does; a device with no other recording is refused.
     void poolsADevicesRecordings() {
         Session* s = window_->session();
         QSignalSpy changed(s, &Session::recordingChanged);
+        // p01's table as the run wrote it, then gone: made again from the recording.
+        const QString table = test::outputOf(results_, "p01.cwa", ".still-points.csv");
+        const QByteArray written = readAll(table);
+        QVERIFY(!written.isEmpty() && QFile::remove(table));
         study()->openPooled(rowOf("p02.cwa"));
         QVERIFY(changed.wait(30000));
+        QCOMPARE(readAll(table), written);
         QCOMPARE(QFileInfo(s->path()).fileName(), QString("p02.cwa"));
         QCOMPARE(s->poolTables().size(), std::size_t(1));
         QVERIFY(QString::fromStdString(s->poolTables()[0]).contains("p01.cwa."));
@@ -457,8 +462,49 @@ private slots:
         QSignalSpy problem(study(), &StudyWindow::problem);
         study()->openPooled(rowOf("p04-short.cwa"));
         QCOMPARE(problem.size(), 1);
-        QVERIFY(problem.front().at(1).toString().contains("--still-points"));
+        QVERIFY(problem.front().at(1).toString().contains("No other recording of device 1003"));
         QCOMPARE(QFileInfo(s->path()).fileName(), QString("p02.cwa"));
+    }
+
+    // Coefficients loaded on one row never follow to the next; loaded and saved into the
+    // study, the result names their file, and the row opens with them again.
+    void givenCoefficientsTravelWithTheirResult() {
+        Session* s = window_->session();
+        QSignalSpy changed(s, &Session::recordingChanged);
+        study()->openRow(rowOf("p05.cwa"));
+        QVERIFY(changed.wait(30000));
+        const QString p03 = test::outputOf(results_, "p03.cwa", ".calibration.json");
+        QVERIFY(s->loadCoefficients(p03));  // the same device's accepted result
+        QVERIFY(s->source() == Session::Source::Given);
+        QVERIFY(window_->saveToStudy("p05's own fit was refused: p03's coefficients, same device"));
+        const QString p05 = test::outputOf(results_, "p05.cwa", ".calibration.json");
+        const nlohmann::json j = test::readJson(p05);
+        QCOMPARE(QString::fromStdString(j["options"]["coefficients_file"]), p03);
+        QCOMPARE(j["method"].get<std::string>(), std::string("given"));
+        // Another row, its own fit: nothing given.
+        study()->openRow(rowOf("p01.cwa"));
+        QVERIFY(changed.wait(30000));
+        QVERIFY(s->source() != Session::Source::Given);
+        // p05 again: with p03's coefficients, as saved.
+        study()->openRow(rowOf("p05.cwa"));
+        QVERIFY(changed.wait(30000));
+        QVERIFY(waitIdle());
+        QVERIFY(s->source() == Session::Source::Given);
+        QCOMPARE(s->effective().coefficients.offsetG[0], j["offset_g"][0].get<double>());
+    }
+
+    // Opened otherwise (File > Open), a recording gets the person's own settings back, not
+    // the last study row's.
+    void aPlainOpenRestoresThePersonsSettings() {
+        Session* s = window_->session();
+        QSignalSpy changed(s, &Session::recordingChanged);
+        window_->open(path("p03.cwa"));
+        QVERIFY(changed.wait(30000));
+        QCOMPARE(s->stillness().sdThresholdG, 0.013);  // the default, as before the study
+        QCOMPARE(s->features().windowS, 10.0);
+        QCOMPARE(window_->windowBox()->value(), 10.0);
+        QVERIFY(s->poolTables().empty());
+        QVERIFY(window_->studyResult().isEmpty());
     }
 
     // A folder that is not there: the error names it, and the table shown stays.
