@@ -19,8 +19,8 @@
 #include <vtkRenderer.h>
 #include "accelcal/simulate.h"
 #include "device_writers.h"
+#include "gui_bench.h"
 #include "main_window.h"
-#include "resident_memory.h"
 #include "sd_histogram.h"
 #include "sd_plot.h"
 #include "session.h"
@@ -69,11 +69,7 @@ int main(int argc, char** argv) {
     useRecordingClock();
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName("accelcal-bench");
-    const QStringList args = app.arguments();
-    const bool quick = args.contains("--quick");
-    const int w = args.indexOf("--work");
-    const QString work = w > 0 && w + 1 < args.size() ? args[w + 1] : "bench-data";
-    QDir().mkpath(work);
+    const auto [quick, work] = bench::guiBenchArgs(app);
     const double days = quick ? 0.05 : 7;
     const QString path =
         QDir(work).filePath(QString("bench-%1h-100hz.cwa").arg(static_cast<int>(days * 24)));

@@ -30,7 +30,7 @@
 #include "accelcal/result_json.h"
 #include "accelcal/simulate.h"
 #include "accelcal/study.h"
-#include "resident_memory.h"
+#include "gui_bench.h"
 #include "study_filter.h"
 #include "study_model.h"
 #include "study_window.h"
@@ -91,11 +91,7 @@ int main(int argc, char** argv) {
     useRecordingClock();
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName("accelcal-bench");
-    const QStringList args = app.arguments();
-    const bool quick = args.contains("--quick");
-    const int w = args.indexOf("--work");
-    const QString work = w > 0 && w + 1 < args.size() ? args[w + 1] : "bench-data";
-    QDir().mkpath(work);
+    const auto [quick, work] = bench::guiBenchArgs(app);
     const int n = quick ? 200 : 10000;
     const std::string folder = makeStudy(work, n);
     std::printf("accelcal study benchmark%s: %d results in %s, platform %s\n",

@@ -481,10 +481,12 @@ private slots:
         const nlohmann::json j = test::readJson(p05);
         QCOMPARE(QString::fromStdString(j["options"]["coefficients_file"]), p03);
         QCOMPARE(j["method"].get<std::string>(), std::string("given"));
-        // Another row, its own fit: nothing given.
+        // Another row, its own fit: nothing given, and nothing to complain of.
+        QSignalSpy failed(s, &Session::loadFailed);
         study()->openRow(rowOf("p01.cwa"));
         QVERIFY(changed.wait(30000));
         QVERIFY(s->source() != Session::Source::Given);
+        QCOMPARE(failed.size(), 0);
         // p05 again: with p03's coefficients, as saved.
         study()->openRow(rowOf("p05.cwa"));
         QVERIFY(changed.wait(30000));
@@ -498,6 +500,10 @@ private slots:
     void aPlainOpenRestoresThePersonsSettings() {
         Session* s = window_->session();
         QSignalSpy changed(s, &Session::recordingChanged);
+        study()->openRow(rowOf("p01.cwa"));  // made with 14 mg and 12 s windows
+        QVERIFY(changed.wait(30000));
+        QCOMPARE(s->stillness().sdThresholdG, 0.014);
+        QCOMPARE(s->features().windowS, 12.0);
         window_->open(path("p03.cwa"));
         QVERIFY(changed.wait(30000));
         QCOMPARE(s->stillness().sdThresholdG, 0.013);  // the default, as before the study
