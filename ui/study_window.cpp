@@ -215,7 +215,8 @@ void StudyWindow::openFolder(const QString& folder) {
     job_ = Job::Load;
     task_.start([path](const Progress& progress) {
         Study study = readStudy(path, progress);
-        return std::any(std::pair(std::move(study), tablesNow(path)));
+        const TablesNow tables = tablesNow(study, tablesBehindResults(path, TableOptions{}));
+        return std::any(std::pair(std::move(study), tables));
     });
     progress_->setValue(0);
     progress_->show();
@@ -284,9 +285,17 @@ void StudyWindow::finishTask(bool ok, bool cancelled, const QString& error) {
     emit loaded(true, {});
 }
 
-StudyWindow::TablesNow StudyWindow::tablesNow(const std::string& folder) {
-    return {tablesBehindResults(folder, TableOptions{}),
-            ggirCsvAcceptedOnly(folder, TableOptions{})};
+// From the results read already: only the tables' times and the GGIR CSV are read here.
+StudyWindow::TablesNow StudyWindow::tablesNow(const Study& study, bool behind) {
+    std::vector<FileOutcome> results;
+    results.reserve(study.entries.size());
+    for (const StudyEntry& e : study.entries) {
+        FileOutcome& o = results.emplace_back();
+        o.input = e.recordingPath();
+        o.record = e.record;
+        o.resultPath = e.resultPath;
+    }
+    return {behind, behind && ggirCsvAcceptedOnly(study.folder, TableOptions{}, results)};
 }
 
 void StudyWindow::showTables(const TablesNow& tables) {
@@ -452,7 +461,7 @@ void StudyWindow::reloadResult(const QString& resultPath) {
         emit loaded(false, QString::fromUtf8(e.what()));
     }
     updateCount();
-    showTables(tablesNow(folder_.toStdString()));
+    showTables(tablesNow(model_->study(), true));  // a result was just written after them
 }
 
 }  // namespace accelcal::ui

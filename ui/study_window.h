@@ -95,7 +95,7 @@ private:
     struct TablesNow {
         bool behind = false, acceptedOnly = false;
     };
-    static TablesNow tablesNow(const std::string& folder);
+    static TablesNow tablesNow(const Study& study, bool behind);
     void showTables(const TablesNow& tables);
 
     BackgroundTask task_;

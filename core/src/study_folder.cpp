@@ -228,6 +228,12 @@ bool tablesBehindResults(const std::string& dir, const TableOptions& options) {
 }
 
 bool ggirCsvAcceptedOnly(const std::string& dir, const TableOptions& options) {
+    std::vector<std::string> unreadable;
+    return ggirCsvAcceptedOnly(dir, options, resultsIn(dir, unreadable));
+}
+
+bool ggirCsvAcceptedOnly(const std::string& dir, const TableOptions& options,
+                         const std::vector<FileOutcome>& results) {
     std::ifstream in(fs::path(dir) / options.ggirName, std::ios::binary);
     if (!in) return false;
     std::set<std::string> rows;  // the filename column
@@ -236,8 +242,6 @@ bool ggirCsvAcceptedOnly(const std::string& dir, const TableOptions& options) {
     while (std::getline(in, line))
         if (const std::vector<std::string> fields = splitCsvLine(line); !fields.empty())
             rows.insert(fields.front());
-    std::vector<std::string> unreadable;
-    const std::vector<FileOutcome> results = resultsIn(dir, unreadable);
     const std::set<std::string> shared = sharedRecordingNames(results);
     bool leftOut = false;
     for (const FileOutcome& o : results) {

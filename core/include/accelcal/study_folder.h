@@ -103,6 +103,9 @@ bool tablesBehindResults(const std::string& dir, const TableOptions& options);
 /// calibrations only: it has no row for a refused result it could have had a row for
 /// (false when there is no such result to tell by, or no CSV).
 bool ggirCsvAcceptedOnly(const std::string& dir, const TableOptions& options);
+/// The same, judged on results already read (the study view's), without reading them again.
+bool ggirCsvAcceptedOnly(const std::string& dir, const TableOptions& options,
+                         const std::vector<FileOutcome>& results);
 
 /// The summary CSV's header and rows (file, status, accepted, method, errors in mg,
 /// still windows, hours, where the coefficients came from, outputs, message).
