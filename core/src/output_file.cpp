@@ -10,10 +10,13 @@
 #include <atomic>
 #include <cctype>
 #include <cerrno>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <fstream>
-#include <future>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include "accelcal/error.h"
@@ -21,34 +24,44 @@
 namespace accelcal {
 
 // gzip output as members of kMemberBytes of text each, each compressed whole by
-// libdeflate (several times zlib's speed) on a thread of its own while the caller goes on
-// writing. Members one after another are one gzip file (RFC 1952, 2.2): gzip, zlib's
-// gzread (our readers), Python, pandas and R read on through them.
+// libdeflate (several times zlib's speed). Members one after another are one gzip file
+// (RFC 1952, 2.2): gzip, zlib's gzread (our readers), Python, pandas and R read on
+// through them. The members are cut at fixed places in the text, so the bytes written do
+// not depend on how the caller handed the text over (the number of threads).
 struct OutputFile::Deflater {
     static constexpr std::size_t kMemberBytes = 4 << 20;  // costs < 0.1 % of the ratio
     libdeflate_compressor* compressor = nullptr;
-    std::string pending;              // text not compressed yet
-    std::future<std::string> member;  // the member being compressed
-    bool started = false;             // a member was compressed (an empty file gets one too)
+    std::string pending;   // text not compressed yet
+    std::size_t used = 0;  // of pending, compressed already
+    bool started = false;  // a member was written (an empty file gets one too)
 
     Deflater() {
         // Level 1, as zlib's level 1 was: gzip output at disk speed.
         compressor = libdeflate_alloc_compressor(1);
     }
-    ~Deflater() {
-        if (member.valid()) member.wait();  // it uses the compressor
-        libdeflate_free_compressor(compressor);
-    }
-    // Starts compressing text as the next member (after handing back the last one).
-    void start(std::string text) {
+    ~Deflater() { libdeflate_free_compressor(compressor); }
+    std::string member(std::string_view text) {
         started = true;
-        member = std::async(std::launch::async, [this, text = std::move(text)] {
-            std::string out(libdeflate_gzip_compress_bound(compressor, text.size()), '\0');
-            out.resize(libdeflate_gzip_compress(compressor, text.data(), text.size(), out.data(),
-                                                out.size()));  // never 0: the bound is room
-            return out;
-        });
+        std::string out(libdeflate_gzip_compress_bound(compressor, text.size()), '\0');
+        out.resize(libdeflate_gzip_compress(compressor, text.data(), text.size(), out.data(),
+                                            out.size()));  // never 0: the bound is room
+        return out;
     }
+};
+
+// Writing behind the caller: a thread of its own takes the handed-over texts in order,
+// compresses them (gzip) and writes them, while the caller formats the next. The
+// written texts come back as spares, so their memory is touched once.
+struct OutputFile::Behind {
+    static constexpr std::size_t kQueued = 3;  // texts waiting at most (a few MB each)
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::deque<std::string> queue;    // handed over, not written yet
+    std::vector<std::string> spares;  // written, cleared, their capacity kept
+    std::exception_ptr error;         // the first write that failed; nothing after it
+    bool closing = false;             // no more texts: write the queue and stop
+    bool abandoned = false;           // the file is removed: drop the queue
+    std::thread thread;
 };
 
 namespace {
@@ -144,7 +157,7 @@ OutputFile::OutputFile(std::string path, bool gzip) : path_(std::move(path)) {
 }
 
 OutputFile::~OutputFile() {
-    deflater_.reset();  // waits for a member being compressed
+    stopBehind(/*abandon=*/!committed_);
     if (fd_ >= 0) ::close(fd_);
     if (!committed_ && !tempPath_.empty()) ::unlink(tempPath_.c_str());
     unregisterPartial(partialSlot_);
@@ -160,12 +173,27 @@ void OutputFile::writeRaw(const char* data, std::size_t size) {
         }
         data += n;
         size -= static_cast<std::size_t>(n);
+        written_ += static_cast<std::uint64_t>(n);
     }
+    startWriteback();
+}
+
+// The kernel starts writing dirty pages to disk only once they are a tenth of memory
+// (vm.dirty_background_ratio): a 3.5 GB export would be formatted with the disk idle and
+// then wait for all of it in commit()'s fsync. Asking for each finished stretch to be
+// written now (without waiting) lets the disk work while the next is formatted: a .cwa
+// week exported to CSV in 0.6x the time. Only a hint; commit() still syncs.
+void OutputFile::startWriteback() {
+    constexpr std::uint64_t kStretchBytes = 32 << 20;
+    if (written_ - writebackFrom_ < kStretchBytes) return;
+    ::sync_file_range(fd_, static_cast<off_t>(writebackFrom_),
+                      static_cast<off_t>(written_ - writebackFrom_), SYNC_FILE_RANGE_WRITE);
+    writebackFrom_ = written_;
 }
 
 void OutputFile::overwriteStart(std::string_view bytes) {
-    if (committed_ || deflater_)
-        throw Error(path_, "", "a header rewritten after commit or in gzip");
+    if (committed_ || deflater_ || behind_)
+        throw Error(path_, "", "a header rewritten after commit, in gzip or behind");
     for (std::size_t done = 0; done < bytes.size();) {
         const ssize_t n =
             ::pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(done));
@@ -180,33 +208,109 @@ void OutputFile::overwriteStart(std::string_view bytes) {
 
 void OutputFile::write(std::string_view bytes) {
     if (committed_) throw Error(path_, "", "write after commit");
-    if (!deflater_) {
-        writeRaw(bytes.data(), bytes.size());
-        return;
+    if (!deflater_ && !behind_) return writeRaw(bytes.data(), bytes.size());
+    std::string text = takeBuffer();
+    text.assign(bytes);
+    enqueue(std::move(text));
+}
+
+void OutputFile::handOver(std::string&& text) {
+    if (committed_) throw Error(path_, "", "write after commit");
+    enqueue(std::move(text));
+}
+
+std::string OutputFile::takeBuffer() {
+    std::string spare;
+    if (behind_) {
+        std::lock_guard lock(behind_->mutex);
+        if (!behind_->spares.empty()) {
+            spare = std::move(behind_->spares.back());
+            behind_->spares.pop_back();
+        }
     }
-    Deflater& d = *deflater_;
-    d.pending.append(bytes);
-    while (d.pending.size() >= Deflater::kMemberBytes) {
-        std::string text = d.pending.substr(0, Deflater::kMemberBytes);
-        d.pending.erase(0, Deflater::kMemberBytes);
-        writeMember();
-        d.start(std::move(text));
+    return spare;
+}
+
+void OutputFile::enqueue(std::string&& text) {
+    if (!behind_) {
+        behind_ = std::make_unique<Behind>();
+        behind_->thread = std::thread(&OutputFile::writeBehind, this);
+    }
+    Behind& b = *behind_;
+    {
+        std::unique_lock lock(b.mutex);
+        b.changed.wait(lock, [&] { return b.error || b.queue.size() < Behind::kQueued; });
+        if (b.error) std::rethrow_exception(b.error);
+        b.queue.push_back(std::move(text));
+    }
+    b.changed.notify_all();
+}
+
+// The thread behind the caller: every text in order, until closing.
+void OutputFile::writeBehind() {
+    Behind& b = *behind_;
+    for (;;) {
+        std::string text;
+        {
+            std::unique_lock lock(b.mutex);
+            b.changed.wait(lock, [&] { return b.closing || !b.queue.empty(); });
+            if (b.queue.empty() || b.abandoned) return;
+            text = std::move(b.queue.front());
+            b.queue.pop_front();
+        }
+        b.changed.notify_all();
+        try {
+            put(text);
+        } catch (...) {
+            std::lock_guard lock(b.mutex);
+            b.error = std::current_exception();
+            b.queue.clear();
+            b.changed.notify_all();
+            return;
+        }
+        text.clear();
+        std::lock_guard lock(b.mutex);
+        if (b.spares.size() < Behind::kQueued) b.spares.push_back(std::move(text));
     }
 }
 
-void OutputFile::writeMember() {
-    if (!deflater_->member.valid()) return;
-    const std::string member = deflater_->member.get();
-    writeRaw(member.data(), member.size());
+// On the thread behind: the text written, or compressed in whole members and written.
+void OutputFile::put(std::string_view text) {
+    if (!deflater_) return writeRaw(text.data(), text.size());
+    Deflater& d = *deflater_;
+    d.pending.append(text);
+    for (; d.pending.size() - d.used >= Deflater::kMemberBytes; d.used += Deflater::kMemberBytes) {
+        const std::string member =
+            d.member(std::string_view(d.pending).substr(d.used, Deflater::kMemberBytes));
+        writeRaw(member.data(), member.size());
+    }
+    if (d.used > d.pending.size() / 2) {  // keep the text not compressed, drop the rest
+        d.pending.erase(0, d.used);
+        d.used = 0;
+    }
+}
+
+void OutputFile::stopBehind(bool abandon) {
+    if (!behind_) return;
+    {
+        std::lock_guard lock(behind_->mutex);
+        behind_->closing = true;
+        behind_->abandoned = abandon;
+    }
+    behind_->changed.notify_all();
+    if (behind_->thread.joinable()) behind_->thread.join();
 }
 
 void OutputFile::commit() {
     if (committed_) return;
+    stopBehind(false);
+    if (behind_ && behind_->error) std::rethrow_exception(behind_->error);
     if (deflater_) {
         Deflater& d = *deflater_;
-        writeMember();
-        if (!d.pending.empty() || !d.started) d.start(std::move(d.pending));
-        writeMember();
+        if (d.pending.size() > d.used || !d.started) {
+            const std::string member = d.member(std::string_view(d.pending).substr(d.used));
+            writeRaw(member.data(), member.size());
+        }
     }
     if (::fchmod(fd_, newFileMode()) != 0)
         throw Error(path_, "", "cannot set the file's permissions: " + systemReason());

@@ -3,10 +3,12 @@
 // forms, atomic output files.
 #include <QtTest>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <fast_float/fast_float.h>
 
+#include <csignal>
 #include <random>
 
 #include "../../core/src/text/number_format.h"
@@ -149,6 +151,73 @@ private slots:
         } catch (const Error& e) {
             QVERIFY(std::string(e.what()).find("x.json") != std::string::npos);
         }
+    }
+
+    // Texts handed over are written behind, in order, among plain writes; gzip cuts its
+    // members at fixed places in the text, so however the text is handed over the bytes
+    // are the same, and gzip itself reads them back.
+    void textsWrittenBehindKeepTheirOrder() {
+        QTemporaryDir dir;
+        std::string text;
+        std::mt19937 random(7);
+        while (text.size() < (9u << 20))  // more than two 4 MB members
+            text += std::to_string(random()) + ",0.12345\n";
+        const auto writeInPieces = [&](const std::string& path, std::size_t pieceBytes) {
+            OutputFile out(path, OutputFile::wantsGzip(path));
+            for (std::size_t at = 0; at < text.size(); at += pieceBytes) {
+                std::string piece = out.takeBuffer();
+                piece.assign(text, at, pieceBytes);
+                if ((at / pieceBytes) % 3 == 2)
+                    out.write(piece);  // a plain write between texts handed over
+                else
+                    out.handOver(std::move(piece));
+            }
+            out.commit();
+        };
+        const auto bytesOf = [](const std::string& path) {
+            QFile f(QString::fromStdString(path));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        const std::string plain = dir.filePath("plain.csv").toStdString();
+        writeInPieces(plain, 1 << 20);
+        QCOMPARE(bytesOf(plain), QByteArray::fromStdString(text));
+        const std::string whole = dir.filePath("whole.csv.gz").toStdString();
+        const std::string pieces = dir.filePath("pieces.csv.gz").toStdString();
+        writeInPieces(whole, text.size());
+        writeInPieces(pieces, 100000);
+        QCOMPARE(bytesOf(pieces), bytesOf(whole));
+        QProcess gunzip;
+        gunzip.start("gzip", {"-dc", QString::fromStdString(pieces)});
+        QVERIFY(gunzip.waitForFinished(60000));
+        QCOMPARE(gunzip.exitCode(), 0);
+        QCOMPARE(gunzip.readAllStandardOutput(), QByteArray::fromStdString(text));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 3);
+    }
+
+    // A write that fails behind the caller surfaces at the next hand-over or at commit,
+    // naming the file and the system's reason; nothing is left behind.
+    void aWriteThatFailsBehindIsReported() {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("big.csv").toStdString();
+        rlimit unlimited{};
+        QVERIFY(getrlimit(RLIMIT_FSIZE, &unlimited) == 0);
+        const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit small{1 << 20, unlimited.rlim_max};
+        QVERIFY(setrlimit(RLIMIT_FSIZE, &small) == 0);
+        QString message;
+        try {
+            OutputFile out(path);
+            for (int i = 0; i < 8; ++i)
+                out.handOver(std::string(1 << 20, 'x'));
+            out.commit();
+        } catch (const Error& e) {
+            message = QString::fromUtf8(e.what());
+        }
+        QVERIFY(setrlimit(RLIMIT_FSIZE, &unlimited) == 0);
+        std::signal(SIGXFSZ, previous);
+        QVERIFY2(message.contains("big.csv") && message.contains("File too large"),
+                 qPrintable(message));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 0);
     }
 };
 

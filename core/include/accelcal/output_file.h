@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -13,15 +14,23 @@ namespace accelcal {
 
 class OutputFile {
 public:
-    /// Opens a temporary file beside path; gzip-compressed when gzip is true.
+    /// Opens a temporary file beside path; gzip-compressed when gzip is true (always
+    /// written behind the caller).
     /// Throws Error naming path when the folder is not writable.
     explicit OutputFile(std::string path, bool gzip = false);
     ~OutputFile();  // removes the temporary file unless committed
     OutputFile(const OutputFile&) = delete;
     OutputFile& operator=(const OutputFile&) = delete;
 
-    /// Throws Error (with the path and the system's reason, e.g. disk full).
+    /// Throws Error (with the path and the system's reason, e.g. disk full), here or,
+    /// for text written behind, at a later write or commit().
     void write(std::string_view bytes);
+    /// Takes the text whole and writes it behind the caller, on a thread of its own, in
+    /// the order handed over (for the exports, which format the next stretch meanwhile).
+    void handOver(std::string&& text);
+    /// An empty string with the capacity of a text written behind already, to fill and
+    /// hand back with handOver() (memory a big export touches once).
+    std::string takeBuffer();
     /// Overwrites the first bytes written with these (as many), for a header whose
     /// content is known only at the end (a .npy's shape). Not for a gzip file.
     void overwriteStart(std::string_view bytes);
@@ -36,13 +45,21 @@ public:
 
 private:
     void writeRaw(const char* data, std::size_t size);
-    void writeMember();  // the gzip member being compressed, once it is
+    void startWriteback();             // asks the kernel to write what is finished to disk now
+    void enqueue(std::string&& text);  // to the thread behind, once there is room
+    void writeBehind();                // that thread
+    void put(std::string_view text);   // written (compressed first in gzip) on it
+    void stopBehind(bool abandon);     // it writes what was handed over, or drops it
     std::string path_, tempPath_;
     int fd_ = -1;
     int partialSlot_ = -1;  // in the table removePartialFilesNow() empties
     bool committed_ = false;
+    std::uint64_t written_ = 0;        // bytes written to the file so far
+    std::uint64_t writebackFrom_ = 0;  // where the next stretch handed to the disk starts
     struct Deflater;
     std::unique_ptr<Deflater> deflater_;
+    struct Behind;
+    std::unique_ptr<Behind> behind_;  // started by the first text written behind
 };
 
 /// Removes every temporary file of an OutputFile still being written, at once. Only

@@ -45,8 +45,8 @@ private:
     int valueDecimals_;
     bool temperature_;
     std::size_t pieces_;
-    std::string text_;
-    std::vector<std::string> pieceText_;
+    std::string header_;                  // written before the first row, then empty
+    std::vector<std::string> pieceText_;  // a chunk's pieces being formatted
     std::uint64_t samples_ = 0, textBytes_ = 0;
 };
 

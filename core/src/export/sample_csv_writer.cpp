@@ -65,31 +65,27 @@ struct SampleCsvWriter::TimeFormatter {
         if (zoned) suffix = formatUtcOffset(writeOffsetS, zeroAsZ);
     }
 
+    // The most bytes write() writes: a date-time, 9 decimals and a UTC offset, or a number.
+    static constexpr std::size_t kMaxBytes = 64;
+
     // ".ddd": the fraction's `decimals` digits, zero-padded. Written by hand: snprintf
     // took about a fifth of the CPU of exporting a .cwa week to CSV (perf).
-    void appendFraction(std::string& out, long long fraction) const {
-        if (fraction < 0 || fraction >= kPow10[decimals]) {  // (times past 2^53 ticks)
-            char digits[32];
-            std::snprintf(digits, sizeof digits, ".%0*lld", decimals, fraction);
-            out += digits;
-            return;
-        }
-        char digits[10];
-        digits[0] = '.';
+    char* writeFraction(char* p, long long fraction) const {
+        if (fraction < 0 || fraction >= kPow10[decimals])  // (times past 2^53 ticks)
+            return p + std::snprintf(p, 24, ".%0*lld", decimals, fraction);
+        *p = '.';
         for (int d = decimals; d >= 1; --d) {
-            digits[d] = static_cast<char>('0' + fraction % 10);
+            p[d] = static_cast<char>('0' + fraction % 10);
             fraction /= 10;
         }
-        out.append(digits, static_cast<std::size_t>(decimals) + 1);
+        return p + decimals + 1;
     }
 
-    void append(std::string& out, double t) {
-        if (form == Form::Seconds) return text::appendFixed(out, t, decimals);
-        if (form == Form::Milliseconds) return text::appendFixed(out, t * 1000, decimals);
-        if (!std::isfinite(t)) {
-            out += "NaN";
-            return;
-        }
+    // Writes the time t at p, returns the end.
+    char* write(char* p, double t) {
+        if (form == Form::Seconds) return text::writeFixed(p, t, decimals);
+        if (form == Form::Milliseconds) return text::writeFixed(p, t * 1000, decimals);
+        if (!std::isfinite(t)) return text::writeFixed(p, t, 0);  // "NaN"
         const double local = t + offsetS;
         // Round once at the precision written, carrying into the second.
         const double ticks = std::floor(local * kPow10[decimals] + 0.5);
@@ -100,9 +96,12 @@ struct SampleCsvWriter::TimeFormatter {
             cachedText = formatIsoDateTime(second, 0);
             cachedText[10] = separator;
         }
-        out += cachedText;
-        if (decimals > 0) appendFraction(out, fraction);
-        out += suffix;
+        for (const char c : cachedText)
+            *p++ = c;
+        if (decimals > 0) p = writeFraction(p, fraction);
+        for (const char c : suffix)
+            *p++ = c;
+        return p;
     }
 };
 
@@ -113,7 +112,7 @@ SampleCsvWriter::SampleCsvWriter(const std::string& path, const RecordingInfo& i
       valueDecimals_(std::clamp(valueDecimals, 0, 9)),
       temperature_(info.hasTemperature) {
     pieces_ = static_cast<std::size_t>(std::min(readThreads(threads), 8));
-    text_ = temperature_ ? "time,x,y,z,temperature\n" : "time,x,y,z\n";
+    header_ = temperature_ ? "time,x,y,z,temperature\n" : "time,x,y,z\n";
 }
 
 SampleCsvWriter::~SampleCsvWriter() = default;
@@ -125,55 +124,64 @@ void SampleCsvWriter::formatRows(const SampleChunk& chunk, std::size_t begin, st
     out.reserve(out.size() + (end - begin) * 64);
     std::size_t run = 0;
     double g[3];
+    // Each row is written into row[] and appended whole: one copy a row, where appending
+    // each field made small copies a third of an export's CPU (perf).
+    char row[TimeFormatter::kMaxBytes + 4 * (1 + text::kMaxFixedBytes) + 1];
     for (std::size_t i = begin; i < end; ++i) {
         for (; run < chunk.clockRuns.size() && chunk.clockRuns[run].first <= i; ++run)
             time.setOffset(chunk.clockRuns[run].writeOffsetS);
-        time.append(out, chunk.timeS[i]);
+        char* p = time.write(row, chunk.timeS[i]);
         terms.correct(chunk, i, g);
         for (int a = 0; a < 3; ++a) {
-            out += ',';
-            text::appendFixed(out, g[a], valueDecimals_);
+            *p++ = ',';
+            p = text::writeFixed(p, g[a], valueDecimals_);
         }
         if (temperature_) {
-            out += ',';
-            if (writeTemperature) text::appendFixed(out, chunk.temperatureC[i], 2);
+            *p++ = ',';
+            if (writeTemperature) p = text::writeFixed(p, chunk.temperatureC[i], 2);
         }
-        out += '\n';
+        *p++ = '\n';
+        out.append(row, static_cast<std::size_t>(p - row));
     }
 }
 
 // A chunk is cut in pieces_ pieces formatted at once, each with its own copy of the
-// time formatter, and joined in order: the text is the one a single piece gives.
+// time formatter, into texts handed to the file in order: the text is the one a single
+// piece gives. The file writes them behind (output_file.h) while the next chunk is
+// formatted.
 void SampleCsvWriter::write(const SampleChunk& chunk, const Coefficients& c) {
     const CorrectionTerms terms(chunk, c);
     constexpr std::size_t kSmallestPiece = 16384;  // samples: a thread for less costs more
     const std::size_t pieces =
         std::max<std::size_t>(1, std::min(pieces_, chunk.size() / kSmallestPiece));
+    pieceText_.resize(pieces);
+    for (std::string& text : pieceText_)
+        text = out_.takeBuffer();
+    if (!header_.empty()) {  // the header goes first, once
+        pieceText_[0] = std::move(header_);
+        header_.clear();
+    }
     if (pieces == 1) {
-        formatRows(chunk, 0, chunk.size(), terms, *time_, text_);
+        formatRows(chunk, 0, chunk.size(), terms, *time_, pieceText_[0]);
     } else {
-        pieceText_.resize(pieces);
         std::vector<TimeFormatter> times(pieces, *time_);
         runInPieces(pieces, [&](std::size_t k) {
-            pieceText_[k].clear();
             formatRows(chunk, chunk.size() * k / pieces, chunk.size() * (k + 1) / pieces, terms,
                        times[k], pieceText_[k]);
         });
-        for (const std::string& piece : pieceText_)
-            text_ += piece;
         *time_ = times.back();  // in force after the chunk, as one piece leaves it
     }
     samples_ += chunk.size();
-    textBytes_ += text_.size();
-    out_.write(text_);
-    text_.clear();
+    for (std::string& text : pieceText_) {
+        textBytes_ += text.size();
+        out_.handOver(std::move(text));
+    }
 }
 
 void SampleCsvWriter::commit() {
-    if (!text_.empty()) {  // the header of a recording without samples
-        textBytes_ += text_.size();
-        out_.write(text_);
-        text_.clear();
+    if (!header_.empty()) {  // the header of a recording without samples
+        textBytes_ += header_.size();
+        out_.handOver(std::move(header_));
     }
     out_.commit();
 }
