@@ -32,6 +32,7 @@ add_library(accelcal_core SHARED
     src/option_table.cpp
     src/read_option_text.cpp
     src/export/corrected_export.cpp
+    src/export/cwa_writer.cpp
     src/export/sample_csv_writer.cpp
     src/export/sample_npy_writer.cpp
     src/export/sample_hdf5_writer.cpp
@@ -75,7 +76,7 @@ add_library(accelcal_core SHARED
     src/readers/read_ahead.cpp
     src/text/line_source.cpp
     src/simulate/simulated_recording.cpp
-    src/simulate/simulated_csv.cpp
+    src/simulate/simulated_file.cpp
 )
 add_library(accelcal::core ALIAS accelcal_core)
 # Before 1.0 every minor version may change the C++ ABI: it is in the soname.

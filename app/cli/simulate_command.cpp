@@ -12,14 +12,16 @@
 
 namespace accelcal::cli {
 
-const char* const kSimulateHelp = R"(usage: accelcal-cli simulate [options] OUT.csv[.gz]
+const char* const kSimulateHelp = R"(usage: accelcal-cli simulate [options] OUT.csv[.gz]|OUT.cwa
 
 Writes a realistic synthetic recording with a known miscalibration, and its truth
 as OUT.truth.json: days of wear with sleep, rests, walking and non-wear, sensor
 noise and a daily temperature cycle. The same seed gives the same recording.
+OUT.cwa is an Axivity AX3 file (packed, 1/256 g, the temperature per block).
 
   --days D                     length in days (default 3)
-  --rate HZ                    sample rate (default 30)
+  --rate HZ                    sample rate (default 30; 100 for .cwa, which
+                               holds 6.25 * 2^k Hz: 12.5, 25, 50, 100, 200...)
   --seed S                     random seed (default 1)
   --noise MG                   sensor noise SD per axis in mg (default 4)
   --non-wear H                 hours off the wrist per day (default 1.5)
@@ -35,8 +37,11 @@ The model: true = (raw + offset) * scale + (T - reference) * coefficient.
 )";
 
 namespace {
+// The .cwa rate when none is asked for: the AX3's usual setting.
+constexpr double kCwaDefaultRateHz = 100;
+
 std::string truthPath(std::string out) {
-    for (const char* ext : {".gz", ".csv"})
+    for (const char* ext : {".gz", ".csv", ".cwa"})
         if (out.size() > std::string(ext).size() && out.ends_with(ext))
             out.resize(out.size() - std::string(ext).size());
     return out + ".truth.json";
@@ -64,7 +69,11 @@ int runSimulate(const std::vector<std::string>& args) {
     if (a.positional().size() != 1) throw UsageError("simulate needs exactly one OUT file");
     SimulationOptions o;
     o.days = a.positiveNumber("days", o.days);
-    o.rateHz = a.positiveNumber("rate", o.rateHz);
+    const std::string out = a.positional()[0];
+    if (simulatedFormFor(out) == SimulatedForm::None)
+        throw UsageError("simulate writes OUT.csv, OUT.csv.gz or OUT.cwa, not " + out);
+    o.rateHz = a.positiveNumber(
+        "rate", simulatedFormFor(out) == SimulatedForm::Cwa ? kCwaDefaultRateHz : o.rateHz);
     const long long seed = a.integer("seed", 1);
     if (seed < 0) throw UsageError("--seed must not be negative");
     o.seed = static_cast<std::uint64_t>(seed);
@@ -83,10 +92,9 @@ int runSimulate(const std::vector<std::string>& args) {
     for (double s : o.truth.scale)
         if (!(s > 0)) throw UsageError("--scale values must be positive");
 
-    const std::string out = a.positional()[0];
     try {
         ProgressLine progress(!a.has("quiet"));
-        const SimulationSummary summary = writeSimulatedCsv(o, out, progress.task(0, out));
+        const SimulationSummary summary = writeSimulated(o, out, progress.task(0, out));
         progress.clear();
         const std::string truth = truthPath(out);
         writeFileAtomically(truth, simulationTruthToJson(o, summary));

@@ -3,6 +3,8 @@
 // (with a bad file among the good), read the JSON, check exit codes and messages.
 #include <QtTest>
 
+#include <cmath>
+
 #include "cli_runner.h"
 #include "test_support.h"
 
@@ -175,6 +177,45 @@ private slots:
         QCOMPARE(j["findings"][1]["code"].get<std::string>(), std::string("too_short"));
         QVERIFY(
             j["calibration_uncertainty_mg"].is_null());  // no fit, nothing to be uncertain about
+    }
+
+    // `simulate OUT.cwa` writes an Axivity file: its bytes as docs/formats.md has them
+    // (checked here, not by our reader), and the truth is found from it. A name of
+    // another format, or a rate a .cwa cannot hold, is refused with nothing written.
+    void simulatesADeviceFileOnlyUnderItsOwnName() {
+        const QString cwa = dir_.filePath("device.cwa");
+        Run r = cli({"simulate", "--days", "1", "--seed", "3", "--quiet", cwa});
+        QCOMPARE(r.exitCode, 0);
+        QFile f(cwa);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray bytes = f.readAll();
+        const qint64 blocks = (86400LL * 100 + 119) / 120;  // 120 packed samples a block
+        QCOMPARE(bytes.size(), 1024 + 512 * blocks);
+        QCOMPARE(bytes.left(2), QByteArray("MD"));
+        QCOMPARE(static_cast<unsigned char>(bytes[36]), 0x40u | 10u);  // ±8 g, 100 Hz
+        QCOMPARE(bytes.mid(1024, 2), QByteArray("AX"));
+        QCOMPARE(static_cast<unsigned char>(bytes[1024 + 25]), 0x30u);  // 3 axes, packed
+        QCOMPARE(static_cast<unsigned char>(bytes[1024 + 28]), 120u);   // samples in block 0
+        const QString out = dir_.filePath("device-results");
+        QCOMPARE(cli({"calibrate", "--quiet", cwa, "--out", out}).exitCode, 0);
+        const auto j = readJson(outputOf(out, "device.cwa", ".calibration.json"));
+        const auto truth = readJson(dir_.filePath("device.truth.json"));
+        QCOMPARE(j["format"].get<std::string>(), std::string("cwa"));
+        QVERIFY(std::fabs(j["sample_rate_hz"].get<double>() - 100) < 1e-6);
+        QVERIFY(j["accepted"].get<bool>());
+        for (int a = 0; a < 3; ++a)
+            QVERIFY2(std::fabs(j["intercept_form"]["intercept_g"][a].get<double>() -
+                               truth["intercept_form"]["intercept_g"][a].get<double>()) < 1e-3,
+                     qPrintable(QString::fromStdString(j["intercept_form"].dump())));
+
+        r = cli({"simulate", "--days", "1", dir_.filePath("device.bin")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("OUT.csv, OUT.csv.gz or OUT.cwa"), qPrintable(r.err));
+        r = cli({"simulate", "--days", "1", "--rate", "30", dir_.filePath("slow.cwa")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("slow.cwa") && r.err.contains("6.25, 12.5"), qPrintable(r.err));
+        for (const QString& name : QDir(dir_.path()).entryList(QDir::Files))
+            QVERIFY2(!name.startsWith("device.bin") && !name.startsWith("slow"), qPrintable(name));
     }
 
     void usageErrors() {

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "accelcal/cwa_writer.h"
 #include "accelcal/datetime.h"
 
 namespace accelcal::test {
@@ -23,24 +24,6 @@ void put16(unsigned char* p, unsigned v) {
 void put32(unsigned char* p, std::uint32_t v) {
     for (int i = 0; i < 4; ++i)
         p[i] = static_cast<unsigned char>((v >> (8 * i)) & 0xFF);
-}
-
-// Seconds (naive) -> the .cwa packed RTC time.
-std::uint32_t packTime(double seconds) {
-    const std::int64_t whole = static_cast<std::int64_t>(std::floor(seconds));
-    const std::int64_t days = whole / 86400, sod = whole % 86400;
-    const std::string iso = formatIsoDateTime(static_cast<double>(days * 86400), 0);
-    const int year = std::stoi(iso.substr(0, 4)), month = std::stoi(iso.substr(5, 2)),
-              day = std::stoi(iso.substr(8, 2));
-    return static_cast<std::uint32_t>(year - 2000) << 26 | static_cast<std::uint32_t>(month) << 22 |
-           static_cast<std::uint32_t>(day) << 17 | static_cast<std::uint32_t>(sod / 3600) << 12 |
-           static_cast<std::uint32_t>(sod / 60 % 60) << 6 | static_cast<std::uint32_t>(sod % 60);
-}
-
-int rateCode(double rateHz) {
-    for (int code = 6; code <= 15; ++code)
-        if (std::fabs(3200.0 / (1 << (15 - code)) - rateHz) < 1e-9) return code;
-    throw std::runtime_error("no .cwa rate code for this rate");
 }
 
 // Pulls samples one at a time from a source.
@@ -78,88 +61,14 @@ double faultShiftS(const DeviceFileFaults& f, long block) {
 
 void writeCwa(SampleReader& source, const std::string& path, bool packed,
               const DeviceFileFaults& faults) {
-    const double fs = faults.headerRateHz > 0 ? faults.headerRateHz : source.info().nominalRateHz;
-    const int code = rateCode(fs) | 0x40;  // ±8 g
-    std::ofstream out(path, std::ios::binary);
-    unsigned char header[1024];
-    std::memset(header, 0, 512);
-    std::memset(header + 512, 0xFF, 512);
-    header[0] = 'M';
-    header[1] = 'D';
-    put16(header + 2, 1020);
-    header[4] = 0x17;
-    put16(header + 5, faults.cwaDeviceId);
-    put32(header + 7, 77);
-    put16(header + 11, 0);
-    header[36] = static_cast<unsigned char>(code);
-    header[41] = 45;
-    const std::string annotation =
-        faults.headerText.empty() ? "_sc=77&_p=left+wrist" : faults.headerText;
-    std::memset(header + 64, ' ', 448);
-    std::memcpy(header + 64, annotation.data(), std::min<std::size_t>(annotation.size(), 448));
-    Samples samples(source);
-    double t = 0;
-    float v[3] = {0, 0, 0}, temperature = 0;
-    bool more = samples.next(t, v, temperature);
-    put32(header + 13, packTime(t));
-    out.write(reinterpret_cast<char*>(header), sizeof header);
-    std::uint32_t sequence = 0;
-    while (more) {
-        unsigned char b[512] = {};
-        b[0] = 'A';
-        b[1] = 'X';
-        put16(b + 2, 508);
-        // The first sample's time: whole seconds, a 15-bit fraction, no offset.
-        const double blockT = t + faultShiftS(faults, static_cast<long>(sequence));
-        double whole = std::floor(blockT);
-        int frac15 = static_cast<int>(std::lround((blockT - whole) * 32768));
-        if (frac15 == 32768) {
-            frac15 = 0;
-            whole += 1;
-        }
-        put16(b + 4, 0x8000u | static_cast<unsigned>(frac15));
-        put32(b + 6, 77);
-        put32(b + 10, sequence++);
-        put32(b + 14, packTime(whole));
-        put16(b + 20, static_cast<unsigned>(std::lround((temperature + 50) * 256 / 75)) & 0x3FF);
-        b[23] = 190;
-        b[24] = static_cast<unsigned char>(code);
-        b[25] = packed ? 0x30 : 0x32;  // 3 axes, packed or int16
-        put16(b + 26, static_cast<unsigned>(static_cast<std::uint16_t>(
-                          -(((frac15 << 1) * static_cast<int>(fs)) >> 16))));
-        int count = 0;
-        for (; count < (packed ? 120 : 80) && more; ++count) {
-            if (packed) {
-                // A shared exponent e so that every axis fits 10 signed bits at 1/256 g * 2^e.
-                int e = 0;
-                while (e < 3 && std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])},
-                                         [](float a, float b) { return a < b; }) *
-                                        256 / (1 << e) >
-                                    511)
-                    ++e;
-                std::uint32_t word = static_cast<std::uint32_t>(e) << 30;
-                for (int a = 0; a < 3; ++a) {
-                    long raw = std::lround(v[a] * 256 / (1 << e));
-                    raw = std::clamp(raw, -512L, 511L);
-                    word |= (static_cast<std::uint32_t>(raw) & 0x3FF) << (10 * a);
-                }
-                put32(b + 30 + 4 * count, word);
-            } else {
-                for (int a = 0; a < 3; ++a)
-                    put16(b + 30 + 6 * count + 2 * a,
-                          static_cast<std::uint16_t>(
-                              std::clamp(std::lround(v[a] * 256), -32768L, 32767L)));
-            }
-            more = samples.next(t, v, temperature);
-        }
-        put16(b + 28, static_cast<unsigned>(count));
-        std::uint16_t sum = 0;
-        for (int i = 0; i < 510; i += 2)
-            sum = static_cast<std::uint16_t>(sum + (b[i] | b[i + 1] << 8));
-        put16(b + 510, static_cast<std::uint16_t>(-sum));
-        out.write(reinterpret_cast<char*>(b), sizeof b);
-    }
-    if (!out) throw std::runtime_error("cannot write " + path);
+    CwaWriterOptions o;
+    o.packed = packed;
+    o.headerRateHz = faults.headerRateHz;
+    o.deviceId = faults.cwaDeviceId;
+    if (!faults.headerText.empty()) o.annotation = faults.headerText;
+    if (faults.glitchBlock >= 0 || faults.gapFromBlock >= 0)
+        o.blockShiftS = [faults](long block) { return faultShiftS(faults, block); };
+    accelcal::writeCwa(source, path, o);
 }
 
 void writeGeneactivBin(SampleReader& source, const std::string& path,

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Writers of device formats, for tests and benchmarks only: they turn a sample source
-// (the simulator) into an Axivity .cwa (AX3 packed), a GENEActiv .bin or an ActiGraph
-// .gt3x (log.bin, ACTIVITY2), so that a recording with a known truth can go through
-// each reader, and so that week-long files exist to measure decoding speed. They follow
-// docs/formats.md; the readers are checked against real files independently of them.
+// (the simulator) into an Axivity .cwa (the core's writer, cwa_writer.h, with the
+// faults below), a GENEActiv .bin or an ActiGraph .gt3x (log.bin, ACTIVITY2), so that a recording
+// with a known truth can go through each reader, and so that week-long files exist to measure
+// decoding speed. They follow docs/formats.md; the readers are checked against real files
+// independently of them.
 #pragma once
 
 #include <cstddef>

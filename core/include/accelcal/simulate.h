@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "accelcal/coefficients.h"
 #include "accelcal/progress.h"
@@ -62,5 +63,16 @@ private:
 /// .gz) to a temporary name, renamed when complete. Returns what the schedule held.
 SimulationSummary writeSimulatedCsv(const SimulationOptions& options, const std::string& path,
                                     const Progress& progress = {});
+
+/// What a name asks a simulated recording to be written as: .csv or .csv.gz (CSV),
+/// .cwa (Axivity AX3 packed, 1/256 g, cwa_writer.h), in any case; anything else: None.
+enum class SimulatedForm { None, Csv, Cwa };
+SimulatedForm simulatedFormFor(std::string_view path);
+
+/// Writes the recording in the form its name asks for. Throws Error naming path for
+/// another name (never CSV bytes under a device format's name), or for a .cwa at a rate
+/// the format cannot hold (6.25 · 2^k Hz).
+SimulationSummary writeSimulated(const SimulationOptions& options, const std::string& path,
+                                 const Progress& progress = {});
 
 }  // namespace accelcal

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
+#include <cctype>
 #include <string>
 
+#include "accelcal/cwa_writer.h"
+#include "accelcal/error.h"
 #include "accelcal/sample_csv_writer.h"
 #include "accelcal/simulate.h"
 
@@ -19,6 +23,40 @@ SimulationSummary writeSimulatedCsv(const SimulationOptions& options, const std:
     }
     writer.commit();
     return recording.summary();
+}
+
+SimulatedForm simulatedFormFor(std::string_view path) {
+    std::string name(path);
+    std::transform(name.begin(), name.end(), name.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const auto endsWith = [&](std::string_view end) {
+        return name.size() > end.size() && name.ends_with(end);
+    };
+    if (endsWith(".csv") || endsWith(".csv.gz")) return SimulatedForm::Csv;
+    if (endsWith(".cwa")) return SimulatedForm::Cwa;
+    return SimulatedForm::None;
+}
+
+SimulationSummary writeSimulated(const SimulationOptions& options, const std::string& path,
+                                 const Progress& progress) {
+    switch (simulatedFormFor(path)) {
+        case SimulatedForm::Csv:
+            return writeSimulatedCsv(options, path, progress);
+        case SimulatedForm::Cwa: {
+            if (!isCwaRate(options.rateHz))
+                throw Error(path, "",
+                            "a .cwa holds 6.25, 12.5, 25, 50, 100, 200, 400, 800, 1600 or 3200 Hz",
+                            "simulate at one of those rates (--rate 100)");
+            SimulatedRecording recording(options);
+            writeCwa(recording, path, {}, progress);
+            return recording.summary();
+        }
+        case SimulatedForm::None:
+            break;
+    }
+    // Never a file whose name says one format and whose bytes are another.
+    throw Error(path, "", "a simulated recording is written as .csv, .csv.gz or .cwa",
+                "end the name in one of those");
 }
 
 }  // namespace accelcal
