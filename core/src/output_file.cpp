@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cctype>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "accelcal/error.h"
+#include "run_in_pieces.h"
 
 namespace accelcal {
 
@@ -30,20 +32,24 @@ namespace accelcal {
 // not depend on how the caller handed the text over (the number of threads).
 struct OutputFile::Deflater {
     static constexpr std::size_t kMemberBytes = 4 << 20;  // costs < 0.1 % of the ratio
-    libdeflate_compressor* compressor = nullptr;
-    std::string pending;   // text not compressed yet
-    std::size_t used = 0;  // of pending, compressed already
+    std::vector<libdeflate_compressor*> compressors;      // one per member compressed at once
+    std::string pending;                                  // text not compressed yet
+    std::size_t used = 0;                                 // of pending, compressed already
     bool started = false;  // a member was written (an empty file gets one too)
 
-    Deflater() {
+    explicit Deflater(int threads) {
         // Level 1, as zlib's level 1 was: gzip output at disk speed.
-        compressor = libdeflate_alloc_compressor(1);
+        for (int k = 0; k < std::clamp(threads, 1, 8); ++k)
+            if (libdeflate_compressor* c = libdeflate_alloc_compressor(1)) compressors.push_back(c);
     }
-    ~Deflater() { libdeflate_free_compressor(compressor); }
-    std::string member(std::string_view text) {
-        started = true;
-        std::string out(libdeflate_gzip_compress_bound(compressor, text.size()), '\0');
-        out.resize(libdeflate_gzip_compress(compressor, text.data(), text.size(), out.data(),
+    ~Deflater() {
+        for (libdeflate_compressor* c : compressors)
+            libdeflate_free_compressor(c);
+    }
+    std::string member(std::string_view text, std::size_t k = 0) {
+        libdeflate_compressor* c = compressors[k];
+        std::string out(libdeflate_gzip_compress_bound(c, text.size()), '\0');
+        out.resize(libdeflate_gzip_compress(c, text.data(), text.size(), out.data(),
                                             out.size()));  // never 0: the bound is room
         return out;
     }
@@ -132,7 +138,7 @@ bool OutputFile::wantsGzip(std::string_view path) {
     return path.size() > 3 && path.substr(path.size() - 3) == ".gz";
 }
 
-OutputFile::OutputFile(std::string path, bool gzip) : path_(std::move(path)) {
+OutputFile::OutputFile(std::string path, bool gzip, int gzipThreads) : path_(std::move(path)) {
     std::string pattern = path_ + kPartialMark + "XXXXXX";
     std::vector<char> name(pattern.begin(), pattern.end());
     name.push_back('\0');
@@ -143,8 +149,8 @@ OutputFile::OutputFile(std::string path, bool gzip) : path_(std::move(path)) {
     tempPath_ = name.data();
     partialSlot_ = registerPartial(tempPath_);
     if (gzip) {
-        deflater_ = std::make_unique<Deflater>();
-        if (!deflater_->compressor) {
+        deflater_ = std::make_unique<Deflater>(gzipThreads);
+        if (deflater_->compressors.empty()) {
             ::close(fd_);
             fd_ = -1;
             ::unlink(tempPath_.c_str());
@@ -279,14 +285,33 @@ void OutputFile::put(std::string_view text) {
     if (!deflater_) return writeRaw(text.data(), text.size());
     Deflater& d = *deflater_;
     d.pending.append(text);
-    for (; d.pending.size() - d.used >= Deflater::kMemberBytes; d.used += Deflater::kMemberBytes) {
-        const std::string member =
-            d.member(std::string_view(d.pending).substr(d.used, Deflater::kMemberBytes));
-        writeRaw(member.data(), member.size());
-    }
+    compressMembers(false);
     if (d.used > d.pending.size() / 2) {  // keep the text not compressed, drop the rest
         d.pending.erase(0, d.used);
         d.used = 0;
+    }
+}
+
+// The whole members in the text not compressed yet, as many at once as there are
+// compressors, written in order; while writing goes on, only a full batch (the text
+// comes a chunk at a time), and when finishing, every whole member left.
+void OutputFile::compressMembers(bool finishing) {
+    Deflater& d = *deflater_;
+    const std::size_t batch = d.compressors.size();
+    std::vector<std::string> members;
+    for (;;) {
+        const std::size_t whole = (d.pending.size() - d.used) / Deflater::kMemberBytes;
+        if (whole == 0 || (whole < batch && !finishing)) return;
+        members.resize(std::min(batch, whole));
+        runInPieces(members.size(), [&](std::size_t k) {
+            members[k] = d.member(std::string_view(d.pending).substr(
+                                      d.used + k * Deflater::kMemberBytes, Deflater::kMemberBytes),
+                                  k);
+        });
+        for (const std::string& member : members)
+            writeRaw(member.data(), member.size());
+        d.used += members.size() * Deflater::kMemberBytes;
+        d.started = true;
     }
 }
 
@@ -306,6 +331,7 @@ void OutputFile::commit() {
     stopBehind(false);
     if (behind_ && behind_->error) std::rethrow_exception(behind_->error);
     if (deflater_) {
+        compressMembers(true);
         Deflater& d = *deflater_;
         if (d.pending.size() > d.used || !d.started) {
             const std::string member = d.member(std::string_view(d.pending).substr(d.used));

@@ -6,7 +6,8 @@
 // features      window features in samples per second (in-memory samples)
 // csv           CSV parsing in MB/s (plain and gzip), read only
 // fits          each fit method on 60,000 still windows
-// end-to-end    accelcal-cli calibrate on a simulated 7-day 100 Hz CSV: wall time, peak memory
+// end-to-end    accelcal-cli calibrate on a simulated 7-day 100 Hz CSV: wall time, peak memory;
+//               then the corrected export of a 7-day .cwa in each form (MB/s)
 
 #include <chrono>
 #include <cstdio>
@@ -137,6 +138,8 @@ void benchFits(bool quick) {
 using bench::ChildRun;
 using bench::runChild;
 
+void benchExports(const std::filesystem::path& work, const std::string& days);
+
 void benchEndToEnd(const std::filesystem::path& work, bool quick) {
     const std::string days = quick ? "0.02" : "7";
     const std::filesystem::path csv = work / ("bench-" + days + "d-100hz.csv");
@@ -148,7 +151,6 @@ void benchEndToEnd(const std::filesystem::path& work, bool quick) {
     }
     const double gb = static_cast<double>(std::filesystem::file_size(csv)) / 1e9;
     const std::string results = (work / "bench-results").string();
-    double robustS = 0;
     for (const char* method : {"converged", "robust"}) {
         const ChildRun run = runChild({ACCELCAL_CLI, "calibrate", "--quiet", "--force", "--method",
                                        method, csv.string(), "--out", results});
@@ -157,36 +159,57 @@ void benchEndToEnd(const std::filesystem::path& work, bool quick) {
             "peak, "
             "exit %d\n",
             days.c_str(), gb, method, run.wallS, run.peakMb, run.status);
-        robustS = run.wallS;
     }
-    // The corrected export: a second pass over the input, values applied and written.
+    benchExports(work, days);
+}
+
+// The corrected export of a simulated .cwa week in each form: a second pass over the
+// input, values applied and written. From a .cwa, whose reading costs 0.2 s a week, so
+// that the figure is the export's (from the CSV week it would be mostly parsing again).
+// Each form is timed beside --force-identity without an export, in the same run.
+void benchExports(const std::filesystem::path& work, const std::string& days) {
+    const std::filesystem::path cwa = work / ("bench-" + days + "d-100hz.cwa");
+    if (!std::filesystem::exists(cwa))
+        runChild({ACCELCAL_CLI, "simulate", "--days", days, "--quiet", cwa.string()});
+    const std::string results = (work / "bench-export-results").string();
+    const std::vector<std::string> base = {ACCELCAL_CLI, "calibrate", "--quiet", "--force",
+                                           "--force-identity"};
+    std::vector<std::string> plain = base;
+    plain.insert(plain.end(), {cwa.string(), "--out", results});
+    const double calibrateS = runChild(plain).wallS;
+    std::printf("export       calibrating the %s-day .cwa (%.0f MB) without an export: %.2f s\n",
+                days.c_str(), std::filesystem::file_size(cwa) / 1e6, calibrateS);
     const std::vector<std::pair<std::vector<std::string>, std::string>> forms = {
         {{"--corrected"}, ".corrected.csv"},
         {{"--gzip"}, ".corrected.csv.gz"},
         {{"--corrected-format", "npy"}, ".corrected.npy"},
         {{"--corrected-format", "hdf5"}, ".corrected.h5"}};
+    std::uint64_t textBytes = 0;  // of the plain CSV, for the gzip's text rate
     for (const auto& [flags, suffix] : forms) {
-        std::vector<std::string> command = {ACCELCAL_CLI, "calibrate", "--quiet", "--force",
-                                            "--force-identity"};
+        std::vector<std::string> command = base;
         command.insert(command.end(), flags.begin(), flags.end());
-        command.insert(command.end(), {csv.string(), "--out", results});
+        command.insert(command.end(), {cwa.string(), "--out", results});
         const ChildRun run = runChild(command);
         // <file name>.<tag><suffix>
         std::filesystem::path written;
         for (const auto& entry : std::filesystem::directory_iterator(results)) {
             const std::string name = entry.path().filename().string();
-            if (name.rfind(csv.filename().string() + ".", 0) == 0 && name.size() > suffix.size() &&
+            if (name.rfind(cwa.filename().string() + ".", 0) == 0 && name.size() > suffix.size() &&
                 name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
                 written = entry.path();
         }
-        const double mb = written.empty() ? 0 : std::filesystem::file_size(written) / 1e6;
-        const double exportS = std::max(1e-3, run.wallS - robustS);
+        const std::uint64_t bytes = written.empty() ? 0 : std::filesystem::file_size(written);
+        if (suffix == ".corrected.csv") textBytes = bytes;
+        const double exportS = std::max(1e-3, run.wallS - calibrateS);
         std::printf(
             "export       corrected %s days at 100 Hz as %s: %.2f s wall (%.2f s more than "
-            "calibrating), "
-            "%.0f MB written: %.0f MB/s, %.1f M samples/s; %.0f MB peak, exit %d\n",
-            days.c_str(), suffix.c_str() + 11, run.wallS, exportS, mb, mb / exportS,
-            std::stod(days) * 86400 * 100 / exportS / 1e6, run.peakMb, run.status);
+            "calibrating), %.0f MB written: %.0f MB/s",
+            days.c_str(), suffix.c_str() + 11, run.wallS, exportS, bytes / 1e6,
+            bytes / 1e6 / exportS);
+        if (suffix == ".corrected.csv.gz" && textBytes)
+            std::printf(" (%.0f MB/s of CSV text)", textBytes / 1e6 / exportS);
+        std::printf(", %.1f M samples/s; %.0f MB peak, exit %d\n",
+                    std::stod(days) * 86400 * 100 / exportS / 1e6, run.peakMb, run.status);
         if (!written.empty()) std::filesystem::remove(written);  // gigabytes
     }
 }

@@ -15,9 +15,9 @@ namespace accelcal {
 class OutputFile {
 public:
     /// Opens a temporary file beside path; gzip-compressed when gzip is true (always
-    /// written behind the caller).
+    /// written behind the caller, gzipThreads members compressed at once).
     /// Throws Error naming path when the folder is not writable.
-    explicit OutputFile(std::string path, bool gzip = false);
+    explicit OutputFile(std::string path, bool gzip = false, int gzipThreads = 1);
     ~OutputFile();  // removes the temporary file unless committed
     OutputFile(const OutputFile&) = delete;
     OutputFile& operator=(const OutputFile&) = delete;
@@ -45,11 +45,12 @@ public:
 
 private:
     void writeRaw(const char* data, std::size_t size);
-    void startWriteback();             // asks the kernel to write what is finished to disk now
-    void enqueue(std::string&& text);  // to the thread behind, once there is room
-    void writeBehind();                // that thread
-    void put(std::string_view text);   // written (compressed first in gzip) on it
-    void stopBehind(bool abandon);     // it writes what was handed over, or drops it
+    void startWriteback();                 // asks the kernel to write what is finished to disk now
+    void enqueue(std::string&& text);      // to the thread behind, once there is room
+    void writeBehind();                    // that thread
+    void put(std::string_view text);       // written (compressed first in gzip) on it
+    void compressMembers(bool finishing);  // gzip: the whole members of the text put
+    void stopBehind(bool abandon);         // it writes what was handed over, or drops it
     std::string path_, tempPath_;
     int fd_ = -1;
     int partialSlot_ = -1;  // in the table removePartialFilesNow() empties

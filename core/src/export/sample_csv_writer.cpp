@@ -107,7 +107,7 @@ struct SampleCsvWriter::TimeFormatter {
 
 SampleCsvWriter::SampleCsvWriter(const std::string& path, const RecordingInfo& info,
                                  int valueDecimals, int threads)
-    : out_(path, OutputFile::wantsGzip(path)),
+    : out_(path, OutputFile::wantsGzip(path), std::min(readThreads(threads), 8)),
       time_(std::make_unique<TimeFormatter>(info)),
       valueDecimals_(std::clamp(valueDecimals, 0, 9)),
       temperature_(info.hasTemperature) {
@@ -124,13 +124,16 @@ void SampleCsvWriter::formatRows(const SampleChunk& chunk, std::size_t begin, st
     out.reserve(out.size() + (end - begin) * 64);
     std::size_t run = 0;
     double g[3];
-    // Each row is written into row[] and appended whole: one copy a row, where appending
-    // each field made small copies a third of an export's CPU (perf).
-    char row[TimeFormatter::kMaxBytes + 4 * (1 + text::kMaxFixedBytes) + 1];
+    // Rows are written into block[] and appended a block at a time: appending each field,
+    // or each row, made small copies a third of an export's CPU (perf).
+    constexpr std::size_t kRowBytes = TimeFormatter::kMaxBytes + 4 * (1 + text::kMaxFixedBytes) + 1;
+    constexpr std::size_t kBlockRows = 128;
+    char block[kBlockRows * kRowBytes];
+    char* p = block;
     for (std::size_t i = begin; i < end; ++i) {
         for (; run < chunk.clockRuns.size() && chunk.clockRuns[run].first <= i; ++run)
             time.setOffset(chunk.clockRuns[run].writeOffsetS);
-        char* p = time.write(row, chunk.timeS[i]);
+        p = time.write(p, chunk.timeS[i]);
         terms.correct(chunk, i, g);
         for (int a = 0; a < 3; ++a) {
             *p++ = ',';
@@ -141,7 +144,10 @@ void SampleCsvWriter::formatRows(const SampleChunk& chunk, std::size_t begin, st
             if (writeTemperature) p = text::writeFixed(p, chunk.temperatureC[i], 2);
         }
         *p++ = '\n';
-        out.append(row, static_cast<std::size_t>(p - row));
+        if (p > block + (kBlockRows - 1) * kRowBytes || i + 1 == end) {
+            out.append(block, static_cast<std::size_t>(p - block));
+            p = block;
+        }
     }
 }
 
