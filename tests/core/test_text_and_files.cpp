@@ -154,16 +154,17 @@ private slots:
     }
 
     // Texts handed over are written behind, in order, among plain writes; gzip cuts its
-    // members at fixed places in the text, so however the text is handed over the bytes
-    // are the same, and gzip itself reads them back.
+    // members at fixed places in the text, so however the text is handed over, and on
+    // however many threads it is compressed, the bytes are the same; gzip reads them back.
     void textsWrittenBehindKeepTheirOrder() {
         QTemporaryDir dir;
         std::string text;
         std::mt19937 random(7);
         while (text.size() < (9u << 20))  // more than two 4 MB members
             text += std::to_string(random()) + ",0.12345\n";
-        const auto writeInPieces = [&](const std::string& path, std::size_t pieceBytes) {
-            OutputFile out(path, OutputFile::wantsGzip(path));
+        const auto writeInPieces = [&](const std::string& path, std::size_t pieceBytes,
+                                       int gzipThreads = 1) {
+            OutputFile out(path, OutputFile::wantsGzip(path), gzipThreads);
             for (std::size_t at = 0; at < text.size(); at += pieceBytes) {
                 std::string piece = out.takeBuffer();
                 piece.assign(text, at, pieceBytes);
@@ -184,7 +185,7 @@ private slots:
         const std::string whole = dir.filePath("whole.csv.gz").toStdString();
         const std::string pieces = dir.filePath("pieces.csv.gz").toStdString();
         writeInPieces(whole, text.size());
-        writeInPieces(pieces, 100000);
+        writeInPieces(pieces, 100000, 3);  // three members compressed at once
         QCOMPARE(bytesOf(pieces), bytesOf(whole));
         QProcess gunzip;
         gunzip.start("gzip", {"-dc", QString::fromStdString(pieces)});
