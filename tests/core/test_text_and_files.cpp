@@ -205,19 +205,24 @@ private slots:
         const auto previous = std::signal(SIGXFSZ, SIG_IGN);
         const rlimit small{1 << 20, unlimited.rlim_max};
         QVERIFY(setrlimit(RLIMIT_FSIZE, &small) == 0);
-        QString message;
-        try {
-            OutputFile out(path);
-            for (int i = 0; i < 8; ++i)
-                out.handOver(std::string(1 << 20, 'x'));
-            out.commit();
-        } catch (const Error& e) {
-            message = QString::fromUtf8(e.what());
+        // One text (the failure can only come out of commit) and eight (out of a hand-over).
+        QStringList messages;
+        for (const int texts : {1, 8}) {
+            try {
+                OutputFile out(path);
+                for (int i = 0; i < texts; ++i)
+                    out.handOver(std::string(2 << 20, 'x'));
+                out.commit();
+                messages << "no error";
+            } catch (const Error& e) {
+                messages << QString::fromUtf8(e.what());
+            }
         }
         QVERIFY(setrlimit(RLIMIT_FSIZE, &unlimited) == 0);
         std::signal(SIGXFSZ, previous);
-        QVERIFY2(message.contains("big.csv") && message.contains("File too large"),
-                 qPrintable(message));
+        for (const QString& message : messages)
+            QVERIFY2(message.contains("big.csv") && message.contains("File too large"),
+                     qPrintable(message));
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 0);
     }
 };
