@@ -11,46 +11,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "../../core/src/export/sample_puller.h"
 #include "accelcal/cwa_writer.h"
 #include "accelcal/datetime.h"
 
 namespace accelcal::test {
-namespace {
-
-void put16(unsigned char* p, unsigned v) {
-    p[0] = static_cast<unsigned char>(v & 0xFF);
-    p[1] = static_cast<unsigned char>((v >> 8) & 0xFF);
-}
-void put32(unsigned char* p, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i)
-        p[i] = static_cast<unsigned char>((v >> (8 * i)) & 0xFF);
-}
-
-// Pulls samples one at a time from a source.
-class Samples {
-public:
-    explicit Samples(SampleReader& source) : source_(source) {}
-    bool next(double& t, float v[3], float& temperature) {
-        if (i_ == chunk_.size()) {
-            if (!source_.read(chunk_)) return false;
-            i_ = 0;
-        }
-        t = chunk_.timeS[i_];
-        v[0] = chunk_.x[i_];
-        v[1] = chunk_.y[i_];
-        v[2] = chunk_.z[i_];
-        temperature = chunk_.temperatureC.empty() ? 25.0f : chunk_.temperatureC[i_];
-        ++i_;
-        return true;
-    }
-
-private:
-    SampleReader& source_;
-    SampleChunk chunk_;
-    std::size_t i_ = 0;
-};
-
-}  // namespace
 
 double faultShiftS(const DeviceFileFaults& f, long block) {
     double shift = 0;
@@ -75,7 +40,7 @@ void writeGeneactivBin(SampleReader& source, const std::string& path,
                        const DeviceFileFaults& faults) {
     const double fs = faults.headerRateHz > 0 ? faults.headerRateHz : source.info().nominalRateHz;
     std::ofstream out(path, std::ios::binary);
-    Samples samples(source);
+    SamplePuller samples(source);
     double t = 0;
     float v[3] = {0, 0, 0}, temperature = 0;
     bool more = samples.next(t, v, temperature);
@@ -182,7 +147,7 @@ void writeGt3x(SampleReader& source, const std::string& path, const DeviceFileFa
     double first = 0, last = 0;
     {
         std::ofstream out(log, std::ios::binary);
-        Samples samples(source);
+        SamplePuller samples(source);
         double t = 0;
         float v[3] = {0, 0, 0}, temperature = 0;
         bool more = samples.next(t, v, temperature);
@@ -195,17 +160,17 @@ void writeGt3x(SampleReader& source, const std::string& path, const DeviceFileFa
             while (more && std::floor(t + 1e-6) == second && n < perSecond) {
                 for (int a = 0; a < 3; ++a) {
                     const long raw = std::clamp(std::lround(v[a] * 256), -32768L, 32767L);
-                    put16(record.data() + 8 + 6 * n + 2 * a,
-                          static_cast<unsigned>(static_cast<std::uint16_t>(raw)));
+                    putLe16(record.data() + 8 + 6 * n + 2 * a,
+                            static_cast<unsigned>(static_cast<std::uint16_t>(raw)));
                 }
                 ++n;
                 more = samples.next(t, v, temperature);
             }
             record[0] = 0x1E;
             record[1] = 0x1A;
-            put32(record.data() + 2,
-                  static_cast<std::uint32_t>(second + faultShiftS(faults, records)));
-            put16(record.data() + 6, static_cast<unsigned>(6 * n));
+            putLe32(record.data() + 2,
+                    static_cast<std::uint32_t>(second + faultShiftS(faults, records)));
+            putLe16(record.data() + 6, static_cast<unsigned>(6 * n));
             unsigned char x = 0;
             for (std::size_t i = 0; i < 8 + 6 * n; ++i)
                 x ^= record[i];

@@ -9,18 +9,10 @@
 #include "accelcal/datetime.h"
 #include "accelcal/error.h"
 #include "accelcal/output_file.h"
+#include "sample_puller.h"
 
 namespace accelcal {
 namespace {
-
-void put16(unsigned char* p, unsigned v) {
-    p[0] = static_cast<unsigned char>(v & 0xFF);
-    p[1] = static_cast<unsigned char>((v >> 8) & 0xFF);
-}
-void put32(unsigned char* p, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i)
-        p[i] = static_cast<unsigned char>((v >> (8 * i)) & 0xFF);
-}
 
 // Seconds (naive) -> the .cwa packed RTC time: 6 bits of year since 2000, month, day,
 // hours, minutes, seconds.
@@ -41,34 +33,6 @@ int rateCode(double rateHz) {
         if (std::fabs(3200.0 / (1 << (15 - code)) - rateHz) < 1e-9) return code;
     return -1;
 }
-
-// The samples of a source one at a time, with progress at each chunk.
-class Samples {
-public:
-    Samples(SampleReader& source, const Progress& progress)
-        : source_(source), progress_(progress) {}
-    bool next(double& t, float v[3], float& temperature) {
-        if (i_ == chunk_.size()) {
-            progress_.checkCancel();
-            progress_.update(source_.fractionRead(), "writing");
-            if (!source_.read(chunk_)) return false;
-            i_ = 0;
-        }
-        t = chunk_.timeS[i_];
-        v[0] = chunk_.x[i_];
-        v[1] = chunk_.y[i_];
-        v[2] = chunk_.z[i_];
-        temperature = chunk_.temperatureC.empty() ? 25.0f : chunk_.temperatureC[i_];
-        ++i_;
-        return true;
-    }
-
-private:
-    SampleReader& source_;
-    const Progress& progress_;
-    SampleChunk chunk_;
-    std::size_t i_ = 0;
-};
 
 // One sample packed as the AX3 does: an exponent e shared by the axes so that each fits
 // 10 signed bits at 1/256 g · 2^e (e at most 3: ±16 g).
@@ -105,21 +69,21 @@ void writeCwa(SampleReader& source, const std::string& path, const CwaWriterOpti
     std::memset(header + 512, 0xFF, 512);
     header[0] = 'M';
     header[1] = 'D';
-    put16(header + 2, 1020);
+    putLe16(header + 2, 1020);
     header[4] = 0x17;
-    put16(header + 5, options.deviceId);
-    put32(header + 7, 77);  // session id
-    put16(header + 11, 0);
+    putLe16(header + 5, options.deviceId);
+    putLe32(header + 7, 77);  // session id
+    putLe16(header + 11, 0);
     header[36] = static_cast<unsigned char>(code);
     header[41] = 45;
     std::memset(header + 64, ' ', 448);
     std::memcpy(header + 64, options.annotation.data(),
                 std::min<std::size_t>(options.annotation.size(), 448));
-    Samples samples(source, progress);
+    SamplePuller samples(source, progress);
     double t = 0;
     float v[3] = {0, 0, 0}, temperature = 0;
     bool more = samples.next(t, v, temperature);
-    put32(header + 13, packTime(t));
+    putLe32(header + 13, packTime(t));
     out.write(std::string_view(reinterpret_cast<const char*>(header), sizeof header));
     std::string blocks;  // written a few MB at a time
     std::uint32_t sequence = 0;
@@ -127,7 +91,7 @@ void writeCwa(SampleReader& source, const std::string& path, const CwaWriterOpti
         unsigned char b[512] = {};
         b[0] = 'A';
         b[1] = 'X';
-        put16(b + 2, 508);
+        putLe16(b + 2, 508);
         // The first sample's time: whole seconds, a 15-bit fraction, no offset.
         const double blockT =
             t + (options.blockShiftS ? options.blockShiftS(static_cast<long>(sequence)) : 0.0);
@@ -137,33 +101,33 @@ void writeCwa(SampleReader& source, const std::string& path, const CwaWriterOpti
             frac15 = 0;
             whole += 1;
         }
-        put16(b + 4, 0x8000u | static_cast<unsigned>(frac15));
-        put32(b + 6, 77);
-        put32(b + 10, sequence++);
-        put32(b + 14, packTime(whole));
-        put16(b + 20, static_cast<unsigned>(std::lround((temperature + 50) * 256 / 75)) & 0x3FF);
+        putLe16(b + 4, 0x8000u | static_cast<unsigned>(frac15));
+        putLe32(b + 6, 77);
+        putLe32(b + 10, sequence++);
+        putLe32(b + 14, packTime(whole));
+        putLe16(b + 20, static_cast<unsigned>(std::lround((temperature + 50) * 256 / 75)) & 0x3FF);
         b[23] = 190;  // battery
         b[24] = static_cast<unsigned char>(code);
         b[25] = options.packed ? 0x30 : 0x32;  // 3 axes, packed or int16
-        put16(b + 26, static_cast<unsigned>(static_cast<std::uint16_t>(
-                          -(((frac15 << 1) * static_cast<int>(fs)) >> 16))));
+        putLe16(b + 26, static_cast<unsigned>(static_cast<std::uint16_t>(
+                            -(((frac15 << 1) * static_cast<int>(fs)) >> 16))));
         int count = 0;
         for (; count < (options.packed ? 120 : 80) && more; ++count) {
             if (options.packed) {
-                put32(b + 30 + 4 * count, packedSample(v));
+                putLe32(b + 30 + 4 * count, packedSample(v));
             } else {
                 for (int a = 0; a < 3; ++a)
-                    put16(b + 30 + 6 * count + 2 * a,
-                          static_cast<std::uint16_t>(
-                              std::clamp(std::lround(v[a] * 256), -32768L, 32767L)));
+                    putLe16(b + 30 + 6 * count + 2 * a,
+                            static_cast<std::uint16_t>(
+                                std::clamp(std::lround(v[a] * 256), -32768L, 32767L)));
             }
             more = samples.next(t, v, temperature);
         }
-        put16(b + 28, static_cast<unsigned>(count));
+        putLe16(b + 28, static_cast<unsigned>(count));
         std::uint16_t sum = 0;
         for (int i = 0; i < 510; i += 2)
             sum = static_cast<std::uint16_t>(sum + (b[i] | b[i + 1] << 8));
-        put16(b + 510, static_cast<std::uint16_t>(-sum));
+        putLe16(b + 510, static_cast<std::uint16_t>(-sum));
         blocks.append(reinterpret_cast<const char*>(b), sizeof b);
         if (blocks.size() >= (4u << 20) || !more) {
             out.write(blocks);
