@@ -186,6 +186,17 @@ void MainWindow::buildLayout() {
     // table needs it more than the panels below the plots need the width.
     setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    // While another file is read, the views of the recording shown before are set aside
+    // (greyed, and the SD plots empty), so that nothing of it reads as the new file's.
+    const auto setAside = [this] {
+        const bool reading = session_->loadPreview() != nullptr;
+        for (QWidget* w : std::initializer_list<QWidget*>{sdPlot_, histogram_, coverage_, metadata_,
+                                                          sphere_, residuals_, results_})
+            w->setEnabled(!reading);
+    };
+    connect(session_, &Session::busyChanged, this, setAside);
+    connect(session_, &Session::previewed, this, setAside);
+    connect(session_, &Session::recordingChanged, this, setAside);
     connect(results_, &ResultsPanel::calibrateRequested, session_, &Session::calibrate);
     connect(results_, &ResultsPanel::compareRequested, session_, &Session::compareMethods);
     connect(results_, &ResultsPanel::loadRequested, this, &MainWindow::loadCoefficientsDialog);

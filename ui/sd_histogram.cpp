@@ -47,10 +47,18 @@ SdHistogram::SdHistogram(Session* session, QWidget* parent)
         "sensor's noise; drag the red line to just above it."));
     connect(session_, &Session::recordingChanged, this, &SdHistogram::rebuild);
     connect(session_, &Session::featuresChanged, this, &SdHistogram::rebuild);
+    connect(session_, &Session::busyChanged, this, &SdHistogram::rebuild);  // a read starts
+    connect(session_, &Session::previewed, this, &SdHistogram::rebuild);    // or fails
     connect(session_, &Session::selectionChanged, this, &SdHistogram::placeThreshold);
 }
 
 void SdHistogram::rebuild() {
+    // While another file is read, nothing of the recording before.
+    threshold_->setVisible(!session_->loadPreview());
+    if (session_->loadPreview()) {
+        counts_.clear();
+        return outline_->clear();
+    }
     counts_ = sdHistogram(session_->features());
     QList<QPointF> points;
     for (int b = 0; b < kBins; ++b) {

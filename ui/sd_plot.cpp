@@ -41,11 +41,16 @@ SdPlot::SdPlot(Session* session, ViewRange* range, QWidget* parent)
     // cacheChartItems();
     connect(session_, &Session::recordingChanged, this, &SdPlot::refresh);
     connect(session_, &Session::featuresChanged, this, &SdPlot::refresh);
+    connect(session_, &Session::busyChanged, this, &SdPlot::refresh);  // a read starts
+    connect(session_, &Session::previewed, this, &SdPlot::refresh);    // or fails
     connect(session_, &Session::selectionChanged, this, &SdPlot::placeThreshold);
     connect(chart(), &QChart::plotAreaChanged, this, &SdPlot::placeThreshold);
 }
 
 void SdPlot::refresh() {
+    // While another file is read, nothing of the recording before: these are its windows.
+    threshold_->setVisible(!session_->loadPreview());
+    if (session_->loadPreview()) return sd_->clear();
     if (!session_->hasRecording()) return;
     const auto& windows = session_->features().windows;
     const double t0 = range_->startS(), t1 = range_->endS();

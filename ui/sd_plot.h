@@ -17,6 +17,7 @@ class SdPlot : public TimeChartView {
 public:
     SdPlot(Session* session, ViewRange* range, QWidget* parent = nullptr);
     QLogValueAxis* valueAxis() const { return valueAxis_; }
+    const QLineSeries* series() const { return sd_; }
     /// Viewport y of the threshold line.
     qreal thresholdY() const;
 

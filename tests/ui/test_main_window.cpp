@@ -28,6 +28,7 @@
 #include "main_window.h"
 #include "metadata_panel.h"
 #include "overlay_bands.h"
+#include "results_panel.h"
 #include "sd_histogram.h"
 #include "sd_plot.h"
 #include "session.h"
@@ -383,6 +384,14 @@ private slots:
                      qPrintable(QString::number(axisEndS - last.expectedEndS)));
             QVERIFY(!plot->shading()->isVisible());
             QVERIFY(!plot->gapBands()->isVisible());
+            // Nothing of the recording before reads as this one's: its SDs are not drawn,
+            // and the panels that describe it are greyed.
+            QCOMPARE(window_->sdPlot()->series()->count(), 0);
+            QVERIFY(window_->histogram()->counts().empty());
+            const QWidget* panels[] = {window_->sdPlot(), window_->histogram(), window_->results(),
+                                       window_->coverage(), window_->metadata()};
+            for (const QWidget* w : panels)
+                QVERIFY2(!w->isEnabled(), w->metaObject()->className());
             wheel(plot->viewport(), plot->plotArea().center().toPoint(), 2);
             QCOMPARE(window_->viewRange()->spanS(), spanBefore);
         });
@@ -401,6 +410,8 @@ private slots:
         // Now the recording: its overview over the view's range, the overlays back.
         QVERIFY(!s->loadPreview());
         QVERIFY(plot->shading()->isVisible() && plot->gapBands()->isVisible());
+        QVERIFY(window_->sdPlot()->series()->count() > 0 && window_->results()->isEnabled());
+        QVERIFY(!window_->histogram()->counts().empty() && window_->sdPlot()->isEnabled());
         QVERIFY(std::abs(window_->viewRange()->spanS() - 3 * 86400) < 20);
         QCOMPARE(plot->timeAxis()->min().toMSecsSinceEpoch(),
                  qint64(std::floor(window_->viewRange()->startS() * 1000)));
@@ -410,6 +421,7 @@ private slots:
         window_->open(recording_);
         QVERIFY(waitIdle());
         const QList<QPointF> before = plot->series(kX)->points();
+        const QList<QPointF> sdBefore = window_->sdPlot()->series()->points();
         bool cancelled = false;
         connection = connect(s, &Session::previewed, this, [&] {
             if (s->loadPreview() && !cancelled) {
@@ -425,6 +437,8 @@ private slots:
         QCOMPARE(s->path(), recording_);
         QCOMPARE(plot->series(kX)->points(), before);
         QVERIFY(plot->shading()->isVisible());
+        QCOMPARE(window_->sdPlot()->series()->points(), sdBefore);  // its SDs back
+        QVERIFY(window_->results()->isEnabled() && window_->sdPlot()->isEnabled());
         QCOMPARE(plot->timeAxis()->min().toMSecsSinceEpoch(),
                  qint64(std::floor(window_->viewRange()->startS() * 1000)));
     }
