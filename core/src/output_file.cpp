@@ -188,7 +188,8 @@ void OutputFile::writeRaw(const char* data, std::size_t size) {
 // (vm.dirty_background_ratio): a 3.5 GB export would be formatted with the disk idle and
 // then wait for all of it in commit()'s fsync. Asking for each finished stretch to be
 // written now (without waiting) lets the disk work while the next is formatted: a .cwa
-// week exported to CSV in 0.6x the time. Only a hint; commit() still syncs.
+// week exported to CSV in 0.9x the time, before the other changes of that commit. Only a
+// hint; commit() still syncs.
 void OutputFile::startWriteback() {
     constexpr std::uint64_t kStretchBytes = 32 << 20;
     if (written_ - writebackFrom_ < kStretchBytes) return;
