@@ -43,10 +43,7 @@ SimulationSummary writeSimulated(const SimulationOptions& options, const std::st
         case SimulatedForm::Csv:
             return writeSimulatedCsv(options, path, progress);
         case SimulatedForm::Cwa: {
-            if (!isCwaRate(options.rateHz))
-                throw Error(path, "",
-                            "a .cwa holds 6.25, 12.5, 25, 50, 100, 200, 400, 800, 1600 or 3200 Hz",
-                            "simulate at one of those rates (--rate 100)");
+            // writeCwa refuses a rate the format cannot hold, before it creates a file.
             SimulatedRecording recording(options);
             writeCwa(recording, path, {}, progress);
             return recording.summary();
