@@ -5,7 +5,9 @@ accelcal_add_test(test_csv_reader SOURCES test_csv_reader.cpp LIBS ZLIB::ZLIB)
 # CSV as other programs export it, each written from a real recording in ../shared.
 accelcal_add_test(test_exporter_csv SOURCES test_exporter_csv.cpp)
 accelcal_add_test(test_features SOURCES test_features.cpp)
-accelcal_add_test(test_calibration SOURCES test_calibration.cpp)
+# Ceres itself: the robust fit is checked against Ceres' own one-block-per-point form.
+find_package(Ceres REQUIRED)
+accelcal_add_test(test_calibration SOURCES test_calibration.cpp LIBS Ceres::ceres)
 accelcal_add_test(test_acceptance_rules SOURCES test_acceptance_rules.cpp)
 accelcal_add_test(test_stillness_gates SOURCES test_stillness_gates.cpp)
 accelcal_add_test(test_simulator SOURCES test_simulator.cpp)

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fits on simulated recordings with a known truth, the refusals, and the trap.
+#include <ceres/ceres.h>
+
 #include <QtTest>
 
 #include <cmath>
@@ -78,6 +80,61 @@ private:
     std::uint64_t noise_;
 };
 
+// The robust fit as Ceres' documentation writes it: one residual block per still point
+// under ceres::HuberLoss, derivatives by Ceres' autodiff, the same bounds and tolerances.
+// accelcal hands Ceres groups of points instead (fit/robust_fit.cpp); this is what they
+// must agree with.
+struct PointDistance {
+    Vec3 meanG;
+    double centredC;
+    template <typename T>
+    bool operator()(const T* offset, const T* scale, const T* slope, T* r) const {
+        T norm2(0);
+        for (int a = 0; a < 3; ++a) {
+            const T v = (T(meanG[a]) + offset[a]) * scale[a] + T(centredC) * slope[a];
+            norm2 += v * v;
+        }
+        r[0] = sqrt(norm2) - T(1);
+        return true;
+    }
+};
+
+Coefficients textbookRobustFit(const StillPoints& p, double referenceC,
+                               const CalibrationOptions& o) {
+    Coefficients c;
+    double* offset = c.offsetG.data();
+    double* scale = c.scale.data();
+    double* slope = c.temperatureCoefficientGPerC.data();
+    ceres::Problem::Options problemOptions;
+    problemOptions.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(problemOptions);
+    ceres::HuberLoss loss(o.robustLossScaleG);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double centredC = p.hasTemperature() ? p.temperatureC[i] - referenceC : 0.0;
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointDistance, 1, 3, 3, 3>(
+                                     new PointDistance{p.meanG[i], centredC}),
+                                 &loss, offset, scale, slope);
+    }
+    for (int a = 0; a < 3; ++a) {
+        problem.SetParameterLowerBound(scale, a, 1 - o.robustScaleBound);
+        problem.SetParameterUpperBound(scale, a, 1 + o.robustScaleBound);
+        problem.SetParameterLowerBound(offset, a, -1.0);
+        problem.SetParameterUpperBound(offset, a, 1.0);
+    }
+    if (!p.hasTemperature()) problem.SetParameterBlockConstant(slope);
+    ceres::Solver::Options solver;
+    solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+    solver.max_num_iterations = o.maxIterations;
+    solver.function_tolerance = 1e-14;
+    solver.parameter_tolerance = 1e-12;
+    solver.gradient_tolerance = 1e-16;
+    solver.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver, &problem, &summary);
+    if (!summary.IsSolutionUsable()) throw std::runtime_error(summary.BriefReport());
+    return c;
+}
+
 }  // namespace
 
 class CalibrationTest : public QObject {
@@ -147,6 +204,49 @@ private slots:
                                     .arg(threeDays_.truth.scale[a])
                                     .arg(se)));
         }
+    }
+
+    // The grouped residual blocks reach the fit of one Huber-loss block per point. A fifth
+    // of the points are pushed 50 mg off the sphere, beyond the loss' 5 mg, so the loss
+    // decides the result.
+    void robustIsCeresOwnHuberFit_data() {
+        QTest::addColumn<bool>("withTemperature");
+        QTest::newRow("temperature") << true;
+        QTest::newRow("no temperature") << false;
+    }
+    void robustIsCeresOwnHuberFit() {
+        QFETCH(bool, withTemperature);
+        StillPoints p = stillPoints(threeDayFeatures_);
+        if (!withTemperature) p.temperatureC.clear();
+        for (std::size_t i = 0; i < p.size(); i += 5)
+            for (double& g : p.meanG[i])
+                g *= 1.05;
+        CalibrationOptions o;
+        o.method = FitMethod::Robust;
+        const CalibrationResult r = calibrate(p, o);
+        QVERIFY(r.fitted);
+        QCOMPARE(r.temperatureUsed, withTemperature);
+        const Coefficients textbook = textbookRobustFit(p, r.coefficients.referenceTemperatureC, o);
+        double largest = 0;
+        for (int a = 0; a < 3; ++a)
+            for (double d : {r.coefficients.offsetG[a] - textbook.offsetG[a],
+                             r.coefficients.scale[a] - textbook.scale[a],
+                             r.coefficients.temperatureCoefficientGPerC[a] -
+                                 textbook.temperatureCoefficientGPerC[a]})
+                largest = std::max(largest, std::fabs(d));
+        // How far the plain least-squares fit lies: what the loss is worth here.
+        o.robustLossScaleG = 1;
+        const CalibrationResult plain = calibrate(p, o);
+        const double lossEffect =
+            std::fabs(plain.coefficients.offsetG[2] - r.coefficients.offsetG[2]);
+        qInfo(
+            "%zu points, %d iterations: the largest coefficient difference from one Huber "
+            "block per point is %.2g; the loss moves the z offset by %.2g g",
+            p.size(), r.iterations, largest, lossEffect);
+        // Both stop by Ceres' tolerances, where rounding decides the last step: 1e-9 was
+        // measured without temperature. 1e-7 g is still 3,000 times below the loss' effect.
+        QVERIFY2(largest < 1e-7, qPrintable(QString::number(largest)));
+        QVERIFY(lossEffect > 1e-4);
     }
 
     void ggirStopsEarlierThanConverged() {

@@ -5,49 +5,120 @@
 // -> 0, every point on one spot of the sphere) is outside the search space.
 #include <ceres/ceres.h>
 
+#include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fits.h"
 
 namespace accelcal::fit {
 namespace {
 
-// r = ||v|| - 1 with v_a = (m_a + offset_a) * scale_a + tc * slope_a; the Jacobian by
-// hand (u = v / ||v||): dr/doffset_a = u_a scale_a, dr/dscale_a = u_a (m_a + offset_a),
-// dr/dslope_a = u_a tc. Analytic derivatives make the fit 3x faster than autodiff.
-class SphereDistance final : public ceres::SizedCostFunction<1, 3, 3, 3> {
+// v = cal(m) of point i, v_a = (m_a + offset_a) * scale_a + tc * slope_a; returns ||v||.
+double calibratedNorm(const FitInput& in, std::size_t i, const double* offset, const double* scale,
+                      const double* slope, double* v) {
+    const double tc = in.withTemperature() ? in.centredTemperatureC[i] : 0.0;
+    double norm2 = 0;
+    for (int a = 0; a < 3; ++a) {
+        v[a] = (in.meansG[i][a] + offset[a]) * scale[a] + tc * slope[a];
+        norm2 += v[a] * v[a];
+    }
+    return std::sqrt(norm2);
+}
+
+// The Huber loss of one residual r as Ceres applies it (ceres::HuberLoss, then its
+// corrector): rho(s) of s = r^2, and sqrt(rho'(s)), the factor on the residual and its
+// Jacobian row. Ceres' corrector reduces to that factor because Huber's rho'' <= 0.
+struct HuberTerm {
+    double rho;
+    double sqrtRho1;
+};
+
+HuberTerm huber(double r, double lossScaleG) {
+    const double s = r * r, b = lossScaleG * lossScaleG;
+    if (!(s > b)) return {s, 1.0};
+    const double absR = std::sqrt(s);
+    return {2 * lossScaleG * absR - b,
+            std::sqrt(std::max(std::numeric_limits<double>::min(), lossScaleG / absR))};
+}
+
+constexpr int kCoefficients = 9;  // offset, scale, slope: 3 each
+constexpr int kGroupResiduals = kCoefficients + 1;
+// Points per residual block: Ceres' memory is per block, the QR's cost per point.
+constexpr std::size_t kPointsPerGroup = 512;
+
+// The residuals r_i = ||cal(m_i)|| - 1 of a group of points, each under the Huber loss, handed to
+// Ceres in compressed form. Ceres keeps a residual, a Jacobian row and a block for every residual
+// block: one block per still window cost 300 B a window (heaptrack, 30 days). A group hands over
+// instead the 9 rows of R and Q^T r from a QR of its corrected Jacobian J = QR, and a tenth
+// residual, with no Jacobian, that carries the rest of the cost. J^T J, J^T r and the cost
+// sum rho(r_i^2) are those of the points one by one under ceres::HuberLoss, so every
+// Levenberg-Marquardt step is the same step (up to rounding).
+// The Jacobian by hand (u = v / ||v||): dr/doffset_a = u_a scale_a, dr/dscale_a = u_a (m_a +
+// offset_a), dr/dslope_a = u_a tc. Analytic derivatives make the fit 3x faster than autodiff.
+class SphereDistances final : public ceres::SizedCostFunction<kGroupResiduals, 3, 3, 3> {
 public:
-    SphereDistance(const Vec3& mean, double centredTemperature)
-        : mean_(mean), tc_(centredTemperature) {}
+    SphereDistances(const FitInput& in, std::size_t first, std::size_t count, double lossScaleG)
+        : in_(in), first_(first), count_(count), lossScaleG_(lossScaleG) {}
 
     bool Evaluate(const double* const* p, double* residual, double** jacobians) const override {
         const double* offset = p[0];
         const double* scale = p[1];
         const double* slope = p[2];
-        double v[3], norm2 = 0;
-        for (int a = 0; a < 3; ++a) {
-            v[a] = (mean_[a] + offset[a]) * scale[a] + tc_ * slope[a];
-            norm2 += v[a] * v[a];
+        const auto n = static_cast<Eigen::Index>(count_);
+        Eigen::Matrix<double, Eigen::Dynamic, kCoefficients> J;
+        Eigen::VectorXd r;
+        if (jacobians) {
+            J.resize(n, kCoefficients);
+            r.resize(n);
         }
-        const double norm = std::sqrt(norm2);
-        residual[0] = norm - 1;
-        if (!jacobians) return true;
-        if (!(norm > 0)) return false;
-        for (int a = 0; a < 3; ++a) {
-            const double u = v[a] / norm;
-            if (jacobians[0]) jacobians[0][a] = u * scale[a];
-            if (jacobians[1]) jacobians[1][a] = u * (mean_[a] + offset[a]);
-            if (jacobians[2]) jacobians[2][a] = u * tc_;
+        double rhoSum = 0;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const std::size_t point = first_ + static_cast<std::size_t>(i);
+            double v[3];
+            const double norm = calibratedNorm(in_, point, offset, scale, slope, v);
+            const HuberTerm h = huber(norm - 1, lossScaleG_);
+            rhoSum += h.rho;
+            if (!jacobians) continue;
+            if (!(norm > 0)) return false;
+            r[i] = h.sqrtRho1 * (norm - 1);
+            for (int a = 0; a < 3; ++a) {
+                const double u = h.sqrtRho1 * v[a] / norm;
+                J(i, a) = u * scale[a];
+                J(i, 3 + a) = u * (in_.meansG[point][a] + offset[a]);
+                J(i, 6 + a) = in_.withTemperature() ? u * in_.centredTemperatureC[point] : 0.0;
+            }
+        }
+        std::fill(residual, residual + kGroupResiduals, 0.0);
+        if (!jacobians) {  // only the cost is asked for
+            residual[0] = std::sqrt(rhoSum);
+            return true;
+        }
+        const Eigen::HouseholderQR<decltype(J)> qr(J);
+        const Eigen::VectorXd qtr = qr.householderQ().adjoint() * r;
+        const Eigen::Index rows = std::min<Eigen::Index>(n, kCoefficients);
+        for (Eigen::Index k = 0; k < rows; ++k)
+            residual[k] = qtr[k];
+        // sum rho >= sum rho' r^2 >= |Q^T r|^2 for Huber; max() only absorbs rounding.
+        residual[kCoefficients] = std::sqrt(std::max(0.0, rhoSum - qtr.head(rows).squaredNorm()));
+        for (int block = 0; block < 3; ++block) {
+            if (!jacobians[block]) continue;
+            std::fill(jacobians[block], jacobians[block] + kGroupResiduals * 3, 0.0);
+            for (Eigen::Index k = 0; k < rows; ++k)
+                for (int c = 0; c < 3; ++c)
+                    if (k <= 3 * block + c)  // R is the upper triangle of matrixQR()
+                        jacobians[block][k * 3 + c] = qr.matrixQR()(k, 3 * block + c);
         }
         return true;
     }
 
 private:
-    Vec3 mean_;
-    double tc_;
+    const FitInput& in_;
+    std::size_t first_, count_;
+    double lossScaleG_;
 };
 
-// The Huber loss' weight of a residual: 1 inside the loss scale, scale/|r| beyond.
 // Asks Ceres to stop after the iteration in which cancellation was asked for.
 class CancelCallback : public ceres::IterationCallback {
 public:
@@ -61,19 +132,9 @@ private:
     const Progress& progress_;
 };
 
+// The Huber loss' weight of a residual: 1 inside the loss scale, scale/|r| beyond.
 double huberWeight(double r, double lossScaleG) {
     return std::fabs(r) <= lossScaleG ? 1.0 : lossScaleG / std::fabs(r);
-}
-
-double residual(const FitInput& in, const Coefficients& c, std::size_t i, double* v) {
-    const double tc = in.withTemperature() ? in.centredTemperatureC[i] : 0.0;
-    double norm2 = 0;
-    for (int a = 0; a < 3; ++a) {
-        v[a] =
-            (in.meansG[i][a] + c.offsetG[a]) * c.scale[a] + tc * c.temperatureCoefficientGPerC[a];
-        norm2 += v[a] * v[a];
-    }
-    return std::sqrt(norm2) - 1;
 }
 
 }  // namespace
@@ -89,13 +150,11 @@ FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options,
     double* scale = c.scale.data();
     double* slope = c.temperatureCoefficientGPerC.data();
 
-    ceres::Problem::Options problemOptions;
-    problemOptions.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem problem(problemOptions);
-    ceres::HuberLoss loss(options.robustLossScaleG);
-    for (std::size_t i = 0; i < n; ++i) {
-        auto* cost = new SphereDistance(in.meansG[i], withT ? in.centredTemperatureC[i] : 0.0);
-        problem.AddResidualBlock(cost, &loss, offset, scale, slope);
+    ceres::Problem problem;
+    for (std::size_t first = 0; first < n; first += kPointsPerGroup) {
+        auto* cost = new SphereDistances(in, first, std::min(kPointsPerGroup, n - first),
+                                         options.robustLossScaleG);
+        problem.AddResidualBlock(cost, nullptr, offset, scale, slope);
     }
     for (int a = 0; a < 3; ++a) {
         problem.SetParameterLowerBound(scale, a, 1 - options.robustScaleBound);
@@ -129,7 +188,8 @@ FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options,
     out.weights.resize(n);
     double v[3];
     for (std::size_t i = 0; i < n; ++i)
-        out.weights[i] = huberWeight(residual(in, c, i, v), options.robustLossScaleG);
+        out.weights[i] = huberWeight(calibratedNorm(in, i, offset, scale, slope, v) - 1,
+                                     options.robustLossScaleG);
     return out;
 }
 
