@@ -155,9 +155,14 @@ std::optional<Coefficients> CalibrationState::shown() const {
 }
 
 FileCalibration CalibrationState::snapshot() const {
+    FileCalibration f = snapshotWithoutFeatures();
+    f.features = *features_;
+    return f;
+}
+
+FileCalibration CalibrationState::snapshotWithoutFeatures() const {
     FileCalibration f;
     f.info = info_;
-    f.features = *features_;
     f.still = still_;
     f.options = options_;
     f.result = effective();

@@ -10,8 +10,9 @@ namespace accelcal {
 FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
                                   const PipelineOptions& options, const Progress& progress) {
     validate(options);
+    const auto windows = std::make_shared<FeatureSet>(std::move(features));
     CalibrationState state(options);
-    state.setRecording(std::move(info), std::make_shared<const FeatureSet>(std::move(features)));
+    state.setRecording(std::move(info), windows);
     if (!options.coefficientsFile.empty()) {
         const CoefficientTarget target{state.info().path, state.info().serial,
                                        state.features().timeline.firstS,
@@ -20,7 +21,9 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
     } else {
         state.setFit(state.fitJob()(progress));  // pooled with options.poolTables, if any
     }
-    return state.snapshot();
+    FileCalibration f = state.snapshotWithoutFeatures();
+    f.features = std::move(*windows);  // the state's last use: the windows move, not copy
+    return f;
 }
 
 FileCalibration calibrateReader(SampleReader& reader, const PipelineOptions& options,

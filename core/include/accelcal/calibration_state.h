@@ -91,6 +91,9 @@ public:
     std::optional<Coefficients> shown() const;
     /// The recording, its windows, the options and effective(): for saving and reports.
     FileCalibration snapshot() const;
+    /// snapshot() with its features left empty, for a caller that holds the windows and
+    /// moves them in (a copy of a month's windows is 28 MB).
+    FileCalibration snapshotWithoutFeatures() const;
 
 private:
     void select();
