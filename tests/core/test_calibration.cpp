@@ -211,13 +211,26 @@ private slots:
     // decides the result.
     void robustIsCeresOwnHuberFit_data() {
         QTest::addColumn<bool>("withTemperature");
-        QTest::newRow("temperature") << true;
-        QTest::newRow("no temperature") << false;
+        QTest::addColumn<int>("points");  // 0: all
+        QTest::newRow("temperature") << true << 0;
+        QTest::newRow("no temperature") << false << 0;
+        // Groups hold 512 points: the last one has 3, fewer than the 9 coefficients.
+        QTest::newRow("a last group of 3") << true << 2 * 512 + 3;
     }
     void robustIsCeresOwnHuberFit() {
         QFETCH(bool, withTemperature);
+        QFETCH(int, points);
         StillPoints p = stillPoints(threeDayFeatures_);
         if (!withTemperature) p.temperatureC.clear();
+        if (points > 0) {  // every k-th point, so that they still cover the sphere
+            const std::size_t n = static_cast<std::size_t>(points), step = p.size() / n;
+            for (std::size_t i = 0; i < n; ++i) {
+                p.meanG[i] = p.meanG[i * step];
+                if (withTemperature) p.temperatureC[i] = p.temperatureC[i * step];
+            }
+            p.meanG.resize(n);
+            if (withTemperature) p.temperatureC.resize(n);
+        }
         for (std::size_t i = 0; i < p.size(); i += 5)
             for (double& g : p.meanG[i])
                 g *= 1.05;
@@ -243,7 +256,7 @@ private slots:
             "%zu points, %d iterations: the largest coefficient difference from one Huber "
             "block per point is %.2g; the loss moves the z offset by %.2g g",
             p.size(), r.iterations, largest, lossEffect);
-        // Both stop by Ceres' tolerances, where rounding decides the last step: 1e-9 was
+        // Both stop by Ceres' tolerances, where rounding decides the last step: 1.6e-9 was
         // measured without temperature. 1e-7 g is still 3,000 times below the loss' effect.
         QVERIFY2(largest < 1e-7, qPrintable(QString::number(largest)));
         QVERIFY(lossEffect > 1e-4);
