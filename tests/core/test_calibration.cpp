@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "../../core/src/fit/fits.h"
 #include "accelcal/calibration.h"
 #include "accelcal/error.h"
 #include "accelcal/features.h"
@@ -99,22 +100,31 @@ struct PointDistance {
     }
 };
 
+void addTextbookResiduals(ceres::Problem& problem, const StillPoints& p, double referenceC,
+                          ceres::LossFunction* loss, double* offset, double* scale, double* slope) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double centredC = p.hasTemperature() ? p.temperatureC[i] - referenceC : 0.0;
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointDistance, 1, 3, 3, 3>(
+                                     new PointDistance{p.meanG[i], centredC}),
+                                 loss, offset, scale, slope);
+    }
+}
+
+ceres::Problem::Options sharedLoss() {
+    ceres::Problem::Options o;
+    o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    return o;
+}
+
 Coefficients textbookRobustFit(const StillPoints& p, double referenceC,
                                const CalibrationOptions& o) {
     Coefficients c;
     double* offset = c.offsetG.data();
     double* scale = c.scale.data();
     double* slope = c.temperatureCoefficientGPerC.data();
-    ceres::Problem::Options problemOptions;
-    problemOptions.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem problem(problemOptions);
+    ceres::Problem problem(sharedLoss());
     ceres::HuberLoss loss(o.robustLossScaleG);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const double centredC = p.hasTemperature() ? p.temperatureC[i] - referenceC : 0.0;
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointDistance, 1, 3, 3, 3>(
-                                     new PointDistance{p.meanG[i], centredC}),
-                                 &loss, offset, scale, slope);
-    }
+    addTextbookResiduals(problem, p, referenceC, &loss, offset, scale, slope);
     for (int a = 0; a < 3; ++a) {
         problem.SetParameterLowerBound(scale, a, 1 - o.robustScaleBound);
         problem.SetParameterUpperBound(scale, a, 1 + o.robustScaleBound);
@@ -133,6 +143,46 @@ Coefficients textbookRobustFit(const StillPoints& p, double referenceC,
     ceres::Solve(solver, &problem, &summary);
     if (!summary.IsSolutionUsable()) throw std::runtime_error(summary.BriefReport());
     return c;
+}
+
+// What Levenberg-Marquardt sees of a problem at its parameters: the cost, the gradient
+// J^T r and J^T J (with the loss applied, as the solver applies it).
+struct LocalModel {
+    double cost = 0;
+    Eigen::VectorXd gradient;
+    Eigen::MatrixXd jtj;
+};
+
+LocalModel localModel(ceres::Problem& problem) {
+    LocalModel m;
+    std::vector<double> gradient;
+    ceres::CRSMatrix crs;
+    problem.Evaluate(ceres::Problem::EvaluateOptions{}, &m.cost, nullptr, &gradient, &crs);
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+    for (int r = 0; r < crs.num_rows; ++r)
+        for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k)
+            j(r, crs.cols[k]) = crs.values[k];
+    m.gradient = Eigen::Map<Eigen::VectorXd>(gradient.data(), Eigen::Index(gradient.size()));
+    m.jtj = j.transpose() * j;
+    return m;
+}
+
+// A fifth of the points pushed 50 mg off the sphere, beyond the Huber loss' 5 mg.
+void pushOutliers(StillPoints& p) {
+    for (std::size_t i = 0; i < p.size(); i += 5)
+        for (double& g : p.meanG[i])
+            g *= 1.05;
+}
+
+// Every k-th of the points, so that they still cover the sphere.
+void thinTo(StillPoints& p, std::size_t n) {
+    const std::size_t step = p.size() / n;
+    for (std::size_t i = 0; i < n; ++i) {
+        p.meanG[i] = p.meanG[i * step];
+        if (p.hasTemperature()) p.temperatureC[i] = p.temperatureC[i * step];
+    }
+    p.meanG.resize(n);
+    if (p.hasTemperature()) p.temperatureC.resize(n);
 }
 
 }  // namespace
@@ -206,9 +256,8 @@ private slots:
         }
     }
 
-    // The grouped residual blocks reach the fit of one Huber-loss block per point. A fifth
-    // of the points are pushed 50 mg off the sphere, beyond the loss' 5 mg, so the loss
-    // decides the result.
+    // The grouped residual blocks reach the fit of one Huber-loss block per point, on
+    // points with outliers (pushOutliers), where the loss decides the result.
     void robustIsCeresOwnHuberFit_data() {
         QTest::addColumn<bool>("withTemperature");
         QTest::addColumn<int>("points");  // 0: all
@@ -222,18 +271,9 @@ private slots:
         QFETCH(int, points);
         StillPoints p = stillPoints(threeDayFeatures_);
         if (!withTemperature) p.temperatureC.clear();
-        if (points > 0) {  // every k-th point, so that they still cover the sphere
-            const std::size_t n = static_cast<std::size_t>(points), step = p.size() / n;
-            for (std::size_t i = 0; i < n; ++i) {
-                p.meanG[i] = p.meanG[i * step];
-                if (withTemperature) p.temperatureC[i] = p.temperatureC[i * step];
-            }
-            p.meanG.resize(n);
-            if (withTemperature) p.temperatureC.resize(n);
-        }
-        for (std::size_t i = 0; i < p.size(); i += 5)
-            for (double& g : p.meanG[i])
-                g *= 1.05;
+        QVERIFY(p.size() >= static_cast<std::size_t>(points));
+        if (points > 0) thinTo(p, static_cast<std::size_t>(points));
+        pushOutliers(p);
         CalibrationOptions o;
         o.method = FitMethod::Robust;
         const CalibrationResult r = calibrate(p, o);
@@ -260,6 +300,74 @@ private slots:
         // measured without temperature. 1e-7 g is still 3,000 times below the loss' effect.
         QVERIFY2(largest < 1e-7, qPrintable(QString::number(largest)));
         QVERIFY(lossEffect > 1e-4);
+    }
+
+    // The end point only shows that the gradients agree. The steps are the same when the
+    // cost, J^T r and J^T J are: compared here away from the solution, where the loss
+    // weighs a fifth of the points down, against one ceres::HuberLoss block per point.
+    void robustGroupsGiveCeresOwnSteps_data() {
+        QTest::addColumn<bool>("withTemperature");
+        QTest::addColumn<int>("points");  // 0: all
+        QTest::newRow("temperature") << true << 0;
+        QTest::newRow("no temperature, the slopes held") << false << 0;
+        QTest::newRow("a last group of 3") << true << 2 * 512 + 3;
+        QTest::newRow("a last group of 3, no temperature") << false << 2 * 512 + 3;
+    }
+    void robustGroupsGiveCeresOwnSteps() {
+        QFETCH(bool, withTemperature);
+        QFETCH(int, points);
+        StillPoints p = stillPoints(threeDayFeatures_);
+        if (!withTemperature) p.temperatureC.clear();
+        QVERIFY(p.size() >= static_cast<std::size_t>(points));
+        if (points > 0) thinTo(p, static_cast<std::size_t>(points));
+        pushOutliers(p);
+        double referenceC = 0;
+        std::vector<double> centredC;
+        if (withTemperature) {
+            for (double t : p.temperatureC)
+                referenceC += t / static_cast<double>(p.size());
+            for (double t : p.temperatureC)
+                centredC.push_back(t - referenceC);
+        }
+        const fit::FitInput input{p.meanG, centredC, referenceC};
+        const double lossScaleG = CalibrationOptions{}.robustLossScaleG;
+        // Where a fit from identity passes on its way: near the truth, not at the optimum.
+        double offset[3] = {-0.02, 0.015, 0.03}, scale[3] = {1.015, 0.99, 1.008},
+               slope[3] = {0, 0, 0};
+        if (withTemperature) slope[0] = 5e-4, slope[1] = -3e-4, slope[2] = 1e-3;
+
+        ceres::Problem grouped;
+        fit::addRobustResiduals(grouped, input, lossScaleG, offset, scale, slope);
+        ceres::Problem textbook(sharedLoss());
+        ceres::HuberLoss loss(lossScaleG);
+        addTextbookResiduals(textbook, p, referenceC, &loss, offset, scale, slope);
+        if (!withTemperature) {
+            grouped.SetParameterBlockConstant(slope);
+            textbook.SetParameterBlockConstant(slope);
+        }
+        const LocalModel a = localModel(grouped), b = localModel(textbook);
+        std::size_t weighedDown = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            double norm2 = 0;
+            for (int k = 0; k < 3; ++k) {
+                const double v = (p.meanG[i][k] + offset[k]) * scale[k] +
+                                 (withTemperature ? centredC[i] : 0.0) * slope[k];
+                norm2 += v * v;
+            }
+            weighedDown += std::fabs(std::sqrt(norm2) - 1) > lossScaleG;
+        }
+        const double costDiff = std::fabs(a.cost - b.cost) / b.cost;
+        const double gradientDiff = (a.gradient - b.gradient).norm() / b.gradient.norm();
+        const double jtjDiff = (a.jtj - b.jtj).norm() / b.jtj.norm();
+        qInfo(
+            "%zu points, %zu beyond the loss scale: relative differences from one Huber "
+            "block per point: cost %.1e, J^T r %.1e, J^T J %.1e (%d coefficients)",
+            p.size(), weighedDown, costDiff, gradientDiff, jtjDiff, int(b.gradient.size()));
+        QCOMPARE(a.gradient.size(), b.gradient.size());
+        QVERIFY(weighedDown > p.size() / 10);
+        QVERIFY2(costDiff < 1e-12, qPrintable(QString::number(costDiff)));
+        QVERIFY2(gradientDiff < 1e-10, qPrintable(QString::number(gradientDiff)));
+        QVERIFY2(jtjDiff < 1e-12, qPrintable(QString::number(jtjDiff)));
     }
 
     void ggirStopsEarlierThanConverged() {

@@ -10,6 +10,10 @@
 #include "accelcal/calibration.h"
 #include "accelcal/progress.h"
 
+namespace ceres {
+class Problem;
+}
+
 namespace accelcal::fit {
 
 struct FitInput {
@@ -36,6 +40,12 @@ struct FitOutcome {
 /// Both fits check progress.cancel at every iteration and throw Cancelled.
 FitOutcome fitClosestPointIteration(const FitInput& input, bool ggirStoppingRule,
                                     const CalibrationOptions& options, const Progress& progress);
+
+/// Adds the robust fit's residuals to problem: sum rho(||cal(m_i)|| - 1) under a Huber
+/// loss of scale lossScaleG, in groups of points whose cost, J^T J and J^T r are those of
+/// one ceres::HuberLoss block per point. The blocks keep a reference to input.
+void addRobustResiduals(ceres::Problem& problem, const FitInput& input, double lossScaleG,
+                        double* offset, double* scale, double* slope);
 
 /// Ceres: minimise sum rho(||cal(m)|| - 1) with a Huber loss and the gains bounded,
 /// from identity.

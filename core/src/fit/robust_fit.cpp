@@ -139,6 +139,15 @@ double huberWeight(double r, double lossScaleG) {
 
 }  // namespace
 
+void addRobustResiduals(ceres::Problem& problem, const FitInput& in, double lossScaleG,
+                        double* offset, double* scale, double* slope) {
+    const std::size_t n = in.meansG.size();
+    for (std::size_t first = 0; first < n; first += kPointsPerGroup)
+        problem.AddResidualBlock(
+            new SphereDistances(in, first, std::min(kPointsPerGroup, n - first), lossScaleG),
+            nullptr, offset, scale, slope);
+}
+
 FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options,
                      const Progress& progress) {
     const std::size_t n = in.meansG.size();
@@ -151,11 +160,7 @@ FitOutcome fitRobust(const FitInput& in, const CalibrationOptions& options,
     double* slope = c.temperatureCoefficientGPerC.data();
 
     ceres::Problem problem;
-    for (std::size_t first = 0; first < n; first += kPointsPerGroup) {
-        auto* cost = new SphereDistances(in, first, std::min(kPointsPerGroup, n - first),
-                                         options.robustLossScaleG);
-        problem.AddResidualBlock(cost, nullptr, offset, scale, slope);
-    }
+    addRobustResiduals(problem, in, options.robustLossScaleG, offset, scale, slope);
     for (int a = 0; a < 3; ++a) {
         problem.SetParameterLowerBound(scale, a, 1 - options.robustScaleBound);
         problem.SetParameterUpperBound(scale, a, 1 + options.robustScaleBound);
