@@ -176,6 +176,7 @@ void pushOutliers(StillPoints& p) {
 
 // Every k-th of the points, so that they still cover the sphere.
 void thinTo(StillPoints& p, std::size_t n) {
+    if (p.size() < n) throw std::logic_error("fewer still points than the case needs");
     const std::size_t step = p.size() / n;
     for (std::size_t i = 0; i < n; ++i) {
         p.meanG[i] = p.meanG[i * step];
@@ -191,6 +192,25 @@ class CalibrationTest : public QObject {
     Q_OBJECT
     SimulationOptions threeDays_;
     FeatureSet threeDayFeatures_;
+
+    // The cases of the grouped robust fit (fit/robust_fit.cpp): groups of 512 points, and
+    // a last group of 3, fewer than the 9 coefficients; with and without temperature.
+    static void groupedFitCases() {
+        QTest::addColumn<bool>("withTemperature");
+        QTest::addColumn<int>("points");  // 0: all
+        QTest::newRow("temperature") << true << 0;
+        QTest::newRow("no temperature, the slopes held") << false << 0;
+        QTest::newRow("a last group of 3") << true << 2 * 512 + 3;
+        QTest::newRow("a last group of 3, no temperature") << false << 2 * 512 + 3;
+    }
+    // A case's still points of the three days: thinned to its count, a fifth pushed off.
+    StillPoints groupedFitPoints(bool withTemperature, int points) const {
+        StillPoints p = stillPoints(threeDayFeatures_);
+        if (!withTemperature) p.temperatureC.clear();
+        if (points > 0) thinTo(p, static_cast<std::size_t>(points));
+        pushOutliers(p);
+        return p;
+    }
 
 private slots:
     void initTestCase() {
@@ -258,22 +278,11 @@ private slots:
 
     // The grouped residual blocks reach the fit of one Huber-loss block per point, on
     // points with outliers (pushOutliers), where the loss decides the result.
-    void robustIsCeresOwnHuberFit_data() {
-        QTest::addColumn<bool>("withTemperature");
-        QTest::addColumn<int>("points");  // 0: all
-        QTest::newRow("temperature") << true << 0;
-        QTest::newRow("no temperature") << false << 0;
-        // Groups hold 512 points: the last one has 3, fewer than the 9 coefficients.
-        QTest::newRow("a last group of 3") << true << 2 * 512 + 3;
-    }
+    void robustIsCeresOwnHuberFit_data() { groupedFitCases(); }
     void robustIsCeresOwnHuberFit() {
         QFETCH(bool, withTemperature);
         QFETCH(int, points);
-        StillPoints p = stillPoints(threeDayFeatures_);
-        if (!withTemperature) p.temperatureC.clear();
-        QVERIFY(p.size() >= static_cast<std::size_t>(points));
-        if (points > 0) thinTo(p, static_cast<std::size_t>(points));
-        pushOutliers(p);
+        const StillPoints p = groupedFitPoints(withTemperature, points);
         CalibrationOptions o;
         o.method = FitMethod::Robust;
         const CalibrationResult r = calibrate(p, o);
@@ -305,22 +314,11 @@ private slots:
     // The end point only shows that the gradients agree. The steps are the same when the
     // cost, J^T r and J^T J are: compared here away from the solution, where the loss
     // weighs a fifth of the points down, against one ceres::HuberLoss block per point.
-    void robustGroupsGiveCeresOwnSteps_data() {
-        QTest::addColumn<bool>("withTemperature");
-        QTest::addColumn<int>("points");  // 0: all
-        QTest::newRow("temperature") << true << 0;
-        QTest::newRow("no temperature, the slopes held") << false << 0;
-        QTest::newRow("a last group of 3") << true << 2 * 512 + 3;
-        QTest::newRow("a last group of 3, no temperature") << false << 2 * 512 + 3;
-    }
+    void robustGroupsGiveCeresOwnSteps_data() { groupedFitCases(); }
     void robustGroupsGiveCeresOwnSteps() {
         QFETCH(bool, withTemperature);
         QFETCH(int, points);
-        StillPoints p = stillPoints(threeDayFeatures_);
-        if (!withTemperature) p.temperatureC.clear();
-        QVERIFY(p.size() >= static_cast<std::size_t>(points));
-        if (points > 0) thinTo(p, static_cast<std::size_t>(points));
-        pushOutliers(p);
+        const StillPoints p = groupedFitPoints(withTemperature, points);
         double referenceC = 0;
         std::vector<double> centredC;
         if (withTemperature) {
