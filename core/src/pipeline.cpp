@@ -10,9 +10,9 @@ namespace accelcal {
 FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
                                   const PipelineOptions& options, const Progress& progress) {
     validate(options);
-    const auto windows = std::make_shared<FeatureSet>(std::move(features));
+    const auto featureSet = std::make_shared<FeatureSet>(std::move(features));
     CalibrationState state(options);
-    state.setRecording(std::move(info), windows);
+    state.setRecording(std::move(info), featureSet);
     if (!options.coefficientsFile.empty()) {
         const CoefficientTarget target{state.info().path, state.info().serial,
                                        state.features().timeline.firstS,
@@ -22,7 +22,7 @@ FileCalibration calibrateFeatures(RecordingInfo info, FeatureSet features,
         state.setFit(state.fitJob()(progress));  // pooled with options.poolTables, if any
     }
     FileCalibration f = state.snapshotWithoutFeatures();
-    f.features = std::move(*windows);  // the state's last use: the windows move, not copy
+    f.features = std::move(*featureSet);  // the state's last use: the windows move, not copy
     return f;
 }
 
