@@ -14,9 +14,11 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <deque>
 #include <fstream>
 #include <mutex>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -83,6 +85,9 @@ constexpr std::size_t kSlots = 256, kPathBytes = 4096;
 enum : int { kFree = 0, kFilling = 1, kReady = 2 };
 std::array<std::atomic<int>, kSlots> slotState{};
 char slotPath[kSlots][kPathBytes];
+// Files between being named and being created; none begun once the run stops at once.
+std::atomic<int> filesBeingCreated{0};
+std::atomic<bool> creationClosed{false};
 
 int registerPartial(const std::string& path) {
     if (path.size() >= kPathBytes) return -1;
@@ -101,6 +106,31 @@ void unregisterPartial(int slot) {
     if (slot >= 0) slotState[static_cast<std::size_t>(slot)].store(kFree);
 }
 
+// NAME.partial-XXXXXX with six random letters or digits (isPartialFileName's pattern).
+std::string partialName(const std::string& path) {
+    static constexpr char kLetters[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+    thread_local std::mt19937_64 random{std::random_device{}()};
+    std::string name = path + kPartialMark;
+    for (int k = 0; k < 6; ++k)
+        name += kLetters[random() % (sizeof kLetters - 1)];
+    return name;
+}
+
+// Counts a file being created for removePartialFilesNow(), or refuses once it ran.
+struct FileCreation {
+    explicit FileCreation(const std::string& path) {
+        filesBeingCreated.fetch_add(1);
+        if (creationClosed.load()) {
+            filesBeingCreated.fetch_sub(1);
+            throw Error(path, "", "not created: the run is stopping");
+        }
+    }
+    ~FileCreation() { filesBeingCreated.fetch_sub(1); }
+    FileCreation(const FileCreation&) = delete;
+    FileCreation& operator=(const FileCreation&) = delete;
+};
+
 unsigned readUmask() {
     // /proc says it without changing it; umask() must set it to read it.
     std::ifstream status("/proc/self/status");
@@ -115,6 +145,12 @@ unsigned readUmask() {
 }  // namespace
 
 void removePartialFilesNow() noexcept {
+    // A file another thread is creating now is in the table once it exists: wait for it
+    // (briefly: the creator may be the very thread this signal interrupted).
+    creationClosed.store(true);
+    constexpr timespec kMillisecond{0, 1000000};
+    for (int waitedMs = 0; filesBeingCreated.load() > 0 && waitedMs < 50; ++waitedMs)
+        ::nanosleep(&kMillisecond, nullptr);
     for (std::size_t i = 0; i < kSlots; ++i)
         if (slotState[i].load() == kReady) ::unlink(slotPath[i]);
 }
@@ -139,15 +175,22 @@ bool OutputFile::wantsGzip(std::string_view path) {
 }
 
 OutputFile::OutputFile(std::string path, bool gzip, int gzipThreads) : path_(std::move(path)) {
-    std::string pattern = path_ + kPartialMark + "XXXXXX";
-    std::vector<char> name(pattern.begin(), pattern.end());
-    name.push_back('\0');
-    fd_ = ::mkstemp(name.data());
-    if (fd_ < 0)
-        throw Error(path_, "", "cannot create the file: " + systemReason(),
-                    "check that the folder exists and is writable");
-    tempPath_ = name.data();
-    partialSlot_ = registerPartial(tempPath_);
+    // Named in the table before the file exists: a second signal at any moment finds
+    // every file there is (one made first and then named there could be left behind).
+    const FileCreation creation(path_);
+    for (int attempt = 1; fd_ < 0; ++attempt) {
+        tempPath_ = partialName(path_);
+        partialSlot_ = registerPartial(tempPath_);
+        fd_ = ::open(tempPath_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+        if (fd_ >= 0) break;
+        const int reason = errno;
+        unregisterPartial(partialSlot_);
+        partialSlot_ = -1;
+        tempPath_.clear();
+        if (reason != EEXIST || attempt == 100)
+            throw Error(path_, "", "cannot create the file: " + std::string(std::strerror(reason)),
+                        "check that the folder exists and is writable");
+    }
     if (gzip) {
         deflater_ = std::make_unique<Deflater>(gzipThreads);
         if (deflater_->compressors.empty()) {
