@@ -449,7 +449,27 @@ void CsvReader::placeRows(const FieldRows& rows, std::uint64_t firstLine, std::u
     const bool withT = info_.hasTemperature;
     const bool generatedTime = dialect_.timeColumn < 0;
     const bool zoned = dialect_.utcOffsetS.has_value();
-    for (std::size_t r = 0; r < rows.rows; ++r) {
+    // Times on one clock, as written, and every row kept (the common case): only checked
+    // to go forward, and the columns appended whole.
+    std::size_t r = 0;
+    if (!generatedTime && !localTextTimes_ && !zoned && !dropZeroRows_) {
+        const double* times = rows.timeS.data();
+        double last = clock.lastTimeS;
+        std::size_t forward = 0;
+        while (forward < rows.rows && !(times[forward] < last))
+            last = times[forward++];
+        const auto append = [&](auto& to, const auto& from) {
+            to.insert(to.end(), from.begin(), from.begin() + static_cast<std::ptrdiff_t>(forward));
+        };
+        append(chunk.timeS, rows.timeS);
+        append(chunk.x, rows.x);
+        append(chunk.y, rows.y);
+        append(chunk.z, rows.z);
+        if (withT) append(chunk.temperatureC, rows.temperatureC);
+        clock.lastTimeS = last;
+        r = forward;  // the rest (a time going backwards) through the loop, which names it
+    }
+    for (; r < rows.rows; ++r) {
         double time;
         if (generatedTime) {
             time = startS_ + static_cast<double>(firstRow + r) / rateHz_;
