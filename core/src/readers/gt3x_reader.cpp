@@ -8,6 +8,7 @@
 #include <cstring>
 #include <map>
 #include <optional>
+#include <limits>
 #include <vector>
 
 #include "accelcal/datetime.h"
@@ -182,6 +183,26 @@ float toG(int raw, double scale) {
     return static_cast<float>(std::round(raw / scale * 1000.0) / 1000.0);
 }
 
+// toG() of every count a sample can hold (16 bits), for one scale: a week at 100 Hz is
+// 180 M counts, and rounding each one (a libm call) took a sixth of reading a .gt3x.
+class CountsInG {
+public:
+    /// The table for this scale, made again only when the scale changes.
+    const CountsInG& at(double scale) {
+        if (scale != scale_) {
+            scale_ = scale;
+            for (int raw = -32768; raw < 32768; ++raw)
+                g_[static_cast<std::size_t>(raw + 32768)] = toG(raw, scale);
+        }
+        return *this;
+    }
+    float operator()(int raw) const { return g_[static_cast<std::size_t>(raw + 32768)]; }
+
+private:
+    double scale_ = std::numeric_limits<double>::quiet_NaN();  // none yet
+    std::vector<float> g_ = std::vector<float>(65536);
+};
+
 // The "SSP" float of PARAMETERS: signed 8-bit exponent, signed 24-bit significand.
 double sspFloat(std::uint32_t v) {
     if (v == 0x007FFFFF) return 1e300;
@@ -237,6 +258,7 @@ private:
     bool logFormat_ = true;            // log.bin (v2) or activity.bin (v1)
     RecordingInfo info_;
     double rateHz_ = 30, scale_ = 256;
+    CountsInG countsInG_;  // for scale_
     bool fillIdleSleep_ = true;
     std::vector<unsigned char> buffer_;
     std::size_t position_ = 0, filled_ = 0;
@@ -462,6 +484,7 @@ void Gt3xReader::decodeActivity(const unsigned char* p, std::size_t n, double se
                               ? 1.0 / static_cast<double>(count)
                               : 1.0 / rateHz_;
     if (count > static_cast<std::size_t>(std::lround(rateHz_))) ++longRecords_;
+    const CountsInG& g = countsInG_.at(scale_);
     for (std::size_t k = 0; k < count; ++k) {
         int v[3];
         if (twelveBit) {
@@ -477,7 +500,7 @@ void Gt3xReader::decodeActivity(const unsigned char* p, std::size_t n, double se
             for (int c = 0; c < 3; ++c)
                 v[c] = static_cast<std::int16_t>(p[6 * k + 2 * c] | p[6 * k + 2 * c + 1] << 8);
         }
-        last_ = {toG(v[0], scale_), toG(v[1], scale_), toG(v[2], scale_)};
+        last_ = {g(v[0]), g(v[1]), g(v[2])};
         haveLast_ = true;
         emit(second + static_cast<double>(k) * period, last_, chunk);
     }
@@ -567,6 +590,7 @@ bool Gt3xReader::readLogRecords(SampleChunk& chunk) {
 // activity.bin: one 12-bit y, x, z stream from the start date, 341 LSB/g; trailing
 // all-zero samples are padding, not data.
 bool Gt3xReader::readActivityBin(SampleChunk& chunk) {
+    const CountsInG& g = countsInG_.at(scale_);
     while (chunk.size() < 60000) {
         if (filled_ - position_ < 9) {
             fill();
@@ -583,7 +607,7 @@ bool Gt3xReader::readActivityBin(SampleChunk& chunk) {
                 if (raw & 0x800) raw -= 0x1000;
                 v[c] = raw;
             }
-            const Sample s{toG(v[1], scale_), toG(v[0], scale_), toG(v[2], scale_)};
+            const Sample s{g(v[1]), g(v[0]), g(v[2])};
             const std::uint64_t index = streamIndex_++;
             if (v[0] == 0 && v[1] == 0 && v[2] == 0) {
                 if (zeroRun_++ == 0) zeroRunStart_ = index;
