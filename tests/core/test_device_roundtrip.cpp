@@ -96,6 +96,42 @@ private slots:
             noted = noted || n.find("1 log.bin records failed their checksum") != std::string::npos;
         QVERIFY(noted);
     }
+
+    // A PARAMETERS record changing the scale after samples (256 to 341 LSB/g, a NEO's):
+    // the samples after it read at the new scale, and the change is noted.
+    void gt3xScaleChangedLate() {
+        SimulationOptions o = day(30, false);
+        o.days = 0.01;
+        const std::string path = dir_.filePath("rescaled.gt3x").toStdString();
+        {
+            SimulatedRecording source(o);
+            test::writeGt3x(source, path, {.scaleChangeRecord = 400});
+        }
+        ReadOptions noFill;
+        noFill.fillIdleSleep = false;
+        const test::Recording back = test::readAllSamples(path, noFill);
+        SimulatedRecording again(o);
+        SampleChunk c;
+        std::size_t i = 0;
+        double worstBeforeG = 0, worstAfterG = 0;
+        while (again.read(c))
+            for (std::size_t k = 0; k < c.size() && i < back.samples.size(); ++k, ++i) {
+                const double off = std::max({std::fabs(back.samples.x[i] - c.x[k]),
+                                             std::fabs(back.samples.y[i] - c.y[k]),
+                                             std::fabs(back.samples.z[i] - c.z[k])});
+                (i < 400 * 30 ? worstBeforeG : worstAfterG) =
+                    std::max(i < 400 * 30 ? worstBeforeG : worstAfterG, off);
+            }
+        QCOMPARE(back.samples.size(), std::size_t(o.days * 86400 * 30));
+        QVERIFY2(worstBeforeG <= 0.5 / 256 + 0.0005 + 1e-6,
+                 qPrintable(QString::number(worstBeforeG)));
+        QVERIFY2(worstAfterG <= 0.5 / 341 + 0.0005 + 1e-6,
+                 qPrintable(QString::number(worstAfterG)));
+        bool noted = false;
+        for (const std::string& n : back.info.notes)
+            noted = noted || n == "The acceleration scale changed after the first samples.";
+        QVERIFY(noted);
+    }
 };
 
 QTEST_APPLESS_MAIN(DeviceRoundTripTest)

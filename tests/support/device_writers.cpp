@@ -139,6 +139,27 @@ zip_int64_t spaces(void* state, void* data, zip_uint64_t length, zip_source_cmd_
 }
 }  // namespace
 
+namespace {
+// A PARAMETERS record (docs/formats.md 3) holding ACCEL_SCALE (address space 0, id 55)
+// as an "SSP" float: a signed 8-bit exponent and a signed 24-bit significand of 2^23ths.
+void writeGt3xScaleRecord(std::ofstream& out, std::uint32_t second, double scaleLsbPerG) {
+    int exponent = 0;
+    const double fraction = std::frexp(scaleLsbPerG, &exponent);  // in [0.5, 1)
+    const auto significand = static_cast<std::uint32_t>(std::lround(fraction * 8388608.0));
+    unsigned char record[9 + 8] = {0x1E, 0x15};
+    putLe32(record + 2, second);
+    putLe16(record + 6, 8);
+    putLe16(record + 8, 0);
+    putLe16(record + 10, 55);
+    putLe32(record + 12, static_cast<std::uint32_t>(exponent) << 24 | (significand & 0x00FFFFFF));
+    unsigned char x = 0;
+    for (std::size_t i = 0; i < 16; ++i)
+        x ^= record[i];
+    record[16] = static_cast<unsigned char>(~x);
+    out.write(reinterpret_cast<char*>(record), sizeof record);
+}
+}  // namespace
+
 void writeGt3x(SampleReader& source, const std::string& path, const DeviceFileFaults& faults) {
     const double fs = source.info().nominalRateHz;
     const std::size_t perSecond = static_cast<std::size_t>(std::lround(fs));
@@ -154,12 +175,17 @@ void writeGt3x(SampleReader& source, const std::string& path, const DeviceFileFa
         first = std::floor(t);
         std::vector<unsigned char> record(9 + 6 * perSecond);
         long records = 0;
+        double scaleLsbPerG = 256;
         while (more) {
             const double second = std::floor(t + 1e-6);
+            if (records == faults.scaleChangeRecord) {
+                scaleLsbPerG = faults.laterScaleLsbPerG;
+                writeGt3xScaleRecord(out, static_cast<std::uint32_t>(second), scaleLsbPerG);
+            }
             std::size_t n = 0;
             while (more && std::floor(t + 1e-6) == second && n < perSecond) {
                 for (int a = 0; a < 3; ++a) {
-                    const long raw = std::clamp(std::lround(v[a] * 256), -32768L, 32767L);
+                    const long raw = std::clamp(std::lround(v[a] * scaleLsbPerG), -32768L, 32767L);
                     putLe16(record.data() + 8 + 6 * n + 2 * a,
                             static_cast<unsigned>(static_cast<std::uint16_t>(raw)));
                 }

@@ -33,6 +33,10 @@ struct DeviceFileFaults {
     std::size_t infoPaddingBytes = 0;
     /// .gt3x: the record (0-based) written with a wrong checksum, or -1.
     long badChecksumRecord = -1;
+    /// .gt3x: a PARAMETERS record before this activity record (0-based, -1: none) sets
+    /// the scale to laterScaleLsbPerG, in which it and the records after it are written.
+    long scaleChangeRecord = -1;
+    double laterScaleLsbPerG = 341;
     /// .cwa: the device id in the header, which the reader gives as the serial.
     unsigned cwaDeviceId = 4321;
 };
