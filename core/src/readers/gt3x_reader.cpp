@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <optional>
-#include <limits>
 #include <vector>
 
 #include "accelcal/datetime.h"
