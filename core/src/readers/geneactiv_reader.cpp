@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include "../text/line_source.h"
 #include "accelcal/datetime.h"
@@ -101,6 +102,9 @@ private:
     RecordingInfo info_;
     std::map<std::string, std::string, std::less<>> header_;
     std::array<CountCoding, 3> coding_{};  // x, y, z: the header's gain and offset
+    // coding_[a].valueOf() of every 12-bit count (raw + 2048): a division a value, and a
+    // third of reading a .bin, done 4,096 times per axis instead.
+    std::array<std::vector<float>, 3> valueOfCount_;
     // Sample times count from the first page's time at the nominal rate (page times are
     // rounded to 0.5 or 1 s, so they cannot time samples within a page), re-anchored
     // when a page's time is ahead of the count by more than kReanchorS: a gap.
@@ -226,6 +230,9 @@ void GeneactivReader::readHeader() {
                             get(std::string(axes[a]) + " gain") + ", offset " +
                             get(std::string(axes[a]) + " offset") + ") are not plausible");
         coding_[a] = {kRawScale, o, g};
+        valueOfCount_[a].resize(4096);
+        for (int raw = -2048; raw < 2048; ++raw)
+            valueOfCount_[a][static_cast<std::size_t>(raw + 2048)] = coding_[a].valueOf(raw);
     }
     info_.countCoding = coding_;
     if (!number(get("Measurement Frequency"), info_.nominalRateHz) || !(info_.nominalRateHz > 0) ||
@@ -308,7 +315,7 @@ bool GeneactivReader::readPage(SampleChunk& chunk) {
             if ((h0 | h1 | h2) < 0) fail("the page's sample data hold a character that is not hex");
             int raw = h0 << 8 | h1 << 4 | h2;
             if (raw >= 2048) raw -= 4096;  // 12-bit two's complement
-            g[a] = coding_[a].valueOf(raw);
+            g[a] = valueOfCount_[a][static_cast<std::size_t>(raw + 2048)];
         }
         chunk.timeS.push_back(anchorS_ + static_cast<double>(countedSinceAnchor_ + i) * period);
         chunk.x.push_back(g[0]);
