@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cwa_reader.h"
 
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +29,24 @@ std::int16_t s16(const unsigned char* p) {
 std::uint32_t u32(const unsigned char* p) {
     return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
            static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+}
+
+// A packed sample's 10-bit count of an axis and its 2-bit exponent, as (exponent << 10 |
+// count), in g: each count sign-extended and shifted by the exponent, 1/256 g
+// (docs/formats.md 1.3). Looked up, as the bit work for every value was a quarter of
+// reading a .cwa.
+const std::array<float, 4096>& packedCountsInG() {
+    static const std::array<float, 4096> table = [] {
+        std::array<float, 4096> t{};
+        for (int exponent = 0; exponent < 4; ++exponent)
+            for (int bits = 0; bits < 1024; ++bits) {
+                const int count = bits & 0x200 ? bits - 0x400 : bits;
+                t[static_cast<std::size_t>(exponent << 10 | bits)] =
+                    static_cast<float>(count * (1 << exponent)) * (1.0f / 256.0f);
+            }
+        return t;
+    }();
+    return table;
 }
 
 // Rate code (header byte 36, block byte 24): fs = 3200 / 2^(15 - low nibble).
@@ -276,18 +295,13 @@ bool CwaReader::decodeBlock(const unsigned char* b, DeviceBlock& block) {
     block.z.resize(count);
     const unsigned char* data = b + 30;
     if (packed) {
+        const std::array<float, 4096>& inG = packedCountsInG();
         for (std::size_t i = 0; i < count; ++i) {
             const std::uint32_t v = u32(data + 4 * i);
-            const int e = static_cast<int>(v >> 30);
-            // Sign-extend each 10-bit value, shift by the exponent, 1/256 g.
-            auto axis = [&](int shift) {
-                int raw = static_cast<int>((v >> shift) & 0x3FF);
-                if (raw & 0x200) raw -= 0x400;
-                return static_cast<float>(raw * (1 << e)) * (1.0f / 256.0f);
-            };
-            block.x[i] = axis(0);
-            block.y[i] = axis(10);
-            block.z[i] = axis(20);
+            const std::uint32_t exponent = (v >> 30) << 10;
+            block.x[i] = inG[exponent | (v & 0x3FF)];
+            block.y[i] = inG[exponent | ((v >> 10) & 0x3FF)];
+            block.z[i] = inG[exponent | ((v >> 20) & 0x3FF)];
         }
     } else {
         const float scale = 1.0f / static_cast<float>(1 << (8 + (u16(b + 18) >> 13)));
