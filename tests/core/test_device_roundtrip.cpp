@@ -80,57 +80,62 @@ private slots:
     // int16 at 1/256 g, then ActiLife's 3 decimals; no temperature on ActiGraph devices.
     void gt3x() { roundTrip("gt3x", day(30, false), 0.5 / 256 + 0.0005 + 1e-6, 1e-6, 0.5); }
 
-    // A log.bin record with a bad checksum is skipped and reported, never decoded.
-    void gt3xRecordChecksum() {
-        SimulationOptions o = day(30, false);
+private:
+    // A short .gt3x (0.01 day at 30 Hz) with these faults, read back without filling idle
+    // sleep; o is what it simulated.
+    test::Recording shortGt3x(const char* name, const test::DeviceFileFaults& faults,
+                              SimulationOptions& o) {
+        o = day(30, false);
         o.days = 0.01;
-        const std::string path = dir_.filePath("bad.gt3x").toStdString();
-        SimulatedRecording source(o);
-        test::writeGt3x(source, path, {.badChecksumRecord = 100});
+        const std::string path = dir_.filePath(name).toStdString();
+        {
+            SimulatedRecording source(o);
+            test::writeGt3x(source, path, faults);
+        }
         ReadOptions noFill;
         noFill.fillIdleSleep = false;
-        const test::Recording r = test::readAllSamples(path, noFill);
-        QCOMPARE(r.samples.size(), std::size_t(o.days * 86400 * 30 - 30));
-        bool noted = false;
+        return test::readAllSamples(path, noFill);
+    }
+
+    static bool noted(const test::Recording& r, const std::string& part) {
         for (const std::string& n : r.info.notes)
-            noted = noted || n.find("1 log.bin records failed their checksum") != std::string::npos;
-        QVERIFY(noted);
+            if (n.find(part) != std::string::npos) return true;
+        return false;
+    }
+
+private slots:
+    // A log.bin record with a bad checksum is skipped and reported, never decoded.
+    void gt3xRecordChecksum() {
+        SimulationOptions o;
+        const test::Recording r = shortGt3x("bad.gt3x", {.badChecksumRecord = 100}, o);
+        QCOMPARE(r.samples.size(), std::size_t(o.days * 86400 * 30 - 30));
+        QVERIFY(noted(r, "1 log.bin records failed their checksum"));
     }
 
     // A PARAMETERS record changing the scale after samples (256 to 341 LSB/g, a NEO's):
     // the samples after it read at the new scale, and the change is noted.
     void gt3xScaleChangedLate() {
-        SimulationOptions o = day(30, false);
-        o.days = 0.01;
-        const std::string path = dir_.filePath("rescaled.gt3x").toStdString();
-        {
-            SimulatedRecording source(o);
-            test::writeGt3x(source, path, {.scaleChangeRecord = 400});
-        }
-        ReadOptions noFill;
-        noFill.fillIdleSleep = false;
-        const test::Recording back = test::readAllSamples(path, noFill);
+        SimulationOptions o;
+        const long firstRescaled = 400;  // record, of one second each
+        const test::Recording back =
+            shortGt3x("rescaled.gt3x", {.scaleChangeRecord = firstRescaled}, o);
         SimulatedRecording again(o);
         SampleChunk c;
         std::size_t i = 0;
         double worstBeforeG = 0, worstAfterG = 0;
         while (again.read(c))
             for (std::size_t k = 0; k < c.size() && i < back.samples.size(); ++k, ++i) {
-                const double off = std::max({std::fabs(back.samples.x[i] - c.x[k]),
-                                             std::fabs(back.samples.y[i] - c.y[k]),
-                                             std::fabs(back.samples.z[i] - c.z[k])});
-                (i < 400 * 30 ? worstBeforeG : worstAfterG) =
-                    std::max(i < 400 * 30 ? worstBeforeG : worstAfterG, off);
+                double& worst = i < std::size_t(firstRescaled) * 30 ? worstBeforeG : worstAfterG;
+                worst = std::max({worst, double(std::fabs(back.samples.x[i] - c.x[k])),
+                                  double(std::fabs(back.samples.y[i] - c.y[k])),
+                                  double(std::fabs(back.samples.z[i] - c.z[k]))});
             }
         QCOMPARE(back.samples.size(), std::size_t(o.days * 86400 * 30));
         QVERIFY2(worstBeforeG <= 0.5 / 256 + 0.0005 + 1e-6,
                  qPrintable(QString::number(worstBeforeG)));
         QVERIFY2(worstAfterG <= 0.5 / 341 + 0.0005 + 1e-6,
                  qPrintable(QString::number(worstAfterG)));
-        bool noted = false;
-        for (const std::string& n : back.info.notes)
-            noted = noted || n == "The acceleration scale changed after the first samples.";
-        QVERIFY(noted);
+        QVERIFY(noted(back, "The acceleration scale changed after the first samples."));
     }
 };
 
