@@ -46,7 +46,7 @@ void inLanes(std::size_t from, std::size_t to, Add add) {
 #if defined(__SSE2__)
 // The whole groups of kLanes samples of sumRun, two lanes to a register: the same sums,
 // in the same order in each lane (GCC left the lanes' loop one sample at a time, the
-// square root included; this takes a .cwa week's feature pass from 0.20 to 0.11 s).
+// square root included; this made calibrating a .cwa week on one thread 0.88x the time).
 // Returns where the samples left over start.
 std::size_t sumLanesSse2(const float* const (&axis)[3], std::size_t from, std::size_t to,
                          const double (&shift)[3], double (&s)[3][kLanes], double (&q)[3][kLanes],
